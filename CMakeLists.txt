@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.22)
+project(brash VERSION 0.1.0 LANGUAGES CXX C)
+
+# ---------------------------------------------------------------------------
+# Every option of the project, in one place.
+# ---------------------------------------------------------------------------
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type: Release (default) or Debug" FORCE)
+endif()
+# A Debug build is the sanitizer build unless -DBRASH_SANITIZE=OFF is given.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(_brash_sanitize_default ON)
+else()
+  set(_brash_sanitize_default OFF)
+endif()
+option(BRASH_BUILD_TESTS      "Build the GoogleTest suites (ctest)"                 ON)
+option(BRASH_BUILD_BENCHMARKS "Build the Google Benchmark programs (bench_*)"       ON)
+option(BRASH_SANITIZE         "AddressSanitizer + UndefinedBehaviorSanitizer"       ${_brash_sanitize_default})
+option(BRASH_OPENMP           "Thread the particle kernels with OpenMP"             ON)
+option(BRASH_NATIVE           "Tune for the building machine (-march=native)"       OFF)
+option(BRASH_WARNINGS_AS_ERRORS "Treat compiler warnings as errors"                 OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# Release: -O3; no fused multiply-add contraction, so results do not depend on how the compiler
+# schedules arithmetic (bit-identical histories for any thread count, ARCHITECTURE.md "Threads").
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG")
+set(CMAKE_CXX_FLAGS_DEBUG "-O1 -g")
+add_compile_options(-ffp-contract=off)
+if(BRASH_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+set(BRASH_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+if(BRASH_WARNINGS_AS_ERRORS)
+  list(APPEND BRASH_WARNING_FLAGS -Werror)
+endif()
+
+if(BRASH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---------------------------------------------------------------------------
+# Dependencies (Debian 12 packages; scripts/setup.sh installs them).
+# ---------------------------------------------------------------------------
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(CLI11 REQUIRED)
+if(BRASH_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
+
+function(brash_target_defaults target)
+  target_compile_options(${target} PRIVATE ${BRASH_WARNING_FLAGS})
+  if(BRASH_OPENMP)
+    target_link_libraries(${target} PUBLIC OpenMP::OpenMP_CXX)
+  endif()
+endfunction()
+
+# ---------------------------------------------------------------------------
+# Libraries and program.
+# ---------------------------------------------------------------------------
+add_subdirectory(dem)
+add_subdirectory(fem)
+add_subdirectory(coupling)
+add_subdirectory(apps)
+
+if(BRASH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(BRASH_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests/benchmarks)
+endif()

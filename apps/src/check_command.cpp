@@ -1,0 +1,96 @@
+// `brash check`: validate the scene and print what a run would do before anything long starts.
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "brash/dem/contact_law_registry.h"
+#include "brash/dem/restitution_probe.h"
+#include "commands.h"
+#include "errors.h"
+#include "simulation.h"
+
+namespace brash::app {
+
+int check_command(const CommonOptions& options) {
+  // 1. Scene.
+  Scene scene = read_scene(options.scene, options.overrides);
+  if (options.output_dir) scene.output.dir = *options.output_dir;
+  const int threads = options.threads >= 0 ? options.threads : scene.run.threads;
+  if (threads > 0) omp_set_num_threads(threads);
+  std::printf("# brash %s check of %s\n# resolved scene (every default filled in):\n%s\n\n", kVersion,
+              scene.file.string().c_str(), scene.resolved_toml.c_str());
+  if (!scene.unused_keys.empty()) {
+    std::printf("unused keys (they do not apply to this scene):\n");
+    for (const std::string& k : scene.unused_keys) std::printf("  %s\n", k.c_str());
+  }
+
+  // 2. System and time steps.
+  Simulation sim = prepare_simulation(scene, options.force_dt);
+  const dem::TimeStepEstimate& e = sim.estimate;
+  std::printf("counts:\n  particles %zu\n  walls %zu\n  bonds 0\n  materials %zu\n  neighbour pairs %zu (skin %.4g m)\n",
+              scene.n_particles(), scene.walls.size(), scene.materials.size(), sim.system->neighbor_list().n_pairs(),
+              sim.system->skin());
+  std::printf("time step (PHYSICS.md §1.4):\n");
+  std::printf("  impact speed      %.6g m/s (%s)\n", sim.impact_speed, sim.impact_speed_auto ? "auto: 2 × largest speed, ≥ 0.1" : "run.impact_speed");
+  std::printf("  omega_max         %.6g rad/s (power iteration %.6g rad/s after %d iterations, +10 %%; pair bound %.6g rad/s; %ld springs)\n",
+              e.omega_max, e.omega_power, e.power_iterations, e.omega_pair, e.n_springs);
+  std::printf("  damping ratio     %.6g\n", e.zeta);
+  std::printf("  dt_crit           %.6g s\n", e.dt_crit);
+  std::printf("  contact time t_c  %.6g s\n", e.contact_time);
+  std::printf("  Rayleigh step     %.6g s\n", e.rayleigh);
+  std::printf("  auto dt           %.6g s = min(%.3g × dt_crit, t_c/20)\n", sim.dt_auto, scene.run.dt_safety);
+  std::printf("  chosen dt         %.6g s (%s; %.4g × dt_crit, t_c/%.4g)%s\n", sim.dt, scene.run.dt ? "run.dt" : "auto",
+              sim.dt / e.dt_crit, e.contact_time / sim.dt, sim.dt > e.dt_crit ? "  ABOVE dt_crit (forced)" : "");
+  std::printf("  steps             %lld for %.6g s; a history sample every %lld steps (%.6g s)\n",
+              (long long)sim.n_steps, scene.run.duration, (long long)sim.history_every, sim.history_every * sim.dt);
+
+  // 3. Restitution realized at the chosen dt, per material pair in use, by one impact at the
+  //    impact speed through the stepping code path.
+  std::map<int, std::pair<double, int>> radius_sum;  // material → (Σ radius, count)
+  for (const IceSpec& b : scene.ice)
+    for (const SphereSpec& s : b.spheres) {
+      radius_sum[b.material].first += s.radius;
+      radius_sum[b.material].second += 1;
+    }
+  std::set<int> wall_mats;
+  for (const WallSpec& w : scene.walls) wall_mats.insert(w.material);
+  std::printf("restitution at the chosen dt (head-on impact at %.4g m/s; law %s, force clipped at zero):\n",
+              sim.impact_speed, std::string(dem::law_keyword(scene.contact.law)).c_str());
+  std::printf("  %-24s %8s %10s %9s %12s\n", "pair", "target", "realized", "error", "steps/contact");
+  auto report = [&](int a, int b, bool wall) {
+    const double r = radius_sum[a].first / radius_sum[a].second;
+    const dem::ImpactProbe p = dem::probe_impact(scene.materials, scene.contact, scene.pairs, a, b, wall, r, sim.impact_speed, sim.dt);
+    const double target = sim.system->pair_table()(a, b).restitution;
+    const std::string name = scene.materials[a].name + (wall ? " – wall " : " – ") + scene.materials[b].name;
+    std::printf("  %-24s %8.4f %10.4f %8.2f%% %12ld\n", name.c_str(), target, p.restitution,
+                100.0 * (p.restitution - target) / target, p.steps_in_contact);
+  };
+  for (auto& [a, ra] : radius_sum)
+    for (auto& [b, rb] : radius_sum)
+      if (b >= a) report(a, b, false);
+  for (auto& [a, ra] : radius_sum)
+    for (int w : wall_mats) report(a, w, true);
+
+  // 4. Memory and a run-time estimate from a few measured steps.
+  const double n = double(scene.n_particles());
+  const double pairs = double(sim.system->neighbor_list().n_pairs());
+  const double bytes = n * (200.0 + 56.0 * double(scene.walls.size())) + pairs * 140.0;
+  std::printf("memory: about %.3g MB (%.0f B per particle, %.0f B per neighbour pair)\n", bytes / 1e6,
+              200.0 + 56.0 * double(scene.walls.size()), 140.0);
+  const int probe_steps = int(std::min<std::int64_t>(sim.n_steps, 20));
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int s = 0; s < probe_steps; ++s) sim.system->step();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double per_step = probe_steps > 0 ? wall / probe_steps : 0.0;
+  std::printf("run-time estimate: %lld steps × %.3g s/step (measured over %d steps, %d threads) ≈ %.3g s (%.3g particle-steps/s)\n",
+              (long long)sim.n_steps, per_step, probe_steps, omp_get_max_threads(), per_step * double(sim.n_steps),
+              per_step > 0.0 ? n / per_step : 0.0);
+  std::printf("check: ok\n");
+  return 0;
+}
+
+}  // namespace brash::app

@@ -1,0 +1,24 @@
+#pragma once
+// The brash commands (INTERFACE.md "Command line"). Each returns the process exit code; input errors
+// and instabilities are thrown (InputError → 2, InstabilityError → 3) and mapped in main.cpp.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace brash::app {
+
+struct CommonOptions {
+  std::filesystem::path scene;
+  std::vector<std::string> overrides;  // --set KEY=VALUE
+  int threads = -1;                    // --threads; −1 = the scene's run.threads
+  bool force_dt = false;               // --force-dt
+  std::optional<std::filesystem::path> output_dir;  // -o DIR
+};
+
+int run_command(const CommonOptions& options);
+int check_command(const CommonOptions& options);
+
+extern const char* const kVersion;
+
+}  // namespace brash::app

@@ -1,0 +1,54 @@
+// brash: ice on cylindrical offshore structures. Command-line entry point (INTERFACE.md).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "commands.h"
+#include "errors.h"
+
+namespace brash::app {
+const char* const kVersion = "0.1.0";
+}
+
+int main(int argc, char** argv) {
+  using namespace brash::app;
+  CLI::App app{"brash: DEM ice acting on cylindrical offshore structures"};
+  app.set_version_flag("--version", std::string(kVersion));
+  app.require_subcommand(1);
+
+  auto add_common = [](CLI::App* cmd, CommonOptions& o) {
+    cmd->add_option("scene", o.scene, "scene file (TOML)")->required();
+    cmd->add_option("--set", o.overrides, "override a scene key: KEY=VALUE (value as in TOML)")->allow_extra_args(false);
+    cmd->add_option("--threads", o.threads, "OpenMP threads (default: run.threads; 0 = all cores)")->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--force-dt", o.force_dt, "accept a dt above the critical step estimate");
+  };
+  CommonOptions run_opts, check_opts;
+  std::string out_dir;
+  CLI::App* run = app.add_subcommand("run", "run a scene; writes DIR/history.h5 and DIR/summary.json");
+  add_common(run, run_opts);
+  run->add_option("-o,--output", out_dir, "output directory (overrides output.dir)");
+  CLI::App* check = app.add_subcommand("check", "validate a scene and print counts, time steps and estimates");
+  add_common(check, check_opts);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (!out_dir.empty()) run_opts.output_dir = out_dir;
+    if (*run) return run_command(run_opts);
+    if (*check) return check_command(check_opts);
+  } catch (const InputError& e) {
+    std::cerr << "brash: error: " << e.what() << "\n";
+    return 2;
+  } catch (const InstabilityError& e) {
+    std::cerr << "brash: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "brash: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,192 @@
+// `brash run`: read the scene, build the system, step it, write history.h5 and summary.json.
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "errors.h"
+#include "history_writer.h"
+#include "progress.h"
+#include "simulation.h"
+
+namespace brash::app {
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) { g_signal.store(sig); }
+
+void apply_threads(int cli, int scene) {
+  const int n = cli >= 0 ? cli : scene;
+  if (n > 0) omp_set_num_threads(n);
+}
+
+// Series of history.h5 in the order the sampler appends them.
+std::vector<HistoryWriter::Series> history_layout(std::size_t k) {
+  std::vector<HistoryWriter::Series> s = {
+      {"/time", "s", {}},
+      {"/energy/kinetic", "J", {}},
+      {"/energy/rotational", "J", {}},
+      {"/energy/elastic", "J", {}},
+      {"/energy/potential", "J", {}},
+      {"/energy/dissipated", "J", {}},
+      {"/energy/residual", "J", {}},
+  };
+  if (k > 0) {
+    s.push_back({"/particles/position", "m", {k, 3}});
+    s.push_back({"/particles/velocity", "m/s", {k, 3}});
+    s.push_back({"/particles/angular_velocity", "rad/s", {k, 3}});
+    s.push_back({"/particles/force", "N", {k, 3}});
+  }
+  return s;
+}
+
+// The first particle whose state is not finite, or −1.
+dem::ParticleId non_finite_particle(const dem::ParticleStore& P) {
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!P.x[i].allFinite() || !P.v[i].allFinite() || !P.w[i].allFinite()) return P.id[i];
+  }
+  return -1;
+}
+
+void write_summary(const std::filesystem::path& file, const Scene& scene, const Simulation& sim,
+                   std::int64_t steps, double wall) {
+  std::ofstream out(file);
+  if (!out) throw InputError(file.string() + ": cannot write the summary");
+  out.precision(10);
+  const double n = double(scene.n_particles());
+  out << "{\n"
+      << "  \"version\": \"" << kVersion << "\",\n"
+      << "  \"scene\": \"" << scene.file.filename().string() << "\",\n"
+      << "  \"n_particles\": " << scene.n_particles() << ",\n"
+      << "  \"n_walls\": " << scene.walls.size() << ",\n"
+      << "  \"n_bonds\": 0,\n"
+      << "  \"dt\": " << sim.dt << ",\n"
+      << "  \"dt_crit\": " << sim.estimate.dt_crit << ",\n"
+      << "  \"contact_time\": " << sim.estimate.contact_time << ",\n"
+      << "  \"n_steps\": " << steps << ",\n"
+      << "  \"simulated_time\": " << sim.system->time() << ",\n"
+      << "  \"n_neighbor_rebuilds\": " << sim.system->n_rebuilds() << ",\n"
+      << "  \"wall_time\": " << wall << ",\n"
+      << "  \"threads\": " << omp_get_max_threads() << ",\n"
+      << "  \"particle_steps_per_second\": " << (wall > 0.0 ? n * double(steps) / wall : 0.0) << "\n"
+      << "}\n";
+}
+
+}  // namespace
+
+int run_command(const CommonOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // 1. Scene.
+  Scene scene = read_scene(options.scene, options.overrides);
+  if (options.output_dir) scene.output.dir = *options.output_dir;
+  for (const std::string& k : scene.unused_keys) std::cerr << "brash: warning: unused key " << k << "\n";
+  apply_threads(options.threads, scene.run.threads);
+
+  // 2. System and time step.
+  Simulation sim = prepare_simulation(scene, options.force_dt);
+  dem::DemSystem& sys = *sim.system;
+  const double dt_crit0 = sim.estimate.dt_crit;
+  std::cerr << "brash: " << scene.n_particles() << " particles, dt = " << sim.dt << " s (dt_crit = " << dt_crit0
+            << " s, t_c = " << sim.estimate.contact_time << " s), " << sim.n_steps << " steps\n";
+
+  // 3. Output.
+  std::error_code ec;
+  std::filesystem::create_directories(scene.output.dir, ec);
+  if (ec || !std::filesystem::is_directory(scene.output.dir)) {
+    throw InputError(scene.output.dir.string() + ": output.dir: cannot create the output directory (" +
+                     ec.message() + ")");
+  }
+  const std::vector<std::int64_t>& ids = scene.output.monitor_particles;
+  RootAttributes attrs{kVersion, scene.resolved_toml, sim.dt, std::int64_t(scene.n_particles()), 0};
+  HistoryWriter history(scene.output.dir / "history.h5", attrs, history_layout(ids.size()), ids);
+
+  auto sample = [&]() {
+    const dem::EnergyReport e = sys.energy();
+    const double energies[6] = {e.kinetic, e.rotational, e.elastic, e.potential, e.dissipated, e.residual};
+    bool finite = true;
+    for (double v : energies) finite = finite && std::isfinite(v);
+    const dem::ParticleId bad = non_finite_particle(sys.particles());
+    if (!finite || bad >= 0) {
+      history.flush();
+      std::ostringstream os;
+      os << "unstable at t = " << sys.time() << " s, step " << sys.step_count() << ": ";
+      if (bad >= 0) os << "particle " << bad << " has a non-finite position or velocity";
+      else os << "the energy is not finite";
+      throw InstabilityError(os.str());
+    }
+    const double t = sys.time();
+    history.append(0, &t);
+    for (int k = 0; k < 6; ++k) history.append(std::size_t(1 + k), &energies[k]);
+    if (!ids.empty()) {
+      const auto& P = sys.particles();
+      std::vector<double> pos, vel, ang, frc;
+      for (std::int64_t id : ids) {
+        const int i = sys.index_of(id);
+        for (int c = 0; c < 3; ++c) {
+          pos.push_back(P.x[i][c]);
+          vel.push_back(P.v[i][c]);
+          ang.push_back(P.w[i][c]);
+          frc.push_back(P.f[i][c]);
+        }
+      }
+      history.append(7, pos.data());
+      history.append(8, vel.data());
+      history.append(9, ang.data());
+      history.append(10, frc.data());
+    }
+    history.end_sample();
+  };
+
+  // 4. Step.
+  g_signal.store(0);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  Progress progress(sim.n_steps * sim.dt, sim.n_steps);
+  std::int64_t rebuilds = sys.n_rebuilds();
+  const double v_imp0 = sim.impact_speed;
+  for (std::int64_t s = 1; s <= sim.n_steps; ++s) {
+    sys.step();
+    if (sys.n_rebuilds() != rebuilds) {
+      // Re-estimate the critical step on the new neighbour list (warm-started power iteration).
+      rebuilds = sys.n_rebuilds();
+      const double v_imp = sim.impact_speed_auto ? std::max(v_imp0, default_impact_speed(sys.max_speed())) : v_imp0;
+      const dem::TimeStepEstimate est = sys.estimate_time_step(v_imp, 10);
+      if (sim.dt > 1.1 * est.dt_crit && !sim.force_dt) {
+        history.flush();
+        std::ostringstream os;
+        os << "unstable at t = " << sys.time() << " s, step " << sys.step_count() << ": dt = " << sim.dt
+           << " s exceeds the current critical step " << est.dt_crit << " s by more than 10 % (impact speed "
+           << v_imp << " m/s); lower run.dt or run.dt_safety";
+        throw InstabilityError(os.str());
+      }
+    }
+    if (s % sim.history_every == 0) sample();
+    progress.update(sys.time(), s);
+    if (const int sig = g_signal.load()) {
+      history.flush();
+      progress.finish();
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      history.close(wall);
+      std::cerr << "brash: stopped by signal " << sig << " at t = " << sys.time() << " s; history kept\n";
+      return 128 + sig;
+    }
+  }
+  progress.update(sys.time(), sim.n_steps, true);
+  progress.finish();
+
+  // 5. Close and summarize.
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  history.close(wall);
+  write_summary(scene.output.dir / "summary.json", scene, sim, sim.n_steps, wall);
+  std::cerr << "brash: done in " << wall << " s; wrote " << (scene.output.dir / "history.h5").string() << " and "
+            << (scene.output.dir / "summary.json").string() << "\n";
+  return 0;
+}
+
+}  // namespace brash::app

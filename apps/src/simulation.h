@@ -1,0 +1,30 @@
+#pragma once
+// From a scene to a ready DEM system with its time step chosen (PHYSICS.md §1.4).
+#include <cstdint>
+#include <memory>
+
+#include "brash/dem/dem_system.h"
+#include "scene.h"
+
+namespace brash::app {
+
+struct Simulation {
+  std::unique_ptr<dem::DemSystem> system;
+  dem::TimeStepEstimate estimate;  // at start-up
+  double impact_speed = 0.0;
+  bool impact_speed_auto = true;
+  double dt = 0.0;
+  double dt_auto = 0.0;            // what "auto" gives: min(safety·dt_crit, t_c/20)
+  bool force_dt = false;
+  std::int64_t n_steps = 0;
+  std::int64_t history_every = 1;  // steps per history sample
+};
+
+// Builds the particles and walls in scene order (ids 0, 1, … as INTERFACE.md numbers them), picks the
+// time step, refuses a dt above the critical step unless forced. Throws InputError.
+Simulation prepare_simulation(const Scene& scene, bool force_dt_flag);
+
+// 2 × the largest particle speed, at least 0.1 m/s (INTERFACE.md, `run.impact_speed` default).
+double default_impact_speed(double max_speed);
+
+}  // namespace brash::app

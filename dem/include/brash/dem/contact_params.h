@@ -1,0 +1,53 @@
+#pragma once
+// Per material pair contact parameters: effective moduli, friction, restitution and the damping
+// ratio that realizes it (PHYSICS.md §1.1). Unlike materials take the geometric means of μ and e
+// unless a [[contact.pair]] override names the pair.
+#include <optional>
+#include <vector>
+
+#include "brash/dem/contact_law.h"
+#include "brash/dem/material.h"
+
+namespace brash::dem {
+
+struct ContactSettings {
+  LawKind law = LawKind::hertz;
+  double linear_stiffness = 0.0;        // N/m, "linear" only; 0 → E*·R*
+  double tangential_ratio = 2.0 / 7.0;  // k_t/k_n, "linear" only
+  double rolling_friction = 0.0;        // μ_r (Ai et al. 2011, model C); 0 = off
+  double rolling_damping = 0.3;         // η_r
+};
+
+struct PairOverride {
+  int material_a = -1;
+  int material_b = -1;
+  std::optional<double> friction;
+  std::optional<double> restitution;
+};
+
+struct PairParams {
+  double e_star = 0.0;       // effective Young's modulus E*
+  double g_star = 0.0;       // effective shear modulus G*
+  double friction = 0.0;     // μ
+  double restitution = 1.0;  // e
+  double gamma = 0.0;        // damping ratio realizing e with clipping
+  double rolling_friction = 0.0;
+  double rolling_damping = 0.0;
+  bool valid = false;        // false for two rigid materials (no finite stiffness)
+};
+
+class PairTable {
+ public:
+  PairTable() = default;
+  PairTable(const std::vector<Material>& materials, const ContactSettings& settings,
+            const std::vector<PairOverride>& overrides);
+
+  const PairParams& operator()(int a, int b) const { return table_[a * n_ + b]; }
+  int n_materials() const { return n_; }
+
+ private:
+  int n_ = 0;
+  std::vector<PairParams> table_;
+};
+
+}  // namespace brash::dem

@@ -1,0 +1,106 @@
+#pragma once
+// The DEM system: particles, walls, contact law and parameters, neighbour list and contact
+// histories, stepped by velocity Verlet (kick–drift–kick) for translation and rotation
+// (PHYSICS.md §1.1, §1.4; ARCHITECTURE.md "The flow of one coupled step").
+//
+// Determinism: every pair's force is computed once into a per-pair slot, then each particle sums its
+// pairs in list order; reductions run over fixed blocks in a fixed order. A run therefore gives the
+// same bits at any OpenMP thread count (same build, same machine).
+#include <cstdint>
+#include <vector>
+
+#include "brash/dem/contact_kernel.h"
+#include "brash/dem/contact_law_registry.h"
+#include "brash/dem/contact_params.h"
+#include "brash/dem/energy.h"
+#include "brash/dem/material.h"
+#include "brash/dem/neighbor_list.h"
+#include "brash/dem/particles.h"
+#include "brash/dem/time_step.h"
+#include "brash/dem/wall.h"
+
+namespace brash::dem {
+
+struct DemSettings {
+  ContactSettings contact;
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);
+  double dt = 0.0;                  // s; set before stepping
+  double skin = 0.0;                // m; 0 → 0.1 × largest diameter
+};
+
+class DemSystem {
+ public:
+  DemSystem(std::vector<Material> materials, DemSettings settings,
+            std::vector<PairOverride> overrides = {});
+
+  // 1. Build the system.
+  void add_sphere(const SphereInit& s) { particles_.add(s); }
+  void add_wall(const Wall& w) { walls_.push_back(w); }
+  // 2. Neighbour list, first forces, initial energy. Call once before step() and after adding.
+  void initialize();
+  // 3. One velocity Verlet step of dt.
+  void step();
+
+  void set_dt(double dt);
+  double dt() const { return settings_.dt; }
+  double time() const;
+  std::int64_t step_count() const { return step_; }
+  double skin() const { return skin_; }
+
+  // ω_max, dt_crit, t_c and the Rayleigh step for the current spring network (PHYSICS.md §1.4):
+  // every pair in the neighbour list, every wall within the skin, and for each particle a contact
+  // with its like, all at the overlap of an impact at `impact_speed`. `iterations` power iterations,
+  // warm-started from the previous estimate's vector.
+  TimeStepEstimate estimate_time_step(double impact_speed, int iterations = 50);
+
+  EnergyReport energy() const;
+  double max_speed() const;
+
+  const ParticleStore& particles() const { return particles_; }
+  ParticleStore& particles() { return particles_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  const std::vector<Material>& materials() const { return materials_; }
+  const PairTable& pair_table() const { return pairs_; }
+  const NeighborList& neighbor_list() const { return list_; }
+  const std::vector<ContactHistory>& pair_history() const { return pair_hist_; }
+  std::int64_t n_rebuilds() const { return rebuilds_; }
+  std::int64_t n_contacts() const;
+  // Index of a particle id in the current (sorted) order, or −1.
+  int index_of(ParticleId id) const;
+
+ private:
+  void rebuild();
+  void compute_forces();
+  template <class Law> void compute_forces_with(const Law& law);
+  template <class Law> double elastic_energy_with(const Law& law) const;
+  void kick(double half_dt);
+  void drift(double dt);
+
+  std::vector<Material> materials_;
+  DemSettings settings_;
+  PairTable pairs_;
+  ContactLaw law_;
+  ParticleStore particles_;
+  std::vector<Wall> walls_;
+  NeighborList list_;
+  double skin_ = 0.0;
+
+  std::vector<ContactHistory> pair_hist_;   // per pair of the list
+  std::vector<std::uint8_t> pair_touch_;    // 1 while the pair is in contact
+  std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
+  std::vector<std::vector<ContactHistory>> wall_hist_;   // [wall][particle]
+  std::vector<std::vector<std::uint8_t>> wall_touch_;
+  std::vector<Vec3> x_ref_;                 // positions at the last rebuild
+  std::vector<double> block_sum_;           // fixed-block partial sums (determinism)
+  std::vector<int> index_of_id_;
+  std::vector<Vec3> power_u_, power_theta_; // warm start of the power iteration (per particle DOF)
+  double time_origin_ = 0.0;                // time at the last change of dt
+  std::int64_t step_origin_ = 0;
+
+  std::int64_t step_ = 0;
+  std::int64_t rebuilds_ = 0;
+  double dissipated_ = 0.0;
+  double initial_total_ = 0.0;
+};
+
+}  // namespace brash::dem

@@ -1,0 +1,27 @@
+#pragma once
+// Materials of particles, walls and structures (PHYSICS.md §1.1).
+#include <string>
+
+namespace brash::dem {
+
+struct Material {
+  std::string name;
+  double density = 0.0;          // kg/m³
+  double youngs_modulus = 0.0;   // Pa
+  double poisson_ratio = 0.0;    // -
+  double restitution = 1.0;      // coefficient of normal restitution, (0, 1]
+  double friction = 0.0;         // Coulomb coefficient μ
+  bool rigid = false;            // no compliance in contacts (an ideal wall)
+  double temperature = -5.0;     // °C, for abrasion laws
+
+  // Compliance terms of the effective moduli: (1−ν²)/E and 2(2−ν)(1+ν)/E; zero for a rigid material.
+  double normal_compliance() const {
+    return rigid ? 0.0 : (1.0 - poisson_ratio * poisson_ratio) / youngs_modulus;
+  }
+  double shear_compliance() const {
+    return rigid ? 0.0 : 2.0 * (2.0 - poisson_ratio) * (1.0 + poisson_ratio) / youngs_modulus;
+  }
+  double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+};
+
+}  // namespace brash::dem

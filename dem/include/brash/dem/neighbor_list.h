@@ -1,0 +1,49 @@
+#pragma once
+// Neighbour search: a cell list sorts the particles spatially and finds every pair closer than
+// R_i + R_j + skin; the resulting Verlet (half) list is reused until some particle has moved more
+// than half the skin since the build (ARCHITECTURE.md "Data"; Allen & Tildesley, ch. 5).
+#include <cstdint>
+#include <vector>
+
+#include "brash/dem/types.h"
+
+namespace brash::dem {
+
+// A uniform grid over the particles' bounding box; cells at least `min_cell` wide, and widened so
+// the grid never has more than a few cells per particle (a particle flung far away cannot make it
+// huge).
+struct CellGrid {
+  Vec3 origin = Vec3::Zero();
+  double cell = 1.0;
+  int nx = 1, ny = 1, nz = 1;
+
+  static CellGrid fit(const std::vector<Vec3>& x, double min_cell);
+  std::int64_t n_cells() const { return std::int64_t(nx) * ny * nz; }
+  void coords(const Vec3& p, int& ix, int& iy, int& iz) const;
+  std::int64_t index(int ix, int iy, int iz) const { return ix + std::int64_t(nx) * (iy + std::int64_t(ny) * iz); }
+};
+
+// Stable counting sort of the particles by cell: order[k] is the old index of new index k.
+std::vector<int> spatial_order(const std::vector<Vec3>& x, const CellGrid& grid);
+
+class NeighborList {
+ public:
+  // Pairs (i < j) with |x_i − x_j| < R_i + R_j + skin, in an order that depends only on the input.
+  // The particles should already be in spatial_order for cache locality (not needed for correctness).
+  void build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin);
+
+  std::size_t n_pairs() const { return first.size(); }
+  std::vector<int> first, second;  // the pair's two particle indices, first < second
+
+  // For each particle, the pairs it belongs to, in pair order: entry = 2·pair + (0 first | 1 second).
+  std::vector<int> offsets;        // size n+1
+  std::vector<int> entries;
+
+  CellGrid grid;
+};
+
+// Brute-force O(n²) pair search with the same criterion (tests).
+std::vector<std::pair<int, int>> brute_force_pairs(const std::vector<Vec3>& x,
+                                                   const std::vector<double>& radius, double skin);
+
+}  // namespace brash::dem

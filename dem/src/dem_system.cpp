@@ -1,0 +1,361 @@
+// DEM system stepping (see dem_system.h).
+#include "brash/dem/dem_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace brash::dem {
+namespace {
+
+constexpr int kBlock = 4096;  // fixed reduction block: sums do not depend on the thread count
+
+std::uint64_t pair_key(ParticleId a, ParticleId b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(a) << 32) | std::uint64_t(b);
+}
+
+double sum_in_order(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s;
+}
+
+}  // namespace
+
+DemSystem::DemSystem(std::vector<Material> materials, DemSettings settings,
+                     std::vector<PairOverride> overrides)
+    : materials_(std::move(materials)),
+      settings_(settings),
+      pairs_(materials_, settings.contact, overrides),
+      law_(make_contact_law(settings.contact)) {}
+
+void DemSystem::set_dt(double dt) {
+  time_origin_ = time();
+  step_origin_ = step_;
+  settings_.dt = dt;
+}
+
+void DemSystem::initialize() {
+  const std::size_t n = particles_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const int m = particles_.material[i];
+    if (m < 0 || m >= int(materials_.size())) throw std::invalid_argument("particle with unknown material");
+    if (materials_[m].rigid) {
+      throw std::invalid_argument("material '" + materials_[m].name +
+                                  "' is rigid; only walls and structures may be rigid");
+    }
+    for (ParticleId id : particles_.id)
+      if (id < 0 || id >= (ParticleId(1) << 32)) throw std::invalid_argument("particle id out of range");
+  }
+  double r_max = 0.0;
+  for (double r : particles_.radius) r_max = std::max(r_max, r);
+  skin_ = settings_.skin > 0.0 ? settings_.skin : 0.2 * r_max;
+  wall_hist_.assign(walls_.size(), std::vector<ContactHistory>(n));
+  wall_touch_.assign(walls_.size(), std::vector<std::uint8_t>(n, 0));
+  pair_hist_.clear();
+  pair_touch_.clear();
+  list_ = NeighborList{};
+  rebuild();
+  compute_forces();
+  dissipated_ = 0.0;
+  initial_total_ = 0.0;
+  initial_total_ = energy().mechanical();
+}
+
+void DemSystem::rebuild() {
+  const std::size_t n = particles_.size();
+  // 1. Keep the histories of touching pairs, keyed by the particles' persistent ids.
+  std::vector<std::pair<std::uint64_t, int>> old;
+  for (std::size_t p = 0; p < list_.n_pairs(); ++p) {
+    if (pair_touch_[p]) {
+      old.emplace_back(pair_key(particles_.id[list_.first[p]], particles_.id[list_.second[p]]), int(p));
+    }
+  }
+  std::sort(old.begin(), old.end());
+  const std::vector<ContactHistory> old_hist = std::move(pair_hist_);
+
+  // 2. Sort the particles spatially (ids travel with them).
+  double r_max = 0.0;
+  for (double r : particles_.radius) r_max = std::max(r_max, r);
+  const CellGrid grid = CellGrid::fit(particles_.x, 2.0 * r_max + skin_);
+  const std::vector<int> order = spatial_order(particles_.x, grid);
+  particles_.permute(order);
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    apply_permutation(wall_hist_[w], order);
+    apply_permutation(wall_touch_[w], order);
+  }
+  if (power_u_.size() == n) {
+    apply_permutation(power_u_, order);
+    apply_permutation(power_theta_, order);
+  }
+
+  // 3. Verlet list and history transfer.
+  list_.build(particles_.x, particles_.radius, skin_);
+  const std::size_t n_pairs = list_.n_pairs();
+  pair_hist_.assign(n_pairs, ContactHistory{});
+  pair_touch_.assign(n_pairs, 0);
+  pair_force_.assign(n_pairs, Vec3::Zero());
+  pair_torque_i_.assign(n_pairs, Vec3::Zero());
+  pair_torque_j_.assign(n_pairs, Vec3::Zero());
+  if (!old.empty()) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t p = 0; p < std::int64_t(n_pairs); ++p) {
+      const std::uint64_t key = pair_key(particles_.id[list_.first[p]], particles_.id[list_.second[p]]);
+      auto it = std::lower_bound(old.begin(), old.end(), std::make_pair(key, -1));
+      if (it != old.end() && it->first == key) {
+        pair_hist_[p] = old_hist[it->second];
+        pair_touch_[p] = 1;
+      }
+    }
+  }
+  x_ref_ = particles_.x;
+
+  ParticleId id_max = -1;
+  for (ParticleId id : particles_.id) id_max = std::max(id_max, id);
+  index_of_id_.assign(std::size_t(id_max + 1), -1);
+  for (std::size_t i = 0; i < n; ++i) index_of_id_[particles_.id[i]] = int(i);
+  ++rebuilds_;
+}
+
+int DemSystem::index_of(ParticleId id) const {
+  if (id < 0 || id >= ParticleId(index_of_id_.size())) return -1;
+  return index_of_id_[id];
+}
+
+void DemSystem::compute_forces() {
+  std::visit([this](const auto& law) { compute_forces_with(law); }, law_);
+}
+
+template <class Law>
+void DemSystem::compute_forces_with(const Law& law) {
+  ParticleStore& P = particles_;
+  const std::int64_t n = std::int64_t(P.size());
+  const std::int64_t n_pairs = std::int64_t(list_.n_pairs());
+  const std::int64_t blocks_p = (n_pairs + kBlock - 1) / kBlock;
+  const std::int64_t blocks_n = (n + kBlock - 1) / kBlock;
+  block_sum_.assign(std::size_t(blocks_p + blocks_n), 0.0);
+  const double dt = settings_.dt;
+  const Vec3 gravity = settings_.gravity;
+  const int n_walls = int(walls_.size());
+
+#pragma omp parallel
+  {
+    // Pair forces, each computed once into its slot.
+#pragma omp for schedule(static)
+    for (std::int64_t b = 0; b < blocks_p; ++b) {
+      double diss = 0.0;
+      const std::int64_t p_end = std::min(n_pairs, (b + 1) * kBlock);
+      for (std::int64_t p = b * kBlock; p < p_end; ++p) {
+        const int i = list_.first[p], j = list_.second[p];
+        const Vec3 d = P.x[j] - P.x[i];
+        const double r_sum = P.radius[i] + P.radius[j];
+        const double dist2 = d.squaredNorm();
+        const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
+        if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0) {
+          if (pair_touch_[p]) {
+            pair_touch_[p] = 0;
+            pair_hist_[p] = ContactHistory{};
+          }
+          pair_force_[p].setZero();
+          pair_torque_i_[p].setZero();
+          pair_torque_j_[p].setZero();
+          continue;
+        }
+        const double dist = std::sqrt(dist2);
+        ContactGeometry g;
+        g.normal = d / dist;
+        g.overlap = r_sum - dist;
+        g.lever_i = P.radius[i] - 0.5 * g.overlap;
+        g.lever_j = P.radius[j] - 0.5 * g.overlap;
+        ContactBody body;
+        body.m_star = 1.0 / inv_sum;
+        body.r_star = P.radius[i] * P.radius[j] / r_sum;
+        const PairParams& pp = pairs_(P.material[i], P.material[j]);
+        if (pp.rolling_friction > 0.0) {
+          const double ri = P.inv_inertia[i] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i / P.inv_mass[i]) : 0.0;
+          const double rj = P.inv_inertia[j] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[j] + g.lever_j * g.lever_j / P.inv_mass[j]) : 0.0;
+          body.rolling_inertia = (ri + rj) > 0.0 ? 1.0 / (ri + rj) : 0.0;
+        }
+        const ContactKinematics k{P.v[i], P.w[i], P.v[j], P.w[j]};
+        ContactResult res;
+        contact_force(law, pp, g, k, body, dt, pair_hist_[p], res);
+        pair_force_[p] = res.force_i;
+        pair_torque_i_[p] = res.torque_i;
+        pair_torque_j_[p] = res.torque_j;
+        pair_touch_[p] = 1;
+        diss += res.dissipated;
+      }
+      block_sum_[b] = diss;
+    }
+
+    // Each particle sums its pairs in list order, then walls and gravity.
+#pragma omp for schedule(static)
+    for (std::int64_t b = 0; b < blocks_n; ++b) {
+      double diss = 0.0;
+      const std::int64_t i_end = std::min(n, (b + 1) * kBlock);
+      for (std::int64_t i = b * kBlock; i < i_end; ++i) {
+        Vec3 F = Vec3::Zero(), T = Vec3::Zero();
+        for (int e = list_.offsets[i]; e < list_.offsets[i + 1]; ++e) {
+          const int entry = list_.entries[e];
+          const int p = entry >> 1;
+          if (entry & 1) {
+            F -= pair_force_[p];
+            T += pair_torque_j_[p];
+          } else {
+            F += pair_force_[p];
+            T += pair_torque_i_[p];
+          }
+        }
+        for (int wi = 0; wi < n_walls; ++wi) {
+          const Wall& wall = walls_[wi];
+          const double overlap = P.radius[i] - wall.distance(P.x[i]);
+          if (overlap <= 0.0 || P.inv_mass[i] == 0.0) {
+            if (wall_touch_[wi][i]) {
+              wall_touch_[wi][i] = 0;
+              wall_hist_[wi][i] = ContactHistory{};
+            }
+            continue;
+          }
+          ContactGeometry g;
+          g.normal = -wall.normal;
+          g.overlap = overlap;
+          g.lever_i = P.radius[i] - 0.5 * overlap;
+          g.lever_j = 0.0;
+          ContactBody body;
+          body.m_star = 1.0 / P.inv_mass[i];
+          body.r_star = P.radius[i];
+          const PairParams& pp = pairs_(P.material[i], wall.material);
+          if (pp.rolling_friction > 0.0 && P.inv_inertia[i] > 0.0) {
+            body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;
+          }
+          const ContactKinematics k{P.v[i], P.w[i], Vec3::Zero(), Vec3::Zero()};
+          ContactResult res;
+          contact_force(law, pp, g, k, body, dt, wall_hist_[wi][i], res);
+          wall_touch_[wi][i] = 1;
+          F += res.force_i;
+          T += res.torque_i;
+          diss += res.dissipated;
+        }
+        if (P.inv_mass[i] > 0.0) F += gravity / P.inv_mass[i];
+        P.f[i] = F;
+        P.t[i] = T;
+      }
+      block_sum_[blocks_p + b] = diss;
+    }
+  }
+  dissipated_ += sum_in_order(block_sum_);
+}
+
+void DemSystem::kick(double h) {
+  ParticleStore& P = particles_;
+  const std::int64_t n = std::int64_t(P.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    P.v[i] += (h * P.inv_mass[i]) * P.f[i];
+    P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
+  }
+}
+
+void DemSystem::drift(double dt) {
+  ParticleStore& P = particles_;
+  const std::int64_t n = std::int64_t(P.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    P.x[i] += dt * P.v[i];
+    const double wn = P.w[i].norm();
+    if (wn > 0.0) {
+      const double half = 0.5 * wn * dt;
+      const Vec3 axis = P.w[i] / wn;
+      const Quat dq(std::cos(half), std::sin(half) * axis.x(), std::sin(half) * axis.y(), std::sin(half) * axis.z());
+      P.q[i] = (dq * P.q[i]).normalized();
+    }
+  }
+}
+
+void DemSystem::step() {
+  const double dt = settings_.dt;
+  if (!(dt > 0.0)) throw std::logic_error("DemSystem::step: time step not set");
+  kick(0.5 * dt);
+  drift(dt);
+  // Rebuild when some particle has moved more than half the skin since the last build.
+  const ParticleStore& P = particles_;
+  const std::int64_t n = std::int64_t(P.size());
+  const double limit2 = 0.25 * skin_ * skin_;
+  int need = 0;
+#pragma omp parallel for schedule(static) reduction(max : need)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if ((P.x[i] - x_ref_[i]).squaredNorm() > limit2) need = 1;
+  }
+  if (need) rebuild();
+  compute_forces();
+  kick(0.5 * dt);
+  ++step_;
+}
+
+double DemSystem::time() const { return time_origin_ + double(step_ - step_origin_) * settings_.dt; }
+
+std::int64_t DemSystem::n_contacts() const {
+  std::int64_t c = 0;
+  for (std::uint8_t t : pair_touch_) c += t;
+  for (const auto& wt : wall_touch_)
+    for (std::uint8_t t : wt) c += t;
+  return c;
+}
+
+double DemSystem::max_speed() const {
+  double m = 0.0;
+  for (const Vec3& v : particles_.v) m = std::max(m, v.norm());
+  return m;
+}
+
+template <class Law>
+double DemSystem::elastic_energy_with(const Law& law) const {
+  const ParticleStore& P = particles_;
+  double e = 0.0;
+  auto spring_energy = [&](const PairParams& pp, double overlap, double r_star, const ContactHistory& h) {
+    const NormalElastic el = law.normal(pp.e_star, pp.g_star, r_star, overlap);
+    double s = el.energy + 0.5 * el.tangential_stiffness * h.xi.squaredNorm();
+    if (pp.rolling_friction > 0.0) {
+      const double kr = 2.25 * el.normal_stiffness * pp.rolling_friction * pp.rolling_friction * r_star * r_star;
+      if (kr > 0.0) s += 0.5 * h.rolling.squaredNorm() / kr;
+    }
+    return s;
+  };
+  for (std::size_t p = 0; p < list_.n_pairs(); ++p) {
+    if (!pair_touch_[p]) continue;
+    const int i = list_.first[p], j = list_.second[p];
+    const double r_sum = P.radius[i] + P.radius[j];
+    const double overlap = r_sum - (P.x[j] - P.x[i]).norm();
+    if (overlap <= 0.0) continue;
+    e += spring_energy(pairs_(P.material[i], P.material[j]), overlap, P.radius[i] * P.radius[j] / r_sum, pair_hist_[p]);
+  }
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (!wall_touch_[w][i]) continue;
+      const double overlap = P.radius[i] - walls_[w].distance(P.x[i]);
+      if (overlap <= 0.0) continue;
+      e += spring_energy(pairs_(P.material[i], walls_[w].material), overlap, P.radius[i], wall_hist_[w][i]);
+    }
+  }
+  return e;
+}
+
+EnergyReport DemSystem::energy() const {
+  const ParticleStore& P = particles_;
+  EnergyReport r;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.inv_mass[i] > 0.0) {
+      r.kinetic += 0.5 * P.v[i].squaredNorm() / P.inv_mass[i];
+      r.potential -= settings_.gravity.dot(P.x[i]) / P.inv_mass[i];
+    }
+    if (P.inv_inertia[i] > 0.0) r.rotational += 0.5 * P.w[i].squaredNorm() / P.inv_inertia[i];
+  }
+  r.elastic = std::visit([this](const auto& law) { return elastic_energy_with(law); }, law_);
+  r.dissipated = dissipated_;
+  r.residual = r.mechanical() + r.dissipated - r.water_work - r.external_work - initial_total_;
+  return r;
+}
+
+}  // namespace brash::dem

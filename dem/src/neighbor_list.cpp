@@ -1,0 +1,154 @@
+// Cell list + Verlet list (see neighbor_list.h).
+#include "brash/dem/neighbor_list.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace brash::dem {
+
+CellGrid CellGrid::fit(const std::vector<Vec3>& x, double min_cell) {
+  CellGrid g;
+  if (x.empty()) return g;
+  Vec3 lo = x[0], hi = x[0];
+  for (const Vec3& p : x) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Vec3 span = (hi - lo).cwiseMax(Vec3::Constant(1e-300));
+  double cell = std::max(min_cell, 1e-300);
+  // At most ~2 cells per particle (and at least 64 allowed) so memory stays bounded.
+  const double max_cells = std::max(64.0, 2.0 * double(x.size()));
+  auto count = [&](double c) {
+    return (std::floor(span.x() / c) + 1) * (std::floor(span.y() / c) + 1) * (std::floor(span.z() / c) + 1);
+  };
+  while (count(cell) > max_cells) cell *= 1.25;
+  g.origin = lo;
+  g.cell = cell;
+  g.nx = int(std::floor(span.x() / cell)) + 1;
+  g.ny = int(std::floor(span.y() / cell)) + 1;
+  g.nz = int(std::floor(span.z() / cell)) + 1;
+  return g;
+}
+
+void CellGrid::coords(const Vec3& p, int& ix, int& iy, int& iz) const {
+  const Vec3 r = (p - origin) / cell;
+  ix = std::clamp(int(std::floor(r.x())), 0, nx - 1);
+  iy = std::clamp(int(std::floor(r.y())), 0, ny - 1);
+  iz = std::clamp(int(std::floor(r.z())), 0, nz - 1);
+}
+
+std::vector<int> spatial_order(const std::vector<Vec3>& x, const CellGrid& grid) {
+  const std::size_t n = x.size();
+  std::vector<std::int64_t> cell(n);
+  std::vector<int> count(grid.n_cells() + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    int ix, iy, iz;
+    grid.coords(x[i], ix, iy, iz);
+    cell[i] = grid.index(ix, iy, iz);
+    ++count[cell[i] + 1];
+  }
+  for (std::int64_t c = 0; c < grid.n_cells(); ++c) count[c + 1] += count[c];
+  std::vector<int> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[count[cell[i]]++] = int(i);
+  return order;
+}
+
+void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin) {
+  const int n = int(x.size());
+  double r_max = 0.0;
+  for (double r : radius) r_max = std::max(r_max, r);
+  grid = CellGrid::fit(x, 2.0 * r_max + skin);
+
+  // Particles of each cell (in index order).
+  std::vector<int> cell_of(n);
+  std::vector<int> cell_start(grid.n_cells() + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    int ix, iy, iz;
+    grid.coords(x[i], ix, iy, iz);
+    cell_of[i] = int(grid.index(ix, iy, iz));
+    ++cell_start[cell_of[i] + 1];
+  }
+  for (std::int64_t c = 0; c < grid.n_cells(); ++c) cell_start[c + 1] += cell_start[c];
+  std::vector<int> cell_members(n);
+  {
+    std::vector<int> fill(cell_start.begin(), cell_start.end() - 1);
+    for (int i = 0; i < n; ++i) cell_members[fill[cell_of[i]]++] = i;
+  }
+
+  // Two passes over the particles (count, then fill) so the pair order does not depend on threads.
+  auto visit = [&](int i, auto&& emit) {
+    int ix, iy, iz;
+    grid.coords(x[i], ix, iy, iz);
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int cz = iz + dz;
+      if (cz < 0 || cz >= grid.nz) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int cy = iy + dy;
+        if (cy < 0 || cy >= grid.ny) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int cx = ix + dx;
+          if (cx < 0 || cx >= grid.nx) continue;
+          const std::int64_t c = grid.index(cx, cy, cz);
+          for (int k = cell_start[c]; k < cell_start[c + 1]; ++k) {
+            const int j = cell_members[k];
+            if (j <= i) continue;
+            const double cut = radius[i] + radius[j] + skin;
+            if ((x[j] - x[i]).squaredNorm() < cut * cut) emit(j);
+          }
+        }
+      }
+    }
+  };
+  std::vector<int> row(n + 1, 0);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i) {
+    int c = 0;
+    visit(i, [&](int) { ++c; });
+    row[i + 1] = c;
+  }
+  for (int i = 0; i < n; ++i) row[i + 1] += row[i];
+  first.assign(row[n], 0);
+  second.assign(row[n], 0);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i) {
+    int k = row[i];
+    visit(i, [&](int j) {
+      first[k] = i;
+      second[k] = j;
+      ++k;
+    });
+    // Sort each row by j so the order is independent of the cell scan order as well.
+    std::sort(second.begin() + row[i], second.begin() + row[i + 1]);
+  }
+
+  // Per-particle adjacency in pair order.
+  offsets.assign(n + 1, 0);
+  const int n_pairs = int(first.size());
+  for (int p = 0; p < n_pairs; ++p) {
+    ++offsets[first[p] + 1];
+    ++offsets[second[p] + 1];
+  }
+  for (int i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
+  entries.assign(offsets[n], 0);
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (int p = 0; p < n_pairs; ++p) {
+    entries[fill[first[p]]++] = 2 * p;
+    entries[fill[second[p]]++] = 2 * p + 1;
+  }
+}
+
+std::vector<std::pair<int, int>> brute_force_pairs(const std::vector<Vec3>& x,
+                                                   const std::vector<double>& radius, double skin) {
+  std::vector<std::pair<int, int>> out;
+  const int n = int(x.size());
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const double cut = radius[i] + radius[j] + skin;
+      if ((x[j] - x[i]).squaredNorm() < cut * cut) out.emplace_back(i, j);
+    }
+  }
+  return out;
+}
+
+}  // namespace brash::dem

@@ -1,0 +1,177 @@
+// Time-step estimate of the spring network (PHYSICS.md §1.4): ω_max² = λ_max(M⁻¹K) by matrix-free
+// power iteration on M^{-1/2} K M^{-1/2} over translational and rotational DOFs, with a 10 % margin,
+// never below the largest single-spring bound k·(1/m_i + 1/m_j + ℓ_i²/I_i + ℓ_j²/I_j).
+#include <algorithm>
+#include <cmath>
+
+#include "brash/dem/dem_system.h"
+
+namespace brash::dem {
+namespace {
+
+struct Spring {
+  int i = -1, j = -1;  // j = −1: the other side is immovable (a wall)
+  Vec3 n;              // from i to j
+  double lever_i = 0.0, lever_j = 0.0;
+  double k_n = 0.0, k_t = 0.0;
+};
+
+struct SpringLaw {
+  double k_n = 0.0, k_t = 0.0, contact_time = 0.0, zeta = 0.0;
+};
+
+template <class Law>
+SpringLaw spring_at_impact(const Law& law, const PairParams& pp, double m_star, double r_star, double v) {
+  SpringLaw s;
+  double overlap = 0.0;
+  if constexpr (Law::kind == LawKind::hertz) {
+    overlap = hertz_impact_overlap(pp.e_star, r_star, m_star, v);
+    s.contact_time = 2.87 * std::pow(m_star * m_star / (r_star * pp.e_star * pp.e_star * v), 0.2);
+  } else {
+    overlap = 1.0;  // the linear law's stiffness does not depend on it
+  }
+  const NormalElastic el = law.normal(pp.e_star, pp.g_star, r_star, overlap);
+  s.k_n = el.normal_stiffness;
+  s.k_t = el.tangential_stiffness;
+  if constexpr (Law::kind == LawKind::linear) s.contact_time = M_PI * std::sqrt(m_star / s.k_n);
+  s.zeta = pp.gamma * Law::damping_factor;
+  return s;
+}
+
+}  // namespace
+
+TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iterations) {
+  const ParticleStore& P = particles_;
+  const std::size_t n = P.size();
+  TimeStepEstimate est;
+  est.impact_speed = impact_speed;
+  est.contact_time = 1.0e300;
+  est.rayleigh = 1.0e300;
+  double lambda_pair = 0.0;
+  std::vector<Spring> springs;
+  springs.reserve(list_.n_pairs() + n);
+
+  auto bound = [&](const Spring& s) {
+    const double ii = P.inv_mass[s.i], ti = P.inv_inertia[s.i];
+    const double ij = s.j >= 0 ? P.inv_mass[s.j] : 0.0, tj = s.j >= 0 ? P.inv_inertia[s.j] : 0.0;
+    return std::max(s.k_n * (ii + ij), s.k_t * (ii + ij + s.lever_i * s.lever_i * ti + s.lever_j * s.lever_j * tj));
+  };
+
+  std::visit(
+      [&](const auto& law) {
+        // Pairs of the neighbour list.
+        for (std::size_t p = 0; p < list_.n_pairs(); ++p) {
+          const int i = list_.first[p], j = list_.second[p];
+          const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
+          if (inv_sum == 0.0) continue;
+          const double r_star = P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]);
+          const SpringLaw sl = spring_at_impact(law, pairs_(P.material[i], P.material[j]), 1.0 / inv_sum, r_star, impact_speed);
+          Spring s{i, j, (P.x[j] - P.x[i]).normalized(), P.radius[i], P.radius[j], sl.k_n, sl.k_t};
+          springs.push_back(s);
+          lambda_pair = std::max(lambda_pair, bound(s));
+          est.contact_time = std::min(est.contact_time, sl.contact_time);
+          est.zeta = std::max(est.zeta, sl.zeta);
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+          if (P.inv_mass[i] == 0.0) continue;
+          const double m = 1.0 / P.inv_mass[i];
+          const double r = P.radius[i];
+          // Walls within the skin.
+          for (const Wall& w : walls_) {
+            if (w.distance(P.x[i]) >= r + skin_) continue;
+            const SpringLaw sl = spring_at_impact(law, pairs_(P.material[i], w.material), m, r, impact_speed);
+            Spring s{int(i), -1, -w.normal, r, 0.0, sl.k_n, sl.k_t};
+            springs.push_back(s);
+            lambda_pair = std::max(lambda_pair, bound(s));
+            est.contact_time = std::min(est.contact_time, sl.contact_time);
+            est.zeta = std::max(est.zeta, sl.zeta);
+          }
+          // A contact with its like (any particle may meet one), as a bound only.
+          const SpringLaw sl = spring_at_impact(law, pairs_(P.material[i], P.material[i]), 0.5 * m, 0.5 * r, impact_speed);
+          const double ti = P.inv_inertia[i];
+          lambda_pair = std::max(lambda_pair, std::max(sl.k_n * 2.0 * P.inv_mass[i],
+                                                       sl.k_t * (2.0 * P.inv_mass[i] + 2.0 * r * r * ti)));
+          est.contact_time = std::min(est.contact_time, sl.contact_time);
+          est.zeta = std::max(est.zeta, sl.zeta);
+          const Material& mat = materials_[P.material[i]];
+          const double nu = mat.poisson_ratio;
+          est.rayleigh = std::min(est.rayleigh, M_PI * r * std::sqrt(mat.density / mat.shear_modulus()) / (0.1631 * nu + 0.8766));
+        }
+      },
+      law_);
+  est.n_springs = long(springs.size());
+
+  // Power iteration on A = M^{-1/2} K M^{-1/2}.
+  if (power_u_.size() != n) {
+    power_u_.assign(n, Vec3::Zero());
+    power_theta_.assign(n, Vec3::Zero());
+    std::uint64_t s = 0x9E3779B97F4A7C15ull;
+    auto next = [&s]() {
+      s ^= s << 13;
+      s ^= s >> 7;
+      s ^= s << 17;
+      return double(s >> 11) * (1.0 / 9007199254740992.0) - 0.5;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      power_u_[i] = Vec3(next(), next(), next());
+      power_theta_[i] = Vec3(next(), next(), next());
+    }
+  }
+  std::vector<double> sm(n), si(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    sm[i] = std::sqrt(P.inv_mass[i]);
+    si[i] = std::sqrt(P.inv_inertia[i]);
+  }
+  std::vector<Vec3> yu(n), yt(n);
+  double lambda = 0.0;
+  auto normalize = [&](std::vector<Vec3>& u, std::vector<Vec3>& t) {
+    double s2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) s2 += u[i].squaredNorm() + t[i].squaredNorm();
+    const double s = std::sqrt(s2);
+    if (s > 0.0)
+      for (std::size_t i = 0; i < n; ++i) {
+        u[i] /= s;
+        t[i] /= s;
+      }
+    return s;
+  };
+  if (!springs.empty()) {
+    normalize(power_u_, power_theta_);
+    for (int it = 0; it < iterations; ++it) {
+      std::fill(yu.begin(), yu.end(), Vec3::Zero());
+      std::fill(yt.begin(), yt.end(), Vec3::Zero());
+      for (const Spring& s : springs) {
+        const Vec3 ui = sm[s.i] * power_u_[s.i], ti = si[s.i] * power_theta_[s.i];
+        const Vec3 ri = s.lever_i * s.n;
+        Vec3 d = -(ui + ti.cross(ri));
+        Vec3 rj = Vec3::Zero();
+        if (s.j >= 0) {
+          rj = -s.lever_j * s.n;
+          d += sm[s.j] * power_u_[s.j] + (si[s.j] * power_theta_[s.j]).cross(rj);
+        }
+        const double dn = d.dot(s.n);
+        const Vec3 g = s.k_n * dn * s.n + s.k_t * (d - dn * s.n);  // force on j (restoring: −g)
+        yu[s.i] -= sm[s.i] * g;
+        yt[s.i] -= si[s.i] * ri.cross(g);
+        if (s.j >= 0) {
+          yu[s.j] += sm[s.j] * g;
+          yt[s.j] += si[s.j] * rj.cross(g);
+        }
+      }
+      double rq = 0.0;
+      for (std::size_t i = 0; i < n; ++i) rq += power_u_[i].dot(yu[i]) + power_theta_[i].dot(yt[i]);
+      lambda = std::max(lambda, rq);
+      if (normalize(yu, yt) == 0.0) break;
+      power_u_.swap(yu);
+      power_theta_.swap(yt);
+      est.power_iterations = it + 1;
+    }
+  }
+  est.omega_power = std::sqrt(std::max(lambda, 0.0));
+  est.omega_pair = std::sqrt(lambda_pair);
+  est.omega_max = std::max(1.1 * est.omega_power, est.omega_pair);
+  est.dt_crit = critical_step(est.omega_max, est.zeta);
+  return est;
+}
+
+}  // namespace brash::dem
