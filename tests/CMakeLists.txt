@@ -1,1 +1,37 @@
-# placeholder replaced below
+# Test suites: unit/ (one file per class), verification/ (closed forms, published benchmarks).
+# Labels: "unit" (fast; run under the sanitizer build too) and "verification".
+include(GoogleTest)
+set(BRASH_TEST_WORK_DIR ${CMAKE_BINARY_DIR}/test-work)
+file(MAKE_DIRECTORY ${BRASH_TEST_WORK_DIR})
+
+add_library(brash_test_support STATIC support/brash_test_support.cpp)
+target_include_directories(brash_test_support PUBLIC support ${HDF5_INCLUDE_DIRS})
+target_link_libraries(brash_test_support PUBLIC GTest::gtest GTest::gtest_main ${HDF5_C_LIBRARIES})
+target_compile_definitions(brash_test_support PUBLIC
+  BRASH_EXECUTABLE="$<TARGET_FILE:brash>"
+  BRASH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  BRASH_TEST_WORK_DIR="${BRASH_TEST_WORK_DIR}")
+add_dependencies(brash_test_support brash)
+
+function(brash_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE brash_test_support brash_app)
+  brash_target_defaults(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+brash_test(unit_dem unit
+  unit/restitution_map_test.cpp
+  unit/contact_kernel_test.cpp
+  unit/neighbor_list_test.cpp
+  unit/time_step_test.cpp)
+brash_test(unit_app unit
+  unit/scene_reader_test.cpp
+  unit/history_writer_test.cpp)
+brash_test(verification_dem verification
+  verification/chung_ooi_test.cpp
+  verification/restitution_test.cpp
+  verification/tangential_test.cpp
+  verification/conservation_test.cpp
+  verification/threads_test.cpp
+  verification/extremes_test.cpp)

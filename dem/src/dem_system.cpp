@@ -9,7 +9,7 @@
 namespace brash::dem {
 namespace {
 
-constexpr int kBlock = 4096;  // fixed reduction block: sums do not depend on the thread count
+constexpr int kBlock = 1024;  // fixed reduction block: sums do not depend on the thread count
 
 std::uint64_t pair_key(ParticleId a, ParticleId b) {
   if (a > b) std::swap(a, b);

@@ -1,0 +1,3 @@
+add_executable(bench_dem bench_dem.cpp)
+target_link_libraries(bench_dem PRIVATE brash_dem benchmark::benchmark)
+brash_target_defaults(bench_dem)

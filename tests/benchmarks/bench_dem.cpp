@@ -1,0 +1,79 @@
+// DEM throughput on a bed of touching spheres (issue "Foundation", Speed): two layers on a square
+// lattice, d = 0.1 m, ρ = 910, Hertz E = 1 GPa, ν = 0.3, e = 0.3, μ = 0.3, dt = 1e-5 s, random
+// velocities up to 0.05 m/s per component, rigid walls under and around the bed, no gravity; stepped
+// through DemSystem::step, the code path of `brash run`. Benchmarks Bed/<particles>/<threads>.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "brash/dem/dem_system.h"
+
+using namespace brash::dem;
+
+namespace {
+
+std::unique_ptr<DemSystem> make_bed(int n_particles) {
+  Material ice{"ice", 910.0, 1e9, 0.3, 0.3, 0.3, false, -5};
+  Material wall{"wall", 7800.0, 0.0, 0.0, 0.3, 0.3, true, -5};
+  DemSettings s;
+  s.gravity = Vec3::Zero();
+  s.dt = 1e-5;
+  auto sys = std::make_unique<DemSystem>(std::vector<Material>{ice, wall}, s);
+  const double d = 0.1, r = 0.5 * d, m = 910.0 * 4.0 / 3.0 * M_PI * r * r * r;
+  const int side = int(std::lround(std::sqrt(n_particles / 2.0)));
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  int id = 0;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < side; ++j)
+      for (int i = 0; i < side; ++i) {
+        SphereInit p;
+        p.id = id++;
+        p.position = Vec3(r + d * i, r + d * j, r + d * k);
+        p.velocity = Vec3(u(rng), u(rng), u(rng));
+        p.radius = r;
+        p.mass = m;
+        p.inertia = 0.4 * m * r * r;
+        sys->add_sphere(p);
+      }
+  const double L = d * side;
+  sys->add_wall(Wall{Vec3::Zero(), Vec3::UnitZ(), 1});
+  sys->add_wall(Wall{Vec3::Zero(), Vec3::UnitX(), 1});
+  sys->add_wall(Wall{Vec3::Zero(), Vec3::UnitY(), 1});
+  sys->add_wall(Wall{Vec3(L, L, 0), -Vec3::UnitX(), 1});
+  sys->add_wall(Wall{Vec3(L, L, 0), -Vec3::UnitY(), 1});
+  sys->initialize();
+  return sys;
+}
+
+void Bed(benchmark::State& state) {
+  const int n = int(state.range(0));
+  omp_set_num_threads(int(state.range(1)));
+  auto sys = make_bed(n);
+  for (int s = 0; s < 20; ++s) sys->step();  // warm up: first rebuild, caches
+  std::int64_t steps = 0;
+  // Wall-clock rate (CPU time of the main thread would hide the OpenMP workers).
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    sys->step();
+    ++steps;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double np = double(sys->particles().size());
+  state.counters["particle_steps_per_second"] = np * double(steps) / wall;
+  state.counters["particles"] = np;
+  state.counters["contacts"] = double(sys->n_contacts());
+  state.counters["rebuilds"] = double(sys->n_rebuilds());
+}
+
+}  // namespace
+
+// Named exactly Bed/<particles>/<threads>.
+BENCHMARK(Bed)->Args({10000, 1})->Args({10000, 2})->Args({100000, 1})->Args({100000, 2})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+BENCHMARK_MAIN();

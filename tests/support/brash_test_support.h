@@ -1,0 +1,41 @@
+#pragma once
+// Helpers for tests that run the `brash` program on a scene and read its history.h5 back through
+// the HDF5 library.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace brash::test {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs `brash ARGS` (the program built beside the tests) and captures its output.
+CommandResult run_brash(const std::string& args);
+
+// A fresh, empty directory under the build tree's test area.
+std::filesystem::path fresh_dir(const std::string& name);
+
+// Writes text to a file, returning its path.
+std::filesystem::path write_file(const std::filesystem::path& path, const std::string& text);
+
+// The repository's apps/scenes directory.
+std::filesystem::path scenes_dir();
+
+struct Dataset {
+  std::vector<double> values;
+  std::vector<std::uint64_t> dims;
+  std::string units;
+};
+Dataset read_dataset(const std::filesystem::path& file, const std::string& name);
+bool has_dataset(const std::filesystem::path& file, const std::string& name);
+std::vector<std::string> dataset_names(const std::filesystem::path& file);
+double read_double_attribute(const std::filesystem::path& file, const std::string& name);
+
+// Time where a sampled signal crosses zero between samples k−1 and k (linear interpolation).
+double crossing_time(const std::vector<double>& t, const std::vector<double>& y, std::size_t k);
+
+}  // namespace brash::test

@@ -1,0 +1,100 @@
+// Scene reading: defaults, overrides, and errors that name the key (INTERFACE.md).
+#include <gtest/gtest.h>
+
+#include "brash_test_support.h"
+#include "errors.h"
+#include "scene.h"
+
+using namespace brash;
+using brash::app::InputError;
+
+namespace {
+const char* kScene = R"(
+[run]
+duration = 0.01
+gravity = 0.0
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e9
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.2
+[[ice]]
+kind = "spheres"
+material = "ice"
+[[ice.spheres]]
+position = [0.0, 0.0, 0.0]
+radius = 0.05
+[[ice.spheres]]
+position = [0.2, 0.0, 0.0]
+radius = 0.05
+velocity = [-1.0, 0.0, 0.0]
+)";
+
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  const auto dir = test::fresh_dir("scene_reader");
+  const auto file = test::write_file(dir / "scene.toml", text);
+  try {
+    app::read_scene(file, overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(SceneReader, DefaultsAreResolved) {
+  const auto dir = test::fresh_dir("scene_reader_ok");
+  const app::Scene s = app::read_scene(test::write_file(dir / "scene.toml", kScene), {});
+  EXPECT_EQ(s.n_particles(), 2u);
+  EXPECT_FALSE(s.run.dt.has_value());
+  EXPECT_DOUBLE_EQ(s.run.dt_safety, 0.2);
+  EXPECT_DOUBLE_EQ(s.output.history_interval, 1e-3);
+  EXPECT_EQ(s.output.dir, dir / "runs/scene");
+  EXPECT_NE(s.resolved_toml.find("dt_safety = 0.2"), std::string::npos);
+  EXPECT_NE(s.resolved_toml.find("law = 'hertz'"), std::string::npos);
+}
+
+TEST(SceneReader, OverridesWithAndWithoutIndex) {
+  const auto dir = test::fresh_dir("scene_reader_set");
+  const auto file = test::write_file(dir / "scene.toml", kScene);
+  const app::Scene s = app::read_scene(
+      file, {"run.dt=1e-5", "ice.0.spheres.1.radius=0.04", "ice.spheres.0.velocity=[0.5, 0, 0]",
+             "materials.ice.friction=0.5", "contact.law=linear"});
+  EXPECT_DOUBLE_EQ(*s.run.dt, 1e-5);
+  EXPECT_DOUBLE_EQ(s.ice[0].spheres[1].radius, 0.04);
+  EXPECT_DOUBLE_EQ(s.ice[0].spheres[0].velocity.x(), 0.5);
+  EXPECT_DOUBLE_EQ(s.materials[0].friction, 0.5);
+  EXPECT_EQ(s.contact.law, dem::LawKind::linear);
+  EXPECT_NE(error_of(kScene, {"run.dt"}).find("KEY=VALUE"), std::string::npos);
+  EXPECT_NE(error_of(kScene, {"ice.0.spheres.7.radius=1"}).find("no index 7"), std::string::npos);
+}
+
+TEST(SceneReader, ErrorsNameTheKey) {
+  std::string s = kScene;
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = s;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  std::string e = error_of(replaced("radius = 0.05\n[[ice.spheres]]", "radius = -0.05\n[[ice.spheres]]"));
+  EXPECT_NE(e.find("ice.0.spheres.0.radius"), std::string::npos) << e;
+  EXPECT_NE(e.find("> 0"), std::string::npos) << e;
+  e = error_of(replaced("poisson_ratio = 0.33", "poisson_ratio = 0.5"));
+  EXPECT_NE(e.find("materials.ice.poisson_ratio"), std::string::npos) << e;
+  EXPECT_NE(e.find("scene.toml:8"), std::string::npos) << e;
+  e = error_of(replaced("restitution = 0.3", "restitution = 0.0"));
+  EXPECT_NE(e.find("materials.ice.restitution"), std::string::npos) << e;
+  e = error_of(replaced("restitution = 0.3", "restitution = 1.5"));
+  EXPECT_NE(e.find("materials.ice.restitution"), std::string::npos) << e;
+  e = error_of(replaced("gravity = 0.0", "gravty = 0.0"));
+  EXPECT_NE(e.find("run.gravty: unknown key (did you mean run.gravity?)"), std::string::npos) << e;
+  e = error_of(replaced("duration = 0.01", "duration = \"long\""));
+  EXPECT_NE(e.find("run.duration: expected a number, got a string"), std::string::npos) << e;
+  e = error_of(replaced("material = \"ice\"", "material = \"ise\""));
+  EXPECT_NE(e.find("did you mean \"ice\""), std::string::npos) << e;
+  e = error_of(s + "\n[output]\nmonitor_particles = [5]\n");
+  EXPECT_NE(e.find("output.monitor_particles: no particle with id 5"), std::string::npos) << e;
+  e = error_of("[run\nduration = 1");
+  EXPECT_NE(e.find("scene.toml:1"), std::string::npos) << e;
+}

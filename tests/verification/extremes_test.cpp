@@ -1,0 +1,171 @@
+// Stability at the extremes of the DEM core (issue "Foundation", PHYSICS.md §1.4):
+// - dt = 0.9 × dt_crit stays bounded; a dt above dt_crit is refused by `check` and `run` unless forced;
+// - a 100 m/s impact and a 50 % initial overlap give no NaN;
+// - negative radius, ν ≥ 0.5 and e outside (0, 1] are errors that name the key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "brash/dem/dem_system.h"
+#include "brash_test_support.h"
+
+using namespace brash;
+
+namespace {
+
+const std::string kPair = R"(
+[run]
+duration = 2e-3
+gravity = 0.0
+[output]
+history_interval = 1e-5
+monitor_particles = [0, 1]
+[materials.ice]
+density = 910.0
+youngs_modulus = 1e9
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.2
+[[ice]]
+kind = "spheres"
+material = "ice"
+[[ice.spheres]]
+position = [-0.0101, 0.0, 0.0]
+radius = 0.01
+velocity = [VEL, 0.0, 0.0]
+[[ice.spheres]]
+position = [POS, 0.0, 0.0]
+radius = 0.01
+velocity = [-VEL, 0.0, 0.0]
+)";
+
+std::string pair_scene(double vel, double pos) {
+  std::string s = kPair;
+  auto rep = [&](const std::string& a, const std::string& b) {
+    for (std::size_t p; (p = s.find(a)) != std::string::npos;) s.replace(p, a.size(), b);
+  };
+  std::ostringstream v, x;
+  v << vel;
+  x << pos;
+  rep("-VEL", "-" + v.str());
+  rep("VEL", v.str());
+  rep("POS", x.str());
+  return s;
+}
+
+void expect_all_finite(const std::filesystem::path& h5) {
+  for (const std::string& name : test::dataset_names(h5)) {
+    const test::Dataset d = test::read_dataset(h5, name);
+    for (double v : d.values) ASSERT_TRUE(std::isfinite(v)) << name;
+  }
+}
+
+}  // namespace
+
+// A bed of touching spheres on a floor, with gravity and random velocities, stepped at 0.9 dt_crit
+// for 20,000 steps: mechanical energy never exceeds its start (damped contacts only remove energy).
+TEST(Extremes, NinetyPercentOfCriticalStepStaysBounded) {
+  using namespace brash::dem;
+  Material ice{"ice", 910.0, 1e9, 0.33, 0.3, 0.3, false, -5};
+  Material floor{"floor", 7800, 0, 0, 0.3, 0.3, true, -5};
+  DemSettings s;
+  DemSystem sys({ice, floor}, s);
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  const double r = 0.05, m = 910 * 4.0 / 3.0 * M_PI * r * r * r;
+  int id = 0;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      for (int k = 0; k < 2; ++k) {
+        SphereInit p;
+        p.id = id++;
+        p.position = Vec3(2 * r * i, 2 * r * j, r + 2 * r * k);
+        p.velocity = Vec3(u(rng), u(rng), u(rng));
+        p.radius = r;
+        p.mass = m;
+        p.inertia = 0.4 * m * r * r;
+        sys.add_sphere(p);
+      }
+  sys.add_wall(Wall{Vec3::Zero(), Vec3::UnitZ(), 1});
+  sys.initialize();
+  const TimeStepEstimate est = sys.estimate_time_step(0.1);
+  sys.set_dt(0.9 * est.dt_crit);
+  const double e0 = sys.energy().mechanical();
+  double worst = e0;
+  for (int step = 0; step < 20000; ++step) {
+    sys.step();
+    if (step % 100 == 0) {
+      const EnergyReport e = sys.energy();
+      ASSERT_TRUE(std::isfinite(e.mechanical()));
+      worst = std::max(worst, e.mechanical());
+    }
+  }
+  EXPECT_LE(worst, e0 + 1e-3 * std::abs(e0)) << "energy grew at 0.9 dt_crit";
+}
+
+TEST(Extremes, StepAboveCriticalIsRefusedUnlessForced) {
+  const auto dir = test::fresh_dir("extremes_dt");
+  const auto file = test::write_file(dir / "scene.toml", pair_scene(1.0, 0.0101) + "");
+  const std::string over = " --set run.dt=1e-3";
+  test::CommandResult c = test::run_brash("check " + file.string() + over);
+  EXPECT_EQ(c.exit_code, 2) << c.output;
+  EXPECT_NE(c.output.find("run.dt"), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("exceeds the critical time step"), std::string::npos) << c.output;
+  c = test::run_brash("run " + file.string() + over + " -o " + (dir / "a").string());
+  EXPECT_EQ(c.exit_code, 2) << c.output;
+  c = test::run_brash("check " + file.string() + over + " --force-dt");
+  EXPECT_EQ(c.exit_code, 0) << c.output;
+  c = test::run_brash("run " + file.string() + over + " --force-dt -o " + (dir / "b").string());
+  EXPECT_TRUE(c.exit_code == 0 || c.exit_code == 3) << c.output;
+  c = test::run_brash("run " + file.string() + over + " --set run.force_dt=true -o " + (dir / "c").string());
+  EXPECT_TRUE(c.exit_code == 0 || c.exit_code == 3) << c.output;
+}
+
+TEST(Extremes, HundredMetresPerSecondImpactGivesNoNaN) {
+  const auto dir = test::fresh_dir("extremes_fast");
+  const auto file = test::write_file(dir / "scene.toml", pair_scene(50.0, 0.0101));
+  const test::CommandResult r = test::run_brash("run " + file.string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_all_finite(dir / "out" / "history.h5");
+  // The spheres separate again (momentum conserved, no sticking).
+  const test::Dataset v = test::read_dataset(dir / "out" / "history.h5", "/particles/velocity");
+  const std::size_t last = v.values.size() - 6;
+  EXPECT_LT(v.values[last + 0], 0.0);
+  EXPECT_GT(v.values[last + 3], 0.0);
+  EXPECT_NEAR(v.values[last + 0] + v.values[last + 3], 0.0, 1e-9 * 50.0);
+}
+
+TEST(Extremes, HalfOverlapAtStartGivesNoNaN) {
+  const auto dir = test::fresh_dir("extremes_overlap");
+  // Centres 0.01 m apart: overlap 0.01 m = 50 % of R_i + R_j.
+  const auto file = test::write_file(dir / "scene.toml", pair_scene(0.0, -0.0001));
+  const test::CommandResult r = test::run_brash("run " + file.string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_all_finite(dir / "out" / "history.h5");
+}
+
+TEST(Extremes, BadValuesNameTheKey) {
+  const auto dir = test::fresh_dir("extremes_bad");
+  const auto file = test::write_file(dir / "scene.toml", pair_scene(1.0, 0.0101));
+  struct Bad {
+    std::string set, key;
+  } cases[] = {
+      {"ice.0.spheres.1.radius=-0.01", "ice.0.spheres.1.radius"},
+      {"materials.ice.poisson_ratio=0.5", "materials.ice.poisson_ratio"},
+      {"materials.ice.poisson_ratio=0.7", "materials.ice.poisson_ratio"},
+      {"materials.ice.restitution=0", "materials.ice.restitution"},
+      {"materials.ice.restitution=1.01", "materials.ice.restitution"},
+      {"materials.ice.restitution=-0.5", "materials.ice.restitution"},
+  };
+  for (const Bad& b : cases) {
+    for (const char* cmd : {"check", "run"}) {
+      const test::CommandResult r =
+          test::run_brash(std::string(cmd) + " " + file.string() + " --set " + b.set +
+                          (std::string(cmd) == "run" ? " -o " + (dir / "o").string() : std::string()));
+      EXPECT_EQ(r.exit_code, 2) << b.set << ": " << r.output;
+      EXPECT_NE(r.output.find(b.key), std::string::npos) << b.set << ": " << r.output;
+    }
+  }
+}
