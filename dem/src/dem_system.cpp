@@ -10,6 +10,9 @@ namespace brash::dem {
 namespace {
 
 constexpr int kBlock = 1024;  // fixed reduction block: sums do not depend on the thread count
+// Below this many items a loop runs on one thread: a parallel region costs more than it saves, and
+// oversubscribed cores make its barriers slow. Results do not depend on it.
+constexpr std::int64_t kParallelMin = 2048;
 
 std::uint64_t pair_key(ParticleId a, ParticleId b) {
   if (a > b) std::swap(a, b);
@@ -100,7 +103,7 @@ void DemSystem::rebuild() {
   pair_torque_i_.assign(n_pairs, Vec3::Zero());
   pair_torque_j_.assign(n_pairs, Vec3::Zero());
   if (!old.empty()) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (std::int64_t(n_pairs) > kParallelMin)
     for (std::int64_t p = 0; p < std::int64_t(n_pairs); ++p) {
       const std::uint64_t key = pair_key(particles_.id[list_.first[p]], particles_.id[list_.second[p]]);
       auto it = std::lower_bound(old.begin(), old.end(), std::make_pair(key, -1));
@@ -139,8 +142,15 @@ void DemSystem::compute_forces_with(const Law& law) {
   const double dt = settings_.dt;
   const Vec3 gravity = settings_.gravity;
   const int n_walls = int(walls_.size());
+  // Velocities at the force time t: the half-step velocities of the kick plus half a step of the
+  // previous forces (which P.f still holds until the particle's gather below). Damping and the
+  // tangential spring then see v(t) to O(dt²) instead of v(t − dt/2) (the clipped-restitution
+  // mapping assumes the exact velocity; with v(t − dt/2) it is off by O(dt/t_c)).
+  const double half_dt = 0.5 * dt;
+  auto predicted_v = [&](std::int64_t i) -> Vec3 { return P.v[i] + (half_dt * P.inv_mass[i]) * P.f[i]; };
+  auto predicted_w = [&](std::int64_t i) -> Vec3 { return P.w[i] + (half_dt * P.inv_inertia[i]) * P.t[i]; };
 
-#pragma omp parallel
+#pragma omp parallel if (n + n_pairs > kParallelMin)
   {
     // Pair forces, each computed once into its slot.
 #pragma omp for schedule(static)
@@ -178,7 +188,7 @@ void DemSystem::compute_forces_with(const Law& law) {
           const double rj = P.inv_inertia[j] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[j] + g.lever_j * g.lever_j / P.inv_mass[j]) : 0.0;
           body.rolling_inertia = (ri + rj) > 0.0 ? 1.0 / (ri + rj) : 0.0;
         }
-        const ContactKinematics k{P.v[i], P.w[i], P.v[j], P.w[j]};
+        const ContactKinematics k{predicted_v(i), predicted_w(i), predicted_v(j), predicted_w(j)};
         ContactResult res;
         contact_force(law, pp, g, k, body, dt, pair_hist_[p], res);
         pair_force_[p] = res.force_i;
@@ -230,7 +240,7 @@ void DemSystem::compute_forces_with(const Law& law) {
           if (pp.rolling_friction > 0.0 && P.inv_inertia[i] > 0.0) {
             body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;
           }
-          const ContactKinematics k{P.v[i], P.w[i], Vec3::Zero(), Vec3::Zero()};
+          const ContactKinematics k{predicted_v(i), predicted_w(i), Vec3::Zero(), Vec3::Zero()};
           ContactResult res;
           contact_force(law, pp, g, k, body, dt, wall_hist_[wi][i], res);
           wall_touch_[wi][i] = 1;
@@ -251,7 +261,7 @@ void DemSystem::compute_forces_with(const Law& law) {
 void DemSystem::kick(double h) {
   ParticleStore& P = particles_;
   const std::int64_t n = std::int64_t(P.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
     P.v[i] += (h * P.inv_mass[i]) * P.f[i];
     P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
@@ -261,7 +271,7 @@ void DemSystem::kick(double h) {
 void DemSystem::drift(double dt) {
   ParticleStore& P = particles_;
   const std::int64_t n = std::int64_t(P.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
     P.x[i] += dt * P.v[i];
     const double wn = P.w[i].norm();
@@ -284,7 +294,7 @@ void DemSystem::step() {
   const std::int64_t n = std::int64_t(P.size());
   const double limit2 = 0.25 * skin_ * skin_;
   int need = 0;
-#pragma omp parallel for schedule(static) reduction(max : need)
+#pragma omp parallel for schedule(static) reduction(max : need) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
     if ((P.x[i] - x_ref_[i]).squaredNorm() > limit2) need = 1;
   }

@@ -101,7 +101,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     }
   };
   std::vector<int> row(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n > 2048)
   for (int i = 0; i < n; ++i) {
     int c = 0;
     visit(i, [&](int) { ++c; });
@@ -110,7 +110,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   for (int i = 0; i < n; ++i) row[i + 1] += row[i];
   first.assign(row[n], 0);
   second.assign(row[n], 0);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n > 2048)
   for (int i = 0; i < n; ++i) {
     int k = row[i];
     visit(i, [&](int j) {
