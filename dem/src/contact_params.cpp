@@ -36,6 +36,8 @@ PairTable::PairTable(const std::vector<Material>& materials, const ContactSettin
       p.gamma = damping_for_restitution(settings.law, p.restitution);
       p.rolling_friction = settings.rolling_friction;
       p.rolling_damping = settings.rolling_damping;
+      p.tangential_damping_scale = settings.law == LawKind::hertz ? std::sqrt(4.0 * p.g_star / p.e_star)
+                                                                  : std::sqrt(settings.tangential_ratio);
       table_[a * n_ + b] = p;
     }
   }

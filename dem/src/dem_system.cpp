@@ -49,9 +49,9 @@ void DemSystem::initialize() {
       throw std::invalid_argument("material '" + materials_[m].name +
                                   "' is rigid; only walls and structures may be rigid");
     }
-    for (ParticleId id : particles_.id)
-      if (id < 0 || id >= (ParticleId(1) << 32)) throw std::invalid_argument("particle id out of range");
   }
+  for (ParticleId id : particles_.id)
+    if (id < 0 || id >= (ParticleId(1) << 32)) throw std::invalid_argument("particle id out of range");
   double r_max = 0.0;
   for (double r : particles_.radius) r_max = std::max(r_max, r);
   skin_ = settings_.skin > 0.0 ? settings_.skin : 0.2 * r_max;
@@ -61,7 +61,7 @@ void DemSystem::initialize() {
   pair_touch_.clear();
   list_ = NeighborList{};
   rebuild();
-  compute_forces();
+  compute_forces(0.0);
   dissipated_ = 0.0;
   initial_total_ = 0.0;
   initial_total_ = energy().mechanical();
@@ -127,12 +127,12 @@ int DemSystem::index_of(ParticleId id) const {
   return index_of_id_[id];
 }
 
-void DemSystem::compute_forces() {
-  std::visit([this](const auto& law) { compute_forces_with(law); }, law_);
+void DemSystem::compute_forces(double kick_h) {
+  std::visit([this, kick_h](const auto& law) { compute_forces_with(law, kick_h); }, law_);
 }
 
 template <class Law>
-void DemSystem::compute_forces_with(const Law& law) {
+void DemSystem::compute_forces_with(const Law& law, double kick_h) {
   ParticleStore& P = particles_;
   const std::int64_t n = std::int64_t(P.size());
   const std::int64_t n_pairs = std::int64_t(list_.n_pairs());
@@ -164,13 +164,10 @@ void DemSystem::compute_forces_with(const Law& law) {
         const double dist2 = d.squaredNorm();
         const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
         if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0) {
-          if (pair_touch_[p]) {
+          if (pair_touch_[p]) {  // contact ended: history reset; the gather skips the pair
             pair_touch_[p] = 0;
             pair_hist_[p] = ContactHistory{};
           }
-          pair_force_[p].setZero();
-          pair_torque_i_[p].setZero();
-          pair_torque_j_[p].setZero();
           continue;
         }
         const double dist = std::sqrt(dist2);
@@ -210,6 +207,7 @@ void DemSystem::compute_forces_with(const Law& law) {
         for (int e = list_.offsets[i]; e < list_.offsets[i + 1]; ++e) {
           const int entry = list_.entries[e];
           const int p = entry >> 1;
+          if (!pair_touch_[p]) continue;
           if (entry & 1) {
             F -= pair_force_[p];
             T += pair_torque_j_[p];
@@ -251,6 +249,9 @@ void DemSystem::compute_forces_with(const Law& law) {
         if (P.inv_mass[i] > 0.0) F += gravity / P.inv_mass[i];
         P.f[i] = F;
         P.t[i] = T;
+        // The closing half kick of velocity Verlet, fused into the gather.
+        P.v[i] += (kick_h * P.inv_mass[i]) * F;
+        P.w[i] += (kick_h * P.inv_inertia[i]) * T;
       }
       block_sum_[blocks_p + b] = diss;
     }
@@ -258,49 +259,34 @@ void DemSystem::compute_forces_with(const Law& law) {
   dissipated_ += sum_in_order(block_sum_);
 }
 
-void DemSystem::kick(double h) {
-  ParticleStore& P = particles_;
-  const std::int64_t n = std::int64_t(P.size());
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::int64_t i = 0; i < n; ++i) {
-    P.v[i] += (h * P.inv_mass[i]) * P.f[i];
-    P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
-  }
-}
-
-void DemSystem::drift(double dt) {
-  ParticleStore& P = particles_;
-  const std::int64_t n = std::int64_t(P.size());
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::int64_t i = 0; i < n; ++i) {
-    P.x[i] += dt * P.v[i];
-    const double wn = P.w[i].norm();
-    if (wn > 0.0) {
-      const double half = 0.5 * wn * dt;
-      const Vec3 axis = P.w[i] / wn;
-      const Quat dq(std::cos(half), std::sin(half) * axis.x(), std::sin(half) * axis.y(), std::sin(half) * axis.z());
-      P.q[i] = (dq * P.q[i]).normalized();
-    }
-  }
-}
-
 void DemSystem::step() {
   const double dt = settings_.dt;
   if (!(dt > 0.0)) throw std::logic_error("DemSystem::step: time step not set");
-  kick(0.5 * dt);
-  drift(dt);
-  // Rebuild when some particle has moved more than half the skin since the last build.
-  const ParticleStore& P = particles_;
+  // Opening half kick and drift, fused with the neighbour-list displacement check: rebuild when
+  // some particle has moved more than half the skin since the last build.
+  ParticleStore& P = particles_;
   const std::int64_t n = std::int64_t(P.size());
+  const double h = 0.5 * dt;
   const double limit2 = 0.25 * skin_ * skin_;
   int need = 0;
 #pragma omp parallel for schedule(static) reduction(max : need) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
+    P.v[i] += (h * P.inv_mass[i]) * P.f[i];
+    P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
+    P.x[i] += dt * P.v[i];
+    const double wn2 = P.w[i].squaredNorm();
+    if (wn2 > 0.0) {
+      const double wn = std::sqrt(wn2);
+      const double half = 0.5 * wn * dt;
+      const Vec3 axis = P.w[i] / wn;
+      const double sh = std::sin(half);
+      const Quat dq(std::cos(half), sh * axis.x(), sh * axis.y(), sh * axis.z());
+      P.q[i] = (dq * P.q[i]).normalized();
+    }
     if ((P.x[i] - x_ref_[i]).squaredNorm() > limit2) need = 1;
   }
   if (need) rebuild();
-  compute_forces();
-  kick(0.5 * dt);
+  compute_forces(h);  // forces at t + dt, then the closing half kick
   ++step_;
 }
 

@@ -74,6 +74,6 @@ void Bed(benchmark::State& state) {
 
 // Named exactly Bed/<particles>/<threads>.
 BENCHMARK(Bed)->Args({10000, 1})->Args({10000, 2})->Args({100000, 1})->Args({100000, 2})
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

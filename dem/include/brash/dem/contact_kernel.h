@@ -52,7 +52,7 @@ struct ContactResult {
 };
 
 template <class Law>
-inline void contact_force(const Law& law, const PairParams& p, const ContactGeometry& g,
+[[gnu::always_inline]] inline void contact_force(const Law& law, const PairParams& p, const ContactGeometry& g,
                           const ContactKinematics& k, const ContactBody& b, double dt,
                           ContactHistory& h, ContactResult& out) {
   const Vec3& n = g.normal;
@@ -72,18 +72,20 @@ inline void contact_force(const Law& law, const PairParams& p, const ContactGeom
 
   // Tangential spring–dashpot–slider.
   const double kt = el.tangential_stiffness;
-  const double c_t = damp * std::sqrt(kt * b.m_star);
-  const double xi_len0 = h.xi.norm();
-  h.xi -= n * n.dot(h.xi);
-  const double xi_len1 = h.xi.norm();
-  if (xi_len1 > 0.0) h.xi *= xi_len0 / xi_len1;
+  const double c_t = c_n * p.tangential_damping_scale;  // = damp·√(k_t m*): k_t/S_n is constant
+  const double xi2_0 = h.xi.squaredNorm();
+  if (xi2_0 > 0.0) {  // rotate ξ into the current tangent plane, keeping its length
+    h.xi -= n * n.dot(h.xi);
+    const double xi2_1 = h.xi.squaredNorm();
+    if (xi2_1 > 0.0) h.xi *= std::sqrt(xi2_0 / xi2_1);
+  }
   const double e_t_before = 0.5 * kt * h.xi.squaredNorm();
   h.xi += vt * dt;
   Vec3 ft = -kt * h.xi - c_t * vt;
   const double ft_max = p.friction * fn;
-  const double ft_len = ft.norm();
-  if (ft_len > ft_max) {
-    ft *= (ft_len > 0.0 ? ft_max / ft_len : 0.0);
+  const double ft2 = ft.squaredNorm();
+  if (ft2 > ft_max * ft_max) {  // Coulomb slider
+    ft *= ft_max / std::sqrt(ft2);
     const double xi_len = h.xi.norm();
     if (xi_len > 0.0) h.xi *= ft_max / (kt * xi_len);
   }

@@ -33,6 +33,7 @@ struct PairParams {
   double gamma = 0.0;        // damping ratio realizing e with clipping
   double rolling_friction = 0.0;
   double rolling_damping = 0.0;
+  double tangential_damping_scale = 0.0;  // √(k_t/S_n): hertz √(4G*/E*), linear √κ
   bool valid = false;        // false for two rigid materials (no finite stiffness)
 };
 

@@ -70,11 +70,10 @@ class DemSystem {
 
  private:
   void rebuild();
-  void compute_forces();
-  template <class Law> void compute_forces_with(const Law& law);
+  // Forces and torques at the current positions; then v += kick_h·F/m (0 at start-up).
+  void compute_forces(double kick_h);
+  template <class Law> void compute_forces_with(const Law& law, double kick_h);
   template <class Law> double elastic_energy_with(const Law& law) const;
-  void kick(double half_dt);
-  void drift(double dt);
 
   std::vector<Material> materials_;
   DemSettings settings_;
