@@ -60,6 +60,8 @@ void DemSystem::initialize() {
   pair_hist_.clear();
   pair_touch_.clear();
   list_ = NeighborList{};
+  v_pred_.clear();
+  w_pred_.clear();
   rebuild();
   compute_forces(0.0);
   dissipated_ = 0.0;
@@ -85,6 +87,13 @@ void DemSystem::rebuild() {
   const CellGrid grid = CellGrid::fit(particles_.x, 2.0 * r_max + skin_);
   const std::vector<int> order = spatial_order(particles_.x, grid);
   particles_.permute(order);
+  if (v_pred_.size() == n) {
+    apply_permutation(v_pred_, order);
+    apply_permutation(w_pred_, order);
+  } else {
+    v_pred_ = particles_.v;
+    w_pred_ = particles_.w;
+  }
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     apply_permutation(wall_hist_[w], order);
     apply_permutation(wall_touch_[w], order);
@@ -146,9 +155,10 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
   // previous forces (which P.f still holds until the particle's gather below). Damping and the
   // tangential spring then see v(t) to O(dt²) instead of v(t − dt/2) (the clipped-restitution
   // mapping assumes the exact velocity; with v(t − dt/2) it is off by O(dt/t_c)).
-  const double half_dt = 0.5 * dt;
-  auto predicted_v = [&](std::int64_t i) -> Vec3 { return P.v[i] + (half_dt * P.inv_mass[i]) * P.f[i]; };
-  auto predicted_w = [&](std::int64_t i) -> Vec3 { return P.w[i] + (half_dt * P.inv_inertia[i]) * P.t[i]; };
+  // They are filled by the opening kick of step() (v_pred_, w_pred_), so the pair loop reads two
+  // vectors per particle instead of six.
+  auto predicted_v = [&](std::int64_t i) -> const Vec3& { return v_pred_[i]; };
+  auto predicted_w = [&](std::int64_t i) -> const Vec3& { return w_pred_[i]; };
 
 #pragma omp parallel if (n + n_pairs > kParallelMin)
   {
@@ -172,7 +182,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
         }
         const double dist = std::sqrt(dist2);
         ContactGeometry g;
-        g.normal = d / dist;
+        g.normal = d * (1.0 / dist);
         g.overlap = r_sum - dist;
         g.lever_i = P.radius[i] - 0.5 * g.overlap;
         g.lever_j = P.radius[j] - 0.5 * g.overlap;
@@ -271,16 +281,29 @@ void DemSystem::step() {
   int need = 0;
 #pragma omp parallel for schedule(static) reduction(max : need) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
-    P.v[i] += (h * P.inv_mass[i]) * P.f[i];
-    P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
+    const Vec3 dv = (h * P.inv_mass[i]) * P.f[i];
+    const Vec3 dw = (h * P.inv_inertia[i]) * P.t[i];
+    P.v[i] += dv;
+    P.w[i] += dw;
+    v_pred_[i] = P.v[i] + dv;  // v(t + dt) predicted with the old force, for the contact forces
+    w_pred_[i] = P.w[i] + dw;
     P.x[i] += dt * P.v[i];
     const double wn2 = P.w[i].squaredNorm();
     if (wn2 > 0.0) {
-      const double wn = std::sqrt(wn2);
-      const double half = 0.5 * wn * dt;
-      const Vec3 axis = P.w[i] / wn;
-      const double sh = std::sin(half);
-      const Quat dq(std::cos(half), sh * axis.x(), sh * axis.y(), sh * axis.z());
+      // q ← exp(ω dt/2) ⊗ q. For a half angle h < 0.01 the series of cos h and sin(h)/h to h⁴ are
+      // exact to round-off (next terms h⁶/720 < 2e-15) and avoid sin/cos.
+      const double h2 = 0.25 * wn2 * dt * dt;
+      double c, s_over;
+      if (h2 < 1e-4) {
+        c = 1.0 - h2 * (0.5 - h2 / 24.0);
+        s_over = 1.0 - h2 * (1.0 / 6.0 - h2 / 120.0);
+      } else {
+        const double half = std::sqrt(h2);
+        c = std::cos(half);
+        s_over = std::sin(half) / half;
+      }
+      const Vec3 a = (0.5 * dt * s_over) * P.w[i];
+      const Quat dq(c, a.x(), a.y(), a.z());
       P.q[i] = (dq * P.q[i]).normalized();
     }
     if ((P.x[i] - x_ref_[i]).squaredNorm() > limit2) need = 1;

@@ -90,6 +90,7 @@ class DemSystem {
   std::vector<std::vector<ContactHistory>> wall_hist_;   // [wall][particle]
   std::vector<std::vector<std::uint8_t>> wall_touch_;
   std::vector<Vec3> x_ref_;                 // positions at the last rebuild
+  std::vector<Vec3> v_pred_, w_pred_;       // velocities at the force time (see compute_forces_with)
   std::vector<double> block_sum_;           // fixed-block partial sums (determinism)
   std::vector<int> index_of_id_;
   std::vector<Vec3> power_u_, power_theta_; // warm start of the power iteration (per particle DOF)
