@@ -32,7 +32,8 @@ DemSystem::DemSystem(std::vector<Material> materials, DemSettings settings,
     : materials_(std::move(materials)),
       settings_(settings),
       pairs_(materials_, settings.contact, overrides),
-      law_(make_contact_law(settings.contact)) {}
+      law_(make_contact_law(settings.contact)),
+      rolling_(settings.contact.rolling_friction > 0.0) {}
 
 void DemSystem::set_dt(double dt) {
   time_origin_ = time();
@@ -57,7 +58,8 @@ void DemSystem::initialize() {
   skin_ = settings_.skin > 0.0 ? settings_.skin : 0.2 * r_max;
   wall_hist_.assign(walls_.size(), std::vector<ContactHistory>(n));
   wall_touch_.assign(walls_.size(), std::vector<std::uint8_t>(n, 0));
-  pair_hist_.clear();
+  pair_xi_.clear();
+  pair_roll_.clear();
   pair_touch_.clear();
   list_ = NeighborList{};
   v_pred_.clear();
@@ -79,7 +81,8 @@ void DemSystem::rebuild() {
     }
   }
   std::sort(old.begin(), old.end());
-  const std::vector<ContactHistory> old_hist = std::move(pair_hist_);
+  const std::vector<Vec3> old_xi = std::move(pair_xi_);
+  const std::vector<Vec3> old_roll = std::move(pair_roll_);
 
   // 2. Sort the particles spatially (ids travel with them).
   double r_max = 0.0;
@@ -106,7 +109,8 @@ void DemSystem::rebuild() {
   // 3. Verlet list and history transfer.
   list_.build(particles_.x, particles_.radius, skin_);
   const std::size_t n_pairs = list_.n_pairs();
-  pair_hist_.assign(n_pairs, ContactHistory{});
+  pair_xi_.assign(n_pairs, Vec3::Zero());
+  if (rolling_) pair_roll_.assign(n_pairs, Vec3::Zero());
   pair_touch_.assign(n_pairs, 0);
   pair_force_.assign(n_pairs, Vec3::Zero());
   pair_torque_i_.assign(n_pairs, Vec3::Zero());
@@ -117,12 +121,20 @@ void DemSystem::rebuild() {
       const std::uint64_t key = pair_key(particles_.id[list_.first[p]], particles_.id[list_.second[p]]);
       auto it = std::lower_bound(old.begin(), old.end(), std::make_pair(key, -1));
       if (it != old.end() && it->first == key) {
-        pair_hist_[p] = old_hist[it->second];
+        pair_xi_[p] = old_xi[it->second];
+        if (rolling_) pair_roll_[p] = old_roll[it->second];
         pair_touch_[p] = 1;
       }
     }
   }
   x_ref_ = particles_.x;
+  // Walls a particle can reach before the next rebuild: distance < R + skin now (it moves less
+  // than skin/2 before the list is rebuilt).
+  near_walls_.assign(n, 0);
+  const int n_masked = int(std::min<std::size_t>(walls_.size(), 64));
+  for (std::size_t i = 0; i < n; ++i)
+    for (int w = 0; w < n_masked; ++w)
+      if (walls_[w].distance(particles_.x[i]) < particles_.radius[i] + skin_) near_walls_[i] |= std::uint64_t(1) << w;
 
   ParticleId id_max = -1;
   for (ParticleId id : particles_.id) id_max = std::max(id_max, id);
@@ -176,7 +188,8 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
         if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0) {
           if (pair_touch_[p]) {  // contact ended: history reset; the gather skips the pair
             pair_touch_[p] = 0;
-            pair_hist_[p] = ContactHistory{};
+            pair_xi_[p].setZero();
+            if (rolling_) pair_roll_[p].setZero();
           }
           continue;
         }
@@ -197,7 +210,11 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
         }
         const ContactKinematics k{predicted_v(i), predicted_w(i), predicted_v(j), predicted_w(j)};
         ContactResult res;
-        contact_force(law, pp, g, k, body, dt, pair_hist_[p], res);
+        // History split by part: the rolling spring is stored only when rolling resistance is on.
+        ContactHistory hist{pair_xi_[p], rolling_ ? pair_roll_[p] : Vec3::Zero()};
+        contact_force(law, pp, g, k, body, dt, hist, res);
+        pair_xi_[p] = hist.xi;
+        if (rolling_) pair_roll_[p] = hist.rolling;
         pair_force_[p] = res.force_i;
         pair_torque_i_[p] = res.torque_i;
         pair_torque_j_[p] = res.torque_j;
@@ -226,7 +243,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
             T += pair_torque_i_[p];
           }
         }
-        for (int wi = 0; wi < n_walls; ++wi) {
+        auto wall_contact = [&](int wi) {
           const Wall& wall = walls_[wi];
           const double overlap = P.radius[i] - wall.distance(P.x[i]);
           if (overlap <= 0.0 || P.inv_mass[i] == 0.0) {
@@ -234,7 +251,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
               wall_touch_[wi][i] = 0;
               wall_hist_[wi][i] = ContactHistory{};
             }
-            continue;
+            return;
           }
           ContactGeometry g;
           g.normal = -wall.normal;
@@ -255,7 +272,10 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
           F += res.force_i;
           T += res.torque_i;
           diss += res.dissipated;
-        }
+        };
+        // Walls within reach at the last rebuild, in wall order; walls past the 64th always.
+        for (std::uint64_t mask = near_walls_[i]; mask != 0; mask &= mask - 1) wall_contact(__builtin_ctzll(mask));
+        for (int wi = 64; wi < n_walls; ++wi) wall_contact(wi);
         if (P.inv_mass[i] > 0.0) F += gravity / P.inv_mass[i];
         P.f[i] = F;
         P.t[i] = T;
@@ -348,7 +368,8 @@ double DemSystem::elastic_energy_with(const Law& law) const {
     const double r_sum = P.radius[i] + P.radius[j];
     const double overlap = r_sum - (P.x[j] - P.x[i]).norm();
     if (overlap <= 0.0) continue;
-    e += spring_energy(pairs_(P.material[i], P.material[j]), overlap, P.radius[i] * P.radius[j] / r_sum, pair_hist_[p]);
+    const ContactHistory hist{pair_xi_[p], rolling_ ? pair_roll_[p] : Vec3::Zero()};
+    e += spring_energy(pairs_(P.material[i], P.material[j]), overlap, P.radius[i] * P.radius[j] / r_sum, hist);
   }
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     for (std::size_t i = 0; i < P.size(); ++i) {

@@ -62,7 +62,6 @@ class DemSystem {
   const std::vector<Material>& materials() const { return materials_; }
   const PairTable& pair_table() const { return pairs_; }
   const NeighborList& neighbor_list() const { return list_; }
-  const std::vector<ContactHistory>& pair_history() const { return pair_hist_; }
   std::int64_t n_rebuilds() const { return rebuilds_; }
   std::int64_t n_contacts() const;
   // Index of a particle id in the current (sorted) order, or −1.
@@ -84,12 +83,15 @@ class DemSystem {
   NeighborList list_;
   double skin_ = 0.0;
 
-  std::vector<ContactHistory> pair_hist_;   // per pair of the list
+  bool rolling_ = false;                    // rolling resistance on (μ_r > 0)
+  std::vector<Vec3> pair_xi_;               // per pair of the list: tangential spring ξ
+  std::vector<Vec3> pair_roll_;             // per pair: rolling spring moment (only with rolling)
   std::vector<std::uint8_t> pair_touch_;    // 1 while the pair is in contact
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
   std::vector<std::vector<ContactHistory>> wall_hist_;   // [wall][particle]
   std::vector<std::vector<std::uint8_t>> wall_touch_;
   std::vector<Vec3> x_ref_;                 // positions at the last rebuild
+  std::vector<std::uint64_t> near_walls_;   // bit w: wall w within reach (first 64 walls)
   std::vector<Vec3> v_pred_, w_pred_;       // velocities at the force time (see compute_forces_with)
   std::vector<double> block_sum_;           // fixed-block partial sums (determinism)
   std::vector<int> index_of_id_;
