@@ -78,9 +78,12 @@ int check_command(const CommonOptions& options) {
   // 4. Memory and a run-time estimate from a few measured steps.
   const double n = double(scene.n_particles());
   const double pairs = double(sim.system->neighbor_list().n_pairs());
-  const double bytes = n * (200.0 + 56.0 * double(scene.walls.size())) + pairs * 140.0;
+  // Bytes per particle and per neighbour pair of DemSystem's arrays (docs/performance.md).
+  const double per_particle = 285.0 + 49.0 * double(scene.walls.size());
+  const double per_pair = 85.0 + (scene.contact.rolling_friction > 0.0 ? 24.0 : 0.0);
+  const double bytes = n * per_particle + pairs * per_pair;
   std::printf("memory: about %.3g MB (%.0f B per particle, %.0f B per neighbour pair)\n", bytes / 1e6,
-              200.0 + 56.0 * double(scene.walls.size()), 140.0);
+              per_particle, per_pair);
   const int probe_steps = int(std::min<std::int64_t>(sim.n_steps, 20));
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < probe_steps; ++s) sim.system->step();

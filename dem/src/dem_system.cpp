@@ -113,7 +113,6 @@ void DemSystem::rebuild() {
   if (rolling_) pair_roll_.assign(n_pairs, Vec3::Zero());
   pair_touch_.assign(n_pairs, 0);
   pair_force_.assign(n_pairs, Vec3::Zero());
-  pair_torque_i_.assign(n_pairs, Vec3::Zero());
   pair_torque_j_.assign(n_pairs, Vec3::Zero());
   if (!old.empty()) {
 #pragma omp parallel for schedule(static) if (std::int64_t(n_pairs) > kParallelMin)
@@ -157,91 +156,90 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
   ParticleStore& P = particles_;
   const std::int64_t n = std::int64_t(P.size());
   const std::int64_t n_pairs = std::int64_t(list_.n_pairs());
-  const std::int64_t blocks_p = (n_pairs + kBlock - 1) / kBlock;
-  const std::int64_t blocks_n = (n + kBlock - 1) / kBlock;
-  block_sum_.assign(std::size_t(blocks_p + blocks_n), 0.0);
+  const std::int64_t blocks = (n + kBlock - 1) / kBlock;  // blocks of particles (rows)
+  block_sum_.assign(std::size_t(2 * blocks), 0.0);
   const double dt = settings_.dt;
   const Vec3 gravity = settings_.gravity;
   const int n_walls = int(walls_.size());
   // Velocities at the force time t: the half-step velocities of the kick plus half a step of the
-  // previous forces (which P.f still holds until the particle's gather below). Damping and the
-  // tangential spring then see v(t) to O(dt²) instead of v(t − dt/2) (the clipped-restitution
-  // mapping assumes the exact velocity; with v(t − dt/2) it is off by O(dt/t_c)).
-  // They are filled by the opening kick of step() (v_pred_, w_pred_), so the pair loop reads two
-  // vectors per particle instead of six.
+  // previous forces. Damping and the tangential spring then see v(t) to O(dt²) instead of
+  // v(t − dt/2) (the clipped-restitution mapping assumes the exact velocity; with v(t − dt/2) it is
+  // off by O(dt/t_c)). They are filled by the opening kick of step() (v_pred_, w_pred_).
   auto predicted_v = [&](std::int64_t i) -> const Vec3& { return v_pred_[i]; };
   auto predicted_w = [&](std::int64_t i) -> const Vec3& { return w_pred_[i]; };
 
-#pragma omp parallel if (n + n_pairs > kParallelMin)
+#pragma omp parallel if (n + std::int64_t(list_.n_pairs()) > kParallelMin)
   {
-    // Pair forces, each computed once into its slot.
+    // Pass 1, over the rows of the list: each pair's force is computed once; the first particle
+    // sums its row in order at once, the second particle's share goes to the pair's slot.
 #pragma omp for schedule(static)
-    for (std::int64_t b = 0; b < blocks_p; ++b) {
+    for (std::int64_t b = 0; b < blocks; ++b) {
       double diss = 0.0;
-      const std::int64_t p_end = std::min(n_pairs, (b + 1) * kBlock);
-      for (std::int64_t p = b * kBlock; p < p_end; ++p) {
-        const int i = list_.first[p], j = list_.second[p];
-        const Vec3 d = P.x[j] - P.x[i];
-        const double r_sum = P.radius[i] + P.radius[j];
-        const double dist2 = d.squaredNorm();
-        const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
-        if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0) {
-          if (pair_touch_[p]) {  // contact ended: history reset; the gather skips the pair
-            pair_touch_[p] = 0;
-            pair_xi_[p].setZero();
-            if (rolling_) pair_roll_[p].setZero();
+      const std::int64_t i_end = std::min(n, (b + 1) * kBlock);
+      for (std::int64_t i = b * kBlock; i < i_end; ++i) {
+        Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
+        for (int p = list_.row_start[i]; p < list_.row_start[i + 1]; ++p) {
+          const int j = list_.second[p];
+          const Vec3 d = P.x[j] - P.x[i];
+          const double r_sum = P.radius[i] + P.radius[j];
+          const double dist2 = d.squaredNorm();
+          const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
+          if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0) {
+            if (pair_touch_[p]) {  // contact ended: history reset; pass 2 skips the pair
+              pair_touch_[p] = 0;
+              pair_xi_[p].setZero();
+              if (rolling_) pair_roll_[p].setZero();
+            }
+            continue;
           }
-          continue;
+          const double dist = std::sqrt(dist2);
+          ContactGeometry g;
+          g.normal = d * (1.0 / dist);
+          g.overlap = r_sum - dist;
+          g.lever_i = P.radius[i] - 0.5 * g.overlap;
+          g.lever_j = P.radius[j] - 0.5 * g.overlap;
+          ContactBody body;
+          body.m_star = 1.0 / inv_sum;
+          body.r_star = P.radius[i] * P.radius[j] / r_sum;
+          const PairParams& pp = pairs_(P.material[i], P.material[j]);
+          if (pp.rolling_friction > 0.0) {
+            const double ri = P.inv_inertia[i] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i / P.inv_mass[i]) : 0.0;
+            const double rj = P.inv_inertia[j] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[j] + g.lever_j * g.lever_j / P.inv_mass[j]) : 0.0;
+            body.rolling_inertia = (ri + rj) > 0.0 ? 1.0 / (ri + rj) : 0.0;
+          }
+          const ContactKinematics k{predicted_v(i), predicted_w(i), predicted_v(j), predicted_w(j)};
+          ContactResult res;
+          // History split by part: the rolling spring is stored only when rolling resistance is on.
+          ContactHistory hist{pair_xi_[p], rolling_ ? pair_roll_[p] : Vec3::Zero()};
+          contact_force(law, pp, g, k, body, dt, hist, res);
+          pair_xi_[p] = hist.xi;
+          if (rolling_) pair_roll_[p] = hist.rolling;
+          pair_force_[p] = res.force_i;
+          pair_torque_j_[p] = res.torque_j;
+          pair_touch_[p] = 1;
+          Fi += res.force_i;
+          Ti += res.torque_i;
+          diss += res.dissipated;
         }
-        const double dist = std::sqrt(dist2);
-        ContactGeometry g;
-        g.normal = d * (1.0 / dist);
-        g.overlap = r_sum - dist;
-        g.lever_i = P.radius[i] - 0.5 * g.overlap;
-        g.lever_j = P.radius[j] - 0.5 * g.overlap;
-        ContactBody body;
-        body.m_star = 1.0 / inv_sum;
-        body.r_star = P.radius[i] * P.radius[j] / r_sum;
-        const PairParams& pp = pairs_(P.material[i], P.material[j]);
-        if (pp.rolling_friction > 0.0) {
-          const double ri = P.inv_inertia[i] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i / P.inv_mass[i]) : 0.0;
-          const double rj = P.inv_inertia[j] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[j] + g.lever_j * g.lever_j / P.inv_mass[j]) : 0.0;
-          body.rolling_inertia = (ri + rj) > 0.0 ? 1.0 / (ri + rj) : 0.0;
-        }
-        const ContactKinematics k{predicted_v(i), predicted_w(i), predicted_v(j), predicted_w(j)};
-        ContactResult res;
-        // History split by part: the rolling spring is stored only when rolling resistance is on.
-        ContactHistory hist{pair_xi_[p], rolling_ ? pair_roll_[p] : Vec3::Zero()};
-        contact_force(law, pp, g, k, body, dt, hist, res);
-        pair_xi_[p] = hist.xi;
-        if (rolling_) pair_roll_[p] = hist.rolling;
-        pair_force_[p] = res.force_i;
-        pair_torque_i_[p] = res.torque_i;
-        pair_torque_j_[p] = res.torque_j;
-        pair_touch_[p] = 1;
-        diss += res.dissipated;
+        P.f[i] = Fi;
+        P.t[i] = Ti;
       }
       block_sum_[b] = diss;
     }
 
-    // Each particle sums its pairs in list order, then walls and gravity.
+    // Pass 2: each particle adds, in pair order, the pairs where it is second, then walls and
+    // gravity; then the closing half kick. Every sum has a fixed order: same bits at any thread count.
 #pragma omp for schedule(static)
-    for (std::int64_t b = 0; b < blocks_n; ++b) {
+    for (std::int64_t b = 0; b < blocks; ++b) {
       double diss = 0.0;
       const std::int64_t i_end = std::min(n, (b + 1) * kBlock);
       for (std::int64_t i = b * kBlock; i < i_end; ++i) {
-        Vec3 F = Vec3::Zero(), T = Vec3::Zero();
-        for (int e = list_.offsets[i]; e < list_.offsets[i + 1]; ++e) {
-          const int entry = list_.entries[e];
-          const int p = entry >> 1;
+        Vec3 F = P.f[i], T = P.t[i];
+        for (int e = list_.second_offsets[i]; e < list_.second_offsets[i + 1]; ++e) {
+          const int p = list_.second_pairs[e];
           if (!pair_touch_[p]) continue;
-          if (entry & 1) {
-            F -= pair_force_[p];
-            T += pair_torque_j_[p];
-          } else {
-            F += pair_force_[p];
-            T += pair_torque_i_[p];
-          }
+          F -= pair_force_[p];
+          T += pair_torque_j_[p];
         }
         auto wall_contact = [&](int wi) {
           const Wall& wall = walls_[wi];
@@ -283,7 +281,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
         P.v[i] += (kick_h * P.inv_mass[i]) * F;
         P.w[i] += (kick_h * P.inv_inertia[i]) * T;
       }
-      block_sum_[blocks_p + b] = diss;
+      block_sum_[blocks + b] = diss;
     }
   }
   dissipated_ += sum_in_order(block_sum_);

@@ -122,20 +122,16 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     std::sort(second.begin() + row[i], second.begin() + row[i + 1]);
   }
 
-  // Per-particle adjacency in pair order.
-  offsets.assign(n + 1, 0);
+  // Rows: the pairs whose first particle is i are row_start[i] … row_start[i+1]−1 (built row by row).
+  row_start = std::move(row);
+  // Second-role adjacency in pair order: the pairs whose second particle is i.
   const int n_pairs = int(first.size());
-  for (int p = 0; p < n_pairs; ++p) {
-    ++offsets[first[p] + 1];
-    ++offsets[second[p] + 1];
-  }
-  for (int i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
-  entries.assign(offsets[n], 0);
-  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-  for (int p = 0; p < n_pairs; ++p) {
-    entries[fill[first[p]]++] = 2 * p;
-    entries[fill[second[p]]++] = 2 * p + 1;
-  }
+  second_offsets.assign(n + 1, 0);
+  for (int p = 0; p < n_pairs; ++p) ++second_offsets[second[p] + 1];
+  for (int i = 0; i < n; ++i) second_offsets[i + 1] += second_offsets[i];
+  second_pairs.assign(second_offsets[n], 0);
+  std::vector<int> fill(second_offsets.begin(), second_offsets.end() - 1);
+  for (int p = 0; p < n_pairs; ++p) second_pairs[fill[second[p]]++] = p;
 }
 
 std::vector<std::pair<int, int>> brute_force_pairs(const std::vector<Vec3>& x,

@@ -38,8 +38,14 @@ TEST(NeighborList, MatchesBruteForceOnRandomSets) {
     const std::set<std::pair<int, int>> want(brute.begin(), brute.end());
     EXPECT_EQ(as_set(list), want) << "trial " << trial;
     EXPECT_LE(list.grid.n_cells(), std::max<std::int64_t>(64, 2 * n) * 2);
-    // Adjacency: each pair appears once for each of its particles.
-    EXPECT_EQ(list.entries.size(), 2 * list.n_pairs());
+    // Rows and second-role adjacency: each pair appears once in each.
+    ASSERT_EQ(list.row_start.size(), std::size_t(n + 1));
+    EXPECT_EQ(std::size_t(list.row_start[n]), list.n_pairs());
+    EXPECT_EQ(list.second_pairs.size(), list.n_pairs());
+    for (int i = 0; i < n; ++i)
+      for (int p = list.row_start[i]; p < list.row_start[i + 1]; ++p) EXPECT_EQ(list.first[p], i);
+    for (int i = 0; i < n; ++i)
+      for (int e = list.second_offsets[i]; e < list.second_offsets[i + 1]; ++e) EXPECT_EQ(list.second[list.second_pairs[e]], i);
   }
 }
 

@@ -3,8 +3,9 @@
 // histories, stepped by velocity Verlet (kick–drift–kick) for translation and rotation
 // (PHYSICS.md §1.1, §1.4; ARCHITECTURE.md "The flow of one coupled step").
 //
-// Determinism: every pair's force is computed once into a per-pair slot, then each particle sums its
-// pairs in list order; reductions run over fixed blocks in a fixed order. A run therefore gives the
+// Determinism: every pair's force is computed once; the first particle of the pair sums it in list
+// order at once, the second later from the pair's slot, in pair order; reductions run over fixed
+// blocks in a fixed order. A run therefore gives the
 // same bits at any OpenMP thread count (same build, same machine).
 #include <cstdint>
 #include <vector>
@@ -87,7 +88,7 @@ class DemSystem {
   std::vector<Vec3> pair_xi_;               // per pair of the list: tangential spring ξ
   std::vector<Vec3> pair_roll_;             // per pair: rolling spring moment (only with rolling)
   std::vector<std::uint8_t> pair_touch_;    // 1 while the pair is in contact
-  std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
+  std::vector<Vec3> pair_force_, pair_torque_j_;  // per pair: force on i, torque on j
   std::vector<std::vector<ContactHistory>> wall_hist_;   // [wall][particle]
   std::vector<std::vector<std::uint8_t>> wall_touch_;
   std::vector<Vec3> x_ref_;                 // positions at the last rebuild

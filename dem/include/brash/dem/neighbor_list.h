@@ -35,9 +35,11 @@ class NeighborList {
   std::size_t n_pairs() const { return first.size(); }
   std::vector<int> first, second;  // the pair's two particle indices, first < second
 
-  // For each particle, the pairs it belongs to, in pair order: entry = 2·pair + (0 first | 1 second).
-  std::vector<int> offsets;        // size n+1
-  std::vector<int> entries;
+  // Pairs are stored row by row: those with first == i are row_start[i] … row_start[i+1]−1.
+  std::vector<int> row_start;      // size n+1
+  // For each particle, the pairs in which it is the second particle, in pair order.
+  std::vector<int> second_offsets; // size n+1
+  std::vector<int> second_pairs;
 
   CellGrid grid;
 };
