@@ -169,3 +169,53 @@ TEST(Extremes, BadValuesNameTheKey) {
     }
   }
 }
+
+// PHYSICS.md §1.4: the critical step is re-estimated at neighbour rebuilds at 2 × the current
+// largest speed; a sphere that starts at rest (auto impact speed 0.1 m/s) and falls 5 m onto a stiff
+// floor with dt forced to the start-up estimate must be stopped with exit 3, naming time and step.
+TEST(Extremes, RunStopsWhenTheCriticalStepDropsBelowDt) {
+  const auto dir = test::fresh_dir("extremes_reestimate");
+  const std::string scene = R"(
+[run]
+duration = 1.2
+dt_safety = 1.0
+[output]
+history_interval = 1e-3
+[materials.ice]
+density = 910.0
+youngs_modulus = 1e9
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.2
+[materials.floor]
+density = 2400.0
+rigid = true
+restitution = 0.3
+friction = 0.2
+[[wall]]
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+material = "floor"
+[[ice]]
+kind = "spheres"
+material = "ice"
+[[ice.spheres]]
+position = [0.0, 0.0, 5.0]
+radius = 0.05
+)";
+  const auto file = test::write_file(dir / "scene.toml", scene);
+  // dt = "auto" with safety 1 would also be capped by t_c/20; take exactly the start-up dt_crit.
+  test::CommandResult c = test::run_brash("check " + file.string());
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const std::size_t at = c.output.find("dt_crit           ");
+  ASSERT_NE(at, std::string::npos);
+  const double dt_crit = std::stod(c.output.substr(at + 18, 20));
+  std::ostringstream set;
+  set << " --set run.dt=" << 0.95 * dt_crit;
+  const test::CommandResult r = test::run_brash("run " + file.string() + set.str() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("exceeds the current critical step"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("step "), std::string::npos) << r.output;
+  // What was written before the stop is kept and readable.
+  EXPECT_TRUE(test::has_dataset(dir / "out" / "history.h5", "/time"));
+}
