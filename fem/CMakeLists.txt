@@ -1,4 +1,7 @@
-# The shell FEM module (issue: shell FEM). Empty until its sources land; it depends on nothing of dem/.
-add_library(brash_fem INTERFACE)
-target_include_directories(brash_fem INTERFACE include)
-target_link_libraries(brash_fem INTERFACE Eigen3::Eigen)
+# The shell FEM module: knows nothing of dem/ or of files, except meshes read and made through gmsh.
+add_library(brash_fem
+  src/shell_element.cpp
+)
+target_include_directories(brash_fem PUBLIC include ${SPECTRA_INCLUDE_DIR})
+target_link_libraries(brash_fem PUBLIC Eigen3::Eigen CHOLMOD::CHOLMOD Gmsh::Gmsh)
+brash_target_defaults(brash_fem)

@@ -25,6 +25,8 @@ brash_test(unit_dem unit
   unit/contact_kernel_test.cpp
   unit/neighbor_list_test.cpp
   unit/time_step_test.cpp)
+brash_test(unit_fem unit
+  unit/shell_element_test.cpp)
 brash_test(unit_app unit
   unit/scene_reader_test.cpp
   unit/history_writer_test.cpp)
