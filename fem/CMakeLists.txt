@@ -1,5 +1,8 @@
 # The shell FEM module: knows nothing of dem/ or of files, except meshes read and made through gmsh.
 add_library(brash_fem
+  src/gmsh_mesh.cpp
+  src/modal_solver.cpp
+  src/shell_model.cpp
   src/shell_element.cpp
 )
 target_include_directories(brash_fem PUBLIC include ${SPECTRA_INCLUDE_DIR})

@@ -16,6 +16,7 @@
 // the cubic of the stiffness) with rotary inertia ρh³/12·A/3 lumped at the nodes; "lumped" = ρhA/3 per
 // translation and the same rotary inertia (drilling included), diagonal in any frame.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 
 namespace brash::fem {
