@@ -3,6 +3,7 @@ add_library(brash_fem
   src/gmsh_mesh.cpp
   src/modal_solver.cpp
   src/shell_model.cpp
+  src/transient.cpp
   src/shell_element.cpp
 )
 target_include_directories(brash_fem PUBLIC include ${SPECTRA_INCLUDE_DIR})

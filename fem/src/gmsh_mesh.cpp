@@ -58,6 +58,21 @@ TriangleMesh extract(const std::string& what) {
     }
   }
   if (mesh.triangles.empty()) throw MeshError(what + ": the mesh has no triangles");
+  // Keep only the nodes the triangles use (geometry points such as arc centres are nodes too).
+  {
+    std::vector<int> used(mesh.nodes.size(), -1);
+    std::vector<Eigen::Vector3d> kept;
+    for (auto& tri : mesh.triangles)
+      for (int& a : tri) {
+        if (used[a] < 0) {
+          used[a] = int(kept.size());
+          kept.push_back(mesh.nodes[a]);
+        }
+        a = used[a];
+      }
+    for (auto& [tag, idx] : index) idx = used[idx];
+    mesh.nodes = std::move(kept);
+  }
   gmsh::vectorpair groups;
   gmsh::model::getPhysicalGroups(groups);
   for (const auto& [dim, tag] : groups) {
@@ -68,7 +83,8 @@ TriangleMesh extract(const std::string& what) {
     std::vector<std::size_t> ntags;
     std::vector<double> nc;
     gmsh::model::mesh::getNodesForPhysicalGroup(dim, tag, ntags, nc);
-    for (std::size_t nt : ntags) g.nodes.push_back(index.at(nt));
+    for (std::size_t nt : ntags)
+      if (index.at(nt) >= 0) g.nodes.push_back(index.at(nt));
     std::sort(g.nodes.begin(), g.nodes.end());
     g.nodes.erase(std::unique(g.nodes.begin(), g.nodes.end()), g.nodes.end());
     if (dim == 2) {
