@@ -2,6 +2,7 @@
 add_library(brash_app STATIC
   src/check_command.cpp
   src/history_writer.cpp
+  src/mesh_command.cpp
   src/progress.cpp
   src/run_command.cpp
   src/scene_overrides.cpp

@@ -26,7 +26,8 @@ brash_test(unit_dem unit
   unit/neighbor_list_test.cpp
   unit/time_step_test.cpp)
 brash_test(unit_fem unit
-  unit/shell_element_test.cpp)
+  unit/shell_element_test.cpp
+  unit/gmsh_mesh_test.cpp)
 brash_test(verification_fem verification
   verification/shell_static_test.cpp
   verification/shell_dynamics_test.cpp)

@@ -16,7 +16,15 @@ struct CommonOptions {
   std::optional<std::filesystem::path> output_dir;  // -o DIR
 };
 
+struct MeshCylinderOptions {
+  double outer_diameter = 0.0, thickness = 0.0, height = 0.0, base_z = 0.0;
+  int elements = 0;
+  double waterline_band = 0.0, waterline_z = 0.0;
+  std::filesystem::path output;
+};
+
 int run_command(const CommonOptions& options);
+int mesh_cylinder_command(const MeshCylinderOptions& options);
 int check_command(const CommonOptions& options);
 
 extern const char* const kVersion;

@@ -30,6 +30,19 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "validate a scene and print counts, time steps and estimates");
   add_common(check, check_opts);
 
+  CLI::App* mesh = app.add_subcommand("mesh", "make structure meshes through gmsh");
+  mesh->require_subcommand(1);
+  MeshCylinderOptions cyl;
+  CLI::App* cylinder = mesh->add_subcommand("cylinder", "a cylinder mid-surface mesh (axis along z, groups base, top, wall)");
+  cylinder->add_option("--outer-diameter", cyl.outer_diameter, "outer diameter D, m")->required();
+  cylinder->add_option("--thickness", cyl.thickness, "wall thickness T, m (the mesh is the mid-surface, D − T across)")->required();
+  cylinder->add_option("--height", cyl.height, "height H, m")->required();
+  cylinder->add_option("--base-z", cyl.base_z, "z of the base, m")->required();
+  cylinder->add_option("--elements", cyl.elements, "about this many triangles")->required();
+  cylinder->add_option("--waterline-band", cyl.waterline_band, "height of a refined band (group waterline), m");
+  cylinder->add_option("--waterline-z", cyl.waterline_z, "centre of the waterline band, m");
+  cylinder->add_option("-o,--output", cyl.output, "output .msh file")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -40,6 +53,7 @@ int main(int argc, char** argv) {
     if (!out_dir.empty()) run_opts.output_dir = out_dir;
     if (*run) return run_command(run_opts);
     if (*check) return check_command(check_opts);
+    if (*cylinder) return mesh_cylinder_command(cyl);
   } catch (const InputError& e) {
     std::cerr << "brash: error: " << e.what() << "\n";
     return 2;

@@ -2,6 +2,7 @@
 // Triangle mesh of a shell mid-surface with named physical groups, and its gmsh import and
 // generation (the one place fem/ touches files: through gmsh's C++ API).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <stdexcept>
 #include <string>
