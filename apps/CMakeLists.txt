@@ -3,15 +3,18 @@ add_library(brash_app STATIC
   src/check_command.cpp
   src/history_writer.cpp
   src/mesh_command.cpp
+  src/modal_command.cpp
   src/progress.cpp
   src/run_command.cpp
   src/scene_overrides.cpp
   src/scene_reader.cpp
   src/simulation.cpp
+  src/structure_builder.cpp
   src/table_reader.cpp
+  src/vtk_writer.cpp
 )
 target_include_directories(brash_app PUBLIC src ${HDF5_INCLUDE_DIRS})
-target_link_libraries(brash_app PUBLIC brash_dem brash_fem brash_coupling PkgConfig::TOMLPP ${HDF5_C_LIBRARIES})
+target_link_libraries(brash_app PUBLIC brash_dem brash_fem brash_coupling PkgConfig::TOMLPP ${HDF5_C_LIBRARIES} ${VTK_LIBRARIES})
 target_compile_definitions(brash_app PUBLIC ${HDF5_DEFINITIONS})
 brash_target_defaults(brash_app)
 

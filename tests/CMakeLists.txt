@@ -33,7 +33,8 @@ brash_test(verification_fem verification
   verification/shell_dynamics_test.cpp)
 brash_test(unit_app unit
   unit/scene_reader_test.cpp
-  unit/history_writer_test.cpp)
+  unit/history_writer_test.cpp
+  unit/modal_command_test.cpp)
 brash_test(verification_dem verification
   verification/chung_ooi_test.cpp
   verification/restitution_test.cpp

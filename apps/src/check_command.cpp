@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "errors.h"
 #include "simulation.h"
+#include "structure_builder.h"
 
 namespace brash::app {
 
@@ -28,7 +29,30 @@ int check_command(const CommonOptions& options) {
     for (const std::string& k : scene.unused_keys) std::printf("  %s\n", k.c_str());
   }
 
-  // 2. System and time steps.
+  // 2. The structure, if any: counts, frequencies and the damping ratio of each mode.
+  if (scene.structure.present) {
+    const StructureModel sm = build_structure(scene);
+    const fem::ShellModel& m = *sm.model;
+    std::printf("structure:\n  model %s, %zu nodes, %zu triangles, %d DOF (%d free), moments about z = %.6g m\n",
+                scene.structure.model.c_str(), m.mesh().nodes.size(), m.mesh().triangles.size(), m.n_dof(), m.n_free(),
+                sm.base_z);
+    const double dd = scene.structure.thickness / (scene.structure.cylinder ? scene.structure.cylinder_diameter : 1.0);
+    if (scene.structure.cylinder && dd > 0.1) {
+      std::printf("  warning: thickness/diameter = %.3g > 1/10: thin-shell (Kirchhoff) theory loses accuracy\n", dd);
+    }
+    if (scene.structure.model != "rigid") {
+      const ModalResult r = structure_modes(scene, m);
+      std::printf("  %6s %16s %12s\n", "mode", "frequency (Hz)", "damping");
+      for (int k = 0; k < r.frequency.size(); ++k)
+        std::printf("  %6d %16.8g %12.6g\n", k + 1, r.frequency(k), r.damping_ratio(k));
+    }
+  }
+  if (scene.n_particles() == 0) {
+    std::printf("no particles: a structure-only scene (for `brash modal`)\ncheck: ok\n");
+    return 0;
+  }
+
+  // 3. System and time steps.
   Simulation sim = prepare_simulation(scene, options.force_dt);
   const dem::TimeStepEstimate& e = sim.estimate;
   std::printf("counts:\n  particles %zu\n  walls %zu\n  bonds 0\n  materials %zu\n  neighbour pairs %zu (skin %.4g m)\n",
@@ -48,7 +72,7 @@ int check_command(const CommonOptions& options) {
   std::printf("  steps             %lld for %.6g s; a history sample every %lld steps (%.6g s)\n",
               (long long)sim.n_steps, scene.run.duration, (long long)sim.history_every, sim.history_every * sim.dt);
 
-  // 3. Restitution realized at the chosen dt, per material pair in use, by one impact at the
+  // 4. Restitution realized at the chosen dt, per material pair in use, by one impact at the
   //    impact speed through the stepping code path.
   std::map<int, std::pair<double, int>> radius_sum;  // material → (Σ radius, count)
   for (const IceSpec& b : scene.ice)
@@ -75,7 +99,7 @@ int check_command(const CommonOptions& options) {
   for (auto& [a, ra] : radius_sum)
     for (int w : wall_mats) report(a, w, true);
 
-  // 4. Memory and a run-time estimate from a few measured steps.
+  // 5. Memory and a run-time estimate from a few measured steps.
   const double n = double(scene.n_particles());
   const double pairs = double(sim.system->neighbor_list().n_pairs());
   // Bytes per particle and per neighbour pair of DemSystem's arrays (docs/performance.md).

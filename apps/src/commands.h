@@ -26,6 +26,7 @@ struct MeshCylinderOptions {
 int run_command(const CommonOptions& options);
 int mesh_cylinder_command(const MeshCylinderOptions& options);
 int check_command(const CommonOptions& options);
+int modal_command(const CommonOptions& options);
 
 extern const char* const kVersion;
 

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     cmd->add_option("--threads", o.threads, "OpenMP threads (default: run.threads; 0 = all cores)")->check(CLI::NonNegativeNumber);
     cmd->add_flag("--force-dt", o.force_dt, "accept a dt above the critical step estimate");
   };
-  CommonOptions run_opts, check_opts;
+  CommonOptions run_opts, check_opts, modal_opts;
   std::string out_dir;
   CLI::App* run = app.add_subcommand("run", "run a scene; writes DIR/history.h5 and DIR/summary.json");
   add_common(run, run_opts);
@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "validate a scene and print counts, time steps and estimates");
   add_common(check, check_opts);
 
+  CLI::App* modal = app.add_subcommand("modal", "natural frequencies and mode shapes: DIR/modes.h5, DIR/vtk/modes.pvd");
+  add_common(modal, modal_opts);
+  std::string modal_dir;
+  modal->add_option("-o,--output", modal_dir, "output directory (overrides output.dir)");
   CLI::App* mesh = app.add_subcommand("mesh", "make structure meshes through gmsh");
   mesh->require_subcommand(1);
   MeshCylinderOptions cyl;
@@ -51,9 +55,11 @@ int main(int argc, char** argv) {
   }
   try {
     if (!out_dir.empty()) run_opts.output_dir = out_dir;
+    if (!modal_dir.empty()) modal_opts.output_dir = modal_dir;
     if (*run) return run_command(run_opts);
     if (*check) return check_command(check_opts);
     if (*cylinder) return mesh_cylinder_command(cyl);
+    if (*modal) return modal_command(modal_opts);
   } catch (const InputError& e) {
     std::cerr << "brash: error: " << e.what() << "\n";
     return 2;

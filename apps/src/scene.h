@@ -1,5 +1,6 @@
 #pragma once
 // A scene as read from its TOML file, validated, with every default resolved (INTERFACE.md).
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -54,6 +55,62 @@ struct WallSpec {
   int material = 0;
 };
 
+struct WaterSpec {
+  bool present = false;
+  double density = 1025.0;
+  double level = 0.0;
+  dem::Vec3 current = dem::Vec3::Zero();
+  double drag_coefficient = 0.5;
+  double rotational_drag_coefficient = 0.0;
+  double form_drag_coefficient = 1.0;
+  double skin_drag_coefficient = 0.005;
+  double added_mass_coefficient = 0.0;
+};
+
+struct StructureSpec {
+  bool present = false;
+  std::string model = "rigid";          // rigid | modal | shell
+  bool cylinder = false;                // generated mesh (else `mesh`)
+  double cylinder_diameter = 0.0, cylinder_height = 0.0, cylinder_base_z = 0.0;
+  int cylinder_elements = 0;
+  std::filesystem::path mesh;           // resolved against the scene's folder
+  int material = -1;
+  double thickness = 0.0;
+  struct Region {
+    std::string group;
+    double thickness = 0.0;
+    int material = -1;
+  };
+  std::vector<Region> regions;
+  std::vector<std::string> clamp;
+  struct Spring {
+    std::string group;
+    std::array<double, 6> stiffness{};  // total of the group, shared equally by its nodes
+  };
+  std::vector<Spring> springs;
+  struct PointMass {
+    std::string group;
+    double mass = 0.0;                  // total, shared equally by the group's nodes
+  };
+  std::vector<PointMass> point_masses;
+  bool added_mass = false;
+  std::string mass = "consistent";
+  std::optional<double> base_z;
+  double damping_ratio = 0.0;
+  std::optional<std::array<double, 2>> damping_frequencies;  // nullopt = "auto"
+  int modes = 12;
+  bool static_correction = true;
+  int substeps = 10;
+  std::string integrator = "newmark";
+  double hht_alpha = -0.05;
+  bool two_sided = false;
+  std::vector<std::pair<std::string, dem::Vec3>> monitor;
+  double waterline_z = 0.0, waterline_band = 0.2;
+  int waterline_sectors = 36;
+  std::string abrasion_law = "none";
+  std::string where;                    // file:line of [structure]
+};
+
 struct Scene {
   std::filesystem::path file;
   RunSpec run;
@@ -63,6 +120,8 @@ struct Scene {
   std::vector<dem::PairOverride> pairs;
   std::vector<IceSpec> ice;
   std::vector<WallSpec> walls;
+  WaterSpec water;
+  StructureSpec structure;
   std::string resolved_toml;            // the scene with every default filled in
   std::vector<std::string> unused_keys; // keys that do not apply to the chosen kind/model
 

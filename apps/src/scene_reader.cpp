@@ -127,12 +127,13 @@ void read_contact(Scene& scene, const toml::table& root, toml::table& resolved, 
 }
 
 void read_run(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  static const toml::table empty;
   const toml::table* t = table_at(root, "run", file);
-  if (!t) throw InputError(file + ": [run]: missing; at least run.duration is needed");
-  TableReader r(*t, file, "run", child_table(resolved, "run"),
+  TableReader r(t ? *t : empty, file, "run", child_table(resolved, "run"),
                 {"duration", "dt", "dt_safety", "impact_speed", "force_dt", "seed", "gravity", "threads", "neighbor_skin"});
   RunSpec& run = scene.run;
-  run.duration = r.number("duration", std::nullopt, positive());
+  // Required by `brash run` (checked there); a modal-analysis scene needs none.
+  run.duration = r.optional_number("duration", positive()).value_or(0.0);
   const toml::node* dt = r.node("dt");
   if (!dt || (dt->is_string() && dt->as_string()->get() == "auto")) {
     r.resolved().insert_or_assign("dt", "auto");
@@ -211,7 +212,6 @@ void read_ice(Scene& scene, const toml::table& root, toml::table& resolved, cons
     }
   }
   resolved.insert_or_assign("ice", ice_out);
-  if (scene.n_particles() == 0) throw InputError(file + ": [[ice]]: the scene has no particles");
 }
 
 void read_walls(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
@@ -231,6 +231,199 @@ void read_walls(Scene& scene, const toml::table& root, toml::table& resolved, co
     }
   }
   resolved.insert_or_assign("wall", walls_out);
+}
+
+void read_water(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  const toml::table* t = table_at(root, "water", file);
+  if (!t) return;
+  TableReader r(*t, file, "water", child_table(resolved, "water"),
+                {"density", "level", "current", "drag_coefficient", "rotational_drag_coefficient",
+                 "form_drag_coefficient", "skin_drag_coefficient", "added_mass_coefficient"});
+  WaterSpec& w = scene.water;
+  w.present = true;
+  w.density = r.number("density", 1025.0, positive());
+  w.level = r.number("level", 0.0, any_number());
+  w.current = r.vec3("current", dem::Vec3::Zero());
+  w.drag_coefficient = r.number("drag_coefficient", 0.5, non_negative());
+  w.rotational_drag_coefficient = r.number("rotational_drag_coefficient", 0.0, non_negative());
+  w.form_drag_coefficient = r.number("form_drag_coefficient", 1.0, non_negative());
+  w.skin_drag_coefficient = r.number("skin_drag_coefficient", 0.005, non_negative());
+  w.added_mass_coefficient = r.number("added_mass_coefficient", 0.0, non_negative());
+  r.finish(scene.unused_keys);
+}
+
+std::vector<std::string> string_list(TableReader& r, const std::string& key) {
+  std::vector<std::string> out;
+  const toml::node* n = r.node(key);
+  toml::array resolved;
+  if (n) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail(key, "expected an array of group names");
+    for (const toml::node& e : *a) {
+      if (!e.is_string()) r.fail(key, "expected an array of group names");
+      out.push_back(e.as_string()->get());
+      resolved.push_back(out.back());
+    }
+  }
+  r.resolved().insert_or_assign(key, resolved);
+  return out;
+}
+
+void read_structure(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  const toml::table* t = table_at(root, "structure", file);
+  if (!t) return;
+  StructureSpec& st = scene.structure;
+  st.present = true;
+  TableReader r(*t, file, "structure", child_table(resolved, "structure"),
+                {"model", "cylinder", "mesh", "material", "thickness", "regions", "clamp", "springs", "point_masses",
+                 "added_mass", "mass", "base_z", "damping_ratio", "damping_frequencies", "modes", "static_correction",
+                 "substeps", "integrator", "hht_alpha", "two_sided", "monitor", "waterline"});
+  st.where = r.where("model");
+  st.model = r.string("model", "rigid", {"rigid", "modal", "shell"});
+  const toml::node* cyl = t->get("cylinder");
+  const toml::node* mesh = t->get("mesh");
+  if (cyl && mesh) r.fail("mesh", "`cylinder` and `mesh` exclude each other; give one");
+  if (!cyl && !mesh) r.fail("cylinder", "missing; give `cylinder = { diameter, height, base_z, elements }` or `mesh`");
+  st.material = material_index(scene, r, "material");
+  st.thickness = r.number("thickness", std::nullopt, positive());
+  if (cyl) {
+    r.node("cylinder");
+    if (!cyl->is_table()) r.fail("cylinder", "expected a table { diameter, height, base_z, elements }");
+    TableReader cr(*cyl->as_table(), file, "structure.cylinder", child_table(r.resolved(), "cylinder"),
+                   {"diameter", "height", "base_z", "elements"});
+    st.cylinder = true;
+    st.cylinder_diameter = cr.number("diameter", std::nullopt, positive());
+    st.cylinder_height = cr.number("height", std::nullopt, positive());
+    st.cylinder_base_z = cr.number("base_z", std::nullopt, any_number());
+    st.cylinder_elements = int(cr.integer("elements", std::nullopt, 16, 50000000));
+    if (!(st.thickness < st.cylinder_diameter)) cr.fail("diameter", "expected more than structure.thickness");
+    cr.finish(scene.unused_keys);
+  } else {
+    const std::string m = r.string("mesh", std::nullopt);
+    st.mesh = std::filesystem::path(m).is_absolute() ? std::filesystem::path(m) : scene.file.parent_path() / m;
+  }
+  toml::array regions_out;
+  if (const toml::node* n = r.node("regions")) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail("regions", "expected an array of { group, thickness, material }");
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      if (!a->get(k)->is_table()) r.fail("regions", "expected an array of { group, thickness, material }");
+      TableReader rr(*a->get(k)->as_table(), file, "structure.regions." + std::to_string(k), push_table(regions_out),
+                     {"group", "thickness", "material"});
+      StructureSpec::Region reg;
+      reg.group = rr.string("group", std::nullopt);
+      reg.thickness = rr.number("thickness", st.thickness, positive());
+      reg.material = rr.has("material") ? material_index(scene, rr, "material") : st.material;
+      rr.finish(scene.unused_keys);
+      st.regions.push_back(reg);
+    }
+  }
+  r.resolved().insert_or_assign("regions", regions_out);
+  st.clamp = string_list(r, "clamp");
+  toml::array springs_out;
+  if (const toml::node* n = r.node("springs")) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail("springs", "expected an array of { group, stiffness = [6 values] }");
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      if (!a->get(k)->is_table()) r.fail("springs", "expected an array of { group, stiffness }");
+      TableReader sr(*a->get(k)->as_table(), file, "structure.springs." + std::to_string(k), push_table(springs_out),
+                     {"group", "stiffness"});
+      StructureSpec::Spring sp;
+      sp.group = sr.string("group", std::nullopt);
+      const toml::node* kn = sr.node("stiffness");
+      const toml::array* ka = kn ? kn->as_array() : nullptr;
+      if (!ka || ka->size() != 6) sr.fail("stiffness", "expected six stiffnesses [kx, ky, kz, krx, kry, krz] (N/m, N·m/rad)");
+      toml::array kout;
+      for (int d = 0; d < 6; ++d) {
+        const toml::node* e = ka->get(std::size_t(d));
+        const double v = e->is_floating_point() ? e->as_floating_point()->get()
+                         : e->is_integer()      ? double(e->as_integer()->get())
+                                                : -1.0;
+        if (!(v >= 0.0)) sr.fail("stiffness", "expected six numbers ≥ 0");
+        sp.stiffness[d] = v;
+        kout.push_back(v);
+      }
+      sr.resolved().insert_or_assign("stiffness", kout);
+      sr.finish(scene.unused_keys);
+      st.springs.push_back(sp);
+    }
+  }
+  r.resolved().insert_or_assign("springs", springs_out);
+  toml::array masses_out;
+  if (const toml::node* n = r.node("point_masses")) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail("point_masses", "expected an array of { group, mass }");
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      if (!a->get(k)->is_table()) r.fail("point_masses", "expected an array of { group, mass }");
+      TableReader pr(*a->get(k)->as_table(), file, "structure.point_masses." + std::to_string(k), push_table(masses_out),
+                     {"group", "mass"});
+      StructureSpec::PointMass pm;
+      pm.group = pr.string("group", std::nullopt);
+      pm.mass = pr.number("mass", std::nullopt, non_negative());
+      pr.finish(scene.unused_keys);
+      st.point_masses.push_back(pm);
+    }
+  }
+  r.resolved().insert_or_assign("point_masses", masses_out);
+  st.added_mass = r.boolean("added_mass", false);
+  if (st.added_mass && !scene.water.present) r.fail("added_mass", "needs a [water] table (its density and level)");
+  st.mass = r.string("mass", "consistent", {"consistent", "lumped"});
+  st.base_z = r.optional_number("base_z", any_number());
+  st.damping_ratio = r.number("damping_ratio", 0.0, {0.0, 1.0, false, true});
+  if (const toml::node* n = r.node("damping_frequencies"); n && !(n->is_string() && n->as_string()->get() == "auto")) {
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 2) r.fail("damping_frequencies", "expected \"auto\" or two frequencies [f_a, f_b] in Hz");
+    std::array<double, 2> f{};
+    for (int k = 0; k < 2; ++k) {
+      const toml::node* e = a->get(std::size_t(k));
+      f[k] = e->is_floating_point() ? e->as_floating_point()->get() : e->is_integer() ? double(e->as_integer()->get()) : -1.0;
+      if (!(f[k] > 0.0)) r.fail("damping_frequencies", "expected two frequencies > 0 Hz");
+    }
+    st.damping_frequencies = f;
+    r.resolved().insert_or_assign("damping_frequencies", toml::array{f[0], f[1]});
+  } else {
+    r.resolved().insert_or_assign("damping_frequencies", "auto");
+  }
+  st.modes = int(r.integer("modes", 12, 1, 10000));
+  st.static_correction = r.boolean("static_correction", true);
+  st.substeps = int(r.integer("substeps", 10, 1, 1000000));
+  st.integrator = r.string("integrator", "newmark", {"newmark", "hht", "central"});
+  st.hht_alpha = r.number("hht_alpha", -0.05, {-1.0 / 3.0, 0.0, false, false});
+  st.two_sided = r.boolean("two_sided", false);
+  toml::table mon_out;
+  if (const toml::node* n = r.node("monitor")) {
+    if (!n->is_table()) r.fail("monitor", "expected a table of name = [x, y, z]");
+    TableReader mr(*n->as_table(), file, "structure.monitor", mon_out, {});
+    for (auto&& [k, v] : *n->as_table()) {
+      const std::string name(k.str());
+      st.monitor.emplace_back(name, mr.vec3(name, std::nullopt));
+    }
+  }
+  r.resolved().insert_or_assign("monitor", mon_out);
+  {
+    static const toml::table empty;
+    const toml::node* n = r.node("waterline");
+    if (n && !n->is_table()) r.fail("waterline", "expected a table { z, band, sectors, abrasion_law }");
+    TableReader wr(n ? *n->as_table() : empty, file, "structure.waterline", child_table(r.resolved(), "waterline"),
+                   {"z", "band", "sectors", "abrasion_law"});
+    st.waterline_z = wr.number("z", scene.water.present ? scene.water.level : 0.0, any_number());
+    st.waterline_band = wr.number("band", 0.2, positive());
+    st.waterline_sectors = int(wr.integer("sectors", 36, 1, 100000));
+    st.abrasion_law = wr.string("abrasion_law", "none");
+    wr.finish(scene.unused_keys);
+  }
+  // Keys that do not apply to the chosen model (listed as unused, not errors).
+  if (st.model == "rigid") {
+    for (const char* k : {"regions", "clamp", "springs", "point_masses", "added_mass", "mass", "damping_ratio",
+                          "damping_frequencies", "static_correction", "substeps", "integrator", "hht_alpha"})
+      if (t->contains(k)) scene.unused_keys.push_back(std::string("structure.") + k + " (model = \"rigid\")");
+  } else if (st.model == "modal") {
+    for (const char* k : {"integrator", "hht_alpha"})
+      if (t->contains(k)) scene.unused_keys.push_back(std::string("structure.") + k + " (model = \"modal\")");
+  } else {
+    if (t->contains("static_correction")) scene.unused_keys.push_back("structure.static_correction (model = \"shell\")");
+  }
+  r.finish(scene.unused_keys);
 }
 
 }  // namespace
@@ -260,14 +453,6 @@ Scene read_scene(const std::filesystem::path& path, const std::vector<std::strin
       throw InputError(msg);
     }
   }
-  if (root.contains("water")) {
-    throw InputError(file + ": [water]: water (buoyancy and drag) is not available in this version of brash yet; "
-                            "remove the table");
-  }
-  if (root.contains("structure")) {
-    throw InputError(file + ": [structure]: structures are not available in this version of brash yet; "
-                            "remove the table");
-  }
   toml::table resolved;
   read_run(scene, root, resolved, file);
   read_output(scene, root, resolved, file);
@@ -275,6 +460,8 @@ Scene read_scene(const std::filesystem::path& path, const std::vector<std::strin
   read_contact(scene, root, resolved, file);
   read_ice(scene, root, resolved, file);
   read_walls(scene, root, resolved, file);
+  read_water(scene, root, resolved, file);
+  read_structure(scene, root, resolved, file);
   const std::int64_t n = std::int64_t(scene.n_particles());
   for (std::int64_t id : scene.output.monitor_particles) {
     if (id < 0 || id >= n) {

@@ -12,6 +12,17 @@ double default_impact_speed(double max_speed) { return std::max(0.1, 2.0 * max_s
 
 Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
   Simulation sim;
+  const std::string file = scene.file.string();
+  if (!(scene.run.duration > 0.0)) throw InputError(file + ": run.duration: missing; expected a number > 0 (s)");
+  if (scene.n_particles() == 0) throw InputError(file + ": [[ice]]: the scene has no particles");
+  if (scene.water.present) {
+    throw InputError(file + ": [water]: buoyancy and drag on particles are not available in this version of brash "
+                            "(`brash modal` uses the table for the structure's added mass); remove it to run");
+  }
+  if (scene.structure.present) {
+    throw InputError(scene.structure.where + ": [structure]: coupled runs are not available in this version of brash "
+                                             "(`brash modal` and `brash check` use the table); remove it to run");
+  }
   // 1. The DEM system: materials, contact law, gravity, neighbour skin.
   dem::DemSettings settings;
   settings.contact = scene.contact;

@@ -23,6 +23,8 @@ void ShellModel::add_spring(int node, const std::array<double, 6>& k) { springs_
 
 void ShellModel::add_point_mass(int node, double mass) { point_masses_.emplace_back(node, mass); }
 
+void ShellModel::add_horizontal_mass(int node, double mass) { horizontal_masses_.emplace_back(node, mass); }
+
 void ShellModel::assemble(MassKind kind) {
   const int n = n_dof();
   free_of_.assign(n, -1);
@@ -65,6 +67,11 @@ void ShellModel::assemble(MassKind kind) {
       if (r >= 0) mt.emplace_back(r, r, m);
     }
   }
+  for (const auto& [node, m] : horizontal_masses_)
+    for (int d = 0; d < 2; ++d) {
+      const int r = free_of_[6 * node + d];
+      if (r >= 0) mt.emplace_back(r, r, m);
+    }
   K_.resize(n_free_, n_free_);
   M_.resize(n_free_, n_free_);
   K_.setFromTriplets(kt.begin(), kt.end());

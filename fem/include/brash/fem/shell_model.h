@@ -25,6 +25,8 @@ class ShellModel {
   }
   void add_spring(int node, const std::array<double, 6>& stiffness);
   void add_point_mass(int node, double mass);
+  // Mass on the horizontal translations only (x, y): hydrodynamic added mass.
+  void add_horizontal_mass(int node, double mass);
 
   // Assembles K and M over all DOF, then the free-DOF blocks.
   void assemble(MassKind mass);
@@ -50,7 +52,7 @@ class ShellModel {
   std::vector<ShellMaterial> material_;
   std::vector<char> fixed_;
   std::vector<std::pair<int, std::array<double, 6>>> springs_;
-  std::vector<std::pair<int, double>> point_masses_;
+  std::vector<std::pair<int, double>> point_masses_, horizontal_masses_;
   std::vector<int> free_of_;
   int n_free_ = 0;
   SparseMatrix K_, M_;
