@@ -1,3 +1,7 @@
 add_executable(bench_dem bench_dem.cpp)
 target_link_libraries(bench_dem PRIVATE brash_dem benchmark::benchmark)
 brash_target_defaults(bench_dem)
+
+add_executable(bench_fem bench_fem.cpp)
+target_link_libraries(bench_fem PRIVATE brash_fem benchmark::benchmark)
+brash_target_defaults(bench_fem)

@@ -96,3 +96,23 @@ TEST(ModalCommand, StructureErrorsNameTheKey) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("nowhere.msh: no such mesh file"), std::string::npos) << r.output;
 }
+
+// Hydrodynamic added mass (PHYSICS.md §2): a tube submerged over its whole length, bending like a
+// beam, has f_wet/f_dry = √(m_s/(m_s + m_a)) with m_s = ρ·2πrt and m_a = ρ_w(C_a + 1)πr² per length
+// (outside with C_a, plus the entrained water inside). Within 1 %.
+TEST(ModalCommand, AddedMassLowersBendingFrequency) {
+  const auto dir = test::fresh_dir("modal_added");
+  std::string text = kTube;
+  text += "[water]\ndensity = 1025.0\nlevel = 5.0\nadded_mass_coefficient = 1.0\n";
+  const auto scene = test::write_file(dir / "tube.toml", text);
+  const test::CommandResult dry = test::run_brash("modal " + scene.string() + " -o " + (dir / "dry").string());
+  const test::CommandResult wet =
+      test::run_brash("modal " + scene.string() + " --set structure.added_mass=true -o " + (dir / "wet").string());
+  ASSERT_EQ(dry.exit_code, 0) << dry.output;
+  ASSERT_EQ(wet.exit_code, 0) << wet.output;
+  const double fd = test::read_dataset(dir / "dry" / "modes.h5", "/frequency").values[0];
+  const double fw = test::read_dataset(dir / "wet" / "modes.h5", "/frequency").values[0];
+  const double r = 0.05, t = 0.005;
+  const double ms = 7850.0 * 2 * M_PI * r * t, ma = 1025.0 * 2.0 * M_PI * r * r;
+  EXPECT_NEAR(fw / fd, std::sqrt(ms / (ms + ma)), 0.01 * std::sqrt(ms / (ms + ma)));
+}
