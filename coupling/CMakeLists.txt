@@ -1,4 +1,8 @@
-# The coupling layer (issue: coupling). Empty until its sources land; joins dem/ and fem/.
-add_library(brash_coupling INTERFACE)
-target_include_directories(brash_coupling INTERFACE include)
-target_link_libraries(brash_coupling INTERFACE brash_dem brash_fem)
+# The coupling layer: joins dem/ and fem/ (structure surface, sphere–triangle contact, load transfer,
+# structure models, the coupled stepper).
+add_library(brash_coupling
+  src/sphere_triangle.cpp
+)
+target_include_directories(brash_coupling PUBLIC include)
+target_link_libraries(brash_coupling PUBLIC brash_dem brash_fem)
+brash_target_defaults(brash_coupling)

@@ -31,6 +31,8 @@ brash_test(unit_fem unit
 brash_test(verification_fem verification
   verification/shell_static_test.cpp
   verification/shell_dynamics_test.cpp)
+brash_test(unit_coupling unit
+  unit/load_transfer_test.cpp)
 brash_test(unit_app unit
   unit/scene_reader_test.cpp
   unit/history_writer_test.cpp
