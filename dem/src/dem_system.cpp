@@ -66,6 +66,7 @@ void DemSystem::initialize() {
   w_pred_.clear();
   rebuild();
   compute_forces(0.0);
+  if (external_) external_->add_forces(particles_, v_pred_, w_pred_, particles_.f, particles_.t, 0.0);
   dissipated_ = 0.0;
   initial_total_ = 0.0;
   initial_total_ = energy().mechanical();
@@ -327,7 +328,17 @@ void DemSystem::step() {
     if ((P.x[i] - x_ref_[i]).squaredNorm() > limit2) need = 1;
   }
   if (need) rebuild();
-  compute_forces(h);  // forces at t + dt, then the closing half kick
+  if (!external_) {
+    compute_forces(h);  // forces at t + dt, then the closing half kick
+  } else {
+    compute_forces(0.0);
+    external_->add_forces(P, v_pred_, w_pred_, P.f, P.t, dt);
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+    for (std::int64_t i = 0; i < n; ++i) {
+      P.v[i] += (h * P.inv_mass[i]) * P.f[i];
+      P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
+    }
+  }
   ++step_;
 }
 
@@ -392,6 +403,10 @@ EnergyReport DemSystem::energy() const {
   }
   r.elastic = std::visit([this](const auto& law) { return elastic_energy_with(law); }, law_);
   r.dissipated = dissipated_;
+  if (external_) {
+    r.elastic += external_->elastic_energy();
+    r.dissipated += external_->dissipated();
+  }
   r.residual = r.mechanical() + r.dissipated - r.water_work - r.external_work - initial_total_;
   return r;
 }

@@ -99,6 +99,7 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
         }
       },
       law_);
+  if (external_) lambda_pair = std::max(lambda_pair, external_->omega2_bound(P, impact_speed));
   est.n_springs = long(springs.size());
 
   // Power iteration on A = M^{-1/2} K M^{-1/2}.

@@ -171,6 +171,16 @@ void ModalSuperposition::step(const Eigen::VectorXd& f_next) {
   f_ = f_next;
 }
 
+void ModalSuperposition::step_constant(const Eigen::VectorXd& f) {
+  p_ = modes_.shapes.transpose() * f;
+  f_ = f;
+  step(f);
+}
+
+double ModalSuperposition::energy() const {
+  return 0.5 * (qd_.squaredNorm() + q_.dot(modes_.omega2.cwiseProduct(q_)));
+}
+
 Eigen::VectorXd ModalSuperposition::displacement() const {
   Eigen::VectorXd u = modes_.shapes * q_;
   if (kfac_) {

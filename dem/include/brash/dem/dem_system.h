@@ -14,6 +14,7 @@
 #include "brash/dem/contact_law_registry.h"
 #include "brash/dem/contact_params.h"
 #include "brash/dem/energy.h"
+#include "brash/dem/external_contacts.h"
 #include "brash/dem/material.h"
 #include "brash/dem/neighbor_list.h"
 #include "brash/dem/particles.h"
@@ -43,6 +44,8 @@ class DemSystem {
   void step();
 
   void set_dt(double dt);
+  // Contacts with an outside body (the structure); not owned; nullptr = none.
+  void set_external_contacts(ExternalContacts* external) { external_ = external; }
   double dt() const { return settings_.dt; }
   double time() const;
   std::int64_t step_count() const { return step_; }
@@ -84,6 +87,7 @@ class DemSystem {
   NeighborList list_;
   double skin_ = 0.0;
 
+  ExternalContacts* external_ = nullptr;
   bool rolling_ = false;                    // rolling resistance on (μ_r > 0)
   std::vector<Vec3> pair_xi_;               // per pair of the list: tangential spring ξ
   std::vector<Vec3> pair_roll_;             // per pair: rolling spring moment (only with rolling)

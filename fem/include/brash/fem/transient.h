@@ -77,10 +77,15 @@ class ModalSuperposition {
   void initialize(const Eigen::VectorXd& u0, const Eigen::VectorXd& v0, const Eigen::SparseMatrix<double>& M,
                   const Eigen::VectorXd& f0);
   void step(const Eigen::VectorXd& f_next);
+  // One step under a load held constant over the step (the coupling's interval-average load).
+  void step_constant(const Eigen::VectorXd& f);
   // Φq (+ the static correction of the truncated modes for the current load).
   Eigen::VectorXd displacement() const;
   Eigen::VectorXd velocity() const { return modes_.shapes * qd_; }
   const Eigen::VectorXd& modal_coordinates() const { return q_; }
+  const Eigen::VectorXd& modal_velocities() const { return qd_; }
+  // ½Σ(q̇² + ω²q²), the kinetic + strain energy of the kept modes.
+  double energy() const;
 
  private:
   struct Coefficients {

@@ -1,0 +1,90 @@
+#pragma once
+// Particle–structure contacts (PHYSICS.md §3): broad phase on the surface grid, narrow phase sphere–
+// triangle, one contact per touched feature (a feature shared by triangles counts once; an edge or
+// vertex contact is dropped where an adjacent face — or, for a vertex, an adjacent edge — already
+// touches: on flat and convex parts exactly the closest feature stays, concave parts keep several),
+// the DEM contact law with the structure's material, and the loads on the structure: equivalent
+// nodal forces and moments (statically equivalent to the contacts) and the ice load about a point,
+// accumulated as impulses at every DEM step. Tangential history is kept per particle and follows
+// the contact to the nearest new contact point (within a radius), so it survives crossing edges.
+#include <Eigen/Core>
+#include <vector>
+
+#include "brash/coupling/structure_surface.h"
+#include "brash/dem/contact_kernel.h"
+#include "brash/dem/contact_law_registry.h"
+#include "brash/dem/contact_params.h"
+#include "brash/dem/external_contacts.h"
+
+namespace brash::coupling {
+
+struct ContactRecord {
+  dem::ParticleId particle = 0;
+  int triangle = 0;
+  Vec3 point = Vec3::Zero();       // p, the middle of the overlap
+  Vec3 normal = Vec3::Zero();      // n_c, from the structure to the particle
+  Vec3 force = Vec3::Zero();       // on the particle
+  double normal_force = 0.0;
+  double overlap = 0.0;
+};
+
+class StructureContacts : public dem::ExternalContacts {
+ public:
+  // `pairs` and `law` as the DEM system uses them; `material` the structure's material index in
+  // that table; `moment_origin` the point of the ice-load moment, (0, 0, base_z).
+  StructureContacts(const StructureSurface& surface, const dem::PairTable& pairs, const dem::ContactSettings& contact,
+                    int material, const Vec3& moment_origin);
+
+  void add_forces(const dem::ParticleStore& particles, const std::vector<Vec3>& v_pred,
+                  const std::vector<Vec3>& w_pred, std::vector<Vec3>& f, std::vector<Vec3>& t, double dt) override;
+  double elastic_energy() const override { return elastic_; }
+  double dissipated() const override { return dissipated_; }
+  double omega2_bound(const dem::ParticleStore& particles, double impact_speed) const override;
+
+  // Nodal impulse since the last take (6 per node: force·dt and moment·dt), for the structure step.
+  Eigen::VectorXd take_nodal_impulse();
+  // Ice load since the last take: impulse of force and moment on the structure, the time covered,
+  // and per component the largest-magnitude per-step force (signed).
+  struct IceLoad {
+    Vec3 force_impulse = Vec3::Zero(), moment_impulse = Vec3::Zero(), force_max = Vec3::Zero();
+    double duration = 0.0;
+  };
+  IceLoad take_ice_load();
+  // Total impulse of force on the structure since the start (momentum checks).
+  const Vec3& total_force_impulse() const { return total_impulse_; }
+  // A particle found behind the one-sided skin (its id), or −1.
+  dem::ParticleId behind_skin() const { return behind_; }
+  const std::vector<ContactRecord>& contacts() const { return records_; }
+
+ private:
+  struct History {
+    Vec3 point, xi, rolling;
+  };
+  template <class Law>
+  void evaluate(const Law& law, const dem::ParticleStore& P, const std::vector<Vec3>& v_pred,
+                const std::vector<Vec3>& w_pred, double dt);
+
+  const StructureSurface& surface_;
+  const dem::PairTable& pairs_;
+  dem::ContactLaw law_;
+  int material_;
+  Vec3 origin_;
+  std::vector<std::vector<History>> history_;   // by particle id
+  std::vector<int> near_;                       // particle indices near the surface this step
+  std::vector<dem::ParticleId> with_history_;   // ids whose history is not empty
+  std::vector<std::vector<ContactRecord>> per_particle_;
+  std::vector<std::vector<dem::ContactResult>> results_;
+  std::vector<std::vector<std::array<double, 3>>> bary_;
+  std::vector<std::vector<Vec3>> lever_, torque_;
+  std::vector<ContactRecord> records_;
+  std::vector<double> diss_;
+  std::vector<double> elastic_part_;
+  std::vector<int> behind_part_;
+  Eigen::VectorXd nodal_impulse_;
+  IceLoad ice_;
+  Vec3 total_impulse_ = Vec3::Zero();
+  double elastic_ = 0.0, dissipated_ = 0.0;
+  dem::ParticleId behind_ = -1;
+};
+
+}  // namespace brash::coupling

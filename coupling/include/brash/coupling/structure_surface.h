@@ -1,0 +1,65 @@
+#pragma once
+// The structure's contact surface (PHYSICS.md §3): the two skins at t/2 from the mid-surface
+// triangles, rounded at edges and vertices, moving with the structure. Holds the current node
+// positions and velocities, outward normals, the mesh's edge and vertex adjacency, and a uniform
+// grid over the triangles (rebuilt when the structure moves) for the broad phase.
+//
+// "Outer" is the side facing away from the structure's axis (the z axis through the origin for the
+// cylindrical structures brash models); `two_sided` allows contact on both skins.
+#include <Eigen/Core>
+#include <array>
+#include <map>
+#include <vector>
+
+#include "brash/fem/mesh.h"
+
+namespace brash::coupling {
+
+using Vec3 = Eigen::Vector3d;
+
+class StructureSurface {
+ public:
+  // outward: radial = away from the z axis (cylindrical structures); winding = each triangle's
+  // right-hand normal (plates and other open meshes whose winding says which side is out).
+  enum class Outward { radial, winding };
+  StructureSurface(const fem::TriangleMesh& mesh, std::vector<double> half_thickness, bool two_sided,
+                   Outward outward = Outward::radial);
+
+  // Node displacements and velocities, 6 per node (translations, rotations) as the FEM orders them.
+  void update(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity);
+
+  int n_triangles() const { return int(tris_.size()); }
+  const std::array<int, 3>& triangle(int t) const { return tris_[t]; }
+  const Vec3& node(int n) const { return x_[n]; }
+  const Vec3& node_velocity(int n) const { return v_[n]; }
+  const Vec3& node_rotation_rate(int n) const { return w_[n]; }
+  const Vec3& outward_normal(int t) const { return normal_[t]; }
+  double half_thickness(int t) const { return half_t_[t]; }
+  double max_half_thickness() const { return max_half_t_; }
+  bool two_sided() const { return two_sided_; }
+  // Triangles sharing the edge (a, b) (one or two), and the triangles around node n.
+  const std::vector<int>& edge_faces(int a, int b) const;
+  const std::vector<int>& node_faces(int n) const { return node_faces_[n]; }
+  // Triangles whose grid cells overlap the box [lo, hi] (may repeat none; ascending).
+  void candidates(const Vec3& lo, const Vec3& hi, std::vector<int>& out) const;
+  const Vec3& box_lo() const { return lo_; }
+  const Vec3& box_hi() const { return hi_; }
+
+ private:
+  void rebuild_grid();
+  std::vector<std::array<int, 3>> tris_;
+  std::vector<Vec3> x0_, x_, v_, w_, normal_;
+  std::vector<double> half_t_;
+  double max_half_t_ = 0.0;
+  bool two_sided_ = false;
+  Outward outward_ = Outward::radial;
+  std::map<std::pair<int, int>, std::vector<int>> edges_;
+  std::vector<std::vector<int>> node_faces_;
+  // Grid.
+  Vec3 lo_, hi_;
+  double cell_ = 1.0;
+  int nx_ = 1, ny_ = 1, nz_ = 1;
+  std::vector<int> cell_start_, cell_tris_;
+};
+
+}  // namespace brash::coupling

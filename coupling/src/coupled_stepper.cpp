@@ -1,0 +1,54 @@
+#include "brash/coupling/coupled_stepper.h"
+
+#include <cmath>
+#include <limits>
+
+namespace brash::coupling {
+
+CoupledStepper::CoupledStepper(dem::DemSystem& dem, StructureSurface& surface, StructureContacts& contacts,
+                               StructureModel& structure, int substeps)
+    : dem_(dem), surface_(surface), contacts_(contacts), structure_(structure), substeps_(std::max(1, substeps)) {
+  last_loads_ = Eigen::VectorXd::Zero(structure.displacement().size());
+}
+
+void CoupledStepper::step() {
+  // The surface moves with the structure's last velocity during the substeps.
+  if (count_ > 0) {
+    surface_.update(structure_.displacement() + (double(count_) * dem_.dt()) * structure_.velocity(),
+                    structure_.velocity());
+  }
+  dem_.step();
+  if (++count_ == substeps_) {
+    const double dts = double(substeps_) * dem_.dt();
+    last_loads_ = contacts_.take_nodal_impulse() / dts;
+    structure_.advance(last_loads_);
+    surface_.update(structure_.displacement(), structure_.velocity());
+    count_ = 0;
+    ++structure_steps_;
+  }
+}
+
+double coupling_step_limit(const Eigen::VectorXd& nodal_mass, const dem::ParticleStore& P, const dem::PairTable& pairs,
+                           const dem::ContactSettings& contact, int material, double v) {
+  double m_node = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < nodal_mass.size(); ++k)
+    if (nodal_mass(k) > 0.0) m_node = std::min(m_node, nodal_mass(k));
+  double k_c = 0.0;
+  const dem::ContactLaw law = dem::make_contact_law(contact);
+  std::visit(
+      [&](const auto& l) {
+        using Law = std::decay_t<decltype(l)>;
+        for (std::size_t i = 0; i < P.size(); ++i) {
+          if (P.inv_mass[i] == 0.0) continue;
+          const dem::PairParams& pp = pairs(P.material[i], material);
+          double overlap = 1.0;
+          if constexpr (Law::kind == dem::LawKind::hertz) overlap = dem::hertz_impact_overlap(pp.e_star, P.radius[i], 1.0 / P.inv_mass[i], v);
+          k_c = std::max(k_c, l.normal(pp.e_star, pp.g_star, P.radius[i], overlap).normal_stiffness);
+        }
+      },
+      law);
+  if (!(k_c > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::sqrt(m_node / k_c);
+}
+
+}  // namespace brash::coupling

@@ -1,0 +1,285 @@
+// Particle–structure contacts (see structure_contacts.h).
+#include "brash/coupling/structure_contacts.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "brash/coupling/load_transfer.h"
+#include "brash/coupling/sphere_triangle.h"
+
+namespace brash::coupling {
+
+StructureContacts::StructureContacts(const StructureSurface& surface, const dem::PairTable& pairs,
+                                     const dem::ContactSettings& contact, int material, const Vec3& moment_origin)
+    : surface_(surface), pairs_(pairs), law_(dem::make_contact_law(contact)), material_(material), origin_(moment_origin) {
+  int n_nodes = 0;
+  for (int t = 0; t < surface.n_triangles(); ++t)
+    for (int a : surface.triangle(t)) n_nodes = std::max(n_nodes, a + 1);
+  nodal_impulse_ = Eigen::VectorXd::Zero(6 * n_nodes);
+}
+
+Eigen::VectorXd StructureContacts::take_nodal_impulse() {
+  Eigen::VectorXd out = nodal_impulse_;
+  nodal_impulse_.setZero();
+  return out;
+}
+
+StructureContacts::IceLoad StructureContacts::take_ice_load() {
+  IceLoad out = ice_;
+  ice_ = IceLoad{};
+  return out;
+}
+
+double StructureContacts::omega2_bound(const dem::ParticleStore& P, double v) const {
+  double best = 0.0;
+  std::visit(
+      [&](const auto& law) {
+        using Law = std::decay_t<decltype(law)>;
+        for (std::size_t i = 0; i < P.size(); ++i) {
+          if (P.inv_mass[i] == 0.0) continue;
+          const dem::PairParams& pp = pairs_(P.material[i], material_);
+          const double m = 1.0 / P.inv_mass[i], r = P.radius[i];
+          double overlap = 1.0;
+          if constexpr (Law::kind == dem::LawKind::hertz) overlap = dem::hertz_impact_overlap(pp.e_star, r, m, v);
+          const dem::NormalElastic el = law.normal(pp.e_star, pp.g_star, r, overlap);
+          best = std::max(best, std::max(el.normal_stiffness * P.inv_mass[i],
+                                         el.tangential_stiffness * (P.inv_mass[i] + r * r * P.inv_inertia[i])));
+        }
+      },
+      law_);
+  return best;
+}
+
+void StructureContacts::add_forces(const dem::ParticleStore& P, const std::vector<Vec3>& v_pred,
+                                   const std::vector<Vec3>& w_pred, std::vector<Vec3>& f, std::vector<Vec3>& t,
+                                   double dt) {
+  // 1. Particles whose reach overlaps the surface's box.
+  near_.clear();
+  const Vec3 lo = surface_.box_lo(), hi = surface_.box_hi();
+  dem::ParticleId id_max = -1;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    id_max = std::max(id_max, P.id[i]);
+    const double r = P.radius[i];
+    if ((P.x[i].array() + r < lo.array()).any() || (P.x[i].array() - r > hi.array()).any()) continue;
+    near_.push_back(int(i));
+  }
+  if (history_.size() < std::size_t(id_max + 1)) history_.resize(std::size_t(id_max + 1));
+  // 2. Narrow phase and contact law (parallel over the near particles, each writing its own slots).
+  std::visit([&](const auto& law) { evaluate(law, P, v_pred, w_pred, dt); }, law_);
+  // Particles that are no longer near lose their history.
+  {
+    std::vector<char> is_near(history_.size(), 0);
+    for (int i : near_) is_near[std::size_t(P.id[std::size_t(i)])] = 1;
+    std::vector<dem::ParticleId> still;
+    for (dem::ParticleId id : with_history_)
+      if (!is_near[std::size_t(id)]) history_[std::size_t(id)].clear();
+    for (int i : near_)
+      if (!history_[std::size_t(P.id[std::size_t(i)])].empty()) still.push_back(P.id[std::size_t(i)]);
+    with_history_.swap(still);
+  }
+  // 3. Accumulate in particle order (deterministic).
+  Vec3 step_force = Vec3::Zero();
+  double elastic = 0.0;
+  records_.clear();
+  behind_ = -1;
+  for (std::size_t k = 0; k < near_.size(); ++k) {
+    const int i = near_[k];
+    if (behind_part_[k] >= 0 && behind_ < 0) behind_ = P.id[i];
+    dissipated_ += diss_[k];
+    elastic += elastic_part_[k];
+    for (std::size_t c = 0; c < per_particle_[k].size(); ++c) {
+      const dem::ContactResult& res = results_[k][c];
+      f[i] += res.force_i;
+      t[i] += res.torque_i;
+      const NodalLoads loads = equivalent_nodal_loads(bary_[k][c], lever_[k][c], res.force_i, torque_[k][c]);
+      const auto& tri = surface_.triangle(per_particle_[k][c].triangle);
+      for (int a = 0; a < 3; ++a) {
+        nodal_impulse_.segment<3>(6 * tri[a]) += dt * loads.force[a];
+        nodal_impulse_.segment<3>(6 * tri[a] + 3) += dt * loads.moment[a];
+      }
+      const Vec3 fs = -res.force_i;
+      step_force += fs;
+      ice_.force_impulse += dt * fs;
+      ice_.moment_impulse += dt * ((per_particle_[k][c].point - origin_).cross(fs) - torque_[k][c]);
+      total_impulse_ += dt * fs;
+      records_.push_back(per_particle_[k][c]);
+    }
+  }
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(step_force[c]) > std::abs(ice_.force_max[c])) ice_.force_max[c] = step_force[c];
+  ice_.duration += dt;
+  elastic_ = elastic;
+}
+
+template <class Law>
+void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, const std::vector<Vec3>& v_pred,
+                                 const std::vector<Vec3>& w_pred, double dt) {
+  const int m = int(near_.size());
+  per_particle_.resize(std::size_t(m));
+  results_.resize(std::size_t(m));
+  bary_.resize(std::size_t(m));
+  lever_.resize(std::size_t(m));
+  torque_.resize(std::size_t(m));
+  diss_.assign(std::size_t(m), 0.0);
+  elastic_part_.assign(std::size_t(m), 0.0);
+  behind_part_.assign(std::size_t(m), -1);
+  const bool two_sided = surface_.two_sided();
+#pragma omp parallel
+  {
+    std::vector<int> cand;
+#pragma omp for schedule(dynamic, 8)
+    for (int k = 0; k < m; ++k) {
+      const int i = near_[k];
+      per_particle_[k].clear();
+      results_[k].clear();
+      bary_[k].clear();
+      lever_[k].clear();
+      torque_[k].clear();
+      std::vector<History>& hist = history_[std::size_t(P.id[i])];
+      const Vec3 x = P.x[i];
+      const double R = P.radius[i];
+      const double reach = R + surface_.max_half_thickness();
+      surface_.candidates(x - Vec3::Constant(reach), x + Vec3::Constant(reach), cand);
+      struct Touch {
+        int tri;
+        ClosestPoint cp;
+        double dist;
+      };
+      std::vector<Touch> touches;
+      for (int tr : cand) {
+        const auto& n = surface_.triangle(tr);
+        const ClosestPoint cp = closest_point_on_triangle(x, surface_.node(n[0]), surface_.node(n[1]), surface_.node(n[2]));
+        const double d = (x - cp.point).norm();
+        if (d < R + surface_.half_thickness(tr)) touches.push_back({tr, cp, d});
+      }
+      if (touches.empty() || P.inv_mass[i] == 0.0) {
+        hist.clear();
+        continue;
+      }
+      // Features: faces first, then edges, then vertices (keys: triangle, node pair, node).
+      std::set<int> faces;
+      std::set<std::pair<int, int>> edges_seen, edges_ok;
+      std::set<int> verts_seen;
+      std::vector<const Touch*> accepted;
+      auto nc_of = [&](const Touch& tc) -> Vec3 {
+        return tc.dist > 1e-12 * R ? Vec3((x - tc.cp.point) / tc.dist) : Vec3(surface_.outward_normal(tc.tri));
+      };
+      for (const Touch& tc : touches) {
+        if (tc.cp.feature != Feature::face) continue;
+        const double side = (x - tc.cp.point).dot(surface_.outward_normal(tc.tri));
+        if (!two_sided && side <= 0.0) {
+          behind_part_[k] = i;
+          continue;
+        }
+        faces.insert(tc.tri);
+        accepted.push_back(&tc);
+      }
+      for (const Touch& tc : touches) {
+        if (tc.cp.feature != Feature::edge) continue;
+        const auto& n = surface_.triangle(tc.tri);
+        const int a = n[tc.cp.index], b = n[(tc.cp.index + 1) % 3];
+        const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+        if (!edges_seen.insert(key).second) continue;
+        const std::vector<int>& adj = surface_.edge_faces(a, b);
+        bool blocked = false;
+        Vec3 nsum = Vec3::Zero();
+        for (int fa : adj) {
+          blocked = blocked || faces.count(fa) > 0;
+          nsum += surface_.outward_normal(fa);
+        }
+        if (blocked) continue;
+        const Vec3 nc = nc_of(tc);
+        if (!two_sided && nc.dot(nsum) <= (adj.size() == 1 ? -0.5 : 0.0)) continue;
+        edges_ok.insert(key);
+        accepted.push_back(&tc);
+      }
+      for (const Touch& tc : touches) {
+        if (tc.cp.feature != Feature::vertex) continue;
+        const int v = surface_.triangle(tc.tri)[tc.cp.index];
+        if (!verts_seen.insert(v).second) continue;
+        bool blocked = false;
+        Vec3 nsum = Vec3::Zero();
+        for (int fa : surface_.node_faces(v)) {
+          blocked = blocked || faces.count(fa) > 0;
+          nsum += surface_.outward_normal(fa);
+          const auto& n = surface_.triangle(fa);
+          for (int e = 0; e < 3; ++e) {
+            const int a = n[e], b = n[(e + 1) % 3];
+            if ((a == v || b == v) && edges_ok.count({std::min(a, b), std::max(a, b)})) blocked = true;
+          }
+        }
+        if (blocked) continue;
+        if (!two_sided && nc_of(tc).dot(nsum) <= -0.5 * nsum.norm()) continue;
+        accepted.push_back(&tc);
+      }
+      // Contact law for each accepted feature.
+      std::vector<History> new_hist;
+      std::vector<char> used(hist.size(), 0);
+      for (const Touch* tc : accepted) {
+        const double h = surface_.half_thickness(tc->tri);
+        const Vec3 nc = nc_of(*tc);
+        const double overlap = R + h - tc->dist;
+        const Vec3 q = tc->cp.point;
+        const Vec3 p = q + (h - 0.5 * overlap) * nc;
+        const Vec3 e = p - q;
+        const auto& n = surface_.triangle(tc->tri);
+        Vec3 vs = Vec3::Zero(), ws = Vec3::Zero();
+        for (int a = 0; a < 3; ++a) {
+          vs += tc->cp.bary[a] * surface_.node_velocity(n[a]);
+          ws += tc->cp.bary[a] * surface_.node_rotation_rate(n[a]);
+        }
+        vs += ws.cross(e);
+        // History of the nearest previous contact point of this particle (within R).
+        dem::ContactHistory ch;
+        int best = -1;
+        double best_d = R;
+        for (std::size_t o = 0; o < hist.size(); ++o) {
+          const double d = (hist[o].point - p).norm();
+          if (!used[o] && d < best_d) {
+            best_d = d;
+            best = int(o);
+          }
+        }
+        if (best >= 0) {
+          used[std::size_t(best)] = 1;
+          ch.xi = hist[std::size_t(best)].xi;
+          ch.rolling = hist[std::size_t(best)].rolling;
+        }
+        dem::ContactGeometry g;
+        g.normal = -nc;
+        g.overlap = overlap;
+        g.lever_i = R - 0.5 * overlap;
+        g.lever_j = 0.0;
+        dem::ContactBody body;
+        body.m_star = 1.0 / P.inv_mass[i];
+        body.r_star = R;
+        if (P.inv_inertia[i] > 0.0) body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;
+        const dem::ContactKinematics kin{v_pred[i], w_pred[i], vs, Vec3::Zero()};
+        dem::ContactResult res;
+        contact_force(law, pairs_(P.material[i], material_), g, kin, body, dt, ch, res);
+        new_hist.push_back({p, ch.xi, ch.rolling});
+        const Vec3 r_i = g.lever_i * g.normal;
+        ContactRecord rec;
+        rec.particle = P.id[i];
+        rec.triangle = tc->tri;
+        rec.point = p;
+        rec.normal = nc;
+        rec.force = res.force_i;
+        rec.normal_force = res.normal_force;
+        rec.overlap = overlap;
+        per_particle_[k].push_back(rec);
+        results_[k].push_back(res);
+        bary_[k].push_back(tc->cp.bary);
+        lever_[k].push_back(e);
+        torque_[k].push_back(res.torque_i - r_i.cross(res.force_i));  // the contact couple (rolling)
+        diss_[k] += res.dissipated;
+        elastic_part_[k] += res.elastic_energy;
+      }
+      hist.swap(new_hist);
+    }
+  }
+}
+
+}  // namespace brash::coupling

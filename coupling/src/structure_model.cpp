@@ -1,0 +1,105 @@
+#include "brash/coupling/structure_model.h"
+
+namespace brash::coupling {
+namespace {
+
+class RigidStructure final : public StructureModel {
+ public:
+  explicit RigidStructure(int n_nodes) : zero_(Eigen::VectorXd::Zero(6 * n_nodes)) {}
+  void advance(const Eigen::VectorXd&) override {}
+  const Eigen::VectorXd& displacement() const override { return zero_; }
+  const Eigen::VectorXd& velocity() const override { return zero_; }
+  const Eigen::VectorXd& acceleration() const override { return zero_; }
+  double energy() const override { return 0.0; }
+
+ private:
+  Eigen::VectorXd zero_;
+};
+
+class ModalStructure final : public StructureModel {
+ public:
+  ModalStructure(const fem::ShellModel& m, const fem::Modes& modes, const Eigen::VectorXd& zeta, double dt, bool sc)
+      : m_(m), ms_(modes, zeta, dt, sc ? &m.stiffness() : nullptr), shapes_(modes.shapes), dt_(dt) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.n_free());
+    ms_.initialize(zero, zero, m.mass(), zero);
+    u_ = v_ = a_ = Eigen::VectorXd::Zero(m.n_dof());
+  }
+  void advance(const Eigen::VectorXd& loads) override {
+    const Eigen::VectorXd f = m_.restrict_to_free(loads);
+    const Eigen::VectorXd v_old = ms_.velocity();
+    ms_.step_constant(f);
+    u_ = m_.expand_to_full(ms_.displacement());
+    const Eigen::VectorXd vf = ms_.velocity();
+    v_ = m_.expand_to_full(vf);
+    a_ = m_.expand_to_full((vf - v_old) / dt_);  // mean acceleration over the step
+  }
+  const Eigen::VectorXd& displacement() const override { return u_; }
+  const Eigen::VectorXd& velocity() const override { return v_; }
+  const Eigen::VectorXd& acceleration() const override { return a_; }
+  double energy() const override { return ms_.energy(); }
+
+ private:
+  const fem::ShellModel& m_;
+  fem::ModalSuperposition ms_;
+  Eigen::MatrixXd shapes_;
+  double dt_;
+  Eigen::VectorXd u_, v_, a_;
+};
+
+class ShellStructure final : public StructureModel {
+ public:
+  ShellStructure(const fem::ShellModel& m, fem::Rayleigh d, double dt, Integrator kind, double alpha) : m_(m) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.n_free());
+    if (kind == Integrator::central) {
+      cd_ = std::make_unique<fem::CentralDifference>(m.stiffness(), m.mass(), d, dt);
+      cd_->initialize(zero, zero, zero);
+    } else {
+      nm_ = std::make_unique<fem::NewmarkIntegrator>(m.stiffness(), m.mass(), d, dt, kind == Integrator::hht ? alpha : 0.0);
+      nm_->initialize(zero, zero, zero);
+    }
+    u_ = v_ = a_ = Eigen::VectorXd::Zero(m.n_dof());
+  }
+  void advance(const Eigen::VectorXd& loads) override {
+    const Eigen::VectorXd f = m_.restrict_to_free(loads);
+    if (nm_) {
+      nm_->step(f);
+      u_ = m_.expand_to_full(nm_->displacement());
+      v_ = m_.expand_to_full(nm_->velocity());
+      a_ = m_.expand_to_full(nm_->acceleration());
+    } else {
+      cd_->step(f);
+      u_ = m_.expand_to_full(cd_->displacement());
+      v_ = m_.expand_to_full(cd_->velocity());
+      a_ = m_.expand_to_full(cd_->acceleration());
+    }
+  }
+  const Eigen::VectorXd& displacement() const override { return u_; }
+  const Eigen::VectorXd& velocity() const override { return v_; }
+  const Eigen::VectorXd& acceleration() const override { return a_; }
+  double energy() const override {
+    const Eigen::VectorXd u = m_.restrict_to_free(u_), v = m_.restrict_to_free(v_);
+    return 0.5 * v.dot(m_.mass() * v) + 0.5 * u.dot(m_.stiffness() * u);
+  }
+
+ private:
+  const fem::ShellModel& m_;
+  std::unique_ptr<fem::NewmarkIntegrator> nm_;
+  std::unique_ptr<fem::CentralDifference> cd_;
+  Eigen::VectorXd u_, v_, a_;
+};
+
+}  // namespace
+
+std::unique_ptr<StructureModel> make_rigid_structure(int n_nodes) { return std::make_unique<RigidStructure>(n_nodes); }
+
+std::unique_ptr<StructureModel> make_modal_structure(const fem::ShellModel& model, const fem::Modes& modes,
+                                                     const Eigen::VectorXd& zeta, double dt, bool static_correction) {
+  return std::make_unique<ModalStructure>(model, modes, zeta, dt, static_correction);
+}
+
+std::unique_ptr<StructureModel> make_shell_structure(const fem::ShellModel& model, fem::Rayleigh damping, double dt,
+                                                     Integrator integrator, double hht_alpha) {
+  return std::make_unique<ShellStructure>(model, damping, dt, integrator, hht_alpha);
+}
+
+}  // namespace brash::coupling
