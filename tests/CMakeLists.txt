@@ -33,6 +33,8 @@ brash_test(verification_fem verification
   verification/shell_dynamics_test.cpp)
 brash_test(unit_coupling unit
   unit/load_transfer_test.cpp)
+brash_test(verification_coupling verification
+  verification/coupling_test.cpp)
 brash_test(unit_app unit
   unit/scene_reader_test.cpp
   unit/history_writer_test.cpp

@@ -12,17 +12,15 @@ CoupledStepper::CoupledStepper(dem::DemSystem& dem, StructureSurface& surface, S
 }
 
 void CoupledStepper::step() {
-  // The surface moves with the structure's last velocity during the substeps.
-  if (count_ > 0) {
-    surface_.update(structure_.displacement() + (double(count_) * dem_.dt()) * structure_.velocity(),
-                    structure_.velocity());
-  }
+  // The surface moves with the structure's last velocity during the substeps: the forces of DEM
+  // substep j (at t_s + j·Δt_d) see it where that velocity has carried it by then.
+  surface_.update(structure_.displacement() + (double(count_ + 1) * dem_.dt()) * structure_.velocity(),
+                  structure_.velocity());
   dem_.step();
   if (++count_ == substeps_) {
     const double dts = double(substeps_) * dem_.dt();
     last_loads_ = contacts_.take_nodal_impulse() / dts;
     structure_.advance(last_loads_);
-    surface_.update(structure_.displacement(), structure_.velocity());
     count_ = 0;
     ++structure_steps_;
   }

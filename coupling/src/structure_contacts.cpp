@@ -150,7 +150,27 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
       std::vector<Touch> touches;
       for (int tr : cand) {
         const auto& n = surface_.triangle(tr);
-        const ClosestPoint cp = closest_point_on_triangle(x, surface_.node(n[0]), surface_.node(n[1]), surface_.node(n[2]));
+        ClosestPoint cp = closest_point_on_triangle(x, surface_.node(n[0]), surface_.node(n[1]), surface_.node(n[2]));
+        // Canonical feature from the barycentric weights, so that round-off cannot make one point a
+        // face of one triangle and an edge (or vertex) of its neighbour.
+        {
+          constexpr double eps = 1e-9;
+          int zeros = 0, nonzero = -1;
+          for (int a = 0; a < 3; ++a) {
+            if (cp.bary[a] < eps) ++zeros;
+            else nonzero = a;
+          }
+          if (zeros >= 2) {
+            cp.feature = Feature::vertex;
+            cp.index = nonzero;
+          } else if (zeros == 1) {
+            for (int a = 0; a < 3; ++a)
+              if (cp.bary[a] < eps) cp.index = (a + 1) % 3;  // the edge opposite corner a
+            cp.feature = Feature::edge;
+          } else {
+            cp.feature = Feature::face;
+          }
+        }
         const double d = (x - cp.point).norm();
         if (d < R + surface_.half_thickness(tr)) touches.push_back({tr, cp, d});
       }
@@ -192,6 +212,21 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         if (blocked) continue;
         const Vec3 nc = nc_of(tc);
         if (!two_sided && nc.dot(nsum) <= (adj.size() == 1 ? -0.5 : 0.0)) continue;
+        // Normal cone of the edge: the particle must not lie over either adjacent face, i.e. x − q
+        // has no component along a face's in-plane direction pointing from the edge into the face.
+        {
+          const Vec3 ea = surface_.node(a), eb = surface_.node(b);
+          const Vec3 dir = (eb - ea).normalized();
+          bool outside = false;
+          for (int fa : adj) {
+            const auto& fn = surface_.triangle(fa);
+            const int third = fn[0] != a && fn[0] != b ? fn[0] : (fn[1] != a && fn[1] != b ? fn[1] : fn[2]);
+            Vec3 in = surface_.outward_normal(fa).cross(dir);
+            if (in.dot(surface_.node(third) - ea) < 0.0) in = -in;
+            if ((x - tc.cp.point).dot(in) > 1e-9 * tc.dist) outside = true;
+          }
+          if (outside) continue;
+        }
         edges_ok.insert(key);
         accepted.push_back(&tc);
       }
@@ -212,6 +247,18 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         }
         if (blocked) continue;
         if (!two_sided && nc_of(tc).dot(nsum) <= -0.5 * nsum.norm()) continue;
+        // Normal cone (Voronoi region) of the vertex: (x − v)·(w − v) ≤ 0 for every neighbour w.
+        {
+          const Vec3 xv = x - surface_.node(v);
+          bool outside = false;
+          for (int fa : surface_.node_faces(v))
+            for (int w : surface_.triangle(fa)) {
+              if (w == v) continue;
+              const Vec3 vw = surface_.node(w) - surface_.node(v);
+              if (xv.dot(vw) > 1e-9 * xv.norm() * vw.norm()) outside = true;
+            }
+          if (outside) continue;
+        }
         accepted.push_back(&tc);
       }
       // Contact law for each accepted feature.
