@@ -283,3 +283,144 @@ TEST(Coupling, SphereOnShellPlateMomentumAndEnergy) {
     }
   }
 }
+
+// With plate damping, the loss is accounted for: sphere energy + plate energy + contact dissipation
+// + the plate's damping dissipation ∫vᵀCv dt stay at the initial energy within 1 %.
+TEST(Coupling, DampedPlateDissipationAccountsForTheLoss) {
+  const double R = 0.01, v = 0.5, t = 0.004, a = 0.4;
+  dem::DemSettings ds;
+  ds.gravity = Vec3::Zero();
+  dem::Material ball{"ball", 7850.0, 2.1e11, 0.3, 0.6, 0.0, false, -5};
+  dem::Material plate{"steel", 7850.0, 2.1e11, 0.3, 0.6, 0.0, false, -5};
+  dem::DemSystem sys({ball, plate}, ds);
+  sys.add_sphere(sphere(Vec3(0.203, 0.202, R + 0.5 * t + 1e-5), R, 7850.0, Vec3(0, 0, -v)));
+  fem::ShellModel model(plate_mesh(8, a), t, fem::ShellMaterial{2.1e11, 0.3, 7850.0});
+  for (int n : model.mesh().group("edge")->nodes) model.fix_all(n);
+  model.assemble(fem::MassKind::lumped);
+  StructureSurface surf(model.mesh(), std::vector<double>(model.mesh().triangles.size(), 0.5 * t), false,
+                        StructureSurface::Outward::winding);
+  coupling::StructureContacts sc(surf, sys.pair_table(), dem::ContactSettings{}, 1, Vec3::Zero());
+  sys.set_external_contacts(&sc);
+  const double dt = 1e-6;
+  sys.set_dt(dt);
+  sys.initialize();
+  const fem::Rayleigh ray = fem::rayleigh_damping(0.05, 100.0, 400.0);
+  auto structure = coupling::make_shell_structure(model, ray, dt, coupling::Integrator::newmark, 0.0);
+  coupling::CoupledStepper stepper(sys, surf, sc, *structure, 1);
+  const Eigen::SparseMatrix<double> C = ray.mass_factor * model.mass() + ray.stiffness_factor * model.stiffness();
+  // Newmark's (trapezoidal) energy balance dissipates Δt·v̄ᵀCv̄ per step, v̄ the mean of the step's
+  // end velocities.
+  const double e0 = sys.energy().kinetic;
+  double damping = 0;
+  Eigen::VectorXd v_prev = model.restrict_to_free(structure->velocity());
+  for (int s = 0; s < 18000; ++s) {
+    stepper.step();
+    const Eigen::VectorXd v_now = model.restrict_to_free(structure->velocity());
+    const Eigen::VectorXd vm = 0.5 * (v_now + v_prev);
+    damping += dt * vm.dot(C * vm);
+    v_prev = v_now;
+  }
+  const dem::EnergyReport e = sys.energy();
+  const double balance = e.kinetic + e.rotational + e.elastic + e.dissipated + structure->energy() + damping;
+  std::printf("damped plate: E0 %.6e, sphere %.3e, plate %.3e, contact loss %.3e, plate damping %.3e, residual %.2e\n",
+              e0, e.kinetic + e.rotational, structure->energy(), e.dissipated, damping, (balance - e0) / e0);
+  EXPECT_GT(damping, 0.01 * e0);
+  EXPECT_NEAR(balance, e0, 0.01 * e0);
+}
+
+// A sphere resting under gravity over a node of a damped clamped plate (the plate weightless: gravity
+// acts on the sphere only): the settled deflection equals the FEM solution for the point load m·g at
+// that node within 1 %.
+TEST(Coupling, SettledSphereDeflectsThePlateAsAPointLoad) {
+  const double R = 0.02, t = 0.004, a = 0.4;
+  dem::DemSettings ds;
+  ds.gravity = Vec3(0, 0, -9.81);
+  dem::Material ball{"ball", 7850.0, 2.1e11, 0.3, 0.3, 0.3, false, -5};
+  dem::Material plate{"steel", 7850.0, 2.1e11, 0.3, 0.3, 0.3, false, -5};
+  dem::DemSystem sys({ball, plate}, ds);
+  const Vec3 node(0.2, 0.2, 0.0);  // the centre node of the 8×8 plate
+  sys.add_sphere(sphere(node + Vec3(0, 0, R + 0.5 * t), R, 7850.0));
+  fem::ShellModel model(plate_mesh(8, a), t, fem::ShellMaterial{2.1e11, 0.3, 7850.0});
+  for (int n : model.mesh().group("edge")->nodes) model.fix_all(n);
+  model.assemble(fem::MassKind::lumped);
+  StructureSurface surf(model.mesh(), std::vector<double>(model.mesh().triangles.size(), 0.5 * t), false,
+                        StructureSurface::Outward::winding);
+  coupling::StructureContacts sc(surf, sys.pair_table(), dem::ContactSettings{}, 1, Vec3::Zero());
+  sys.set_external_contacts(&sc);
+  const double dt = 5e-6;
+  sys.set_dt(dt);
+  sys.initialize();
+  auto structure = coupling::make_shell_structure(model, fem::rayleigh_damping(0.3, 50.0, 500.0), 5 * dt,
+                                                  coupling::Integrator::newmark, 0.0);
+  coupling::CoupledStepper stepper(sys, surf, sc, *structure, 5);
+  for (int s = 0; s < 60000; ++s) stepper.step();
+  int centre = -1;
+  for (int k = 0; k < int(model.mesh().nodes.size()); ++k)
+    if ((model.mesh().nodes[k] - node).norm() < 1e-12) centre = k;
+  const double w = structure->displacement()(6 * centre + 2);
+  const double m = 7850.0 * 4.0 / 3.0 * M_PI * R * R * R;
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(model.n_dof());
+  f(6 * centre + 2) = -m * 9.81;
+  const Eigen::VectorXd u = model.expand_to_full(fem::StaticSolver(model.stiffness()).solve(model.restrict_to_free(f)));
+  std::printf("settled: w = %.6e m, point-load FEM %.6e m, sphere speed %.2e m/s\n", w, u(6 * centre + 2),
+              sys.particles().v[0].norm());
+  EXPECT_NEAR(w, u(6 * centre + 2), 0.01 * std::abs(u(6 * centre + 2)));
+}
+
+namespace {
+struct PileHit {
+  double impulse = 0, peak = 0;
+};
+// One ice sphere hitting a stiff steel pile (outer diameter 0.55 m, wall 0.05 m, 2 m, clamped base) at
+// 1 m/s, with the rigid, modal (12 modes) or shell model.
+PileHit pile_hit(const std::string& model_kind) {
+  const double R = 0.05, v = 1.0;
+  dem::DemSettings ds;
+  ds.gravity = Vec3::Zero();
+  dem::Material ice{"ice", 910.0, 1e9, 0.33, 0.5, 0.2, false, -5};
+  dem::Material steel = kSteel;
+  steel.restitution = 0.5;
+  steel.friction = 0.2;
+  dem::DemSystem sys({ice, steel}, ds);
+  sys.add_sphere(sphere(Vec3(-(0.275 + R + 1e-4), 0.01, 0.3), R, 910.0, Vec3(v, 0, 0)));
+  fem::CylinderMeshSpec spec{0.55, 0.05, 2.0, -1.0, 1400, 0.0, 0.0};
+  fem::ShellModel model(fem::make_cylinder_mesh(spec), 0.05, fem::ShellMaterial{2.1e11, 0.3, 7850.0});
+  for (int n : model.mesh().group("base")->nodes) model.fix_all(n);
+  model.assemble(fem::MassKind::consistent);
+  StructureSurface surf(model.mesh(), std::vector<double>(model.mesh().triangles.size(), 0.025), false);
+  coupling::StructureContacts sc(surf, sys.pair_table(), dem::ContactSettings{}, 1, Vec3(0, 0, -1));
+  sys.set_external_contacts(&sc);
+  const double dt = 2e-6;
+  const int n = 5;
+  sys.set_dt(dt);
+  sys.initialize();
+  std::unique_ptr<coupling::StructureModel> s;
+  if (model_kind == "rigid") {
+    s = coupling::make_rigid_structure(int(model.mesh().nodes.size()));
+  } else if (model_kind == "modal") {
+    const fem::Modes modes = fem::lowest_modes(model.stiffness(), model.mass(), 12);
+    s = coupling::make_modal_structure(model, modes, Eigen::VectorXd::Constant(12, 0.02), n * dt, true);
+  } else {
+    s = coupling::make_shell_structure(model, fem::Rayleigh{}, n * dt, coupling::Integrator::newmark, 0.0);
+  }
+  coupling::CoupledStepper stepper(sys, surf, sc, *s, n);
+  PileHit out;
+  for (int k = 0; k < 4000; ++k) {
+    stepper.step();
+    for (const auto& c : sc.contacts()) out.peak = std::max(out.peak, c.normal_force);
+  }
+  out.impulse = sc.total_force_impulse().norm();
+  return out;
+}
+}  // namespace
+
+TEST(Coupling, RigidModalAndShellAgreeOnAStiffPile) {
+  const PileHit r = pile_hit("rigid"), m = pile_hit("modal"), s = pile_hit("shell");
+  std::printf("pile: impulse rigid %.6e modal %.6e shell %.6e N·s; peak %.5e %.5e %.5e N\n", r.impulse, m.impulse,
+              s.impulse, r.peak, m.peak, s.peak);
+  ASSERT_GT(r.impulse, 0.0);
+  EXPECT_NEAR(m.impulse, r.impulse, 0.02 * r.impulse);
+  EXPECT_NEAR(s.impulse, r.impulse, 0.02 * r.impulse);
+  EXPECT_NEAR(m.peak, r.peak, 0.02 * r.peak);
+  EXPECT_NEAR(s.peak, r.peak, 0.02 * r.peak);
+}
