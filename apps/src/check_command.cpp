@@ -69,6 +69,13 @@ int check_command(const CommonOptions& options) {
   std::printf("  auto dt           %.6g s = min(%.3g × dt_crit, t_c/20)\n", sim.dt_auto, scene.run.dt_safety);
   std::printf("  chosen dt         %.6g s (%s; %.4g × dt_crit, t_c/%.4g)%s\n", sim.dt, scene.run.dt ? "run.dt" : "auto",
               sim.dt / e.dt_crit, e.contact_time / sim.dt, sim.dt > e.dt_crit ? "  ABOVE dt_crit (forced)" : "");
+  if (sim.structure) {
+    const CoupledStructure& cs = *sim.structure;
+    std::printf("  coupling limit    %.6g s = √(m_node/k_c) (PHYSICS.md §3)\n", cs.coupling_limit);
+    std::printf("  substeps          %d DEM steps per structure step (requested %d%s); structure step %.6g s\n",
+                cs.substeps, cs.substeps_requested, cs.substeps < cs.substeps_requested ? ", lowered to the limit" : "",
+                cs.substeps * sim.dt);
+  }
   std::printf("  steps             %lld for %.6g s; a history sample every %lld steps (%.6g s)\n",
               (long long)sim.n_steps, scene.run.duration, (long long)sim.history_every, sim.history_every * sim.dt);
 

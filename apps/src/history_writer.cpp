@@ -1,5 +1,6 @@
 #include "history_writer.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "errors.h"
@@ -35,7 +36,8 @@ void scalar_attribute(hid_t obj, const char* name, hid_t type, T value) {
 }  // namespace
 
 HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttributes& attrs,
-                             std::vector<Series> series, const std::vector<std::int64_t>& monitor_ids)
+                             std::vector<Series> series, const std::vector<std::int64_t>& monitor_ids,
+                             const std::vector<std::string>& monitor_names)
     : path_(file) {
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
@@ -80,6 +82,23 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttrib
     string_attribute(id, "units", "1");
     H5Dclose(id);
     H5Sclose(space);
+  }
+  if (!monitor_names.empty()) {
+    std::size_t len = 1;
+    for (const std::string& n : monitor_names) len = std::max(len, n.size());
+    std::vector<char> buf(len * monitor_names.size(), '\0');
+    for (std::size_t k = 0; k < monitor_names.size(); ++k) std::copy(monitor_names[k].begin(), monitor_names[k].end(), buf.begin() + std::ptrdiff_t(k * len));
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, len);
+    H5Tset_strpad(type, H5T_STR_NULLPAD);
+    const hsize_t m = monitor_names.size();
+    const hid_t space = H5Screate_simple(1, &m, nullptr);
+    const hid_t id = H5Dcreate2(file_, "/structure/monitor_names", type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    check(H5Dwrite(id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "writing /structure/monitor_names");
+    string_attribute(id, "units", "1");
+    H5Dclose(id);
+    H5Sclose(space);
+    H5Tclose(type);
   }
   H5Pclose(lcpl);
   check(H5Fstart_swmr_write(file_), "starting SWMR write mode");

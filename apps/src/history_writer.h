@@ -30,7 +30,7 @@ class HistoryWriter {
   };
 
   HistoryWriter(const std::filesystem::path& file, const RootAttributes& attrs, std::vector<Series> series,
-                const std::vector<std::int64_t>& monitor_ids);
+                const std::vector<std::int64_t>& monitor_ids, const std::vector<std::string>& monitor_names = {});
   ~HistoryWriter();
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;

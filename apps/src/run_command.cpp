@@ -27,7 +27,7 @@ void apply_threads(int cli, int scene) {
 }
 
 // Series of history.h5 in the order the sampler appends them.
-std::vector<HistoryWriter::Series> history_layout(std::size_t k) {
+std::vector<HistoryWriter::Series> history_layout(std::size_t k, std::size_t n_monitors, bool structure) {
   std::vector<HistoryWriter::Series> s = {
       {"/time", "s", {}},
       {"/energy/kinetic", "J", {}},
@@ -42,6 +42,17 @@ std::vector<HistoryWriter::Series> history_layout(std::size_t k) {
     s.push_back({"/particles/velocity", "m/s", {k, 3}});
     s.push_back({"/particles/angular_velocity", "rad/s", {k, 3}});
     s.push_back({"/particles/force", "N", {k, 3}});
+  }
+  if (structure) {
+    s.push_back({"/ice_load/force", "N", {3}});
+    s.push_back({"/ice_load/moment", "N*m", {3}});
+    s.push_back({"/ice_load/force_max", "N", {3}});
+    s.push_back({"/energy/structure", "J", {}});
+    if (n_monitors > 0) {
+      s.push_back({"/structure/displacement", "m", {n_monitors, 3}});
+      s.push_back({"/structure/velocity", "m/s", {n_monitors, 3}});
+      s.push_back({"/structure/acceleration", "m/s^2", {n_monitors, 3}});
+    }
   }
   return s;
 }
@@ -104,7 +115,15 @@ int run_command(const CommonOptions& options) {
   }
   const std::vector<std::int64_t>& ids = scene.output.monitor_particles;
   RootAttributes attrs{kVersion, scene.resolved_toml, sim.dt, std::int64_t(scene.n_particles()), 0};
-  HistoryWriter history(scene.output.dir / "history.h5", attrs, history_layout(ids.size()), ids);
+  CoupledStructure* cs = sim.structure.get();
+  const std::size_t n_mon = cs ? cs->monitor_nodes.size() : 0;
+  HistoryWriter history(scene.output.dir / "history.h5", attrs, history_layout(ids.size(), n_mon, cs != nullptr), ids,
+                        cs ? cs->monitor_names : std::vector<std::string>{});
+  if (cs) {
+    std::cerr << "brash: structure " << scene.structure.model << ", " << cs->built.model->mesh().triangles.size()
+              << " triangles, " << cs->substeps << " DEM steps per structure step (coupling limit "
+              << cs->coupling_limit << " s)\n";
+  }
 
   auto sample = [&]() {
     const dem::EnergyReport e = sys.energy();
@@ -140,6 +159,29 @@ int run_command(const CommonOptions& options) {
       history.append(9, ang.data());
       history.append(10, frc.data());
     }
+    if (cs) {
+      std::size_t k = ids.empty() ? 7 : 11;
+      const coupling::StructureContacts::IceLoad load = cs->contacts->take_ice_load();
+      const dem::Vec3 f = load.duration > 0 ? dem::Vec3(load.force_impulse / load.duration) : dem::Vec3::Zero();
+      const dem::Vec3 mo = load.duration > 0 ? dem::Vec3(load.moment_impulse / load.duration) : dem::Vec3::Zero();
+      history.append(k++, f.data());
+      history.append(k++, mo.data());
+      history.append(k++, load.force_max.data());
+      const double es = cs->model->energy();
+      history.append(k++, &es);
+      if (n_mon > 0) {
+        std::vector<double> u, v, a;
+        for (int node : cs->monitor_nodes)
+          for (int c = 0; c < 3; ++c) {
+            u.push_back(cs->model->displacement()(6 * node + c));
+            v.push_back(cs->model->velocity()(6 * node + c));
+            a.push_back(cs->model->acceleration()(6 * node + c));
+          }
+        history.append(k++, u.data());
+        history.append(k++, v.data());
+        history.append(k++, a.data());
+      }
+    }
     history.end_sample();
   };
 
@@ -151,7 +193,15 @@ int run_command(const CommonOptions& options) {
   std::int64_t rebuilds = sys.n_rebuilds();
   const double v_imp0 = sim.impact_speed;
   for (std::int64_t s = 1; s <= sim.n_steps; ++s) {
-    sys.step();
+    sim.step();
+    if (cs && cs->contacts->behind_skin() >= 0) {
+      history.flush();
+      std::ostringstream os;
+      os << "unstable at t = " << sys.time() << " s, step " << sys.step_count() << ": particle "
+         << cs->contacts->behind_skin() << " is behind the structure's skin (it went through the structure); "
+         << "lower run.dt or structure.substeps";
+      throw InstabilityError(os.str());
+    }
     if (sys.n_rebuilds() != rebuilds) {
       // Re-estimate the critical step on the new neighbour list (warm-started power iteration).
       rebuilds = sys.n_rebuilds();

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "brash/dem/dem_system.h"
+#include "coupled_structure.h"
 #include "scene.h"
 
 namespace brash::app {
@@ -18,6 +19,9 @@ struct Simulation {
   bool force_dt = false;
   std::int64_t n_steps = 0;
   std::int64_t history_every = 1;  // steps per history sample
+  std::unique_ptr<CoupledStructure> structure;  // null without [structure]
+  // One DEM step (and, every `substeps`, a structure step).
+  void step();
 };
 
 // Builds the particles and walls in scene order (ids 0, 1, … as INTERFACE.md numbers them), picks the

@@ -51,7 +51,11 @@ StructureModel build_structure(const Scene& scene) {
   } catch (const fem::MeshError& e) {
     throw InputError(std::string("structure.") + (st.cylinder ? "cylinder" : "mesh") + ": " + e.what());
   }
-  const fem::ShellMaterial mat = shell_material(scene, st.material, "structure.material");
+  // A rigid structure needs no FEM: its material may be rigid; the mesh carries the contact surface.
+  const bool rigid = st.model == "rigid";
+  const fem::ShellMaterial mat = rigid && scene.materials[st.material].rigid
+                                     ? fem::ShellMaterial{1.0, 0.0, scene.materials[st.material].density}
+                                     : shell_material(scene, st.material, "structure.material");
   out.model = std::make_unique<fem::ShellModel>(mesh, st.thickness, mat);
   fem::ShellModel& m = *out.model;
   for (std::size_t k = 0; k < st.regions.size(); ++k) {
@@ -101,6 +105,7 @@ StructureModel build_structure(const Scene& scene) {
       m.add_horizontal_mass(int(n), scene.water.density * (ca + 1.0) * 0.5 * r * area[n]);
     }
   }
+  if (rigid && scene.materials[st.material].rigid) return out;
   m.assemble(st.mass == "lumped" ? fem::MassKind::lumped : fem::MassKind::consistent);
   if (m.n_free() == 0) throw InputError(st.where + ": structure.clamp: every DOF is held");
   return out;

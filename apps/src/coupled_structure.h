@@ -1,0 +1,30 @@
+#pragma once
+// The structure side of a coupled run: the assembled shell, its contact surface and contacts, the
+// structure model the scene asks for (rigid, modal, shell) and the staggered stepper.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "brash/coupling/coupled_stepper.h"
+#include "brash/coupling/structure_contacts.h"
+#include "brash/coupling/structure_model.h"
+#include "brash/coupling/structure_surface.h"
+#include "structure_builder.h"
+
+namespace brash::app {
+
+struct CoupledStructure {
+  StructureModel built;  // the assembled ShellModel and the moment reference
+  std::unique_ptr<coupling::StructureSurface> surface;
+  std::unique_ptr<coupling::StructureContacts> contacts;
+  std::unique_ptr<coupling::StructureModel> model;
+  std::unique_ptr<coupling::CoupledStepper> stepper;
+  int substeps_requested = 1;
+  int substeps = 1;
+  double coupling_limit = 0.0;      // s, √(m_node/k_c)
+  std::vector<std::string> monitor_names;
+  std::vector<int> monitor_nodes;
+  std::vector<double> frequencies;  // Hz (modal and shell models)
+};
+
+}  // namespace brash::app
