@@ -58,7 +58,7 @@ n = 0
 for layer in range(2):
     for j in range(10):
         for i in range(6):
-            x = -1.5 + 0.16 * i + random.uniform(-0.02, 0.02)
+            x = -1.3 + 0.16 * i + random.uniform(-0.02, 0.02)
             y = -0.72 + 0.16 * j + random.uniform(-0.02, 0.02)
             z = -0.05 + 0.105 * layer
             out.append("[[ice.spheres]]\nposition = [%.4f, %.4f, %.4f]\nradius = 0.05\nvelocity = [0.3, %.3f, 0.0]\n"

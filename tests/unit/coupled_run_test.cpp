@@ -1,0 +1,104 @@
+// `brash run` with a [structure]: the coupled datasets in history.h5 (units, lengths), the momentum
+// the ice gave the structure against the ice load record, the coupling limit in `check`, and a
+// particle behind the skin stopping the run with exit 3.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "brash_test_support.h"
+
+using namespace brash;
+
+namespace {
+const char* kScene = R"(
+[run]
+duration = 0.08
+dt = 2e-5
+gravity = 0.0
+[output]
+history_interval = 1e-3
+monitor_particles = [0]
+[materials.ice]
+density = 910.0
+youngs_modulus = 1e8
+poisson_ratio = 0.33
+restitution = 0.5
+friction = 0.2
+[materials.steel]
+density = 7850.0
+youngs_modulus = 2.1e11
+poisson_ratio = 0.3
+restitution = 0.5
+friction = 0.2
+[structure]
+model = "MODEL"
+cylinder = { diameter = 0.55, height = 2.0, base_z = -1.0, elements = 600 }
+material = "steel"
+thickness = 0.01
+clamp = ["base"]
+substeps = 5
+monitor = { top = [0.27, 0.0, 1.0] }
+[[ice]]
+kind = "spheres"
+material = "ice"
+[[ice.spheres]]
+position = [XPOS, 0.0, 0.0]
+radius = 0.05
+velocity = [1.0, 0.0, 0.0]
+)";
+
+std::string scene(const std::string& model, double x) {
+  std::string s = kScene;
+  s.replace(s.find("MODEL"), 5, model);
+  s.replace(s.find("XPOS"), 4, std::to_string(x));
+  return s;
+}
+}  // namespace
+
+TEST(CoupledRun, HistoryHasTheCoupledDatasets) {
+  for (const std::string model : {"rigid", "modal", "shell"}) {
+    const auto dir = test::fresh_dir("coupled_" + model);
+    const auto file = test::write_file(dir / "s.toml", scene(model, -0.34));
+    const test::CommandResult r = test::run_brash("run " + file.string() + " -o " + (dir / "out").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto h5 = dir / "out" / "history.h5";
+    const std::size_t n = test::read_dataset(h5, "/time").values.size();
+    for (const char* name : {"/ice_load/force", "/ice_load/moment", "/ice_load/force_max"}) {
+      const test::Dataset d = test::read_dataset(h5, name);
+      EXPECT_EQ(d.dims, (std::vector<std::uint64_t>{n, 3})) << name;
+      EXPECT_FALSE(d.units.empty());
+    }
+    EXPECT_EQ(test::read_dataset(h5, "/energy/structure").dims, std::vector<std::uint64_t>{n});
+    EXPECT_EQ(test::read_dataset(h5, "/structure/displacement").dims, (std::vector<std::uint64_t>{n, 1, 3}));
+    // Momentum: the sphere's momentum change equals the impulse of the recorded ice load
+    // (Σ interval-average force × interval) within 1e-6.
+    const test::Dataset f = test::read_dataset(h5, "/ice_load/force");
+    const test::Dataset t = test::read_dataset(h5, "/time");
+    const test::Dataset v = test::read_dataset(h5, "/particles/velocity");
+    double impulse = 0;
+    for (std::size_t k = 0; k < n; ++k) impulse += f.values[3 * k] * (t.values[k] - (k ? t.values[k - 1] : 0.0));
+    const double m = 910.0 * 4.0 / 3.0 * M_PI * 0.05 * 0.05 * 0.05;
+    const double dp = m * (v.values[3 * (n - 1)] - 1.0);
+    EXPECT_GT(impulse, 0.0) << model << ": no load recorded";
+    EXPECT_NEAR(impulse, -dp, 1e-6 * std::abs(dp)) << model;
+  }
+}
+
+TEST(CoupledRun, CheckPrintsTheCouplingLimit) {
+  const auto dir = test::fresh_dir("coupled_check");
+  const auto file = test::write_file(dir / "s.toml", scene("shell", -0.34));
+  const test::CommandResult r = test::run_brash("check " + file.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("coupling limit"), std::string::npos);
+  EXPECT_NE(r.output.find("DEM steps per structure step"), std::string::npos);
+}
+
+TEST(CoupledRun, ParticleBehindTheSkinStopsTheRun) {
+  const auto dir = test::fresh_dir("coupled_behind");
+  // Inside the hollow pile, near its wall: behind the one-sided outer skin.
+  const auto file = test::write_file(dir / "s.toml", scene("rigid", -0.24));
+  const test::CommandResult r = test::run_brash("run " + file.string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("behind the structure's skin"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("particle 0"), std::string::npos) << r.output;
+}
