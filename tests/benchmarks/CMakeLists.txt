@@ -5,3 +5,7 @@ brash_target_defaults(bench_dem)
 add_executable(bench_fem bench_fem.cpp)
 target_link_libraries(bench_fem PRIVATE brash_fem benchmark::benchmark)
 brash_target_defaults(bench_fem)
+
+add_executable(bench_coupling bench_coupling.cpp)
+target_link_libraries(bench_coupling PRIVATE brash_coupling benchmark::benchmark)
+brash_target_defaults(bench_coupling)
