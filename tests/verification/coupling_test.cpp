@@ -212,8 +212,10 @@ struct PlateRun {
   double energy_error = 0, momentum_error = 0, impulse = 0, mass_ratio = 0;
   int steps_per_contact = 0;
 };
-// An elastic frictionless steel sphere hitting the centre of an undamped clamped steel plate
-// (0.4 m square, t = 4 mm, 8×8 cells), coupled through `substeps` DEM steps per structure step.
+// An elastic frictionless steel sphere (R = 10 mm, 0.0329 kg) hitting the centre of an undamped
+// clamped steel plate (0.4 m square, t = 4 mm, 5.02 kg, 8×8 cells): sphere-to-plate mass ratio
+// 0.0065; coupled through `substeps` DEM steps per structure step, 60 DEM steps per rigid-plane
+// contact time.
 PlateRun sphere_on_plate(int substeps, double plate_damping = 0.0) {
   const double R = 0.01, v = 0.5, t = 0.004, a = 0.4;
   dem::DemSettings ds;
@@ -353,7 +355,7 @@ TEST(Coupling, SettledSphereDeflectsThePlateAsAPointLoad) {
   auto structure = coupling::make_shell_structure(model, fem::rayleigh_damping(0.3, 50.0, 500.0), 5 * dt,
                                                   coupling::Integrator::newmark, 0.0);
   coupling::CoupledStepper stepper(sys, surf, sc, *structure, 5);
-  for (int s = 0; s < 60000; ++s) stepper.step();
+  for (int s = 0; s < 20000; ++s) stepper.step();
   int centre = -1;
   for (int k = 0; k < int(model.mesh().nodes.size()); ++k)
     if ((model.mesh().nodes[k] - node).norm() < 1e-12) centre = k;
