@@ -13,11 +13,16 @@ target_compile_definitions(brash_test_support PUBLIC
   BRASH_TEST_WORK_DIR="${BRASH_TEST_WORK_DIR}")
 add_dependencies(brash_test_support brash)
 
+set(BRASH_TEST_ENV "")
+if(BRASH_SANITIZE)
+  set(BRASH_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitizers/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
+
 function(brash_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE brash_test_support brash_app)
   brash_target_defaults(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${BRASH_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 brash_test(unit_dem unit

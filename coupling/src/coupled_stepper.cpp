@@ -33,18 +33,11 @@ double coupling_step_limit(const Eigen::VectorXd& nodal_mass, const dem::Particl
     if (nodal_mass(k) > 0.0) m_node = std::min(m_node, nodal_mass(k));
   double k_c = 0.0;
   const dem::ContactLaw law = dem::make_contact_law(contact);
-  std::visit(
-      [&](const auto& l) {
-        using Law = std::decay_t<decltype(l)>;
-        for (std::size_t i = 0; i < P.size(); ++i) {
-          if (P.inv_mass[i] == 0.0) continue;
-          const dem::PairParams& pp = pairs(P.material[i], material);
-          double overlap = 1.0;
-          if constexpr (Law::kind == dem::LawKind::hertz) overlap = dem::hertz_impact_overlap(pp.e_star, P.radius[i], 1.0 / P.inv_mass[i], v);
-          k_c = std::max(k_c, l.normal(pp.e_star, pp.g_star, P.radius[i], overlap).normal_stiffness);
-        }
-      },
-      law);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.inv_mass[i] == 0.0) continue;
+    k_c = std::max(k_c, dem::spring_at_impact(law, pairs(P.material[i], material), 1.0 / P.inv_mass[i], P.radius[i], v)
+                            .normal_stiffness);
+  }
   if (!(k_c > 0.0)) return std::numeric_limits<double>::infinity();
   return std::sqrt(m_node / k_c);
 }

@@ -34,21 +34,13 @@ StructureContacts::IceLoad StructureContacts::take_ice_load() {
 
 double StructureContacts::omega2_bound(const dem::ParticleStore& P, double v) const {
   double best = 0.0;
-  std::visit(
-      [&](const auto& law) {
-        using Law = std::decay_t<decltype(law)>;
-        for (std::size_t i = 0; i < P.size(); ++i) {
-          if (P.inv_mass[i] == 0.0) continue;
-          const dem::PairParams& pp = pairs_(P.material[i], material_);
-          const double m = 1.0 / P.inv_mass[i], r = P.radius[i];
-          double overlap = 1.0;
-          if constexpr (Law::kind == dem::LawKind::hertz) overlap = dem::hertz_impact_overlap(pp.e_star, r, m, v);
-          const dem::NormalElastic el = law.normal(pp.e_star, pp.g_star, r, overlap);
-          best = std::max(best, std::max(el.normal_stiffness * P.inv_mass[i],
-                                         el.tangential_stiffness * (P.inv_mass[i] + r * r * P.inv_inertia[i])));
-        }
-      },
-      law_);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.inv_mass[i] == 0.0) continue;
+    const double r = P.radius[i];
+    const dem::NormalElastic el = dem::spring_at_impact(law_, pairs_(P.material[i], material_), 1.0 / P.inv_mass[i], r, v);
+    best = std::max(best, std::max(el.normal_stiffness * P.inv_mass[i],
+                                   el.tangential_stiffness * (P.inv_mass[i] + r * r * P.inv_inertia[i])));
+  }
   return best;
 }
 

@@ -21,19 +21,16 @@ struct SpringLaw {
 };
 
 template <class Law>
-SpringLaw spring_at_impact(const Law& law, const PairParams& pp, double m_star, double r_star, double v) {
+SpringLaw spring_law_at_impact(const Law& law, const PairParams& pp, double m_star, double r_star, double v) {
   SpringLaw s;
-  double overlap = 0.0;
-  if constexpr (Law::kind == LawKind::hertz) {
-    overlap = hertz_impact_overlap(pp.e_star, r_star, m_star, v);
-    s.contact_time = 2.87 * std::pow(m_star * m_star / (r_star * pp.e_star * pp.e_star * v), 0.2);
-  } else {
-    overlap = 1.0;  // the linear law's stiffness does not depend on it
-  }
-  const NormalElastic el = law.normal(pp.e_star, pp.g_star, r_star, overlap);
+  const NormalElastic el = spring_at_impact(law, pp, m_star, r_star, v);
   s.k_n = el.normal_stiffness;
   s.k_t = el.tangential_stiffness;
-  if constexpr (Law::kind == LawKind::linear) s.contact_time = M_PI * std::sqrt(m_star / s.k_n);
+  if constexpr (Law::kind == LawKind::hertz) {
+    s.contact_time = 2.87 * std::pow(m_star * m_star / (r_star * pp.e_star * pp.e_star * v), 0.2);
+  } else {
+    s.contact_time = M_PI * std::sqrt(m_star / s.k_n);
+  }
   s.zeta = pp.gamma * Law::damping_factor;
   return s;
 }
@@ -65,7 +62,7 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
           if (inv_sum == 0.0) continue;
           const double r_star = P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]);
-          const SpringLaw sl = spring_at_impact(law, pairs_(P.material[i], P.material[j]), 1.0 / inv_sum, r_star, impact_speed);
+          const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[j]), 1.0 / inv_sum, r_star, impact_speed);
           Spring s{i, j, (P.x[j] - P.x[i]).normalized(), P.radius[i], P.radius[j], sl.k_n, sl.k_t};
           springs.push_back(s);
           lambda_pair = std::max(lambda_pair, bound(s));
@@ -79,7 +76,7 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           // Walls within the skin.
           for (const Wall& w : walls_) {
             if (w.distance(P.x[i]) >= r + skin_) continue;
-            const SpringLaw sl = spring_at_impact(law, pairs_(P.material[i], w.material), m, r, impact_speed);
+            const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], w.material), m, r, impact_speed);
             Spring s{int(i), -1, -w.normal, r, 0.0, sl.k_n, sl.k_t};
             springs.push_back(s);
             lambda_pair = std::max(lambda_pair, bound(s));
@@ -87,7 +84,7 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
             est.zeta = std::max(est.zeta, sl.zeta);
           }
           // A contact with its like (any particle may meet one), as a bound only.
-          const SpringLaw sl = spring_at_impact(law, pairs_(P.material[i], P.material[i]), 0.5 * m, 0.5 * r, impact_speed);
+          const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[i]), 0.5 * m, 0.5 * r, impact_speed);
           const double ti = P.inv_inertia[i];
           lambda_pair = std::max(lambda_pair, std::max(sl.k_n * 2.0 * P.inv_mass[i],
                                                        sl.k_t * (2.0 * P.inv_mass[i] + 2.0 * r * r * ti)));
