@@ -25,6 +25,7 @@ struct CoupledStructure {
   std::vector<std::string> monitor_names;
   std::vector<int> monitor_nodes;
   std::vector<double> frequencies;  // Hz (modal and shell models)
+  fem::Rayleigh rayleigh;           // the damping used for the support reactions
 };
 
 }  // namespace brash::app

@@ -48,6 +48,7 @@ std::vector<HistoryWriter::Series> history_layout(std::size_t k, std::size_t n_m
     s.push_back({"/ice_load/moment", "N*m", {3}});
     s.push_back({"/ice_load/force_max", "N", {3}});
     s.push_back({"/energy/structure", "J", {}});
+    s.push_back({"/structure/base_reaction", "N (0:3), N*m (3:6)", {6}});
     if (n_monitors > 0) {
       s.push_back({"/structure/displacement", "m", {n_monitors, 3}});
       s.push_back({"/structure/velocity", "m/s", {n_monitors, 3}});
@@ -169,6 +170,31 @@ int run_command(const CommonOptions& options) {
       history.append(k++, load.force_max.data());
       const double es = cs->model->energy();
       history.append(k++, &es);
+      // Force and moment the supports exert on the structure, about (0, 0, base_z).
+      double reaction[6] = {0, 0, 0, 0, 0, 0};
+      if (scene.structure.model == "rigid") {
+        for (int c = 0; c < 3; ++c) {
+          reaction[c] = -f[c];
+          reaction[3 + c] = -mo[c];
+        }
+      } else {
+        const fem::ShellModel& m = *cs->built.model;
+        const Eigen::VectorXd r = m.support_reactions(cs->model->displacement(), cs->model->velocity(),
+                                                      cs->model->acceleration(), cs->stepper->last_loads(),
+                                                      cs->rayleigh.mass_factor, cs->rayleigh.stiffness_factor);
+        const dem::Vec3 o(0, 0, cs->built.base_z);
+        dem::Vec3 rf = dem::Vec3::Zero(), rm = dem::Vec3::Zero();
+        for (int node = 0; node < int(m.mesh().nodes.size()); ++node) {
+          const dem::Vec3 fn = r.segment<3>(6 * node), mn = r.segment<3>(6 * node + 3);
+          rf += fn;
+          rm += (cs->built.model->mesh().nodes[node] - o).cross(fn) + mn;
+        }
+        for (int c = 0; c < 3; ++c) {
+          reaction[c] = rf[c];
+          reaction[3 + c] = rm[c];
+        }
+      }
+      history.append(k++, reaction);
       if (n_mon > 0) {
         std::vector<double> u, v, a;
         for (int node : cs->monitor_nodes)

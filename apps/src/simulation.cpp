@@ -126,6 +126,7 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
     } else {
       const ModalResult modes = structure_modes(scene, m);
       cs.frequencies.assign(modes.frequency.data(), modes.frequency.data() + modes.frequency.size());
+      cs.rayleigh = modes.rayleigh;
       try {
         if (st.model == "modal") {
           cs.model = coupling::make_modal_structure(m, modes.modes, modes.damping_ratio, dts, st.static_correction);

@@ -31,7 +31,7 @@ void ShellModel::assemble(MassKind kind) {
   n_free_ = 0;
   for (int d = 0; d < n; ++d)
     if (!fixed_[d]) free_of_[d] = n_free_++;
-  std::vector<Eigen::Triplet<double>> kt, mt;
+  std::vector<Eigen::Triplet<double>> kt, mt, kh, mh;
   kt.reserve(mesh_.triangles.size() * 18 * 18);
   mt.reserve(mesh_.triangles.size() * 18 * 18);
   node_mass_ = Eigen::VectorXd::Zero(Eigen::Index(mesh_.nodes.size()));
@@ -44,12 +44,16 @@ void ShellModel::assemble(MassKind kind) {
     for (int a = 0; a < 3; ++a)
       for (int i = 0; i < 6; ++i) {
         const int r = free_of_[6 * tri[a] + i];
-        if (r < 0) continue;
         for (int b = 0; b < 3; ++b)
           for (int j = 0; j < 6; ++j) {
             const int s = free_of_[6 * tri[b] + j];
             if (s < 0) continue;
             const double k = em.stiffness(6 * a + i, 6 * b + j), m = em.mass(6 * a + i, 6 * b + j);
+            if (r < 0) {  // a held DOF: its row gives the support reaction
+              if (k != 0.0) kh.emplace_back(6 * tri[a] + i, s, k);
+              if (m != 0.0) mh.emplace_back(6 * tri[a] + i, s, m);
+              continue;
+            }
             if (k != 0.0) kt.emplace_back(r, s, k);
             if (m != 0.0) mt.emplace_back(r, s, m);
           }
@@ -76,6 +80,25 @@ void ShellModel::assemble(MassKind kind) {
   M_.resize(n_free_, n_free_);
   K_.setFromTriplets(kt.begin(), kt.end());
   M_.setFromTriplets(mt.begin(), mt.end());
+  K_held_.resize(n, n_free_);
+  M_held_.resize(n, n_free_);
+  K_held_.setFromTriplets(kh.begin(), kh.end());
+  M_held_.setFromTriplets(mh.begin(), mh.end());
+}
+
+Eigen::VectorXd ShellModel::support_reactions(const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                                              const Eigen::VectorXd& a, const Eigen::VectorXd& f, double c_m,
+                                              double c_k) const {
+  const Eigen::VectorXd uf = restrict_to_free(u), vf = restrict_to_free(v), af = restrict_to_free(a);
+  Eigen::VectorXd r = K_held_ * (uf + c_k * vf) + M_held_ * (af + c_m * vf);
+  for (int d = 0; d < n_dof(); ++d) {
+    if (fixed_[d]) r(d) -= f(d);
+    else r(d) = 0.0;
+  }
+  for (const auto& [node, k] : springs_)
+    for (int d = 0; d < 6; ++d)
+      if (!fixed_[6 * node + d]) r(6 * node + d) -= k[d] * u(6 * node + d);
+  return r;
 }
 
 Eigen::VectorXd ShellModel::restrict_to_free(const Eigen::VectorXd& full) const {

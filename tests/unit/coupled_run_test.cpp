@@ -12,11 +12,11 @@ using namespace brash;
 namespace {
 const char* kScene = R"(
 [run]
-duration = 0.08
+duration = 0.25
 dt = 2e-5
 gravity = 0.0
 [output]
-history_interval = 1e-3
+history_interval = 1e-4
 monitor_particles = [0]
 [materials.ice]
 density = 910.0
@@ -36,6 +36,7 @@ cylinder = { diameter = 0.55, height = 2.0, base_z = -1.0, elements = 600 }
 material = "steel"
 thickness = 0.01
 clamp = ["base"]
+damping_ratio = 0.05
 substeps = 5
 monitor = { top = [0.27, 0.0, 1.0] }
 [[ice]]
@@ -81,6 +82,14 @@ TEST(CoupledRun, HistoryHasTheCoupledDatasets) {
     const double dp = m * (v.values[3 * (n - 1)] - 1.0);
     EXPECT_GT(impulse, 0.0) << model << ": no load recorded";
     EXPECT_NEAR(impulse, -dp, 1e-6 * std::abs(dp)) << model;
+    // Base reaction: over the run the supports take back the ice's impulse, less the structure's
+    // final momentum (its vibration is damped out by the end, ζ = 5 %): ∫(R_x + F_x) dt within 2 %
+    // of ∫F_x dt, the reaction sampled at every structure step.
+    const test::Dataset br = test::read_dataset(h5, "/structure/base_reaction");
+    ASSERT_EQ(br.dims, (std::vector<std::uint64_t>{n, 6}));
+    double reaction = 0;
+    for (std::size_t k = 0; k < n; ++k) reaction += br.values[6 * k] * (t.values[k] - (k ? t.values[k - 1] : 0.0));
+    EXPECT_NEAR(reaction + impulse, 0.0, 0.02 * impulse) << model << ": reaction impulse " << reaction;
   }
 }
 

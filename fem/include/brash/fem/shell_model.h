@@ -42,6 +42,12 @@ class ShellModel {
   double thickness(int triangle) const { return thickness_[triangle]; }
   const ShellMaterial& material(int triangle) const { return material_[triangle]; }
 
+  // Forces and moments the supports exert on the structure (6 per node, all nodes): at held DOF
+  // R = (K u + M a + C v − f)_held with C = c_m·M + c_k·K, and at springs −k·u. Arguments are full
+  // vectors (n_dof).
+  Eigen::VectorXd support_reactions(const Eigen::VectorXd& u, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                                    const Eigen::VectorXd& f, double c_m, double c_k) const;
+
   // Global vector (n_dof) ↔ free vector (n_free).
   Eigen::VectorXd restrict_to_free(const Eigen::VectorXd& full) const;
   Eigen::VectorXd expand_to_full(const Eigen::VectorXd& free) const;
@@ -56,6 +62,7 @@ class ShellModel {
   std::vector<int> free_of_;
   int n_free_ = 0;
   SparseMatrix K_, M_;
+  SparseMatrix K_held_, M_held_;  // rows: all DOF (only held ones filled); columns: free DOF
   Eigen::VectorXd node_mass_;
 };
 
