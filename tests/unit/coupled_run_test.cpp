@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "brash_test_support.h"
 
@@ -110,4 +111,23 @@ TEST(CoupledRun, ParticleBehindTheSkinStopsTheRun) {
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("behind the structure's skin"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("particle 0"), std::string::npos) << r.output;
+}
+
+// A coupled run gives the same bits with 1 and 2 threads (ARCHITECTURE.md "Threads").
+TEST(CoupledRun, OneAndTwoThreadsGiveIdenticalHistories) {
+  const auto dir = test::fresh_dir("coupled_threads");
+  const auto file = test::write_file(dir / "s.toml", scene("shell", -0.34));
+  for (int threads : {1, 2}) {
+    const test::CommandResult r = test::run_brash("run " + file.string() + " --set run.duration=0.08 -o " +
+                                                  (dir / ("t" + std::to_string(threads))).string() + " --threads " +
+                                                  std::to_string(threads));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  for (const std::string& name : test::dataset_names(dir / "t1" / "history.h5")) {
+    const test::Dataset a = test::read_dataset(dir / "t1" / "history.h5", name);
+    const test::Dataset b = test::read_dataset(dir / "t2" / "history.h5", name);
+    ASSERT_EQ(a.values.size(), b.values.size()) << name;
+    for (std::size_t k = 0; k < a.values.size(); ++k)
+      ASSERT_EQ(std::memcmp(&a.values[k], &b.values[k], sizeof(double)), 0) << name << "[" << k << "]";
+  }
 }

@@ -88,12 +88,6 @@ struct StaticProbe {
   }
 };
 
-std::pair<double, int> static_force(const fem::TriangleMesh& mesh, double half_t, const Vec3& x, double r,
-                                    StructureSurface::Outward out = StructureSurface::Outward::winding) {
-  StaticProbe probe(mesh, half_t, r, out);
-  return probe.force_at(x);
-}
-
 double hertz_plane(double r, double overlap) {
   const double e_star = kIce.youngs_modulus / (1 - kIce.poisson_ratio * kIce.poisson_ratio);
   return 4.0 / 3.0 * e_star * std::sqrt(r) * std::pow(overlap, 1.5);
