@@ -9,6 +9,8 @@ add_library(brash_app STATIC
   src/scene_overrides.cpp
   src/scene_reader.cpp
   src/simulation.cpp
+  src/statistics.cpp
+  src/stats_command.cpp
   src/structure_builder.cpp
   src/table_reader.cpp
   src/vtk_writer.cpp

@@ -23,7 +23,13 @@ struct MeshCylinderOptions {
   std::filesystem::path output;
 };
 
+struct StatsOptions {
+  std::filesystem::path history;
+  double from = -1.0;  // < 0: output.spin_up of the run
+};
+
 int run_command(const CommonOptions& options);
+int stats_command(const StatsOptions& options);
 int mesh_cylinder_command(const MeshCylinderOptions& options);
 int check_command(const CommonOptions& options);
 int modal_command(const CommonOptions& options);

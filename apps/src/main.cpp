@@ -34,6 +34,10 @@ int main(int argc, char** argv) {
   add_common(modal, modal_opts);
   std::string modal_dir;
   modal->add_option("-o,--output", modal_dir, "output directory (overrides output.dir)");
+  StatsOptions stats_opts;
+  CLI::App* stats = app.add_subcommand("stats", "ice-load statistics of a finished run (mean, significant, maximum)");
+  stats->add_option("history", stats_opts.history, "DIR/history.h5")->required();
+  stats->add_option("--from", stats_opts.from, "start of the analysis window, s (default: output.spin_up)");
   CLI::App* mesh = app.add_subcommand("mesh", "make structure meshes through gmsh");
   mesh->require_subcommand(1);
   MeshCylinderOptions cyl;
@@ -60,6 +64,7 @@ int main(int argc, char** argv) {
     if (*check) return check_command(check_opts);
     if (*cylinder) return mesh_cylinder_command(cyl);
     if (*modal) return modal_command(modal_opts);
+    if (*stats) return stats_command(stats_opts);
   } catch (const InputError& e) {
     std::cerr << "brash: error: " << e.what() << "\n";
     return 2;
