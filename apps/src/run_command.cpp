@@ -14,6 +14,7 @@
 #include "history_writer.h"
 #include "progress.h"
 #include "simulation.h"
+#include "vtk_writer.h"
 
 namespace brash::app {
 namespace {
@@ -211,6 +212,97 @@ int run_command(const CommonOptions& options) {
     history.end_sample();
   };
 
+  // VTK frames (ParaView): particles, structure, structure contacts; .pvd series rewritten per frame.
+  const std::int64_t vtk_every =
+      scene.output.vtk_interval > 0.0 ? std::max<std::int64_t>(1, std::llround(scene.output.vtk_interval / sim.dt)) : 0;
+  std::filesystem::path vtk_dir = scene.output.dir / "vtk";
+  std::unique_ptr<PvdSeries> pvd_particles, pvd_structure, pvd_contacts;
+  if (vtk_every > 0) {
+    std::filesystem::create_directories(vtk_dir, ec);
+    if (ec) throw InputError(vtk_dir.string() + ": cannot create the VTK directory (" + ec.message() + ")");
+    pvd_particles = std::make_unique<PvdSeries>(vtk_dir / "particles.pvd");
+    if (cs) {
+      pvd_structure = std::make_unique<PvdSeries>(vtk_dir / "structure.pvd");
+      pvd_contacts = std::make_unique<PvdSeries>(vtk_dir / "contacts.pvd");
+    }
+  }
+  int frame = 0;
+  auto write_frame = [&]() {
+    char name[64];
+    const auto& P = sys.particles();
+    std::vector<double> xyz;
+    PointArray id{"id", 1, {}}, radius{"radius", 1, {}}, vel{"velocity", 3, {}}, ang{"angular_velocity", 3, {}},
+        frc{"force", 3, {}}, mat{"material", 1, {}}, floe{"floe_id", 1, {}};
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      for (int c = 0; c < 3; ++c) {
+        xyz.push_back(P.x[i][c]);
+        vel.values.push_back(P.v[i][c]);
+        ang.values.push_back(P.w[i][c]);
+        frc.values.push_back(P.f[i][c]);
+      }
+      id.values.push_back(double(P.id[i]));
+      radius.values.push_back(P.radius[i]);
+      mat.values.push_back(double(P.material[i]));
+      floe.values.push_back(double(P.floe[i]));
+    }
+    std::snprintf(name, sizeof name, "particles_%05d.vtu", frame);
+    write_points_vtu(vtk_dir / name, xyz, {id, radius, vel, ang, frc, mat, floe});
+    pvd_particles->add(sys.time(), name);
+    if (cs) {
+      const fem::ShellModel& m = *cs->built.model;
+      const auto& mesh = m.mesh();
+      const Eigen::VectorXd& u = cs->model->displacement();
+      const Eigen::VectorXd& v = cs->model->velocity();
+      std::vector<double> disp;
+      PointArray d{"displacement", 3, {}}, vv{"velocity", 3, {}}, rot{"rotation", 3, {}};
+      for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
+        for (int c = 0; c < 3; ++c) {
+          d.values.push_back(u(Eigen::Index(6 * n + c)));
+          vv.values.push_back(v(Eigen::Index(6 * n + c)));
+          rot.values.push_back(u(Eigen::Index(6 * n + 3 + c)));
+        }
+      PointArray pressure{"contact_pressure", 1, std::vector<double>(mesh.triangles.size(), 0.0)};
+      PointArray membrane{"membrane_forces", 3, {}}, bending{"bending_moments", 3, {}};
+      for (const auto& c : cs->contacts->contacts()) pressure.values[std::size_t(c.triangle)] += c.normal_force;
+      for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const auto& tri = mesh.triangles[t];
+        const std::array<fem::Vec3, 3> corners{mesh.nodes[tri[0]], mesh.nodes[tri[1]], mesh.nodes[tri[2]]};
+        pressure.values[t] /= 0.5 * (corners[1] - corners[0]).cross(corners[2] - corners[0]).norm();
+        if (scene.structure.model != "rigid") {
+          Eigen::Matrix<double, 18, 1> ue;
+          for (int a = 0; a < 3; ++a) ue.segment<6>(6 * a) = u.segment<6>(6 * tri[a]);
+          const fem::ShellResultants r = fem::shell_resultants(corners, m.thickness(int(t)), m.material(int(t)), ue);
+          for (int c = 0; c < 3; ++c) {
+            membrane.values.push_back(r.membrane[c]);
+            bending.values.push_back(r.bending[c]);
+          }
+        } else {
+          membrane.values.insert(membrane.values.end(), 3, 0.0);
+          bending.values.insert(bending.values.end(), 3, 0.0);
+        }
+      }
+      disp = d.values;
+      std::snprintf(name, sizeof name, "structure_%05d.vtu", frame);
+      write_shell_vtu(vtk_dir / name, mesh, {d, vv, rot}, {pressure, membrane, bending}, &disp);
+      pvd_structure->add(sys.time(), name);
+      std::vector<double> cxyz;
+      PointArray cf{"force", 3, {}}, cn{"normal", 3, {}}, cid{"particle", 1, {}};
+      for (const auto& c : cs->contacts->contacts()) {
+        for (int k = 0; k < 3; ++k) {
+          cxyz.push_back(c.point[k]);
+          cf.values.push_back(-c.force[k]);  // on the structure
+          cn.values.push_back(c.normal[k]);
+        }
+        cid.values.push_back(double(c.particle));
+      }
+      std::snprintf(name, sizeof name, "contacts_%05d.vtu", frame);
+      write_points_vtu(vtk_dir / name, cxyz, {cf, cn, cid});
+      pvd_contacts->add(sys.time(), name);
+    }
+    ++frame;
+  };
+  if (vtk_every > 0) write_frame();
+
   // 4. Step.
   g_signal.store(0);
   std::signal(SIGINT, on_signal);
@@ -243,6 +335,7 @@ int run_command(const CommonOptions& options) {
       }
     }
     if (s % sim.history_every == 0) sample();
+    if (vtk_every > 0 && s % vtk_every == 0) write_frame();
     progress.update(sys.time(), s);
     if (const int sig = g_signal.load()) {
       history.flush();

@@ -6,6 +6,13 @@
 #include <cmath>
 #include <cstring>
 
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
 #include "brash_test_support.h"
 
 using namespace brash;
@@ -130,4 +137,43 @@ TEST(CoupledRun, OneAndTwoThreadsGiveIdenticalHistories) {
     for (std::size_t k = 0; k < a.values.size(); ++k)
       ASSERT_EQ(std::memcmp(&a.values[k], &b.values[k], sizeof(double)), 0) << name << "[" << k << "]";
   }
+}
+
+// VTK frames of a run read back with VTK's XML reader (the one ParaView uses): counts and arrays, and
+// the particle positions equal to history.h5 at the same time, bit for bit.
+TEST(CoupledRun, VtkFramesReadBack) {
+  const auto dir = test::fresh_dir("coupled_vtk");
+  const auto file = test::write_file(dir / "s.toml", scene("shell", -0.34));
+  const test::CommandResult r = test::run_brash("run " + file.string() +
+                                                " --set run.duration=0.06 --set output.vtk_interval=0.02 -o " +
+                                                (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto vtk = dir / "out" / "vtk";
+  for (const char* f : {"particles.pvd", "structure.pvd", "contacts.pvd", "particles_00003.vtu", "structure_00003.vtu"})
+    ASSERT_TRUE(std::filesystem::exists(vtk / f)) << f;
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName((vtk / "particles_00002.vtu").string().c_str());  // t = 0.04 s
+  reader->Update();
+  vtkUnstructuredGrid* g = reader->GetOutput();
+  ASSERT_EQ(g->GetNumberOfPoints(), 1);
+  for (const char* name : {"id", "radius", "velocity", "angular_velocity", "force", "material", "floe_id"})
+    EXPECT_NE(g->GetPointData()->GetArray(name), nullptr) << name;
+  const auto h5 = dir / "out" / "history.h5";
+  const test::Dataset t = test::read_dataset(h5, "/time");
+  const test::Dataset x = test::read_dataset(h5, "/particles/position");
+  std::size_t row = 0;
+  while (row < t.values.size() && std::abs(t.values[row] - 0.04) > 1e-9) ++row;
+  ASSERT_LT(row, t.values.size());
+  double p[3];
+  g->GetPoint(0, p);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(p[c], x.values[3 * row + std::size_t(c)]);
+  vtkNew<vtkXMLUnstructuredGridReader> sr;
+  sr->SetFileName((vtk / "structure_00002.vtu").string().c_str());
+  sr->Update();
+  vtkUnstructuredGrid* s = sr->GetOutput();
+  EXPECT_GT(s->GetNumberOfCells(), 500);
+  ASSERT_NE(s->GetPointData()->GetArray("displacement"), nullptr);
+  EXPECT_EQ(s->GetPointData()->GetArray("displacement")->GetNumberOfComponents(), 3);
+  for (const char* name : {"contact_pressure", "membrane_forces", "bending_moments"})
+    EXPECT_NE(s->GetCellData()->GetArray(name), nullptr) << name;
 }
