@@ -1,4 +1,5 @@
 // `brash run`: read the scene, build the system, step it, write history.h5 and summary.json.
+#include <hdf5.h>
 #include <omp.h>
 
 #include <atomic>
@@ -14,6 +15,7 @@
 #include "history_writer.h"
 #include "progress.h"
 #include "simulation.h"
+#include "statistics.h"
 #include "vtk_writer.h"
 
 namespace brash::app {
@@ -68,7 +70,7 @@ dem::ParticleId non_finite_particle(const dem::ParticleStore& P) {
 }
 
 void write_summary(const std::filesystem::path& file, const Scene& scene, const Simulation& sim,
-                   std::int64_t steps, double wall) {
+                   std::int64_t steps, double wall, const std::vector<std::string>& statistics) {
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write the summary");
   out.precision(10);
@@ -87,8 +89,14 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
       << "  \"n_neighbor_rebuilds\": " << sim.system->n_rebuilds() << ",\n"
       << "  \"wall_time\": " << wall << ",\n"
       << "  \"threads\": " << omp_get_max_threads() << ",\n"
-      << "  \"particle_steps_per_second\": " << (wall > 0.0 ? n * double(steps) / wall : 0.0) << "\n"
-      << "}\n";
+      << "  \"particle_steps_per_second\": " << (wall > 0.0 ? n * double(steps) / wall : 0.0);
+  if (!statistics.empty()) {
+    out << ",\n  \"ice_load_statistics\": {\n    \"from\": " << scene.output.spin_up
+        << ",\n    \"history_interval\": " << sim.history_every * sim.dt << ",\n";
+    for (std::size_t k = 0; k < statistics.size(); ++k) out << "    " << statistics[k] << (k + 1 < statistics.size() ? ",\n" : "\n");
+    out << "  }";
+  }
+  out << "\n}\n";
 }
 
 }  // namespace
@@ -352,7 +360,38 @@ int run_command(const CommonOptions& options) {
   // 5. Close and summarize.
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   history.close(wall);
-  write_summary(scene.output.dir / "summary.json", scene, sim, sim.n_steps, wall);
+  // Statistics of the stored series (PHYSICS.md §4), the same numbers `brash stats` gives.
+  std::vector<std::string> stats;
+  if (cs) {
+    const auto h5 = scene.output.dir / "history.h5";
+    const hid_t f = H5Fopen(h5.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    auto read = [&](const char* name) {
+      const hid_t ds = H5Dopen2(f, name, H5P_DEFAULT);
+      const hid_t sp = H5Dget_space(ds);
+      std::vector<double> v(std::size_t(H5Sget_simple_extent_npoints(sp)));
+      if (!v.empty()) H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+      H5Sclose(sp);
+      H5Dclose(ds);
+      return v;
+    };
+    const std::vector<double> t = read("/time"), fa = read("/ice_load/force"), fm = read("/ice_load/force_max");
+    H5Fclose(f);
+    const char* names[3] = {"x", "y", "z"};
+    for (int d = 0; d < 3; ++d) {
+      std::vector<double> a(t.size()), m(t.size());
+      for (std::size_t k = 0; k < t.size(); ++k) {
+        a[k] = fa[3 * k + std::size_t(d)];
+        m[k] = fm[3 * k + std::size_t(d)];
+      }
+      const LoadStatistics st = load_statistics(t, a, m, scene.output.spin_up);
+      std::ostringstream os;
+      os.precision(10);
+      os << "\"" << names[d] << "\": {\"mean\": " << st.mean << ", \"significant\": " << st.significant
+         << ", \"maximum\": " << st.maximum << ", \"peaks\": " << st.n_peaks << "}";
+      stats.push_back(os.str());
+    }
+  }
+  write_summary(scene.output.dir / "summary.json", scene, sim, sim.n_steps, wall, stats);
   std::cerr << "brash: done in " << wall << " s; wrote " << (scene.output.dir / "history.h5").string() << " and "
             << (scene.output.dir / "summary.json").string() << "\n";
   return 0;

@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""Turns a brash run into PNG figures (Debian's python3-h5py and python3-matplotlib).
+
+    /usr/bin/python3 scripts/plot_run.py DIR/history.h5 [-o FIGDIR]
+
+Writes ice_load.png (interval-average load per direction with the mean, significant and maximum of
+summary.json or of `brash stats`), structure.png (monitor displacements), spectrum.png (amplitude
+spectra of the ice load and the first monitor's displacement) and energy.png. The waterline polar plot
+comes with the waterline datasets.
+"""
+import argparse
+import json
+import os
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def spectrum(t, x):
+    dt = np.mean(np.diff(t))
+    x = x - np.mean(x)
+    amp = np.abs(np.fft.rfft(x * np.hanning(len(x)))) * 2.0 / len(x)
+    return np.fft.rfftfreq(len(x), dt), amp
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("history")
+    ap.add_argument("-o", "--output", default=None)
+    a = ap.parse_args()
+    out = a.output or os.path.join(os.path.dirname(os.path.abspath(a.history)), "figures")
+    os.makedirs(out, exist_ok=True)
+    summary_path = os.path.join(os.path.dirname(os.path.abspath(a.history)), "summary.json")
+    stats = json.load(open(summary_path)).get("ice_load_statistics") if os.path.exists(summary_path) else None
+    with h5py.File(a.history, "r") as f:
+        t = f["/time"][:]
+        if "/ice_load/force" in f:
+            F = f["/ice_load/force"][:]
+            fig, ax = plt.subplots(figsize=(9, 4.5))
+            for d, name in enumerate("xyz"):
+                ax.plot(t, F[:, d] / 1e3, lw=0.8, label="F" + name)
+            if stats:
+                s = stats["x"]
+                for key, style in (("mean", "--"), ("significant", "-."), ("maximum", ":")):
+                    ax.axhline(s[key] / 1e3, color="k", ls=style, lw=1, label="x " + key)
+                ax.axvline(stats["from"], color="grey", lw=0.8)
+            ax.set_xlabel("time (s)")
+            ax.set_ylabel("ice load (kN)")
+            ax.legend(ncol=3, fontsize=8)
+            fig.tight_layout()
+            fig.savefig(os.path.join(out, "ice_load.png"), dpi=120)
+            plt.close(fig)
+        if "/structure/displacement" in f:
+            U = f["/structure/displacement"][:]
+            names = [n.decode() for n in f["/structure/monitor_names"][:]]
+            fig, ax = plt.subplots(figsize=(9, 4.5))
+            for k, name in enumerate(names):
+                ax.plot(t, U[:, k, 0] * 1e3, lw=0.8, label=name + " x")
+                ax.plot(t, U[:, k, 1] * 1e3, lw=0.8, label=name + " y")
+            ax.set_xlabel("time (s)")
+            ax.set_ylabel("displacement (mm)")
+            ax.legend(fontsize=8)
+            fig.tight_layout()
+            fig.savefig(os.path.join(out, "structure.png"), dpi=120)
+            plt.close(fig)
+            if "/ice_load/force" in f and len(t) > 16:
+                fig, ax = plt.subplots(figsize=(9, 4.5))
+                fr, a1 = spectrum(t, F[:, 0])
+                ax.semilogy(fr, a1 + 1e-30, lw=0.8, label="ice load Fx (N)")
+                fr, a2 = spectrum(t, U[:, 0, 0])
+                ax2 = ax.twinx()
+                ax2.semilogy(fr, a2 + 1e-30, lw=0.8, color="C1", label=names[0] + " x (m)")
+                ax.set_xlabel("frequency (Hz)")
+                ax.set_ylabel("load amplitude (N)")
+                ax2.set_ylabel("displacement amplitude (m)")
+                fig.legend(fontsize=8)
+                fig.tight_layout()
+                fig.savefig(os.path.join(out, "spectrum.png"), dpi=120)
+                plt.close(fig)
+        fig, ax = plt.subplots(figsize=(9, 4.5))
+        for name in ("kinetic", "rotational", "elastic", "dissipated", "structure", "residual"):
+            if "/energy/" + name in f:
+                ax.plot(t, f["/energy/" + name][:], lw=0.8, label=name)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("energy (J)")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "energy.png"), dpi=120)
+        plt.close(fig)
+    print("figures in", out)
+
+
+if __name__ == "__main__":
+    main()
