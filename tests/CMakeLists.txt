@@ -45,7 +45,8 @@ brash_test(unit_app unit
   unit/history_writer_test.cpp
   unit/modal_command_test.cpp
   unit/coupled_run_test.cpp
-  unit/statistics_test.cpp)
+  unit/statistics_test.cpp
+  unit/exit_codes_test.cpp)
 brash_test(verification_dem verification
   verification/chung_ooi_test.cpp
   verification/restitution_test.cpp
