@@ -79,7 +79,9 @@ TEST(ShellStatic, SquarePlateSimplySupported) {
     std::printf("simply supported %2d×%-2d: w·D/(qa⁴) = %.6f (error %.3f %%)\n", n, n, c, 100 * err);
     EXPECT_LT(err, prev_err * 1.0001) << "error must fall with refinement";
     prev_err = err;
-    if (n == 16) EXPECT_LT(err, 0.01);
+    if (n == 16) {
+      EXPECT_LT(err, 0.01);
+    }
   }
 }
 
@@ -92,7 +94,9 @@ TEST(ShellStatic, SquarePlateClamped) {
     std::printf("clamped          %2d×%-2d: w·D/(qa⁴) = %.6f (error %.3f %%)\n", n, n, c, 100 * err);
     EXPECT_LT(err, prev_err * 1.0001) << "error must fall with refinement";
     prev_err = err;
-    if (n == 16) EXPECT_LT(err, 0.01);
+    if (n == 16) {
+      EXPECT_LT(err, 0.01);
+    }
   }
 }
 
