@@ -1,6 +1,7 @@
 # The brash program: scene reading, the run driver and output; a library so tests can reach it.
 add_library(brash_app STATIC
   src/check_command.cpp
+  src/history_statistics.cpp
   src/history_writer.cpp
   src/mesh_command.cpp
   src/modal_command.cpp

@@ -1,5 +1,4 @@
 // `brash run`: read the scene, build the system, step it, write history.h5 and summary.json.
-#include <hdf5.h>
 #include <omp.h>
 
 #include <atomic>
@@ -15,7 +14,7 @@
 #include "history_writer.h"
 #include "progress.h"
 #include "simulation.h"
-#include "statistics.h"
+#include "history_statistics.h"
 #include "vtk_writer.h"
 
 namespace brash::app {
@@ -363,27 +362,10 @@ int run_command(const CommonOptions& options) {
   // Statistics of the stored series (PHYSICS.md §4), the same numbers `brash stats` gives.
   std::vector<std::string> stats;
   if (cs) {
-    const auto h5 = scene.output.dir / "history.h5";
-    const hid_t f = H5Fopen(h5.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    auto read = [&](const char* name) {
-      const hid_t ds = H5Dopen2(f, name, H5P_DEFAULT);
-      const hid_t sp = H5Dget_space(ds);
-      std::vector<double> v(std::size_t(H5Sget_simple_extent_npoints(sp)));
-      if (!v.empty()) H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-      H5Sclose(sp);
-      H5Dclose(ds);
-      return v;
-    };
-    const std::vector<double> t = read("/time"), fa = read("/ice_load/force"), fm = read("/ice_load/force_max");
-    H5Fclose(f);
+    const RunLoadStatistics r = history_load_statistics(scene.output.dir / "history.h5", scene.output.spin_up);
     const char* names[3] = {"x", "y", "z"};
     for (int d = 0; d < 3; ++d) {
-      std::vector<double> a(t.size()), m(t.size());
-      for (std::size_t k = 0; k < t.size(); ++k) {
-        a[k] = fa[3 * k + std::size_t(d)];
-        m[k] = fm[3 * k + std::size_t(d)];
-      }
-      const LoadStatistics st = load_statistics(t, a, m, scene.output.spin_up);
+      const LoadStatistics& st = r.direction[std::size_t(d)];
       std::ostringstream os;
       os.precision(10);
       os << "\"" << names[d] << "\": {\"mean\": " << st.mean << ", \"significant\": " << st.significant

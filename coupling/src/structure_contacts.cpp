@@ -4,12 +4,21 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "brash/coupling/load_transfer.h"
 #include "brash/coupling/sphere_triangle.h"
 
 namespace brash::coupling {
+namespace {
+
+// A triangle within reach of a particle: its closest point (with feature) and distance.
+struct Touch {
+  int tri;
+  ClosestPoint cp;
+  double dist;
+};
+
+}  // namespace
 
 StructureContacts::StructureContacts(const StructureSurface& surface, const dem::PairTable& pairs,
                                      const dem::ContactSettings& contact, int material, const Vec3& moment_origin)
@@ -60,16 +69,18 @@ void StructureContacts::add_forces(const dem::ParticleStore& P, const std::vecto
   if (history_.size() < std::size_t(id_max + 1)) history_.resize(std::size_t(id_max + 1));
   // 2. Narrow phase and contact law (parallel over the near particles, each writing its own slots).
   std::visit([&](const auto& law) { evaluate(law, P, v_pred, w_pred, dt); }, law_);
-  // Particles that are no longer near lose their history.
+  // Particles that are no longer near lose their history (near_mark_ is reset after use).
   {
-    std::vector<char> is_near(history_.size(), 0);
-    for (int i : near_) is_near[std::size_t(P.id[std::size_t(i)])] = 1;
-    std::vector<dem::ParticleId> still;
+    if (near_mark_.size() < history_.size()) near_mark_.resize(history_.size(), 0);
+    for (int i : near_) near_mark_[std::size_t(P.id[std::size_t(i)])] = 1;
     for (dem::ParticleId id : with_history_)
-      if (!is_near[std::size_t(id)]) history_[std::size_t(id)].clear();
-    for (int i : near_)
-      if (!history_[std::size_t(P.id[std::size_t(i)])].empty()) still.push_back(P.id[std::size_t(i)]);
-    with_history_.swap(still);
+      if (!near_mark_[std::size_t(id)]) history_[std::size_t(id)].clear();
+    with_history_.clear();
+    for (int i : near_) {
+      const dem::ParticleId id = P.id[std::size_t(i)];
+      near_mark_[std::size_t(id)] = 0;
+      if (!history_[std::size_t(id)].empty()) with_history_.push_back(id);
+    }
   }
   // 3. Accumulate in particle order (deterministic).
   Vec3 step_force = Vec3::Zero();
@@ -120,7 +131,11 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
   const bool two_sided = surface_.two_sided();
 #pragma omp parallel
   {
-    std::vector<int> cand;
+    // Per-thread scratch, reused for every particle: no allocation per particle once warm.
+    std::vector<int> cand, faces, verts_seen;
+    std::vector<std::pair<int, int>> edges_seen, edges_ok;
+    std::vector<Touch> touches;
+    std::vector<const Touch*> accepted;
 #pragma omp for schedule(dynamic, 8)
     for (int k = 0; k < m; ++k) {
       const int i = near_[k];
@@ -134,12 +149,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
       const double R = P.radius[i];
       const double reach = R + surface_.max_half_thickness();
       surface_.candidates(x - Vec3::Constant(reach), x + Vec3::Constant(reach), cand);
-      struct Touch {
-        int tri;
-        ClosestPoint cp;
-        double dist;
-      };
-      std::vector<Touch> touches;
+      touches.clear();
       for (int tr : cand) {
         const auto& n = surface_.triangle(tr);
         ClosestPoint cp = closest_point_on_triangle(x, surface_.node(n[0]), surface_.node(n[1]), surface_.node(n[2]));
@@ -171,10 +181,18 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         continue;
       }
       // Features: faces first, then edges, then vertices (keys: triangle, node pair, node).
-      std::set<int> faces;
-      std::set<std::pair<int, int>> edges_seen, edges_ok;
-      std::set<int> verts_seen;
-      std::vector<const Touch*> accepted;
+      faces.clear();
+      edges_seen.clear();
+      edges_ok.clear();
+      verts_seen.clear();
+      auto contains = [](const auto& v, const auto& x) { return std::find(v.begin(), v.end(), x) != v.end(); };
+      // Adds x unless present; true if it was new (a particle touches a handful of features).
+      auto insert = [&](auto& v, const auto& x) {
+        if (contains(v, x)) return false;
+        v.push_back(x);
+        return true;
+      };
+      accepted.clear();
       auto nc_of = [&](const Touch& tc) -> Vec3 {
         return tc.dist > 1e-12 * R ? Vec3((x - tc.cp.point) / tc.dist) : Vec3(surface_.outward_normal(tc.tri));
       };
@@ -185,7 +203,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
           behind_part_[k] = i;
           continue;
         }
-        faces.insert(tc.tri);
+        faces.push_back(tc.tri);
         accepted.push_back(&tc);
       }
       for (const Touch& tc : touches) {
@@ -193,12 +211,12 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         const auto& n = surface_.triangle(tc.tri);
         const int a = n[tc.cp.index], b = n[(tc.cp.index + 1) % 3];
         const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
-        if (!edges_seen.insert(key).second) continue;
+        if (!insert(edges_seen, key)) continue;
         const std::vector<int>& adj = surface_.edge_faces(a, b);
         bool blocked = false;
         Vec3 nsum = Vec3::Zero();
         for (int fa : adj) {
-          blocked = blocked || faces.count(fa) > 0;
+          blocked = blocked || contains(faces, fa);
           nsum += surface_.outward_normal(fa);
         }
         if (blocked) continue;
@@ -219,22 +237,22 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
           }
           if (outside) continue;
         }
-        edges_ok.insert(key);
+        edges_ok.push_back(key);
         accepted.push_back(&tc);
       }
       for (const Touch& tc : touches) {
         if (tc.cp.feature != Feature::vertex) continue;
         const int v = surface_.triangle(tc.tri)[tc.cp.index];
-        if (!verts_seen.insert(v).second) continue;
+        if (!insert(verts_seen, v)) continue;
         bool blocked = false;
         Vec3 nsum = Vec3::Zero();
         for (int fa : surface_.node_faces(v)) {
-          blocked = blocked || faces.count(fa) > 0;
+          blocked = blocked || contains(faces, fa);
           nsum += surface_.outward_normal(fa);
           const auto& n = surface_.triangle(fa);
           for (int e = 0; e < 3; ++e) {
             const int a = n[e], b = n[(e + 1) % 3];
-            if ((a == v || b == v) && edges_ok.count({std::min(a, b), std::max(a, b)})) blocked = true;
+            if ((a == v || b == v) && contains(edges_ok, std::pair<int, int>{std::min(a, b), std::max(a, b)})) blocked = true;
           }
         }
         if (blocked) continue;

@@ -19,7 +19,7 @@ class RigidStructure final : public StructureModel {
 class ModalStructure final : public StructureModel {
  public:
   ModalStructure(const fem::ShellModel& m, const fem::Modes& modes, const Eigen::VectorXd& zeta, double dt, bool sc)
-      : m_(m), ms_(modes, zeta, dt, sc ? &m.stiffness() : nullptr), shapes_(modes.shapes), dt_(dt) {
+      : m_(m), ms_(modes, zeta, dt, sc ? &m.stiffness() : nullptr), dt_(dt) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.n_free());
     ms_.initialize(zero, zero, m.mass(), zero);
     u_ = v_ = a_ = Eigen::VectorXd::Zero(m.n_dof());
@@ -41,7 +41,6 @@ class ModalStructure final : public StructureModel {
  private:
   const fem::ShellModel& m_;
   fem::ModalSuperposition ms_;
-  Eigen::MatrixXd shapes_;
   double dt_;
   Eigen::VectorXd u_, v_, a_;
 };

@@ -41,22 +41,26 @@ void StructureSurface::update(const Eigen::VectorXd& u, const Eigen::VectorXd& v
     if (outward_ == Outward::radial && n.dot(radial) < 0.0) n = -n;  // outward: away from the z axis
     normal_[t] = n;
   }
-  rebuild_grid();
+  double moved2 = x_grid_.empty() ? 1e300 : 0.0;
+  for (std::size_t n = 0; n < x_grid_.size(); ++n) moved2 = std::max(moved2, (x_[n] - x_grid_[n]).squaredNorm());
+  if (moved2 > margin_ * margin_) rebuild_grid();
 }
 
 void StructureSurface::rebuild_grid() {
+  x_grid_ = x_;
   lo_ = x_[0];
   hi_ = x_[0];
   for (const Vec3& p : x_) {
     lo_ = lo_.cwiseMin(p);
     hi_ = hi_.cwiseMax(p);
   }
-  lo_ -= Vec3::Constant(max_half_t_);
-  hi_ += Vec3::Constant(max_half_t_);
-  // Cells about two mean triangle edges wide.
+  // Cells about two mean triangle edges wide; boxes inflated by a margin of a tenth of an edge.
   double edge = 0.0;
   for (const auto& t : tris_) edge += (x_[t[1]] - x_[t[0]]).norm();
   edge /= double(tris_.size());
+  margin_ = 0.1 * edge;
+  lo_ -= Vec3::Constant(max_half_t_ + margin_);
+  hi_ += Vec3::Constant(max_half_t_ + margin_);
   cell_ = std::max(2.0 * edge, 1e-9);
   const Vec3 span = hi_ - lo_;
   nx_ = std::max(1, int(std::ceil(span.x() / cell_)));
@@ -71,8 +75,8 @@ void StructureSurface::rebuild_grid() {
       a = a.cwiseMin(x_[tris_[t][k]]);
       b = b.cwiseMax(x_[tris_[t][k]]);
     }
-    a -= Vec3::Constant(half_t_[t]);
-    b += Vec3::Constant(half_t_[t]);
+    a -= Vec3::Constant(half_t_[t] + margin_);
+    b += Vec3::Constant(half_t_[t] + margin_);
     const int i0 = clampi(int(std::floor((a.x() - lo_.x()) / cell_)), nx_), i1 = clampi(int(std::floor((b.x() - lo_.x()) / cell_)), nx_);
     const int j0 = clampi(int(std::floor((a.y() - lo_.y()) / cell_)), ny_), j1 = clampi(int(std::floor((b.y() - lo_.y()) / cell_)), ny_);
     const int k0 = clampi(int(std::floor((a.z() - lo_.z()) / cell_)), nz_), k1 = clampi(int(std::floor((b.z() - lo_.z()) / cell_)), nz_);

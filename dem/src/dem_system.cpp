@@ -108,7 +108,7 @@ void DemSystem::rebuild() {
   }
 
   // 3. Verlet list and history transfer.
-  list_.build(particles_.x, particles_.radius, skin_);
+  list_.build(particles_.x, particles_.radius, skin_, &grid);  // the sort's grid: positions unchanged
   const std::size_t n_pairs = list_.n_pairs();
   pair_xi_.assign(n_pairs, Vec3::Zero());
   if (rolling_) pair_roll_.assign(n_pairs, Vec3::Zero());

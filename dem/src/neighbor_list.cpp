@@ -54,11 +54,16 @@ std::vector<int> spatial_order(const std::vector<Vec3>& x, const CellGrid& grid)
   return order;
 }
 
-void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin) {
+void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
+                         const CellGrid* fitted) {
   const int n = int(x.size());
-  double r_max = 0.0;
-  for (double r : radius) r_max = std::max(r_max, r);
-  grid = CellGrid::fit(x, 2.0 * r_max + skin);
+  if (fitted) {
+    grid = *fitted;
+  } else {
+    double r_max = 0.0;
+    for (double r : radius) r_max = std::max(r_max, r);
+    grid = CellGrid::fit(x, 2.0 * r_max + skin);
+  }
 
   // Particles of each cell (in index order).
   std::vector<int> cell_of(n);

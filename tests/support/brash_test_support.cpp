@@ -74,6 +74,17 @@ Dataset read_dataset(const std::filesystem::path& file, const std::string& name)
   return d;
 }
 
+bool is_float_dataset(const std::filesystem::path& file, const std::string& name) {
+  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t ds = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+  const hid_t type = H5Dget_type(ds);
+  const bool is_float = H5Tget_class(type) == H5T_FLOAT;
+  H5Tclose(type);
+  H5Dclose(ds);
+  H5Fclose(f);
+  return is_float;
+}
+
 bool has_dataset(const std::filesystem::path& file, const std::string& name) {
   const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) return false;

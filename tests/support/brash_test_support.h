@@ -31,6 +31,8 @@ struct Dataset {
   std::string units;
 };
 Dataset read_dataset(const std::filesystem::path& file, const std::string& name);
+// True for floating-point datasets (the series); false for string datasets such as monitor names.
+bool is_float_dataset(const std::filesystem::path& file, const std::string& name);
 bool has_dataset(const std::filesystem::path& file, const std::string& name);
 std::vector<std::string> dataset_names(const std::filesystem::path& file);
 double read_double_attribute(const std::filesystem::path& file, const std::string& name);

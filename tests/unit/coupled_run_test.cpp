@@ -131,6 +131,7 @@ TEST(CoupledRun, OneAndTwoThreadsGiveIdenticalHistories) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   for (const std::string& name : test::dataset_names(dir / "t1" / "history.h5")) {
+    if (!test::is_float_dataset(dir / "t1" / "history.h5", name)) continue;  // names, not series
     const test::Dataset a = test::read_dataset(dir / "t1" / "history.h5", name);
     const test::Dataset b = test::read_dataset(dir / "t2" / "history.h5", name);
     ASSERT_EQ(a.values.size(), b.values.size()) << name;

@@ -51,6 +51,28 @@ fem::TriangleMesh fan_mesh(int k, double r) {
   return m;
 }
 
+// A steel plate a×a, thickness t, 8×8 cells, clamped at its edge (lumped mass), with its contact
+// surface (normal +z) and the contacts of `sys`'s particles on it (material index 1).
+fem::ShellModel clamped_plate_model(double t, double a) {
+  fem::ShellModel m(plate_mesh(8, a), t, fem::ShellMaterial{2.1e11, 0.3, 7850.0});
+  for (int n : m.mesh().group("edge")->nodes) m.fix_all(n);
+  m.assemble(fem::MassKind::lumped);
+  return m;
+}
+
+struct ClampedPlate {
+  fem::ShellModel model;
+  StructureSurface surf;
+  coupling::StructureContacts sc;
+  ClampedPlate(dem::DemSystem& sys, double t, double a)
+      : model(clamped_plate_model(t, a)),
+        surf(model.mesh(), std::vector<double>(model.mesh().triangles.size(), 0.5 * t), false,
+             StructureSurface::Outward::winding),
+        sc(surf, sys.pair_table(), dem::ContactSettings{}, 1, Vec3::Zero()) {
+    sys.set_external_contacts(&sc);
+  }
+};
+
 const dem::Material kIce{"ice", 910.0, 1e9, 0.33, 1.0, 0.0, false, -5};
 const dem::Material kRigid{"plate", 7850.0, 0.0, 0.0, 1.0, 0.0, true, -5};
 const dem::Material kSteel{"steel", 7850.0, 2.1e11, 0.3, 1.0, 0.0, false, -5};
@@ -217,13 +239,7 @@ PlateRun sphere_on_plate(int substeps, double plate_damping = 0.0) {
   dem::Material ball{"ball", 7850.0, 2.1e11, 0.3, 1.0, 0.0, false, -5};
   dem::DemSystem sys({ball, kSteel}, ds);
   sys.add_sphere(sphere(Vec3(0.5 * a + 0.003, 0.5 * a + 0.002, R + 0.5 * t + 1e-5), R, 7850.0, Vec3(0, 0, -v)));
-  fem::ShellModel model(plate_mesh(8, a), t, fem::ShellMaterial{2.1e11, 0.3, 7850.0});
-  for (int n : model.mesh().group("edge")->nodes) model.fix_all(n);
-  model.assemble(fem::MassKind::lumped);
-  StructureSurface surf(model.mesh(), std::vector<double>(model.mesh().triangles.size(), 0.5 * t), false,
-                        StructureSurface::Outward::winding);
-  coupling::StructureContacts sc(surf, sys.pair_table(), dem::ContactSettings{}, 1, Vec3::Zero());
-  sys.set_external_contacts(&sc);
+  ClampedPlate pl(sys, t, a);
   const double m_s = 7850.0 * 4.0 / 3.0 * M_PI * R * R * R;
   // Contact time of the sphere on a rigid plane at v: the DEM step gives ≥ 50 steps per contact.
   const double e_star = 1.0 / (2 * (1 - 0.09) / 2.1e11);
@@ -231,9 +247,9 @@ PlateRun sphere_on_plate(int substeps, double plate_damping = 0.0) {
   const double dt = tc / 60.0;
   sys.set_dt(dt);
   sys.initialize();
-  auto structure = coupling::make_shell_structure(model, fem::rayleigh_damping(plate_damping, 100.0, 300.0),
+  auto structure = coupling::make_shell_structure(pl.model, fem::rayleigh_damping(plate_damping, 100.0, 300.0),
                                                   substeps * dt, coupling::Integrator::newmark, 0.0);
-  coupling::CoupledStepper stepper(sys, surf, sc, *structure, substeps);
+  coupling::CoupledStepper stepper(sys, pl.surf, pl.sc, *structure, substeps);
   auto total = [&]() {
     const dem::EnergyReport e = sys.energy();
     return e.kinetic + e.rotational + e.elastic + structure->energy();
@@ -245,7 +261,7 @@ PlateRun sphere_on_plate(int substeps, double plate_damping = 0.0) {
   bool touched = false;
   for (int s = 0; s < 200000; ++s) {
     stepper.step();
-    const bool c = !sc.contacts().empty();
+    const bool c = !pl.sc.contacts().empty();
     in_contact += c;
     touched = touched || c;
     if (touched && !c && s % substeps == substeps - 1) break;
@@ -253,8 +269,8 @@ PlateRun sphere_on_plate(int substeps, double plate_damping = 0.0) {
   const dem::EnergyReport e = sys.energy();
   out.energy_error = plate_damping > 0 ? (total() + e.dissipated + 0.0) : std::abs(total() - e0) / e0;
   const Vec3 dp = sys.particles().v[0] * m_s - p0;
-  out.impulse = sc.total_force_impulse().norm();
-  out.momentum_error = (dp + sc.total_force_impulse()).norm() / dp.norm();
+  out.impulse = pl.sc.total_force_impulse().norm();
+  out.momentum_error = (dp + pl.sc.total_force_impulse()).norm() / dp.norm();
   out.mass_ratio = m_s / (7850.0 * t * a * a);
   out.steps_per_contact = in_contact;
   return out;
@@ -290,28 +306,22 @@ TEST(Coupling, DampedPlateDissipationAccountsForTheLoss) {
   dem::Material plate{"steel", 7850.0, 2.1e11, 0.3, 0.6, 0.0, false, -5};
   dem::DemSystem sys({ball, plate}, ds);
   sys.add_sphere(sphere(Vec3(0.203, 0.202, R + 0.5 * t + 1e-5), R, 7850.0, Vec3(0, 0, -v)));
-  fem::ShellModel model(plate_mesh(8, a), t, fem::ShellMaterial{2.1e11, 0.3, 7850.0});
-  for (int n : model.mesh().group("edge")->nodes) model.fix_all(n);
-  model.assemble(fem::MassKind::lumped);
-  StructureSurface surf(model.mesh(), std::vector<double>(model.mesh().triangles.size(), 0.5 * t), false,
-                        StructureSurface::Outward::winding);
-  coupling::StructureContacts sc(surf, sys.pair_table(), dem::ContactSettings{}, 1, Vec3::Zero());
-  sys.set_external_contacts(&sc);
+  ClampedPlate pl(sys, t, a);
   const double dt = 1e-6;
   sys.set_dt(dt);
   sys.initialize();
   const fem::Rayleigh ray = fem::rayleigh_damping(0.05, 100.0, 400.0);
-  auto structure = coupling::make_shell_structure(model, ray, dt, coupling::Integrator::newmark, 0.0);
-  coupling::CoupledStepper stepper(sys, surf, sc, *structure, 1);
-  const Eigen::SparseMatrix<double> C = ray.mass_factor * model.mass() + ray.stiffness_factor * model.stiffness();
+  auto structure = coupling::make_shell_structure(pl.model, ray, dt, coupling::Integrator::newmark, 0.0);
+  coupling::CoupledStepper stepper(sys, pl.surf, pl.sc, *structure, 1);
+  const Eigen::SparseMatrix<double> C = ray.mass_factor * pl.model.mass() + ray.stiffness_factor * pl.model.stiffness();
   // Newmark's (trapezoidal) energy balance dissipates Δt·v̄ᵀCv̄ per step, v̄ the mean of the step's
   // end velocities.
   const double e0 = sys.energy().kinetic;
   double damping = 0;
-  Eigen::VectorXd v_prev = model.restrict_to_free(structure->velocity());
+  Eigen::VectorXd v_prev = pl.model.restrict_to_free(structure->velocity());
   for (int s = 0; s < 18000; ++s) {
     stepper.step();
-    const Eigen::VectorXd v_now = model.restrict_to_free(structure->velocity());
+    const Eigen::VectorXd v_now = pl.model.restrict_to_free(structure->velocity());
     const Eigen::VectorXd vm = 0.5 * (v_now + v_prev);
     damping += dt * vm.dot(C * vm);
     v_prev = v_now;
@@ -336,28 +346,22 @@ TEST(Coupling, SettledSphereDeflectsThePlateAsAPointLoad) {
   dem::DemSystem sys({ball, plate}, ds);
   const Vec3 node(0.2, 0.2, 0.0);  // the centre node of the 8×8 plate
   sys.add_sphere(sphere(node + Vec3(0, 0, R + 0.5 * t), R, 7850.0));
-  fem::ShellModel model(plate_mesh(8, a), t, fem::ShellMaterial{2.1e11, 0.3, 7850.0});
-  for (int n : model.mesh().group("edge")->nodes) model.fix_all(n);
-  model.assemble(fem::MassKind::lumped);
-  StructureSurface surf(model.mesh(), std::vector<double>(model.mesh().triangles.size(), 0.5 * t), false,
-                        StructureSurface::Outward::winding);
-  coupling::StructureContacts sc(surf, sys.pair_table(), dem::ContactSettings{}, 1, Vec3::Zero());
-  sys.set_external_contacts(&sc);
+  ClampedPlate pl(sys, t, a);
   const double dt = 5e-6;
   sys.set_dt(dt);
   sys.initialize();
-  auto structure = coupling::make_shell_structure(model, fem::rayleigh_damping(0.3, 50.0, 500.0), 5 * dt,
+  auto structure = coupling::make_shell_structure(pl.model, fem::rayleigh_damping(0.3, 50.0, 500.0), 5 * dt,
                                                   coupling::Integrator::newmark, 0.0);
-  coupling::CoupledStepper stepper(sys, surf, sc, *structure, 5);
+  coupling::CoupledStepper stepper(sys, pl.surf, pl.sc, *structure, 5);
   for (int s = 0; s < 20000; ++s) stepper.step();
   int centre = -1;
-  for (int k = 0; k < int(model.mesh().nodes.size()); ++k)
-    if ((model.mesh().nodes[k] - node).norm() < 1e-12) centre = k;
+  for (int k = 0; k < int(pl.model.mesh().nodes.size()); ++k)
+    if ((pl.model.mesh().nodes[k] - node).norm() < 1e-12) centre = k;
   const double w = structure->displacement()(6 * centre + 2);
   const double m = 7850.0 * 4.0 / 3.0 * M_PI * R * R * R;
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(model.n_dof());
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(pl.model.n_dof());
   f(6 * centre + 2) = -m * 9.81;
-  const Eigen::VectorXd u = model.expand_to_full(fem::StaticSolver(model.stiffness()).solve(model.restrict_to_free(f)));
+  const Eigen::VectorXd u = pl.model.expand_to_full(fem::StaticSolver(pl.model.stiffness()).solve(pl.model.restrict_to_free(f)));
   std::printf("settled: w = %.6e m, point-load FEM %.6e m, sphere speed %.2e m/s\n", w, u(6 * centre + 2),
               sys.particles().v[0].norm());
   EXPECT_NEAR(w, u(6 * centre + 2), 0.01 * std::abs(u(6 * centre + 2)));

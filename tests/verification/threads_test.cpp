@@ -38,6 +38,7 @@ TEST(Threads, OneAndTwoThreadsGiveIdenticalHistories) {
   const auto names = test::dataset_names(dir / "t1" / "history.h5");
   ASSERT_GE(names.size(), 10u);
   for (const std::string& name : names) {
+    if (!test::is_float_dataset(dir / "t1" / "history.h5", name)) continue;  // names, not series
     const test::Dataset a = test::read_dataset(dir / "t1" / "history.h5", name);
     const test::Dataset b = test::read_dataset(dir / "t2" / "history.h5", name);
     ASSERT_EQ(a.dims, b.dims) << name;

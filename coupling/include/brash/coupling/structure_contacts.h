@@ -72,6 +72,7 @@ class StructureContacts : public dem::ExternalContacts {
   std::vector<std::vector<History>> history_;   // by particle id
   std::vector<int> near_;                       // particle indices near the surface this step
   std::vector<dem::ParticleId> with_history_;   // ids whose history is not empty
+  std::vector<char> near_mark_;                 // by id, scratch of add_forces (all zero between calls)
   std::vector<std::vector<ContactRecord>> per_particle_;
   std::vector<std::vector<dem::ContactResult>> results_;
   std::vector<std::vector<std::array<double, 3>>> bary_;

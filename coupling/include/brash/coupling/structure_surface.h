@@ -2,7 +2,8 @@
 // The structure's contact surface (PHYSICS.md §3): the two skins at t/2 from the mid-surface
 // triangles, rounded at edges and vertices, moving with the structure. Holds the current node
 // positions and velocities, outward normals, the mesh's edge and vertex adjacency, and a uniform
-// grid over the triangles (rebuilt when the structure moves) for the broad phase.
+// grid over the triangles (rebuilt when the structure has moved more than a margin) for the broad
+// phase.
 //
 // "Outer" is the side facing away from the structure's axis (the z axis through the origin for the
 // cylindrical structures brash models); `two_sided` allows contact on both skins.
@@ -47,6 +48,10 @@ class StructureSurface {
 
  private:
   void rebuild_grid();
+  // Node positions at the last grid build; the grid's boxes are inflated by margin_, so it stays a
+  // superset of the candidates until some node has moved more than margin_ (then it is rebuilt).
+  std::vector<Vec3> x_grid_;
+  double margin_ = 0.0;
   std::vector<std::array<int, 3>> tris_;
   std::vector<Vec3> x0_, x_, v_, w_, normal_;
   std::vector<double> half_t_;

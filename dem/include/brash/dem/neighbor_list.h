@@ -30,7 +30,10 @@ class NeighborList {
  public:
   // Pairs (i < j) with |x_i − x_j| < R_i + R_j + skin, in an order that depends only on the input.
   // The particles should already be in spatial_order for cache locality (not needed for correctness).
-  void build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin);
+  // `grid`: a grid already fitted to x with cells ≥ 2·R_max + skin (the one the spatial sort used);
+  // nullptr fits a new one.
+  void build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
+             const CellGrid* grid = nullptr);
 
   std::size_t n_pairs() const { return first.size(); }
   std::vector<int> first, second;  // the pair's two particle indices, first < second
