@@ -35,6 +35,20 @@ DemSystem::DemSystem(std::vector<Material> materials, DemSettings settings,
       law_(make_contact_law(settings.contact)),
       rolling_(settings.contact.rolling_friction > 0.0) {}
 
+int DemSystem::add_bond_params(const BondParams& p) {
+  bond_params_.push_back(p);
+  return int(bond_params_.size()) - 1;
+}
+
+void DemSystem::set_applied_force(ParticleId id, const Vec3& force) {
+  for (auto& [pid, f] : applied_)
+    if (pid == id) {
+      f = force;
+      return;
+    }
+  applied_.emplace_back(id, force);
+}
+
 void DemSystem::set_dt(double dt) {
   time_origin_ = time();
   step_origin_ = step_;
@@ -64,26 +78,88 @@ void DemSystem::initialize() {
   list_ = NeighborList{};
   v_pred_.clear();
   w_pred_.clear();
+  kick_inv_mass_.clear();
+  if (settings_.water.enabled && settings_.water.added_mass > 0.0) kick_inv_mass_ = particles_.inv_mass;
   rebuild();
-  compute_forces(0.0);
+  make_pending_bonds();
+  compute_forces(0.0, 0.0);
   if (external_) external_->add_forces(particles_, v_pred_, w_pred_, particles_.f, particles_.t, 0.0);
   dissipated_ = 0.0;
+  water_work_ = 0.0;
+  external_work_ = 0.0;
   initial_total_ = 0.0;
   initial_total_ = energy().mechanical();
 }
 
-void DemSystem::rebuild() {
-  const std::size_t n = particles_.size();
-  // 1. Keep the histories of touching pairs, keyed by the particles' persistent ids.
-  std::vector<std::pair<std::uint64_t, int>> old;
+void DemSystem::make_pending_bonds() {
+  if (pending_bonds_.empty()) return;
+  const ParticleStore& P = particles_;
+  for (const BondRequest& r : pending_bonds_) {
+    const int ia = index_of(r.a), ib = index_of(r.b);
+    if (ia < 0 || ib < 0 || ia == ib) throw std::invalid_argument("bond between unknown or identical particles");
+    if (r.params < 0 || r.params >= int(bond_params_.size())) throw std::invalid_argument("bond with unknown parameters");
+    bonds_.push_back(make_bond(r.a, r.b, r.params, bond_params_[r.params], P.radius[ia], P.radius[ib], P.x[ia], P.x[ib]));
+    const int face = face_of_direction(P.q[ia].conjugate() * (P.x[ib] - P.x[ia]));
+    bond_face_a_.push_back(std::uint8_t(face));
+    particles_.faces[ia] |= std::uint8_t(1u << face);
+    particles_.faces[ib] |= std::uint8_t(1u << opposite_face(face));
+  }
+  pending_bonds_.clear();
+  index_bonds();
+}
+
+void DemSystem::index_bonds() {
+  const std::size_t n = particles_.size(), nb = bonds_.size();
+  bond_ia_.resize(nb);
+  bond_ib_.resize(nb);
+  bond_slot_.assign(nb, -1);
+  bond_res_.assign(nb, BondResult{});
+  pair_bonded_.assign(list_.n_pairs(), 0);
+  bond_offsets_.assign(n + 1, 0);
+  for (std::size_t k = 0; k < nb; ++k) {
+    bond_ia_[k] = index_of(bonds_[k].a);
+    bond_ib_[k] = index_of(bonds_[k].b);
+    if (bonds_[k].broken) continue;
+    ++bond_offsets_[bond_ia_[k] + 1];
+    ++bond_offsets_[bond_ib_[k] + 1];
+    // The pair's slot in the list (row of the smaller index), so contact skips it while bonded.
+    const int lo = std::min(bond_ia_[k], bond_ib_[k]), hi = std::max(bond_ia_[k], bond_ib_[k]);
+    for (int p = list_.row_start[lo]; p < list_.row_start[lo + 1]; ++p)
+      if (list_.second[p] == hi) {
+        bond_slot_[k] = p;
+        pair_bonded_[p] = 1;
+        break;
+      }
+  }
+  for (std::size_t i = 0; i < n; ++i) bond_offsets_[i + 1] += bond_offsets_[i];
+  bond_entries_.assign(std::size_t(bond_offsets_[n]), 0);
+  std::vector<int> fill(bond_offsets_.begin(), bond_offsets_.end() - 1);
+  for (std::size_t k = 0; k < nb; ++k) {  // bond order within each particle: deterministic
+    if (bonds_[k].broken) continue;
+    bond_entries_[fill[bond_ia_[k]]++] = int(2 * k);
+    bond_entries_[fill[bond_ib_[k]]++] = int(2 * k + 1);
+  }
+}
+
+DemSystem::PairHistoryCopy DemSystem::take_pair_history() {
+  // The histories of touching pairs, keyed by the particles' persistent ids.
+  PairHistoryCopy h;
   for (std::size_t p = 0; p < list_.n_pairs(); ++p) {
     if (pair_touch_[p]) {
-      old.emplace_back(pair_key(particles_.id[list_.first[p]], particles_.id[list_.second[p]]), int(p));
+      h.keys.emplace_back(pair_key(particles_.id[list_.first[p]], particles_.id[list_.second[p]]), int(p));
     }
   }
-  std::sort(old.begin(), old.end());
-  const std::vector<Vec3> old_xi = std::move(pair_xi_);
-  const std::vector<Vec3> old_roll = std::move(pair_roll_);
+  std::sort(h.keys.begin(), h.keys.end());
+  h.xi = std::move(pair_xi_);
+  h.roll = std::move(pair_roll_);
+  return h;
+}
+
+void DemSystem::rebuild_with(PairHistoryCopy history) {
+  const std::size_t n = particles_.size();
+  const auto& old = history.keys;
+  const std::vector<Vec3>& old_xi = history.xi;
+  const std::vector<Vec3>& old_roll = history.roll;
 
   // 2. Sort the particles spatially (ids travel with them).
   double r_max = 0.0;
@@ -106,6 +182,7 @@ void DemSystem::rebuild() {
     apply_permutation(power_u_, order);
     apply_permutation(power_theta_, order);
   }
+  if (kick_inv_mass_.size() == n) apply_permutation(kick_inv_mass_, order);
 
   // 3. Verlet list and history transfer.
   list_.build(particles_.x, particles_.radius, skin_, &grid);  // the sort's grid: positions unchanged
@@ -140,7 +217,73 @@ void DemSystem::rebuild() {
   for (ParticleId id : particles_.id) id_max = std::max(id_max, id);
   index_of_id_.assign(std::size_t(id_max + 1), -1);
   for (std::size_t i = 0; i < n; ++i) index_of_id_[particles_.id[i]] = int(i);
+  index_bonds();
   ++rebuilds_;
+}
+
+void DemSystem::remove_particles(const std::vector<std::uint8_t>& remove) {
+  const std::size_t n = particles_.size();
+  if (remove.size() != n) throw std::invalid_argument("remove_particles: one flag per particle expected");
+  PairHistoryCopy history = take_pair_history();
+  std::vector<int> keep;
+  keep.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!remove[i]) keep.push_back(int(i));
+  if (keep.size() == n) {
+    rebuild_with(std::move(history));
+    return;
+  }
+  // Bonds with a removed end go (they did not break); the survivors' faces stay as they are.
+  std::vector<Bond> bonds;
+  std::vector<std::uint8_t> faces;
+  std::int64_t broken = 0;
+  for (std::size_t k = 0; k < bonds_.size(); ++k) {
+    if (remove[bond_ia_[k]] || remove[bond_ib_[k]]) {
+      if (!bonds_[k].broken) {  // the surviving end loses the face's bond
+        if (!remove[bond_ia_[k]]) particles_.faces[bond_ia_[k]] &= std::uint8_t(~(1u << bond_face_a_[k]));
+        if (!remove[bond_ib_[k]]) particles_.faces[bond_ib_[k]] &= std::uint8_t(~(1u << opposite_face(bond_face_a_[k])));
+      }
+      continue;
+    }
+    bonds.push_back(bonds_[k]);
+    faces.push_back(bond_face_a_[k]);
+    broken += bonds_[k].broken ? 1 : 0;
+  }
+  bonds_.swap(bonds);
+  bond_face_a_.swap(faces);
+  broken_ = broken;
+  particles_.permute(keep);
+  apply_permutation(v_pred_, keep);
+  apply_permutation(w_pred_, keep);
+  if (kick_inv_mass_.size() == n) apply_permutation(kick_inv_mass_, keep);
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    apply_permutation(wall_hist_[w], keep);
+    apply_permutation(wall_touch_[w], keep);
+  }
+  power_u_.clear();
+  power_theta_.clear();
+  pair_touch_.clear();  // the old list's slots mean nothing now; `history` keeps what matters
+  rebuild_with(std::move(history));
+}
+
+void DemSystem::insert(const std::vector<SphereInit>& spheres, const std::vector<BondRequest>& bonds) {
+  for (const SphereInit& s : spheres) {
+    if (s.material < 0 || s.material >= int(materials_.size()) || materials_[s.material].rigid)
+      throw std::invalid_argument("inserted particle with an unknown or rigid material");
+    particles_.add(s);
+    v_pred_.push_back(s.velocity);
+    w_pred_.push_back(s.angular_velocity);
+    if (!kick_inv_mass_.empty()) kick_inv_mass_.push_back(particles_.inv_mass.back());
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      wall_hist_[w].push_back(ContactHistory{});
+      wall_touch_[w].push_back(0);
+    }
+  }
+  power_u_.clear();
+  power_theta_.clear();
+  rebuild();
+  pending_bonds_ = bonds;
+  make_pending_bonds();
 }
 
 int DemSystem::index_of(ParticleId id) const {
@@ -148,17 +291,43 @@ int DemSystem::index_of(ParticleId id) const {
   return index_of_id_[id];
 }
 
-void DemSystem::compute_forces(double kick_h) {
-  std::visit([this, kick_h](const auto& law) { compute_forces_with(law, kick_h); }, law_);
+void DemSystem::compute_forces(double kick_h, double increment_dt) {
+  std::visit([this, kick_h, increment_dt](const auto& law) { compute_forces_with(law, kick_h, increment_dt); }, law_);
+  record_breaks(time() + increment_dt);
+}
+
+void DemSystem::record_breaks(double time) {
+  // In bond order, after the parallel pass: the events and the faces do not depend on threads.
+  for (std::size_t k = 0; k < bonds_.size(); ++k) {
+    const BondResult& r = bond_res_[k];
+    if (r.failure == BondFailure::none) continue;
+    const int ia = bond_ia_[k], ib = bond_ib_[k];
+    bond_events_.push_back(BondEvent{time, 0.5 * (particles_.x[ia] + particles_.x[ib]), r.failure, bonds_[k].a, bonds_[k].b});
+    if (bond_slot_[k] >= 0) pair_bonded_[bond_slot_[k]] = 0;
+    particles_.faces[ia] &= std::uint8_t(~(1u << bond_face_a_[k]));
+    particles_.faces[ib] &= std::uint8_t(~(1u << opposite_face(bond_face_a_[k])));
+    bond_res_[k].failure = BondFailure::none;
+    ++broken_;
+    ++broken_total_;
+  }
 }
 
 template <class Law>
-void DemSystem::compute_forces_with(const Law& law, double kick_h) {
+void DemSystem::compute_forces_with(const Law& law, double kick_h, double increment_dt) {
   ParticleStore& P = particles_;
   const std::int64_t n = std::int64_t(P.size());
   const std::int64_t n_pairs = std::int64_t(list_.n_pairs());
   const std::int64_t blocks = (n + kBlock - 1) / kBlock;  // blocks of particles (rows)
   block_sum_.assign(std::size_t(2 * blocks), 0.0);
+  block_water_.assign(std::size_t(blocks), 0.0);
+  block_ext_.assign(std::size_t(blocks), 0.0);
+  const std::int64_t n_bonds = std::int64_t(bonds_.size());
+  const std::int64_t bond_blocks = (n_bonds + kBlock - 1) / kBlock;
+  bond_block_.assign(std::size_t(bond_blocks), 0.0);
+  const bool any_bonded = !pair_bonded_.empty() && n_bonds > broken_;
+  const WaterSettings& water = settings_.water;
+  const bool added_mass = kick_inv_mass_.size() == P.size();
+  double applied_work = 0.0;
   const double dt = settings_.dt;
   const Vec3 gravity = settings_.gravity;
   const int n_walls = int(walls_.size());
@@ -169,7 +338,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
   auto predicted_v = [&](std::int64_t i) -> const Vec3& { return v_pred_[i]; };
   auto predicted_w = [&](std::int64_t i) -> const Vec3& { return w_pred_[i]; };
 
-#pragma omp parallel if (n + std::int64_t(list_.n_pairs()) > kParallelMin)
+#pragma omp parallel if (n + std::int64_t(list_.n_pairs()) + n_bonds > kParallelMin)
   {
     // Pass 1, over the rows of the list: each pair's force is computed once; the first particle
     // sums its row in order at once, the second particle's share goes to the pair's slot.
@@ -185,7 +354,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
           const double r_sum = P.radius[i] + P.radius[j];
           const double dist2 = d.squaredNorm();
           const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
-          if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0) {
+          if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0 || (any_bonded && pair_bonded_[p])) {
             if (pair_touch_[p]) {  // contact ended: history reset; pass 2 skips the pair
               pair_touch_[p] = 0;
               pair_xi_[p].setZero();
@@ -228,11 +397,39 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
       block_sum_[b] = diss;
     }
 
+    // Bonds, each computed once into its slot (PHYSICS.md §1.2).
+#pragma omp for schedule(static)
+    for (std::int64_t b = 0; b < bond_blocks; ++b) {
+      double diss = 0.0;
+      const std::int64_t k_end = std::min(n_bonds, (b + 1) * kBlock);
+      for (std::int64_t k = b * kBlock; k < k_end; ++k) {
+        Bond& bond = bonds_[k];
+        if (bond.broken) {
+          bond_res_[k] = BondResult{};
+          continue;
+        }
+        const int ia = bond_ia_[k], ib = bond_ib_[k];
+        const BondKinematics kin{P.x[ia], P.x[ib], P.v[ia], P.w[ia], P.v[ib], P.w[ib],
+                                 v_pred_[ia], w_pred_[ia], v_pred_[ib], w_pred_[ib],
+                                 P.inv_mass[ia], P.inv_mass[ib], P.inv_inertia[ia], P.inv_inertia[ib]};
+        bond_res_[k] = update_bond(bond, bond_params_[bond.params], kin, increment_dt);
+        diss += bond_res_[k].dissipated;
+      }
+      bond_block_[b] = diss;
+    }
+#pragma omp single
+    for (const auto& [id, force] : applied_) {
+      const int i = index_of(id);
+      if (i < 0) continue;
+      P.f[i] += force;
+      applied_work += force.dot(predicted_v(i)) * increment_dt;
+    }
+
     // Pass 2: each particle adds, in pair order, the pairs where it is second, then walls and
     // gravity; then the closing half kick. Every sum has a fixed order: same bits at any thread count.
 #pragma omp for schedule(static)
     for (std::int64_t b = 0; b < blocks; ++b) {
-      double diss = 0.0;
+      double diss = 0.0, water_w = 0.0, ext_w = 0.0;
       const std::int64_t i_end = std::min(n, (b + 1) * kBlock);
       for (std::int64_t i = b * kBlock; i < i_end; ++i) {
         Vec3 F = P.f[i], T = P.t[i];
@@ -241,6 +438,16 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
           if (!pair_touch_[p]) continue;
           F -= pair_force_[p];
           T += pair_torque_j_[p];
+        }
+        for (int e = bond_offsets_[i]; e < bond_offsets_[i + 1]; ++e) {
+          const BondResult& r = bond_res_[bond_entries_[e] >> 1];
+          if (bond_entries_[e] & 1) {
+            F -= r.force_a;
+            T += r.torque_b;
+          } else {
+            F += r.force_a;
+            T += r.torque_a;
+          }
         }
         auto wall_contact = [&](int wi) {
           const Wall& wall = walls_[wi];
@@ -275,17 +482,40 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h) {
         // Walls within reach at the last rebuild, in wall order; walls past the 64th always.
         for (std::uint64_t mask = near_walls_[i]; mask != 0; mask &= mask - 1) wall_contact(__builtin_ctzll(mask));
         for (int wi = 64; wi < n_walls; ++wi) wall_contact(wi);
-        if (P.inv_mass[i] > 0.0) F += gravity / P.inv_mass[i];
+        double inv_m = P.inv_mass[i];
+        if (inv_m > 0.0) {
+          F += gravity / inv_m;
+          if (water.enabled) {
+            const WaterLoad wl = water_load(water, P.lattice[i] != 0, P.radius[i], P.x[i], predicted_v(i),
+                                            predicted_w(i), P.q[i], P.faces[i]);
+            F += wl.force;
+            T += wl.torque;
+            double power = wl.drag.dot(predicted_v(i)) + wl.torque.dot(predicted_w(i));
+            if (added_mass) {
+              // Added mass m_a: the particle responds as m + m_a; the water's force −m_a·a works on it.
+              inv_m = 1.0 / (1.0 / P.inv_mass[i] + wl.added_mass);
+              kick_inv_mass_[i] = inv_m;
+              power -= wl.added_mass * inv_m * F.dot(predicted_v(i));
+            }
+            water_w += power * increment_dt;
+          }
+        } else if (increment_dt > 0.0 && P.v[i].squaredNorm() > 0.0) {
+          ext_w -= F.dot(P.v[i]) * increment_dt;  // a particle moved at a prescribed velocity (pusher)
+        }
         P.f[i] = F;
         P.t[i] = T;
         // The closing half kick of velocity Verlet, fused into the gather.
-        P.v[i] += (kick_h * P.inv_mass[i]) * F;
+        P.v[i] += (kick_h * inv_m) * F;
         P.w[i] += (kick_h * P.inv_inertia[i]) * T;
       }
       block_sum_[blocks + b] = diss;
+      block_water_[b] = water_w;
+      block_ext_[b] = ext_w;
     }
   }
-  dissipated_ += sum_in_order(block_sum_);
+  dissipated_ += sum_in_order(block_sum_) + sum_in_order(bond_block_);
+  water_work_ += sum_in_order(block_water_);
+  external_work_ += sum_in_order(block_ext_) + applied_work;
 }
 
 void DemSystem::step() {
@@ -297,10 +527,11 @@ void DemSystem::step() {
   const std::int64_t n = std::int64_t(P.size());
   const double h = 0.5 * dt;
   const double limit2 = 0.25 * skin_ * skin_;
+  const double* inv_m = kick_inverse_mass();
   int need = 0;
 #pragma omp parallel for schedule(static) reduction(max : need) if (n > kParallelMin)
   for (std::int64_t i = 0; i < n; ++i) {
-    const Vec3 dv = (h * P.inv_mass[i]) * P.f[i];
+    const Vec3 dv = (h * inv_m[i]) * P.f[i];
     const Vec3 dw = (h * P.inv_inertia[i]) * P.t[i];
     P.v[i] += dv;
     P.w[i] += dw;
@@ -329,13 +560,14 @@ void DemSystem::step() {
   }
   if (need) rebuild();
   if (!external_) {
-    compute_forces(h);  // forces at t + dt, then the closing half kick
+    compute_forces(h, dt);  // forces at t + dt, then the closing half kick
   } else {
-    compute_forces(0.0);
+    compute_forces(0.0, dt);
     external_->add_forces(P, v_pred_, w_pred_, P.f, P.t, dt);
+    const double* inv_mk = kick_inverse_mass();
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::int64_t i = 0; i < n; ++i) {
-      P.v[i] += (h * P.inv_mass[i]) * P.f[i];
+      P.v[i] += (h * inv_mk[i]) * P.f[i];
       P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
     }
   }
@@ -398,11 +630,15 @@ EnergyReport DemSystem::energy() const {
     if (P.inv_mass[i] > 0.0) {
       r.kinetic += 0.5 * P.v[i].squaredNorm() / P.inv_mass[i];
       r.potential -= settings_.gravity.dot(P.x[i]) / P.inv_mass[i];
+      r.potential += buoyancy_potential(settings_.water, P.lattice[i] != 0, P.radius[i], P.x[i].z());
     }
     if (P.inv_inertia[i] > 0.0) r.rotational += 0.5 * P.w[i].squaredNorm() / P.inv_inertia[i];
   }
   r.elastic = std::visit([this](const auto& law) { return elastic_energy_with(law); }, law_);
+  for (const Bond& b : bonds_) r.elastic += bond_energy(b);
   r.dissipated = dissipated_;
+  r.water_work = water_work_;
+  r.external_work = external_work_;
   if (external_) {
     r.elastic += external_->elastic_energy();
     r.dissipated += external_->dissipated();

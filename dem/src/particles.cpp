@@ -15,6 +15,8 @@ void ParticleStore::add(const SphereInit& s) {
   inv_inertia.push_back(s.fixed || s.inertia <= 0.0 ? 0.0 : 1.0 / s.inertia);
   material.push_back(s.material);
   floe.push_back(s.floe);
+  lattice.push_back(s.lattice ? 1 : 0);
+  faces.push_back(0);
 }
 
 void ParticleStore::permute(const std::vector<int>& order) {
@@ -30,6 +32,8 @@ void ParticleStore::permute(const std::vector<int>& order) {
   apply_permutation(inv_inertia, order);
   apply_permutation(material, order);
   apply_permutation(floe, order);
+  apply_permutation(lattice, order);
+  apply_permutation(faces, order);
 }
 
 }  // namespace brash::dem

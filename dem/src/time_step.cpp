@@ -14,6 +14,7 @@ struct Spring {
   Vec3 n;              // from i to j
   double lever_i = 0.0, lever_j = 0.0;
   double k_n = 0.0, k_t = 0.0;
+  double k_r = 0.0;    // rotational spring on θ_j − θ_i (bonds: the larger of bending and twist)
 };
 
 struct SpringLaw {
@@ -51,7 +52,8 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
   auto bound = [&](const Spring& s) {
     const double ii = P.inv_mass[s.i], ti = P.inv_inertia[s.i];
     const double ij = s.j >= 0 ? P.inv_mass[s.j] : 0.0, tj = s.j >= 0 ? P.inv_inertia[s.j] : 0.0;
-    return std::max(s.k_n * (ii + ij), s.k_t * (ii + ij + s.lever_i * s.lever_i * ti + s.lever_j * s.lever_j * tj));
+    return std::max(s.k_n * (ii + ij), s.k_t * (ii + ij + s.lever_i * s.lever_i * ti + s.lever_j * s.lever_j * tj)) +
+           s.k_r * (ti + tj);
   };
 
   std::visit(
@@ -61,6 +63,7 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           const int i = list_.first[p], j = list_.second[p];
           const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
           if (inv_sum == 0.0) continue;
+          if (!pair_bonded_.empty() && pair_bonded_[p]) continue;  // a bond carries the pair (below)
           const double r_star = P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]);
           const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[j]), 1.0 / inv_sum, r_star, impact_speed);
           Spring s{i, j, (P.x[j] - P.x[i]).normalized(), P.radius[i], P.radius[j], sl.k_n, sl.k_t};
@@ -68,6 +71,19 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           lambda_pair = std::max(lambda_pair, bound(s));
           est.contact_time = std::min(est.contact_time, sl.contact_time);
           est.zeta = std::max(est.zeta, sl.zeta);
+        }
+        // Intact bonds in all their modes (PHYSICS.md §1.4).
+        for (std::size_t k = 0; k < bonds_.size(); ++k) {
+          const Bond& b = bonds_[k];
+          if (b.broken) continue;
+          const int i = bond_ia_[k], j = bond_ib_[k];
+          if (P.inv_mass[i] + P.inv_mass[j] == 0.0) continue;
+          const Vec3 d = P.x[j] - P.x[i];
+          const double half = 0.5 * d.norm();
+          Spring s{i, j, d.normalized(), half, half, b.k_n, b.k_s, std::max(b.k_b, b.k_t)};
+          springs.push_back(s);
+          lambda_pair = std::max(lambda_pair, bound(s));
+          est.zeta = std::max(est.zeta, bond_params_[b.params].damping_ratio);
         }
         for (std::size_t i = 0; i < n; ++i) {
           if (P.inv_mass[i] == 0.0) continue;
@@ -154,6 +170,13 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
         if (s.j >= 0) {
           yu[s.j] += sm[s.j] * g;
           yt[s.j] += si[s.j] * rj.cross(g);
+        }
+        if (s.k_r > 0.0) {  // moment k_r·(θ_j − θ_i) on i, the opposite on j
+          Vec3 dtheta = -ti;
+          if (s.j >= 0) dtheta += si[s.j] * power_theta_[s.j];
+          const Vec3 gr = s.k_r * dtheta;
+          yt[s.i] -= si[s.i] * gr;
+          if (s.j >= 0) yt[s.j] += si[s.j] * gr;
         }
       }
       double rq = 0.0;

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "brash/dem/bond.h"
 #include "brash/dem/contact_kernel.h"
 #include "brash/dem/contact_law_registry.h"
 #include "brash/dem/contact_params.h"
@@ -20,6 +21,7 @@
 #include "brash/dem/particles.h"
 #include "brash/dem/time_step.h"
 #include "brash/dem/wall.h"
+#include "brash/dem/water.h"
 
 namespace brash::dem {
 
@@ -28,6 +30,20 @@ struct DemSettings {
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);
   double dt = 0.0;                  // s; set before stepping
   double skin = 0.0;                // m; 0 → 0.1 × largest diameter
+  WaterSettings water;              // buoyancy, drag, added mass (off by default)
+};
+
+// A bond to create between two particles (by id) with parameters `params` (add_bond_params).
+struct BondRequest {
+  ParticleId a = 0, b = 0;
+  int params = 0;
+};
+
+struct BondEvent {
+  double time = 0.0;
+  Vec3 position = Vec3::Zero();
+  BondFailure mode = BondFailure::none;
+  ParticleId a = 0, b = 0;
 };
 
 class DemSystem {
@@ -38,10 +54,21 @@ class DemSystem {
   // 1. Build the system.
   void add_sphere(const SphereInit& s) { particles_.add(s); }
   void add_wall(const Wall& w) { walls_.push_back(w); }
+  // Bond parameters (index returned) and bonds; the bonds are made at initialize() from the positions
+  // then (L₀ = the distance of the centres).
+  int add_bond_params(const BondParams& p);
+  void add_bond(const BondRequest& b) { pending_bonds_.push_back(b); }
+  // A constant force on a particle (by id), for load cases; replaces an earlier one.
+  void set_applied_force(ParticleId id, const Vec3& force);
   // 2. Neighbour list, first forces, initial energy. Call once before step() and after adding.
   void initialize();
   // 3. One velocity Verlet step of dt.
   void step();
+
+  // During a run (windowed domains): removes the particles with remove[i] != 0 (current order) with
+  // their bonds (not counted as broken), or adds particles and bonds; both rebuild the neighbour list.
+  void remove_particles(const std::vector<std::uint8_t>& remove);
+  void insert(const std::vector<SphereInit>& spheres, const std::vector<BondRequest>& bonds);
 
   void set_dt(double dt);
   // Contacts with an outside body (the structure); not owned; nullptr = none.
@@ -68,14 +95,36 @@ class DemSystem {
   const NeighborList& neighbor_list() const { return list_; }
   std::int64_t n_rebuilds() const { return rebuilds_; }
   std::int64_t n_contacts() const;
+  const std::vector<Bond>& bonds() const { return bonds_; }
+  const std::vector<BondParams>& bond_params() const { return bond_params_; }
+  std::int64_t n_bonds_intact() const { return std::int64_t(bonds_.size()) - broken_; }
+  std::int64_t n_bonds_broken() const { return broken_total_; }
+  const std::vector<BondEvent>& bond_events() const { return bond_events_; }
+  // Current particle indices of bond k's two ends.
+  int bond_index_a(std::size_t k) const { return bond_ia_[k]; }
+  int bond_index_b(std::size_t k) const { return bond_ib_[k]; }
+  const WaterSettings& water() const { return settings_.water; }
   // Index of a particle id in the current (sorted) order, or −1.
   int index_of(ParticleId id) const;
 
  private:
-  void rebuild();
-  // Forces and torques at the current positions; then v += kick_h·F/m (0 at start-up).
-  void compute_forces(double kick_h);
-  template <class Law> void compute_forces_with(const Law& law, double kick_h);
+  struct PairHistoryCopy {
+    std::vector<std::pair<std::uint64_t, int>> keys;  // (id pair, old slot), sorted
+    std::vector<Vec3> xi, roll;
+  };
+  PairHistoryCopy take_pair_history();
+  void rebuild() { rebuild_with(take_pair_history()); }
+  void rebuild_with(PairHistoryCopy old);
+  void make_pending_bonds();
+  void index_bonds();  // particle indices, pair slots and per-particle adjacency of the bonds
+  // Forces and torques at the current positions; then v += kick_h·F/m_eff (0 at start-up). Bonds
+  // advance by `increment_dt` (0 at start-up).
+  void compute_forces(double kick_h, double increment_dt);
+  template <class Law> void compute_forces_with(const Law& law, double kick_h, double increment_dt);
+  void record_breaks(double time);
+  const double* kick_inverse_mass() const {
+    return kick_inv_mass_.size() == particles_.size() ? kick_inv_mass_.data() : particles_.inv_mass.data();
+  }
   template <class Law> double elastic_energy_with(const Law& law) const;
 
   std::vector<Material> materials_;
@@ -99,6 +148,24 @@ class DemSystem {
   std::vector<std::uint64_t> near_walls_;   // bit w: wall w within reach (first 64 walls)
   std::vector<Vec3> v_pred_, w_pred_;       // velocities at the force time (see compute_forces_with)
   std::vector<double> block_sum_;           // fixed-block partial sums (determinism)
+  std::vector<double> block_water_, block_ext_, bond_block_;
+
+  // Bonds (PHYSICS.md §1.2).
+  std::vector<BondParams> bond_params_;
+  std::vector<BondRequest> pending_bonds_;
+  std::vector<Bond> bonds_;
+  std::vector<std::uint8_t> bond_face_a_;   // face of a (its lattice frame) the bond covers
+  std::vector<int> bond_ia_, bond_ib_;      // current particle indices
+  std::vector<int> bond_slot_;              // pair of the neighbour list, or −1
+  std::vector<BondResult> bond_res_;
+  std::vector<int> bond_offsets_, bond_entries_;  // per particle: 2·bond + (0: is a, 1: is b)
+  std::vector<std::uint8_t> pair_bonded_;   // per pair of the list: joined by an intact bond
+  std::vector<BondEvent> bond_events_;
+  std::int64_t broken_ = 0;                 // broken bonds still in bonds_
+  std::int64_t broken_total_ = 0;           // every break of the run
+  std::vector<std::pair<ParticleId, Vec3>> applied_;
+  std::vector<double> kick_inv_mass_;       // 1/(m + m_a) with added mass; empty otherwise
+  double water_work_ = 0.0, external_work_ = 0.0;
   std::vector<int> index_of_id_;
   std::vector<Vec3> power_u_, power_theta_; // warm start of the power iteration (per particle DOF)
   double time_origin_ = 0.0;                // time at the last change of dt

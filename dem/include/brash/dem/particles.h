@@ -2,6 +2,7 @@
 // The particle store: one contiguous array per property (structure of arrays), persistent ids that
 // stay with the particles when the store is sorted (ARCHITECTURE.md "Data").
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "brash/dem/types.h"
@@ -18,7 +19,8 @@ struct SphereInit {
   double inertia = 0.0;   // kg·m², about any axis (spheres and lattice cells are isotropic)
   int material = 0;
   int floe = -1;          // -1: not part of a floe
-  bool fixed = false;     // all 6 DOF held (inverse mass and inertia zero)
+  bool lattice = false;   // stands for one cell of a simple-cubic lattice (buoyancy and drag of the cell)
+  bool fixed = false;     // all 6 DOF held (inverse mass and inertia zero); moves at `velocity`
 };
 
 class ParticleStore {
@@ -34,6 +36,8 @@ class ParticleStore {
   std::vector<Quat> q;              // orientation
   std::vector<double> radius, inv_mass, inv_inertia;
   std::vector<int> material, floe;
+  std::vector<std::uint8_t> lattice;  // 1: a lattice cell (PHYSICS.md §1, "Represented volume")
+  std::vector<std::uint8_t> faces;    // lattice cells: bit k set = face k has an intact bond (water.h)
 };
 
 // Reorders any per-particle array as ParticleStore::permute does.

@@ -1,0 +1,80 @@
+#pragma once
+// Breakable parallel bonds (PHYSICS.md §1.2): a beam of radius R_b = λ_b·min(R_a, R_b) joining two
+// sphere centres, carrying normal and shear force, bending and twisting moment, updated incrementally
+// from the relative motion in the bond's frame; broken for good when the outer-fibre stress reaches
+// the tensile strength or the shear strength (Potyondy & Cundall 2004, "A bonded-particle model for
+// rock", Int. J. Rock Mech. Min. Sci. 41:1329–1364, §2.2; Mohr–Coulomb shear strength as in the
+// linear parallel bond of PFC 5).
+//
+// Signs: n is the unit vector from a to b; extension ΔL = L − L₀ > 0 and the normal force
+// F_n = k_bn·ΔL > 0 in tension. The stored shear force, bending and twisting moment are those acting
+// on a; b receives the opposite force and moments.
+#include <cstdint>
+#include <limits>
+
+#include "brash/dem/types.h"
+
+namespace brash::dem {
+
+struct BondParams {
+  double youngs_modulus = 0.0;     // Pa
+  double shear_modulus = 0.0;      // Pa
+  double radius_ratio = 1.0;       // λ_b
+  double damping_ratio = 0.1;      // ζ_b, of every mode
+  double tensile_strength = std::numeric_limits<double>::infinity();  // σ_t, Pa
+  double cohesion = std::numeric_limits<double>::infinity();          // c, Pa
+  double friction_angle = 0.0;     // φ, rad
+};
+
+enum class BondFailure : std::uint8_t { none = 0, tension = 1, shear = 2 };
+
+struct Bond {
+  ParticleId a = 0, b = 0;         // persistent ids
+  int params = 0;                  // index into the parameter table
+  double length0 = 0.0;            // L₀, m
+  double radius = 0.0;             // R_b, m
+  double area = 0.0, inertia = 0.0, polar = 0.0;  // A, I, J
+  double k_n = 0.0, k_s = 0.0, k_b = 0.0, k_t = 0.0;
+  Vec3 normal = Vec3::UnitX();     // n at the last update
+  double normal_force = 0.0;       // elastic, > 0 in tension
+  Vec3 shear_force = Vec3::Zero(); // elastic, on a, in the tangent plane
+  Vec3 bend_moment = Vec3::Zero(); // on a, in the tangent plane
+  double twist_moment = 0.0;       // on a, along n
+  bool broken = false;
+};
+
+// A bond between spheres of radii r_a, r_b whose centres are `distance` apart.
+Bond make_bond(ParticleId a, ParticleId b, int params, const BondParams& p, double r_a, double r_b,
+               const Vec3& x_a, const Vec3& x_b);
+
+// The state the update needs. `v_*`, `w_*`: velocities over the step (the half-step velocities of
+// velocity Verlet: x(t+dt) = x(t) + dt·v), for the increments; `v_*_damp`, `w_*_damp`: velocities at the
+// force time, for the dashpots. Inverse masses and inertias (0 = fixed).
+struct BondKinematics {
+  Vec3 x_a, x_b;
+  Vec3 v_a, w_a, v_b, w_b;
+  Vec3 v_a_damp, w_a_damp, v_b_damp, w_b_damp;
+  double inv_mass_a = 0.0, inv_mass_b = 0.0, inv_inertia_a = 0.0, inv_inertia_b = 0.0;
+};
+
+struct BondResult {
+  Vec3 force_a = Vec3::Zero(), torque_a = Vec3::Zero(), torque_b = Vec3::Zero();
+  double dissipated = 0.0;   // J, dashpots over this step (and the released energy of a break)
+  double sigma = 0.0;        // σ_max, Pa
+  double tau = 0.0;          // τ_max, Pa
+  BondFailure failure = BondFailure::none;
+};
+
+// Advances the bond by `dt` (0 at start-up: no increment), checks failure, and returns the force and
+// torques it applies (zero once broken, including the step at which it breaks; its elastic energy is
+// then reported as dissipated).
+BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k, double dt);
+
+// Elastic energy stored in an intact bond, J.
+double bond_energy(const Bond& bond);
+
+// Outer-fibre stresses of the current state: σ_max = F_n/A + |M_b|·R_b/I, τ_max = |F_s|/A + |M_t|·R_b/J.
+double bond_sigma(const Bond& bond);
+double bond_tau(const Bond& bond);
+
+}  // namespace brash::dem

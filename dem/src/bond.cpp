@@ -1,0 +1,139 @@
+// Parallel bonds (see bond.h; PHYSICS.md §1.2; Potyondy & Cundall 2004).
+#include "brash/dem/bond.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace brash::dem {
+namespace {
+
+// Rotates v by the smallest rotation taking unit vector a onto unit vector b (Rodrigues' formula with
+// (1 − cos θ)/sin²θ = 1/(1 + cos θ), exact and stable unless b = −a).
+Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
+  const Vec3 axis = a.cross(b);
+  const double c = a.dot(b);
+  if (c <= -1.0 + 1e-12) return -v;
+  return c * v + axis.cross(v) + axis * (axis.dot(v) / (1.0 + c));
+}
+
+// Rotates a vector perpendicular to unit n by angle phi about n.
+Vec3 spin_about(const Vec3& v, const Vec3& n, double phi) {
+  if (phi == 0.0) return v;
+  return std::cos(phi) * v + std::sin(phi) * n.cross(v);
+}
+
+double damper(double zeta, double k, double inv_sum) {
+  if (zeta <= 0.0 || inv_sum <= 0.0) return 0.0;
+  return 2.0 * zeta * std::sqrt(k / inv_sum);
+}
+
+}  // namespace
+
+Bond make_bond(ParticleId a, ParticleId b, int params, const BondParams& p, double r_a, double r_b,
+               const Vec3& x_a, const Vec3& x_b) {
+  Bond bond;
+  bond.a = a;
+  bond.b = b;
+  bond.params = params;
+  const Vec3 d = x_b - x_a;
+  bond.length0 = d.norm();
+  bond.normal = d / bond.length0;
+  bond.radius = p.radius_ratio * std::min(r_a, r_b);
+  bond.area = M_PI * bond.radius * bond.radius;
+  bond.inertia = 0.25 * M_PI * std::pow(bond.radius, 4);
+  bond.polar = 2.0 * bond.inertia;
+  bond.k_n = p.youngs_modulus * bond.area / bond.length0;
+  bond.k_s = p.shear_modulus * bond.area / bond.length0;
+  bond.k_b = p.youngs_modulus * bond.inertia / bond.length0;
+  bond.k_t = p.shear_modulus * bond.polar / bond.length0;
+  return bond;
+}
+
+double bond_energy(const Bond& b) {
+  if (b.broken) return 0.0;
+  double e = 0.0;
+  if (b.k_n > 0.0) e += 0.5 * b.normal_force * b.normal_force / b.k_n;
+  if (b.k_s > 0.0) e += 0.5 * b.shear_force.squaredNorm() / b.k_s;
+  if (b.k_b > 0.0) e += 0.5 * b.bend_moment.squaredNorm() / b.k_b;
+  if (b.k_t > 0.0) e += 0.5 * b.twist_moment * b.twist_moment / b.k_t;
+  return e;
+}
+
+double bond_sigma(const Bond& b) { return b.normal_force / b.area + b.bend_moment.norm() * b.radius / b.inertia; }
+double bond_tau(const Bond& b) { return b.shear_force.norm() / b.area + std::abs(b.twist_moment) * b.radius / b.polar; }
+
+BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k, double dt) {
+  BondResult r;
+  if (bond.broken) return r;
+  const Vec3 d = k.x_b - k.x_a;
+  const double length = d.norm();
+  const Vec3 n = d / length;
+  const Vec3 lever_a = 0.5 * d;  // bond centre − x_a; the centre − x_b is −lever_a
+
+  // 1. Carry the stored tangential force and bending moment with the bond's frame: the turn of n,
+  //    then the mean spin of the two spheres about n (Potyondy & Cundall 2004, eq. 8 and after).
+  if (dt > 0.0) {
+    const double spin = 0.5 * (k.w_a + k.w_b).dot(n) * dt;
+    bond.shear_force = spin_about(rotate_between(bond.shear_force, bond.normal, n), n, spin);
+    bond.bend_moment = spin_about(rotate_between(bond.bend_moment, bond.normal, n), n, spin);
+    bond.shear_force -= bond.shear_force.dot(n) * n;  // round-off
+    bond.bend_moment -= bond.bend_moment.dot(n) * n;
+  }
+  bond.normal = n;
+
+  // 2. Increments from the relative motion over the step (at the bond centre).
+  auto relative = [&](const Vec3& va, const Vec3& wa, const Vec3& vb, const Vec3& wb, Vec3& v_rel, Vec3& w_rel) {
+    v_rel = (vb - wb.cross(lever_a)) - (va + wa.cross(lever_a));
+    w_rel = wb - wa;
+  };
+  Vec3 v_rel, w_rel;
+  relative(k.v_a, k.w_a, k.v_b, k.w_b, v_rel, w_rel);
+  if (dt > 0.0) {
+    const Vec3 v_t = v_rel - v_rel.dot(n) * n;
+    const double w_n = w_rel.dot(n);
+    const Vec3 w_t = w_rel - w_n * n;
+    bond.shear_force += (bond.k_s * dt) * v_t;
+    bond.bend_moment += (bond.k_b * dt) * w_t;
+    bond.twist_moment += bond.k_t * dt * w_n;
+  }
+  bond.normal_force = bond.k_n * (length - bond.length0);
+
+  // 3. Failure, on the elastic forces (Potyondy & Cundall 2004, eq. 13–14; shear strength
+  //    τ_c = max(0, c − σ·tan φ) with σ = F_n/A, tension positive).
+  r.sigma = bond_sigma(bond);
+  r.tau = bond_tau(bond);
+  const double tau_c = std::max(0.0, p.cohesion - bond.normal_force / bond.area * std::tan(p.friction_angle));
+  if (r.sigma >= p.tensile_strength) {
+    r.failure = BondFailure::tension;
+  } else if (r.tau >= tau_c) {
+    r.failure = BondFailure::shear;
+  }
+  if (r.failure != BondFailure::none) {
+    r.dissipated = bond_energy(bond);
+    bond.broken = true;
+    return r;
+  }
+
+  // 4. Dashpots on the velocities at the force time, ζ_b of critical for each mode.
+  Vec3 v_d, w_d;
+  relative(k.v_a_damp, k.w_a_damp, k.v_b_damp, k.w_b_damp, v_d, w_d);
+  const double inv_m = k.inv_mass_a + k.inv_mass_b, inv_i = k.inv_inertia_a + k.inv_inertia_b;
+  const double c_n = damper(p.damping_ratio, bond.k_n, inv_m), c_s = damper(p.damping_ratio, bond.k_s, inv_m);
+  const double c_b = damper(p.damping_ratio, bond.k_b, inv_i), c_t = damper(p.damping_ratio, bond.k_t, inv_i);
+  const double vn = v_d.dot(n);
+  const Vec3 vt = v_d - vn * n;
+  const double wn = w_d.dot(n);
+  const Vec3 wt = w_d - wn * n;
+  const Vec3 f_damp = (c_n * vn) * n + c_s * vt;
+  const Vec3 m_damp = c_b * wt + (c_t * wn) * n;
+  r.dissipated = dt * (c_n * vn * vn + c_s * vt.squaredNorm() + c_b * wt.squaredNorm() + c_t * wn * wn);
+
+  r.force_a = bond.normal_force * n + bond.shear_force + f_damp;
+  const Vec3 moment_a = bond.bend_moment + bond.twist_moment * n + m_damp;
+  const Vec3 lever_torque = lever_a.cross(r.force_a);
+  r.torque_a = lever_torque + moment_a;
+  r.torque_b = lever_torque - moment_a;
+  return r;
+}
+
+}  // namespace brash::dem

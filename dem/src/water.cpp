@@ -1,0 +1,85 @@
+// Water on particles (see water.h; PHYSICS.md §1.3).
+#include "brash/dem/water.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace brash::dem {
+
+double submerged_volume(bool lattice, double radius, double h) {
+  if (lattice) return 4.0 * radius * radius * h;  // (2R)³ · h/(2R)
+  return M_PI * h * h * (3.0 * radius - h) / 3.0;
+}
+
+double segment_area(double radius, double h) {
+  if (h <= 0.0) return 0.0;
+  if (h >= 2.0 * radius) return M_PI * radius * radius;
+  const double c = radius - h;
+  return radius * radius * std::acos(c / radius) - c * std::sqrt(std::max(0.0, 2.0 * radius * h - h * h));
+}
+
+double buoyancy_potential(const WaterSettings& w, bool lattice, double radius, double z) {
+  if (!w.enabled) return 0.0;
+  const double h = w.level - z + radius;  // unclamped depth of the particle's bottom
+  if (h <= 0.0) return 0.0;
+  const double R = radius, hc = std::min(h, 2.0 * R);
+  // Φ(h) = ∫₀^h V_sub(s) ds, linear beyond full submersion.
+  double phi;
+  if (lattice) {
+    phi = 2.0 * R * R * hc * hc;
+    if (h > hc) phi += 8.0 * R * R * R * (h - hc);
+  } else {
+    phi = M_PI * (R * hc * hc * hc / 3.0 - hc * hc * hc * hc / 12.0);
+    if (h > hc) phi += 4.0 / 3.0 * M_PI * R * R * R * (h - hc);
+  }
+  return w.density * w.gravity * phi;
+}
+
+WaterLoad water_load(const WaterSettings& w, bool lattice, double radius, const Vec3& x, const Vec3& v,
+                     const Vec3& omega, const Quat& q, std::uint8_t bonded_faces) {
+  WaterLoad load;
+  if (!w.enabled) return load;
+  const double R = radius;
+  const double h = submerged_depth(w, x.z(), R);
+  if (h <= 0.0) return load;
+  const double rho = w.density;
+  const double volume = lattice ? 8.0 * R * R * R : 4.0 / 3.0 * M_PI * R * R * R;
+  load.submerged_volume = submerged_volume(lattice, R, h);
+  load.added_mass = w.added_mass * rho * load.submerged_volume;
+  const Vec3 rel = w.current - v;  // w = u − v
+  Vec3 drag = Vec3::Zero();
+  if (!lattice) {
+    drag = (0.5 * rho * w.drag * segment_area(R, h) * rel.norm()) * rel;
+  } else {
+    // Form drag on the exposed, submerged faces the relative flow approaches (w·n_f < 0), plus skin
+    // drag on an exposed bottom face (ours; docs/physics-choices.md).
+    const double face = 4.0 * R * R;
+    const double side_fraction = h / (2.0 * R);
+    for (int k = 0; k < 6; ++k) {
+      if (bonded_faces & (1u << k)) continue;
+      Vec3 e = Vec3::Zero();
+      e[k / 2] = (k & 1) ? -1.0 : 1.0;
+      const Vec3 nf = q * e;
+      double area;
+      if (nf.z() > 0.5) {
+        area = h >= 2.0 * R ? face : 0.0;  // top face: wet only when the cell is under water
+      } else if (nf.z() < -0.5) {
+        area = face;                        // bottom face: wet as soon as h > 0
+        const Vec3 tangential = rel - rel.dot(nf) * nf;
+        drag += (0.5 * rho * w.skin_drag * face * tangential.norm()) * tangential;
+      } else {
+        area = face * side_fraction;
+      }
+      const double wn = rel.dot(nf);
+      if (wn < 0.0 && area > 0.0) drag += (0.5 * rho * w.form_drag * area * wn * wn) * (-nf);
+    }
+  }
+  load.drag = drag;
+  load.force = drag + Vec3(0.0, 0.0, rho * w.gravity * load.submerged_volume);
+  if (w.rotational_drag > 0.0) {
+    load.torque = (-w.rotational_drag * rho * std::pow(R, 5) * (load.submerged_volume / volume) * omega.norm()) * omega;
+  }
+  return load;
+}
+
+}  // namespace brash::dem
