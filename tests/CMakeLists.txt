@@ -54,3 +54,5 @@ brash_test(verification_dem verification
   verification/conservation_test.cpp
   verification/threads_test.cpp
   verification/extremes_test.cpp)
+brash_test(verification_ice verification
+  verification/bonds_test.cpp)

@@ -338,7 +338,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
   auto predicted_v = [&](std::int64_t i) -> const Vec3& { return v_pred_[i]; };
   auto predicted_w = [&](std::int64_t i) -> const Vec3& { return w_pred_[i]; };
 
-#pragma omp parallel if (n + std::int64_t(list_.n_pairs()) + n_bonds > kParallelMin)
+#pragma omp parallel if (n + n_pairs + n_bonds > kParallelMin)
   {
     // Pass 1, over the rows of the list: each pair's force is computed once; the first particle
     // sums its row in order at once, the second particle's share goes to the pair's slot.

@@ -1,0 +1,107 @@
+#pragma once
+// Ice bodies built from a simple-cubic lattice of spheres (PHYSICS.md §1 "Represented volume", §1.2):
+// a broken floe field (a Voronoi tessellation of the region, cells shrunk and thinned to the requested
+// concentration and floe sizes) or a level sheet filling the region; each filled with lattice spheres
+// in `layers` layers and bonded within the floe. Reproducible from the seed.
+//
+// The lattice is one grid per body, anchored at the region's lower corner (cell centres at
+// x0 + (i + ½)·2R, y0 + (j + ½)·2R): a cell belongs to at most one floe, so floes never overlap, and
+// concentration is counted exactly in lattice cells.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "brash/dem/dem_system.h"
+
+namespace brash::dem {
+
+using Vec2 = Eigen::Vector2d;
+
+struct Region2 {
+  double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
+  double area() const { return (x1 - x0) * (y1 - y0); }
+  bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+};
+
+// A lattice column (x, y of its centre) that may not hold ice (the structure, a wall).
+using ColumnBlocked = std::function<bool(double x, double y)>;
+
+struct FloeFieldSpec {
+  Region2 region;
+  double cell = 0.0;              // lattice pitch 2R, m
+  double concentration = 0.7;     // lattice cell area / region area, in (0, 1)
+  double d_min = 0.5, d_max = 2.0;  // floe equivalent-area diameters, m
+  double exponent = 0.0;          // 0: uniform in d; > 0: N(>d) ∝ d^−exponent on [d_min, d_max]
+  std::uint64_t seed = 1;
+  ColumnBlocked blocked;          // may be empty
+};
+
+struct Floe {
+  std::vector<std::array<int, 2>> cells;  // lattice indices (i, j)
+  std::vector<Vec2> polygon;              // the shrunk Voronoi cell (counter-clockwise)
+  double polygon_area = 0.0;
+  double diameter(double cell) const;     // equivalent-area diameter of the lattice cells
+};
+
+struct FloeField {
+  std::vector<Floe> floes;
+  double ice_fraction = 0.0;      // lattice cell area / region area
+  double polygon_fraction = 0.0;  // floe polygon area / region area
+  std::int64_t n_cells = 0;
+};
+
+// Clipped Voronoi cells of the seeds in the rectangle (counter-clockwise; one per seed, in seed order),
+// from Boost.Polygon's Voronoi diagram (cell neighbours) and half-plane clipping.
+std::vector<std::vector<Vec2>> voronoi_cells(const std::vector<Vec2>& seeds, const Region2& region);
+
+// Throws std::invalid_argument (with what was asked and what is reachable) when the concentration cannot
+// be met with floes in the size range.
+FloeField generate_broken_field(const FloeFieldSpec& spec);
+// Every unblocked lattice cell of the region, one floe.
+FloeField generate_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked);
+
+struct LatticeBodySpec {
+  double radius = 0.0;            // R = thickness / (2·layers)
+  int layers = 2;
+  double z_bottom = 0.0;          // bottom of the lowest layer
+  double density = 910.0;         // mass ρ·(2R)³ and inertia 2/3·m·R² per sphere
+  int material = 0;
+  Vec3 velocity = Vec3::Zero();
+  bool bonded = true;             // bond the six face neighbours within each floe
+  int bond_params = 0;
+  ParticleId first_id = 0;
+  int first_floe = 0;             // floe numbers continue across bodies
+};
+
+struct LatticeBody {
+  std::vector<SphereInit> spheres;   // in generation order: floes, cells, layers (bottom up)
+  std::vector<BondRequest> bonds;
+};
+
+LatticeBody build_lattice_body(const FloeField& field, const Region2& region, const LatticeBodySpec& spec);
+
+// Centre of lattice cell (i, j).
+inline Vec2 lattice_centre(const Region2& r, double cell, int i, int j) {
+  return Vec2(r.x0 + (i + 0.5) * cell, r.y0 + (j + 0.5) * cell);
+}
+
+// Portable pseudo-random numbers (splitmix64): the same field from the same seed on any platform.
+class SplitMix {
+ public:
+  explicit SplitMix(std::uint64_t seed) : s_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return double(next() >> 11) * (1.0 / 9007199254740992.0); }  // [0, 1)
+  std::uint64_t state() const { return s_; }
+  void set_state(std::uint64_t s) { s_ = s; }
+
+ private:
+  std::uint64_t s_;
+};
+
+}  // namespace brash::dem
