@@ -55,4 +55,5 @@ brash_test(verification_dem verification
   verification/threads_test.cpp
   verification/extremes_test.cpp)
 brash_test(verification_ice verification
-  verification/bonds_test.cpp)
+  verification/bonds_test.cpp
+  verification/water_test.cpp)
