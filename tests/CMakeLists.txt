@@ -56,4 +56,5 @@ brash_test(verification_dem verification
   verification/extremes_test.cpp)
 brash_test(verification_ice verification
   verification/bonds_test.cpp
-  verification/water_test.cpp)
+  verification/water_test.cpp
+  verification/ice_field_test.cpp)

@@ -1,0 +1,149 @@
+// Generated ice (issue 5): a broken field meets the requested concentration (lattice cell area over
+// region area) within 1 % and the floe-size range, no two floes share a lattice cell or overlap, the
+// same seed gives the same field, concentration 0.9 is reachable, blocked columns (the structure)
+// stay free; a bonded floating sheet at equilibrium with ζ_b > 0 left alone is still after 10 s with
+// no bond broken.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "brash/dem/dem_system.h"
+#include "brash/dem/ice_field.h"
+
+using namespace brash::dem;
+
+namespace {
+
+FloeFieldSpec spec(double c, double d_min, double d_max, double exponent = 0.0, std::uint64_t seed = 1) {
+  FloeFieldSpec s;
+  s.region = Region2{-12.0, -0.4, -4.0, 4.0};
+  s.cell = 0.1;
+  s.concentration = c;
+  s.d_min = d_min;
+  s.d_max = d_max;
+  s.exponent = exponent;
+  s.seed = seed;
+  return s;
+}
+
+void expect_valid(const FloeField& f, const FloeFieldSpec& s) {
+  EXPECT_NEAR(f.ice_fraction / s.concentration, 1.0, 0.01) << "ice fraction " << f.ice_fraction;
+  std::set<std::pair<int, int>> cells;
+  for (const Floe& floe : f.floes) {
+    const double d = floe.diameter(s.cell);
+    EXPECT_GE(d, s.d_min - 1e-9);
+    EXPECT_LE(d, s.d_max + 1e-9);
+    for (const auto& c : floe.cells) EXPECT_TRUE(cells.insert({c[0], c[1]}).second) << "a cell in two floes";
+  }
+  EXPECT_EQ(std::int64_t(cells.size()), f.n_cells);
+  EXPECT_GT(f.polygon_fraction, 0.0);
+}
+
+}  // namespace
+
+TEST(IceField, BrokenFieldMeetsConcentrationAndFloeSizes) {
+  for (double c : {0.3, 0.5, 0.7, 0.9}) {
+    const FloeFieldSpec s = spec(c, 0.5, 2.0);
+    const FloeField f = generate_broken_field(s);
+    SCOPED_TRACE("concentration " + std::to_string(c));
+    expect_valid(f, s);
+    EXPECT_GT(f.floes.size(), 10u);
+  }
+}
+
+TEST(IceField, PowerLawSizesFavourSmallFloes) {
+  const FloeFieldSpec s = spec(0.6, 0.4, 3.0, 1.5, 7);
+  const FloeField f = generate_broken_field(s);
+  expect_valid(f, s);
+  int small = 0, large = 0;
+  for (const Floe& floe : f.floes) (floe.diameter(s.cell) < 1.7 ? small : large)++;
+  EXPECT_GT(small, large);
+}
+
+TEST(IceField, SameSeedSameFieldOtherSeedOtherField) {
+  const FloeField a = generate_broken_field(spec(0.7, 0.5, 2.0, 0.0, 3));
+  const FloeField b = generate_broken_field(spec(0.7, 0.5, 2.0, 0.0, 3));
+  const FloeField c = generate_broken_field(spec(0.7, 0.5, 2.0, 0.0, 4));
+  ASSERT_EQ(a.floes.size(), b.floes.size());
+  for (std::size_t k = 0; k < a.floes.size(); ++k) EXPECT_EQ(a.floes[k].cells, b.floes[k].cells);
+  bool differs = a.floes.size() != c.floes.size();
+  for (std::size_t k = 0; !differs && k < a.floes.size(); ++k) differs = a.floes[k].cells != c.floes[k].cells;
+  EXPECT_TRUE(differs);
+}
+
+TEST(IceField, BlockedColumnsStayFreeAndUnreachableConcentrationIsRefused) {
+  FloeFieldSpec s = spec(0.7, 0.5, 2.0);
+  s.region = Region2{-3.0, 3.0, -3.0, 3.0};  // around a pile of radius 0.4 at the origin
+  s.blocked = [](double x, double y) { return std::hypot(x, y) < 0.45; };
+  const FloeField f = generate_broken_field(s);
+  expect_valid(f, s);
+  for (const Floe& floe : f.floes)
+    for (const auto& c : floe.cells) {
+      const Vec2 p = lattice_centre(s.region, s.cell, c[0], c[1]);
+      EXPECT_GE(std::hypot(p.x(), p.y()), 0.45);
+    }
+  const FloeField sheet = generate_level_sheet(s.region, s.cell, s.blocked);
+  ASSERT_EQ(sheet.floes.size(), 1u);
+  EXPECT_NEAR(sheet.ice_fraction, 1.0 - M_PI * 0.45 * 0.45 / 36.0, 0.01);
+  // Floes between 3 and 4 m cannot fill 90 % of a 2 × 2 m region.
+  FloeFieldSpec bad = spec(0.9, 3.0, 4.0);
+  bad.region = Region2{0, 2, 0, 2};
+  EXPECT_THROW(generate_broken_field(bad), std::invalid_argument);
+}
+
+TEST(IceField, LatticeBodyHasFaceNeighbourBondsWithinFloesOnly) {
+  const FloeFieldSpec s = spec(0.5, 0.5, 1.0);
+  const FloeField f = generate_broken_field(s);
+  LatticeBodySpec b;
+  b.radius = 0.05;
+  b.layers = 2;
+  const LatticeBody body = build_lattice_body(f, s.region, b);
+  EXPECT_EQ(std::int64_t(body.spheres.size()), 2 * f.n_cells);
+  std::int64_t expected = 0;  // vertical + in-plane face neighbours of each floe
+  for (const Floe& floe : f.floes) {
+    std::set<std::pair<int, int>> in(floe.cells.size() ? std::set<std::pair<int, int>>() : std::set<std::pair<int, int>>());
+    for (const auto& c : floe.cells) in.insert({c[0], c[1]});
+    for (const auto& c : floe.cells) {
+      expected += 1;  // between the two layers
+      expected += 2 * (in.count({c[0] + 1, c[1]}) + in.count({c[0], c[1] + 1}));
+    }
+  }
+  EXPECT_EQ(std::int64_t(body.bonds.size()), expected);
+  for (const BondRequest& r : body.bonds) {
+    const SphereInit& a = body.spheres[std::size_t(r.a)];
+    const SphereInit& c = body.spheres[std::size_t(r.b)];
+    EXPECT_EQ(a.floe, c.floe);
+    EXPECT_NEAR((a.position - c.position).norm(), 0.1, 1e-12);
+  }
+}
+
+TEST(IceField, BondedFloatingSheetAtEquilibriumStaysStill) {
+  Material ice{"ice", 910, 1e9, 0.33, 0.3, 0.2, false, -5};
+  DemSettings st;
+  st.gravity = Vec3(0, 0, -9.81);
+  st.water.enabled = true;
+  st.water.density = 1025;
+  DemSystem sys({ice}, st);
+  const Region2 region{0, 0.6, 0, 0.6};
+  BondParams bp;
+  bp.youngs_modulus = 1e8;
+  bp.shear_modulus = 1e8 / 2.66;
+  bp.damping_ratio = 0.2;
+  bp.tensile_strength = 0.6e6;
+  bp.cohesion = 1.0e6;
+  bp.friction_angle = 30 * M_PI / 180;
+  LatticeBodySpec spec;
+  spec.radius = 0.05;
+  spec.layers = 2;
+  spec.z_bottom = -910.0 / 1025.0 * 0.2;  // the floating equilibrium
+  spec.bond_params = sys.add_bond_params(bp);
+  const LatticeBody body = build_lattice_body(generate_level_sheet(region, 0.1, {}), region, spec);
+  for (const SphereInit& s : body.spheres) sys.add_sphere(s);
+  for (const BondRequest& b : body.bonds) sys.add_bond(b);
+  sys.initialize();
+  sys.set_dt(0.25 * sys.estimate_time_step(0.1).dt_crit);
+  while (sys.time() < 10.0) sys.step();
+  EXPECT_LT(sys.max_speed(), 1e-4);
+  EXPECT_EQ(sys.n_bonds_broken(), 0);
+}
