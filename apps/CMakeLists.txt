@@ -3,6 +3,8 @@ add_library(brash_app STATIC
   src/check_command.cpp
   src/history_statistics.cpp
   src/history_writer.cpp
+  src/ice_builder.cpp
+  src/ice_recycler.cpp
   src/mesh_command.cpp
   src/modal_command.cpp
   src/progress.cpp

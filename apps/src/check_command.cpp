@@ -47,7 +47,7 @@ int check_command(const CommonOptions& options) {
         std::printf("  %6d %16.8g %12.6g\n", k + 1, r.frequency(k), r.damping_ratio(k));
     }
   }
-  if (scene.n_particles() == 0) {
+  if (scene.ice.empty()) {
     std::printf("no particles: a structure-only scene (for `brash modal`)\ncheck: ok\n");
     return 0;
   }
@@ -55,9 +55,20 @@ int check_command(const CommonOptions& options) {
   // 3. System and time steps.
   Simulation sim = prepare_simulation(scene, options.force_dt);
   const dem::TimeStepEstimate& e = sim.estimate;
-  std::printf("counts:\n  particles %zu\n  walls %zu\n  bonds 0\n  materials %zu\n  neighbour pairs %zu (skin %.4g m)\n",
-              scene.n_particles(), scene.walls.size(), scene.materials.size(), sim.system->neighbor_list().n_pairs(),
-              sim.system->skin());
+  std::printf("counts:\n  particles %zu\n  walls %zu\n  bonds %zu\n  materials %zu\n  neighbour pairs %zu (skin %.4g m)\n",
+              sim.system->particles().size(), scene.walls.size(), sim.system->bonds().size(), scene.materials.size(),
+              sim.system->neighbor_list().n_pairs(), sim.system->skin());
+  for (std::size_t b = 0; b < sim.bodies.size(); ++b) {
+    const Simulation::BodyReport& r = sim.bodies[b];
+    if (r.kind == "spheres") {
+      std::printf("  ice.%zu: %lld listed spheres\n", b, (long long)r.spheres);
+      continue;
+    }
+    std::printf("  ice.%zu: %s, %lld floes, %lld spheres (R = %.4g m, bottom at z = %.4g m), %lld bonds; ice area fraction "
+                "%.4f (lattice cells), %.4f (floe polygons)%s\n",
+                b, r.kind.c_str(), (long long)r.floes, (long long)r.spheres, r.radius, r.z_bottom, (long long)r.bonds,
+                r.ice_fraction, r.polygon_fraction, scene.ice[b].recycle ? "; recycled (one strip of new ice waits upstream)" : "");
+  }
   std::printf("time step (PHYSICS.md §1.4):\n");
   std::printf("  impact speed      %.6g m/s (%s)\n", sim.impact_speed, sim.impact_speed_auto ? "auto: 2 × largest speed, ≥ 0.1" : "run.impact_speed");
   std::printf("  omega_max         %.6g rad/s (power iteration %.6g rad/s after %d iterations, +10 %%; pair bound %.6g rad/s; %ld springs)\n",
@@ -82,11 +93,13 @@ int check_command(const CommonOptions& options) {
   // 4. Restitution realized at the chosen dt, per material pair in use, by one impact at the
   //    impact speed through the stepping code path.
   std::map<int, std::pair<double, int>> radius_sum;  // material → (Σ radius, count)
-  for (const IceSpec& b : scene.ice)
-    for (const SphereSpec& s : b.spheres) {
-      radius_sum[b.material].first += s.radius;
-      radius_sum[b.material].second += 1;
+  {
+    const dem::ParticleStore& P = sim.system->particles();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      radius_sum[P.material[i]].first += P.radius[i];
+      radius_sum[P.material[i]].second += 1;
     }
+  }
   std::set<int> wall_mats;
   for (const WallSpec& w : scene.walls) wall_mats.insert(w.material);
   std::printf("restitution at the chosen dt (head-on impact at %.4g m/s; law %s, force clipped at zero):\n",
@@ -107,7 +120,7 @@ int check_command(const CommonOptions& options) {
     for (int w : wall_mats) report(a, w, true);
 
   // 5. Memory and a run-time estimate from a few measured steps.
-  const double n = double(scene.n_particles());
+  const double n = double(sim.system->particles().size());
   const double pairs = double(sim.system->neighbor_list().n_pairs());
   // Bytes per particle and per neighbour pair of DemSystem's arrays (docs/performance.md).
   const double per_particle = 285.0 + 49.0 * double(scene.walls.size());

@@ -38,6 +38,10 @@ std::vector<HistoryWriter::Series> history_layout(std::size_t k, std::size_t n_m
       {"/energy/potential", "J", {}},
       {"/energy/dissipated", "J", {}},
       {"/energy/residual", "J", {}},
+      {"/energy/water_work", "J", {}},
+      {"/energy/external_work", "J", {}},
+      {"/bonds/broken", "1", {}},
+      {"/bonds/events", "s, m, m, m, 1 (1 tension, 2 shear)", {5}},
   };
   if (k > 0) {
     s.push_back({"/particles/position", "m", {k, 3}});
@@ -73,13 +77,14 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write the summary");
   out.precision(10);
-  const double n = double(scene.n_particles());
+  const double n = double(sim.system->particles().size());
   out << "{\n"
       << "  \"version\": \"" << kVersion << "\",\n"
       << "  \"scene\": \"" << scene.file.filename().string() << "\",\n"
-      << "  \"n_particles\": " << scene.n_particles() << ",\n"
+      << "  \"n_particles\": " << sim.system->particles().size() << ",\n"
       << "  \"n_walls\": " << scene.walls.size() << ",\n"
-      << "  \"n_bonds\": 0,\n"
+      << "  \"n_bonds\": " << sim.system->bonds().size() << ",\n"
+      << "  \"n_bonds_broken\": " << sim.system->n_bonds_broken() << ",\n"
       << "  \"dt\": " << sim.dt << ",\n"
       << "  \"dt_crit\": " << sim.estimate.dt_crit << ",\n"
       << "  \"contact_time\": " << sim.estimate.contact_time << ",\n"
@@ -112,7 +117,7 @@ int run_command(const CommonOptions& options) {
   Simulation sim = prepare_simulation(scene, options.force_dt);
   dem::DemSystem& sys = *sim.system;
   const double dt_crit0 = sim.estimate.dt_crit;
-  std::cerr << "brash: " << scene.n_particles() << " particles, dt = " << sim.dt << " s (dt_crit = " << dt_crit0
+  std::cerr << "brash: " << sys.particles().size() << " particles, " << sys.bonds().size() << " bonds, dt = " << sim.dt << " s (dt_crit = " << dt_crit0
             << " s, t_c = " << sim.estimate.contact_time << " s), " << sim.n_steps << " steps\n";
 
   // 3. Output.
@@ -123,7 +128,8 @@ int run_command(const CommonOptions& options) {
                      ec.message() + ")");
   }
   const std::vector<std::int64_t>& ids = scene.output.monitor_particles;
-  RootAttributes attrs{kVersion, scene.resolved_toml, sim.dt, std::int64_t(scene.n_particles()), 0};
+  RootAttributes attrs{kVersion, scene.resolved_toml, sim.dt, std::int64_t(sys.particles().size()),
+                       std::int64_t(sys.bonds().size())};
   CoupledStructure* cs = sim.structure.get();
   const std::size_t n_mon = cs ? cs->monitor_nodes.size() : 0;
   HistoryWriter history(scene.output.dir / "history.h5", attrs, history_layout(ids.size(), n_mon, cs != nullptr), ids,
@@ -134,9 +140,11 @@ int run_command(const CommonOptions& options) {
               << cs->coupling_limit << " s)\n";
   }
 
+  std::size_t events_written = 0;
   auto sample = [&]() {
     const dem::EnergyReport e = sys.energy();
-    const double energies[6] = {e.kinetic, e.rotational, e.elastic, e.potential, e.dissipated, e.residual};
+    const double energies[8] = {e.kinetic, e.rotational, e.elastic, e.potential, e.dissipated, e.residual,
+                                e.water_work, e.external_work};
     bool finite = true;
     for (double v : energies) finite = finite && std::isfinite(v);
     const dem::ParticleId bad = non_finite_particle(sys.particles());
@@ -150,7 +158,15 @@ int run_command(const CommonOptions& options) {
     }
     const double t = sys.time();
     history.append(0, &t);
-    for (int k = 0; k < 6; ++k) history.append(std::size_t(1 + k), &energies[k]);
+    for (int k = 0; k < 8; ++k) history.append(std::size_t(1 + k), &energies[k]);
+    const double broken = double(sys.n_bonds_broken());
+    history.append(9, &broken);
+    const auto& events = sys.bond_events();
+    for (; events_written < events.size(); ++events_written) {
+      const dem::BondEvent& ev = events[events_written];
+      const double row[5] = {ev.time, ev.position.x(), ev.position.y(), ev.position.z(), double(int(ev.mode))};
+      history.append(10, row);
+    }
     if (!ids.empty()) {
       const auto& P = sys.particles();
       std::vector<double> pos, vel, ang, frc;
@@ -163,13 +179,13 @@ int run_command(const CommonOptions& options) {
           frc.push_back(P.f[i][c]);
         }
       }
-      history.append(7, pos.data());
-      history.append(8, vel.data());
-      history.append(9, ang.data());
-      history.append(10, frc.data());
+      history.append(11, pos.data());
+      history.append(12, vel.data());
+      history.append(13, ang.data());
+      history.append(14, frc.data());
     }
     if (cs) {
-      std::size_t k = ids.empty() ? 7 : 11;
+      std::size_t k = ids.empty() ? 11 : 15;
       const coupling::StructureContacts::IceLoad load = cs->contacts->take_ice_load();
       const dem::Vec3 f = load.duration > 0 ? dem::Vec3(load.force_impulse / load.duration) : dem::Vec3::Zero();
       const dem::Vec3 mo = load.duration > 0 ? dem::Vec3(load.moment_impulse / load.duration) : dem::Vec3::Zero();

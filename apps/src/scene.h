@@ -43,10 +43,33 @@ struct SphereSpec {
   std::string where;  // "file:line" for messages
 };
 
+struct BondSpec {
+  bool enabled = true;                 // `bonds = false`: a loose lattice
+  double youngs_modulus = 0.0;         // Pa (default: the material's)
+  double poisson_ratio = 0.0;          // (default: the material's)
+  double tensile_strength = 0.0;       // Pa; infinity = unlimited
+  double cohesion = 0.0;               // Pa; infinity = unlimited
+  double friction_angle = 0.0;         // degrees
+  double radius_ratio = 1.0;
+  double damping_ratio = 0.1;
+};
+
 struct IceSpec {
-  std::string kind;
+  std::string kind;                    // "broken" | "level" | "spheres"
   int material = 0;
-  std::vector<SphereSpec> spheres;
+  std::vector<SphereSpec> spheres;     // kind = "spheres"
+  // Generated ice (kind = "broken" | "level").
+  double region_x[2] = {0.0, 0.0}, region_y[2] = {0.0, 0.0};
+  double thickness = 0.0;
+  int layers = 2;
+  double concentration = 0.0;          // broken
+  double floe_min = 0.0, floe_max = 0.0, floe_exponent = 0.0;  // broken
+  std::optional<dem::Vec3> velocity;   // nullopt = the current
+  bool recycle = false;
+  std::optional<dem::Vec3> pusher;     // prescribed velocity of the upstream edge
+  BondSpec bonds;
+  std::string where;                   // file:line of the body
+  bool generated() const { return kind != "spheres"; }
 };
 
 struct WallSpec {
@@ -125,7 +148,8 @@ struct Scene {
   std::string resolved_toml;            // the scene with every default filled in
   std::vector<std::string> unused_keys; // keys that do not apply to the chosen kind/model
 
-  std::size_t n_particles() const {
+  // Listed spheres only; generated ice is counted when it is built (Simulation).
+  std::size_t n_listed_particles() const {
     std::size_t n = 0;
     for (const IceSpec& b : ice) n += b.spheres.size();
     return n;

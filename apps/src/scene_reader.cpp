@@ -1,6 +1,7 @@
 // Scene file reading and validation (INTERFACE.md "Scene files").
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "brash/dem/contact_law_registry.h"
@@ -169,6 +170,93 @@ void read_output(Scene& scene, const toml::table& root, toml::table& resolved, c
   r.finish(scene.unused_keys);
 }
 
+// The keys of a generated body (`kind` = "broken" | "level"; INTERFACE.md [[ice]], PHYSICS.md §1.2).
+void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
+  const dem::Material& mat = scene.materials[body.material];
+  static const toml::table empty;
+  {
+    const toml::node* n = r.node("region");
+    if (!n || !n->is_table()) r.fail("region", "expected a table { x = [x0, x1], y = [y0, y1] } (m)");
+    TableReader rr(*n->as_table(), r.file(), r.key_path("region"), child_table(r.resolved(), "region"), {"x", "y"});
+    for (const char* axis : {"x", "y"}) {
+      const toml::array* a = rr.node(axis) ? rr.node(axis)->as_array() : nullptr;
+      double v[2];
+      if (!a || a->size() != 2 || !a->get(0)->is_number() || !a->get(1)->is_number())
+        rr.fail(axis, "expected two numbers [low, high] (m)");
+      v[0] = a->get(0)->value<double>().value();
+      v[1] = a->get(1)->value<double>().value();
+      if (!(v[1] > v[0])) rr.fail(axis, "expected [low, high] with high > low");
+      double* out = axis[0] == 'x' ? body.region_x : body.region_y;
+      out[0] = v[0];
+      out[1] = v[1];
+      toml::array arr{v[0], v[1]};
+      rr.resolved().insert_or_assign(axis, arr);
+    }
+    std::vector<std::string> unused;
+    rr.finish(unused);
+  }
+  body.thickness = r.number("thickness", std::nullopt, positive());
+  body.layers = int(r.integer("layers", 2, 1, 1000));
+  if (body.kind == "broken") {
+    body.concentration = r.number("concentration", std::nullopt, Range{0.0, 1.0, true, true});
+    const toml::node* n = r.node("floe_size");
+    const toml::array* a = n ? n->as_array() : nullptr;
+    if (!a || a->size() != 2 || !a->get(0)->is_number() || !a->get(1)->is_number())
+      r.fail("floe_size", "expected [d_min, d_max], floe equivalent-area diameters in m");
+    body.floe_min = a->get(0)->value<double>().value();
+    body.floe_max = a->get(1)->value<double>().value();
+    if (!(body.floe_min > 0.0 && body.floe_max >= body.floe_min)) r.fail("floe_size", "expected 0 < d_min ≤ d_max");
+    const double cell = body.thickness / body.layers;
+    if (body.floe_min < 2.0 * cell)
+      r.fail("floe_size", "d_min = " + std::to_string(body.floe_min) + " m is below two lattice cells (2 × thickness/layers = " +
+                              std::to_string(2.0 * cell) + " m); raise it or use more layers");
+    toml::array arr{body.floe_min, body.floe_max};
+    r.resolved().insert_or_assign("floe_size", arr);
+    body.floe_exponent = r.number("floe_size_exponent", 0.0, non_negative());
+  } else {
+    r.unused({"concentration", "floe_size", "floe_size_exponent"});
+  }
+  if (const toml::node* n = r.node("velocity"); n && n->is_string()) {
+    if (n->value<std::string>().value() != "current") r.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
+    r.resolved().insert_or_assign("velocity", "current");
+  } else if (n) {
+    body.velocity = r.vec3("velocity", std::nullopt);
+  } else {
+    r.resolved().insert_or_assign("velocity", "current");
+  }
+  body.recycle = r.boolean("recycle", false);
+  if (const toml::node* n = r.node("pusher")) {
+    if (!n->is_table()) r.fail("pusher", "expected a table { velocity = [vx, vy, vz] }");
+    TableReader pr(*n->as_table(), r.file(), r.key_path("pusher"), child_table(r.resolved(), "pusher"), {"velocity"});
+    body.pusher = pr.vec3("velocity", std::nullopt);
+    std::vector<std::string> unused;
+    pr.finish(unused);
+  }
+  BondSpec& b = body.bonds;
+  const toml::node* bn = r.node("bonds");
+  if (bn && bn->is_boolean()) {
+    b.enabled = bn->value<bool>().value();
+    if (b.enabled) bn = nullptr;  // `bonds = true`: the defaults
+    r.resolved().insert_or_assign("bonds", b.enabled);
+  } else if (bn && !bn->is_table()) {
+    r.fail("bonds", "expected a table [ice.bonds] or bonds = false");
+  }
+  if (b.enabled) {
+    TableReader br(bn ? *bn->as_table() : empty, r.file(), r.key_path("bonds"), child_table(r.resolved(), "bonds"),
+                   {"tensile_strength", "cohesion", "friction_angle", "youngs_modulus", "poisson_ratio", "radius_ratio",
+                    "damping_ratio"});
+    const double inf = std::numeric_limits<double>::infinity();
+    b.youngs_modulus = br.number("youngs_modulus", mat.youngs_modulus, positive());
+    b.poisson_ratio = br.number("poisson_ratio", mat.poisson_ratio, Range{-1.0, 0.5, true, true});
+    b.tensile_strength = br.number("tensile_strength", inf, positive());  // inf: unlimited
+    b.cohesion = br.number("cohesion", inf, positive());
+    b.friction_angle = br.number("friction_angle", 0.0, Range{0.0, 90.0, false, true});
+    b.radius_ratio = br.number("radius_ratio", 1.0, Range{0.0, 1.0, true, false});
+    b.damping_ratio = br.number("damping_ratio", 0.1, non_negative());
+    br.finish(scene.unused_keys);
+  }
+}
+
 void read_ice(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
   toml::array ice_out;
   const toml::array* bodies = array_of_tables(root.get("ice"), file, "ice");
@@ -179,13 +267,16 @@ void read_ice(Scene& scene, const toml::table& root, toml::table& resolved, cons
                     {"kind", "material", "region", "thickness", "layers", "concentration", "floe_size",
                      "floe_size_exponent", "velocity", "recycle", "pusher", "bonds", "spheres"});
       IceSpec body;
+      body.where = r.where("kind");
       body.kind = r.string("kind", std::nullopt, {"broken", "level", "spheres"});
-      if (body.kind != "spheres") {
-        r.fail("kind", "kind = \"" + body.kind +
-                           "\" (generated floes and sheets) is not available in this version of brash yet; "
-                           "use kind = \"spheres\"");
-      }
       body.material = material_index(scene, r, "material");
+      if (body.generated()) {
+        read_generated_ice(scene, r, body);
+        r.unused({"spheres"});
+        r.finish(scene.unused_keys);
+        scene.ice.push_back(body);
+        continue;
+      }
       r.unused({"region", "thickness", "layers", "concentration", "floe_size", "floe_size_exponent", "velocity",
                 "recycle", "pusher", "bonds"});
       toml::array spheres_out;
@@ -461,9 +552,11 @@ Scene read_scene(const std::filesystem::path& path, const std::vector<std::strin
   read_walls(scene, root, resolved, file);
   read_water(scene, root, resolved, file);
   read_structure(scene, root, resolved, file);
-  const std::int64_t n = std::int64_t(scene.n_particles());
+  // With listed spheres only the ids are known now (generated ice: checked once it is built).
+  const bool listed_only = std::all_of(scene.ice.begin(), scene.ice.end(), [](const IceSpec& b) { return !b.generated(); });
+  const std::int64_t n = std::int64_t(scene.n_listed_particles());
   for (std::int64_t id : scene.output.monitor_particles) {
-    if (id < 0 || id >= n) {
+    if (listed_only && (id < 0 || id >= n)) {
       throw InputError(file + ": output.monitor_particles: no particle with id " + std::to_string(id) +
                        " (ids run from 0 to " + std::to_string(n - 1) + ")");
     }

@@ -14,23 +14,81 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
   Simulation sim;
   const std::string file = scene.file.string();
   if (!(scene.run.duration > 0.0)) throw InputError(file + ": run.duration: missing; expected a number > 0 (s)");
-  if (scene.n_particles() == 0) throw InputError(file + ": [[ice]]: the scene has no particles");
-  if (scene.water.present) {
-    throw InputError(file + ": [water]: buoyancy and drag on particles are not available in this version of brash "
-                            "(`brash modal` uses the table for the structure's added mass); remove it to run");
-  }
+  if (scene.ice.empty()) throw InputError(file + ": [[ice]]: the scene has no particles");
 
   // 1. The DEM system: materials, contact law, gravity, neighbour skin.
   dem::DemSettings settings;
   settings.contact = scene.contact;
   settings.gravity = dem::Vec3(0.0, 0.0, -scene.run.gravity);
   settings.skin = scene.run.neighbor_skin.value_or(0.0);
+  if (scene.water.present) {
+    dem::WaterSettings& w = settings.water;
+    w.enabled = true;
+    w.density = scene.water.density;
+    w.level = scene.water.level;
+    w.gravity = scene.run.gravity;
+    w.current = scene.water.current;
+    w.drag = scene.water.drag_coefficient;
+    w.rotational_drag = scene.water.rotational_drag_coefficient;
+    w.form_drag = scene.water.form_drag_coefficient;
+    w.skin_drag = scene.water.skin_drag_coefficient;
+    w.added_mass = scene.water.added_mass_coefficient;
+  }
   sim.system = std::make_unique<dem::DemSystem>(scene.materials, settings, scene.pairs);
 
-  // 2. Particles in scene order, walls.
-  dem::ParticleId next_id = 0;
-  for (const IceSpec& body : scene.ice) {
+  // 2. The structure's mesh first: generated ice keeps clear of it.
+  Obstacles obstacles;
+  obstacles.walls = scene.walls;
+  if (scene.structure.present) {
+    sim.structure = std::make_unique<CoupledStructure>();
+    sim.structure->built = build_structure(scene);
+    const fem::ShellModel& m = *sim.structure->built.model;
+    double t_max = 0.0;
+    for (std::size_t t = 0; t < m.mesh().triangles.size(); ++t) t_max = std::max(t_max, m.thickness(int(t)));
+    obstacles.cylinder = true;
+    obstacles.half_thickness = 0.5 * t_max;
+    obstacles.z_lo = 1e300;
+    obstacles.z_hi = -1e300;
+    for (const fem::Vec3& p : m.mesh().nodes) {
+      obstacles.radius = std::max(obstacles.radius, std::hypot(p.x(), p.y()) + 0.5 * t_max);
+      obstacles.z_lo = std::min(obstacles.z_lo, p.z() - 0.5 * t_max);
+      obstacles.z_hi = std::max(obstacles.z_hi, p.z() + 0.5 * t_max);
+    }
+  }
+
+  // 3. Particles in scene order (ids 0, 1, …), walls.
+  dem::ParticleId& next_id = sim.ids.next_id;
+  for (std::size_t bi = 0; bi < scene.ice.size(); ++bi) {
+    const IceSpec& body = scene.ice[bi];
     const dem::Material& mat = scene.materials[body.material];
+    if (body.generated()) {
+      const int bp = sim.system->add_bond_params(bond_params(body.bonds));
+      const dem::Region2 region{body.region_x[0], body.region_x[1], body.region_y[0], body.region_y[1]};
+      const std::uint64_t seed = std::uint64_t(scene.run.seed) * 1000003ull + bi;
+      GeneratedBody g = generate_body(scene, body, region, seed, obstacles, next_id, sim.ids.next_floe, bp);
+      if (g.lattice.spheres.empty()) throw InputError(body.where + ": the body's region holds no ice (all of it blocked?)");
+      next_id += dem::ParticleId(g.lattice.spheres.size());
+      sim.ids.next_floe += int(g.field.floes.size());
+      sim.floe_body.resize(std::size_t(sim.ids.next_floe), int(bi));
+      for (const dem::SphereInit& s : g.lattice.spheres) sim.system->add_sphere(s);
+      for (const dem::BondRequest& b : g.lattice.bonds) sim.system->add_bond(b);
+      Simulation::BodyReport rep;
+      rep.kind = body.kind;
+      rep.spheres = std::int64_t(g.lattice.spheres.size());
+      rep.bonds = std::int64_t(g.lattice.bonds.size());
+      rep.floes = std::int64_t(g.field.floes.size());
+      rep.ice_fraction = g.field.ice_fraction;
+      rep.polygon_fraction = g.field.polygon_fraction;
+      rep.radius = body.thickness / (2.0 * body.layers);
+      rep.z_bottom = g.z_bottom;
+      sim.bodies.push_back(rep);
+      if (body.recycle) sim.recyclers.emplace_back(scene, int(bi), obstacles, bp, seed);
+      continue;
+    }
+    Simulation::BodyReport rep;
+    rep.kind = body.kind;
+    rep.spheres = std::int64_t(body.spheres.size());
+    sim.bodies.push_back(rep);
     for (const SphereSpec& s : body.spheres) {
       dem::SphereInit init;
       init.id = next_id++;
@@ -42,6 +100,16 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
       init.inertia = 0.4 * init.mass * s.radius * s.radius;  // free sphere: 2/5·m·R²
       init.material = body.material;
       init.fixed = s.fixed;
+      // An explicit sphere may not overlap the shell wall (one inside a hollow pile is allowed: with a
+      // one-sided skin the run then stops when it reaches the wall from behind).
+      const double r_mid = obstacles.radius - obstacles.half_thickness;
+      if (obstacles.cylinder && s.position.z() + s.radius > obstacles.z_lo && s.position.z() - s.radius < obstacles.z_hi &&
+          std::abs(std::hypot(s.position.x(), s.position.y()) - r_mid) < obstacles.half_thickness + s.radius * (1.0 - 1e-9)) {
+        std::ostringstream os;
+        os << s.where << ": the sphere (radius " << s.radius << " m) overlaps the structure's wall (mid-surface radius "
+           << r_mid << " m about the z axis, thickness " << 2.0 * obstacles.half_thickness << " m); move it clear";
+        throw InputError(os.str());
+      }
       for (std::size_t w = 0; w < scene.walls.size(); ++w) {
         const double d = (s.position - scene.walls[w].point).dot(scene.walls[w].normal);
         if (d < s.radius * (1.0 - 1e-9)) {
@@ -57,9 +125,7 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
   for (const WallSpec& w : scene.walls) sim.system->add_wall(dem::Wall{w.point, w.normal, w.material});
   // 2b. The structure's contact surface, before the first forces.
   if (scene.structure.present) {
-    sim.structure = std::make_unique<CoupledStructure>();
     CoupledStructure& cs = *sim.structure;
-    cs.built = build_structure(scene);
     const fem::ShellModel& m = *cs.built.model;
     std::vector<double> half(m.mesh().triangles.size());
     for (std::size_t t = 0; t < half.size(); ++t) half[t] = 0.5 * m.thickness(int(t));
@@ -75,11 +141,27 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
       cs.monitor_nodes.push_back(best);
     }
   }
+  // Monitored particles must exist, and stay: a recycled body's ice leaves the window.
+  for (std::int64_t id : scene.output.monitor_particles) {
+    if (id < 0 || id >= next_id) {
+      throw InputError(file + ": output.monitor_particles: no particle with id " + std::to_string(id) +
+                       " (ids run from 0 to " + std::to_string(next_id - 1) + ")");
+    }
+  }
   try {
     sim.system->initialize();
   } catch (const std::invalid_argument& e) {
     throw InputError(scene.file.string() + ": " + e.what());
   }
+  for (std::int64_t id : scene.output.monitor_particles) {
+    const int f = sim.system->particles().floe[std::size_t(sim.system->index_of(id))];
+    if (f >= 0 && scene.ice[std::size_t(sim.floe_body[std::size_t(f)])].recycle) {
+      throw InputError(file + ": output.monitor_particles: particle " + std::to_string(id) + " belongs to a body with "
+                       "recycle = true and may leave the window; monitor a particle of another body");
+    }
+  }
+  // The first recycling pass puts one strip of new ice upstream of each recycled window.
+  for (IceRecycler& r : sim.recyclers) r.apply(*sim.system, sim.ids, sim.floe_body);
 
   // 3. Time step.
   sim.impact_speed_auto = !scene.run.impact_speed.has_value();
@@ -143,6 +225,7 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
     cs.stepper = std::make_unique<coupling::CoupledStepper>(*sim.system, *cs.surface, *cs.contacts, *cs.model, cs.substeps);
   }
   sim.history_every = std::max<std::int64_t>(1, std::llround(scene.output.history_interval / sim.dt));
+  if (!sim.recyclers.empty()) sim.recycle_every = std::max<std::int64_t>(1, std::llround(0.02 / sim.dt));
   return sim;
 }
 
@@ -156,6 +239,8 @@ void Simulation::step() {
   } else {
     system->step();
   }
+  if (recycle_every > 0 && system->step_count() % recycle_every == 0)
+    for (IceRecycler& r : recyclers) r.apply(*system, ids, floe_body);
 }
 
 }  // namespace brash::app

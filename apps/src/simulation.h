@@ -5,6 +5,7 @@
 
 #include "brash/dem/dem_system.h"
 #include "coupled_structure.h"
+#include "ice_recycler.h"
 #include "scene.h"
 
 namespace brash::app {
@@ -20,7 +21,19 @@ struct Simulation {
   std::int64_t n_steps = 0;
   std::int64_t history_every = 1;  // steps per history sample
   std::unique_ptr<CoupledStructure> structure;  // null without [structure]
-  // One DEM step (and, every `substeps`, a structure step).
+  // Generated ice: per body, what the generator made (counts, concentration) for `check` and the summary.
+  struct BodyReport {
+    std::string kind;
+    std::int64_t spheres = 0, bonds = 0, floes = 0;
+    double ice_fraction = 0.0, polygon_fraction = 0.0;
+    double radius = 0.0, z_bottom = 0.0;
+  };
+  std::vector<BodyReport> bodies;
+  std::vector<int> floe_body;                   // floe number → [[ice]] body
+  IdCounter ids;
+  std::vector<IceRecycler> recyclers;
+  std::int64_t recycle_every = 0;               // steps between recycling passes
+  // One DEM step (and, every `substeps`, a structure step); recycling every `recycle_every` steps.
   void step();
 };
 

@@ -233,12 +233,16 @@ void DemSystem::remove_particles(const std::vector<std::uint8_t>& remove) {
     rebuild_with(std::move(history));
     return;
   }
-  // Bonds with a removed end go (they did not break); the survivors' faces stay as they are.
+  // What leaves carries its energy out: booked as (negative) external work, so the balance holds.
+  for (std::size_t i = 0; i < n; ++i)
+    if (remove[i]) external_work_ -= particle_energy(i);
+  // Bonds with a removed end go (they did not break).
   std::vector<Bond> bonds;
   std::vector<std::uint8_t> faces;
   std::int64_t broken = 0;
   for (std::size_t k = 0; k < bonds_.size(); ++k) {
     if (remove[bond_ia_[k]] || remove[bond_ib_[k]]) {
+      external_work_ -= bond_energy(bonds_[k]);
       if (!bonds_[k].broken) {  // the surviving end loses the face's bond
         if (!remove[bond_ia_[k]]) particles_.faces[bond_ia_[k]] &= std::uint8_t(~(1u << bond_face_a_[k]));
         if (!remove[bond_ib_[k]]) particles_.faces[bond_ib_[k]] &= std::uint8_t(~(1u << opposite_face(bond_face_a_[k])));
@@ -282,8 +286,18 @@ void DemSystem::insert(const std::vector<SphereInit>& spheres, const std::vector
   power_u_.clear();
   power_theta_.clear();
   rebuild();
+  for (const SphereInit& s : spheres) external_work_ += particle_energy(std::size_t(index_of(s.id)));
   pending_bonds_ = bonds;
   make_pending_bonds();
+}
+
+double DemSystem::particle_energy(std::size_t i) const {
+  const ParticleStore& P = particles_;
+  if (P.inv_mass[i] == 0.0) return 0.0;
+  double e = 0.5 * P.v[i].squaredNorm() / P.inv_mass[i] - settings_.gravity.dot(P.x[i]) / P.inv_mass[i] +
+             buoyancy_potential(settings_.water, P.lattice[i] != 0, P.radius[i], P.x[i].z());
+  if (P.inv_inertia[i] > 0.0) e += 0.5 * P.w[i].squaredNorm() / P.inv_inertia[i];
+  return e;
 }
 
 int DemSystem::index_of(ParticleId id) const {

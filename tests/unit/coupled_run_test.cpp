@@ -112,8 +112,8 @@ TEST(CoupledRun, CheckPrintsTheCouplingLimit) {
 
 TEST(CoupledRun, ParticleBehindTheSkinStopsTheRun) {
   const auto dir = test::fresh_dir("coupled_behind");
-  // Inside the hollow pile, near its wall: behind the one-sided outer skin.
-  const auto file = test::write_file(dir / "s.toml", scene("rigid", -0.24));
+  // Inside the hollow pile, moving towards its wall: it meets the one-sided outer skin from behind.
+  const auto file = test::write_file(dir / "s.toml", scene("rigid", 0.15));
   const test::CommandResult r = test::run_brash("run " + file.string() + " -o " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("behind the structure's skin"), std::string::npos) << r.output;

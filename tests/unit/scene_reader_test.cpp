@@ -46,7 +46,7 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
 TEST(SceneReader, DefaultsAreResolved) {
   const auto dir = test::fresh_dir("scene_reader_ok");
   const app::Scene s = app::read_scene(test::write_file(dir / "scene.toml", kScene), {});
-  EXPECT_EQ(s.n_particles(), 2u);
+  EXPECT_EQ(s.n_listed_particles(), 2u);
   EXPECT_FALSE(s.run.dt.has_value());
   EXPECT_DOUBLE_EQ(s.run.dt_safety, 0.2);
   EXPECT_DOUBLE_EQ(s.output.history_interval, 1e-3);

@@ -122,6 +122,7 @@ class DemSystem {
   void compute_forces(double kick_h, double increment_dt);
   template <class Law> void compute_forces_with(const Law& law, double kick_h, double increment_dt);
   void record_breaks(double time);
+  double particle_energy(std::size_t i) const;  // kinetic + rotational + gravity + buoyancy
   const double* kick_inverse_mass() const {
     return kick_inv_mass_.size() == particles_.size() ? kick_inv_mass_.data() : particles_.inv_mass.data();
   }
