@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds brash and runs the default example scene. Outputs: runs/example/history.h5 and
-# runs/example/summary.json (beside the scene: apps/scenes/runs/example_pile/).
+# Builds brash and runs the default example scene apps/scenes/broken_ice_pile.toml. Outputs (beside
+# the scene): apps/scenes/runs/broken_ice_pile/history.h5, summary.json and vtk/*.pvd.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/scripts/build.sh"
-"$root/build/apps/brash" run "$root/apps/scenes/example_pile.toml" "$@"
-echo "outputs: $root/apps/scenes/runs/example_pile/history.h5, $root/apps/scenes/runs/example_pile/summary.json"
+"$root/build/apps/brash" run "$root/apps/scenes/broken_ice_pile.toml" "$@"
+out="$root/apps/scenes/runs/broken_ice_pile"
+echo "outputs: $out/history.h5, $out/summary.json, $out/vtk/{particles,structure,contacts}.pvd"
