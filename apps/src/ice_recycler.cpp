@@ -47,17 +47,26 @@ bool IceRecycler::apply(dem::DemSystem& sys, IdCounter& ids, std::vector<int>& f
     changed = true;
   }
   if (std::abs(front) > 1e299) front = x_up;
-  // 2. In upstream: a new strip of the same statistics ahead of the front, once the front has moved
-  //    into the window by half a strip past its outer edge (one strip always waits upstream).
-  if (dir_ * (front - (x_up - dir_ * strip_)) > 0.5 * strip_) {
-    const double gap = 0.5 * b.thickness / b.layers;  // half a cell between the strip and the front
-    const double near = front - dir_ * gap, far = near - dir_ * strip_;
+  if (first_) {
+    front_offset_ = dir_ * (front - x_up);
+    first_ = false;
+  }
+  // The upstream edge of the region the upstream-most ice came from, moving with that ice.
+  const double edge = front - dir_ * front_offset_;
+  // 2. In upstream: a new strip of the same statistics ahead of that edge, once it has moved into the
+  //    window by half a strip past the strip's outer edge (one strip always waits upstream).
+  if (dir_ * (edge - (x_up - dir_ * strip_)) > 0.5 * strip_) {
+    const double near = edge, far = near - dir_ * strip_;
     dem::Region2 region{std::min(near, far), std::max(near, far), b.region_y[0], b.region_y[1]};
     GeneratedBody g = generate_body(scene_, b, region, seed_ + 7919ull * std::uint64_t(++strips_), obstacles_,
                                     ids.next_id, ids.next_floe, bond_params_);
     ids.next_id += dem::ParticleId(g.lattice.spheres.size());
     ids.next_floe += int(g.field.floes.size());
     floe_body.resize(std::size_t(ids.next_floe), body_);
+    double new_front = dir_ > 0 ? 1e300 : -1e300;
+    for (const dem::SphereInit& s : g.lattice.spheres)
+      new_front = dir_ > 0 ? std::min(new_front, s.position.x() - s.radius) : std::max(new_front, s.position.x() + s.radius);
+    if (!g.lattice.spheres.empty()) front_offset_ = dir_ * (new_front - far);
     sys.insert(g.lattice.spheres, g.lattice.bonds);
     inserted_ += std::int64_t(g.lattice.spheres.size());
     changed = true;

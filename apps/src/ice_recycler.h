@@ -35,6 +35,10 @@ class IceRecycler {
   double dir_ = 1.0;      // +1: downstream is +x
   double strip_ = 0.0;    // strip length along x
   int strips_ = 0;
+  // How far the upstream-most ice lies inside the upstream edge of the region it was generated in (a
+  // floe field's edge floes do not reach the region's edge): the next strip starts at that edge.
+  double front_offset_ = 0.0;
+  bool first_ = true;
   std::int64_t removed_ = 0, inserted_ = 0;
 };
 

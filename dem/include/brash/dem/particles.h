@@ -40,10 +40,11 @@ class ParticleStore {
   std::vector<std::uint8_t> faces;    // lattice cells: bit k set = face k has an intact bond (water.h)
 };
 
-// Reorders any per-particle array as ParticleStore::permute does.
+// Reorders any per-particle array as ParticleStore::permute does; `order` may also select a subset
+// (the result has order.size() entries).
 template <class T>
 void apply_permutation(std::vector<T>& values, const std::vector<int>& order) {
-  std::vector<T> out(values.size());
+  std::vector<T> out(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
   values.swap(out);
 }
