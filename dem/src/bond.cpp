@@ -19,7 +19,11 @@ Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
 // Rotates a vector perpendicular to unit n by angle phi about n.
 Vec3 spin_about(const Vec3& v, const Vec3& n, double phi) {
   if (phi == 0.0) return v;
-  return std::cos(phi) * v + std::sin(phi) * n.cross(v);
+  const double p2 = phi * phi;
+  // Below |φ| = 1e-3 the series to φ⁴ equal cos and sin to round-off (next terms < 1e-18).
+  const double c = p2 < 1e-6 ? 1.0 - 0.5 * p2 * (1.0 - p2 / 12.0) : std::cos(phi);
+  const double s = p2 < 1e-6 ? phi * (1.0 - p2 / 6.0 * (1.0 - p2 / 20.0)) : std::sin(phi);
+  return c * v + s * n.cross(v);
 }
 
 double damper(double zeta, double k, double inv_sum) {
