@@ -7,6 +7,22 @@
 
 namespace brash::app {
 
+bool Obstacles::near_axis(const dem::Vec3& c, double r, double reach) const {
+  return cylinder && c.z() + r > z_lo && c.z() - r < z_hi && std::hypot(c.x(), c.y()) < reach + r;
+}
+
+bool Obstacles::blocks(const dem::Vec3& c, double r) const {
+  if (near_axis(c, r, radius)) return true;
+  for (const WallSpec& w : walls)
+    if ((c - w.point).dot(w.normal) < r) return true;
+  return false;
+}
+
+bool Obstacles::overlaps_shell(const dem::Vec3& c, double r) const {
+  const double r_mid = radius - half_thickness;
+  return near_axis(c, r, radius) && std::abs(std::hypot(c.x(), c.y()) - r_mid) < half_thickness + r * (1.0 - 1e-9);
+}
+
 dem::BondParams bond_params(const BondSpec& b) {
   dem::BondParams p;
   p.youngs_modulus = b.youngs_modulus;
@@ -39,14 +55,8 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
   const int layers = body.layers;
   // A column is blocked when any of its spheres would overlap or lie inside the structure or a wall.
   dem::ColumnBlocked blocked = [&, R, z_bottom, layers](double x, double y) {
-    for (int k = 0; k < layers; ++k) {
-      const dem::Vec3 c(x, y, z_bottom + R + cell * k);
-      if (obstacles.cylinder && c.z() + R > obstacles.z_lo && c.z() - R < obstacles.z_hi &&
-          std::hypot(x, y) < obstacles.radius + R)
-        return true;
-      for (const WallSpec& w : obstacles.walls)
-        if ((c - w.point).dot(w.normal) < R) return true;
-    }
+    for (int k = 0; k < layers; ++k)
+      if (obstacles.blocks(dem::Vec3(x, y, z_bottom + R + cell * k), R)) return true;
     return false;
   };
   try {

@@ -20,6 +20,14 @@ struct Obstacles {
   double radius = 0.0, z_lo = 0.0, z_hi = 0.0;   // outer radius and z range of the shell
   double half_thickness = 0.0;                    // of the shell wall
   std::vector<WallSpec> walls;
+
+  // A sphere at c of radius r within the cylinder's z range and closer to the axis than
+  // `reach` + r.
+  bool near_axis(const dem::Vec3& c, double r, double reach) const;
+  // Overlaps or lies inside the cylinder taken as solid (generated ice), or a wall.
+  bool blocks(const dem::Vec3& c, double r) const;
+  // Overlaps the shell wall itself (an explicit sphere may sit inside a hollow pile).
+  bool overlaps_shell(const dem::Vec3& c, double r) const;
 };
 
 struct GeneratedBody {

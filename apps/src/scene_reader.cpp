@@ -179,18 +179,11 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
     if (!n || !n->is_table()) r.fail("region", "expected a table { x = [x0, x1], y = [y0, y1] } (m)");
     TableReader rr(*n->as_table(), r.file(), r.key_path("region"), child_table(r.resolved(), "region"), {"x", "y"});
     for (const char* axis : {"x", "y"}) {
-      const toml::array* a = rr.node(axis) ? rr.node(axis)->as_array() : nullptr;
-      double v[2];
-      if (!a || a->size() != 2 || !a->get(0)->is_number() || !a->get(1)->is_number())
-        rr.fail(axis, "expected two numbers [low, high] (m)");
-      v[0] = a->get(0)->value<double>().value();
-      v[1] = a->get(1)->value<double>().value();
+      const std::array<double, 2> v = rr.number_pair(axis, "two numbers [low, high] (m)");
       if (!(v[1] > v[0])) rr.fail(axis, "expected [low, high] with high > low");
       double* out = axis[0] == 'x' ? body.region_x : body.region_y;
       out[0] = v[0];
       out[1] = v[1];
-      toml::array arr{v[0], v[1]};
-      rr.resolved().insert_or_assign(axis, arr);
     }
     std::vector<std::string> unused;
     rr.finish(unused);
@@ -199,19 +192,14 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
   body.layers = int(r.integer("layers", 2, 1, 1000));
   if (body.kind == "broken") {
     body.concentration = r.number("concentration", std::nullopt, Range{0.0, 1.0, true, true});
-    const toml::node* n = r.node("floe_size");
-    const toml::array* a = n ? n->as_array() : nullptr;
-    if (!a || a->size() != 2 || !a->get(0)->is_number() || !a->get(1)->is_number())
-      r.fail("floe_size", "expected [d_min, d_max], floe equivalent-area diameters in m");
-    body.floe_min = a->get(0)->value<double>().value();
-    body.floe_max = a->get(1)->value<double>().value();
+    const std::array<double, 2> d = r.number_pair("floe_size", "[d_min, d_max], floe equivalent-area diameters in m");
+    body.floe_min = d[0];
+    body.floe_max = d[1];
     if (!(body.floe_min > 0.0 && body.floe_max >= body.floe_min)) r.fail("floe_size", "expected 0 < d_min ≤ d_max");
     const double cell = body.thickness / body.layers;
     if (body.floe_min < 2.0 * cell)
       r.fail("floe_size", "d_min = " + std::to_string(body.floe_min) + " m is below two lattice cells (2 × thickness/layers = " +
                               std::to_string(2.0 * cell) + " m); raise it or use more layers");
-    toml::array arr{body.floe_min, body.floe_max};
-    r.resolved().insert_or_assign("floe_size", arr);
     body.floe_exponent = r.number("floe_size_exponent", 0.0, non_negative());
   } else {
     r.unused({"concentration", "floe_size", "floe_size_exponent"});

@@ -70,8 +70,7 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
       next_id += dem::ParticleId(g.lattice.spheres.size());
       sim.ids.next_floe += int(g.field.floes.size());
       sim.floe_body.resize(std::size_t(sim.ids.next_floe), int(bi));
-      for (const dem::SphereInit& s : g.lattice.spheres) sim.system->add_sphere(s);
-      for (const dem::BondRequest& b : g.lattice.bonds) sim.system->add_bond(b);
+      dem::add_lattice_body(*sim.system, g.lattice);
       Simulation::BodyReport rep;
       rep.kind = body.kind;
       rep.spheres = std::int64_t(g.lattice.spheres.size());
@@ -102,12 +101,10 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
       init.fixed = s.fixed;
       // An explicit sphere may not overlap the shell wall (one inside a hollow pile is allowed: with a
       // one-sided skin the run then stops when it reaches the wall from behind).
-      const double r_mid = obstacles.radius - obstacles.half_thickness;
-      if (obstacles.cylinder && s.position.z() + s.radius > obstacles.z_lo && s.position.z() - s.radius < obstacles.z_hi &&
-          std::abs(std::hypot(s.position.x(), s.position.y()) - r_mid) < obstacles.half_thickness + s.radius * (1.0 - 1e-9)) {
+      if (obstacles.overlaps_shell(s.position, s.radius)) {
         std::ostringstream os;
         os << s.where << ": the sphere (radius " << s.radius << " m) overlaps the structure's wall (mid-surface radius "
-           << r_mid << " m about the z axis, thickness " << 2.0 * obstacles.half_thickness << " m); move it clear";
+           << obstacles.radius - obstacles.half_thickness << " m about the z axis, thickness " << 2.0 * obstacles.half_thickness << " m); move it clear";
         throw InputError(os.str());
       }
       for (std::size_t w = 0; w < scene.walls.size(); ++w) {

@@ -170,6 +170,20 @@ dem::Vec3 TableReader::vec3(const std::string& key, std::optional<dem::Vec3> fal
   return v;
 }
 
+std::array<double, 2> TableReader::number_pair(const std::string& key, const std::string& what) {
+  const toml::node* n = node(key);
+  const toml::array* a = n ? n->as_array() : nullptr;
+  if (!a || a->size() != 2) fail(key, n ? "expected " + what : "missing; expected " + what);
+  std::array<double, 2> v{};
+  for (int k = 0; k < 2; ++k) {
+    const auto x = as_number(*a->get(std::size_t(k)));
+    if (!x || !std::isfinite(*x)) fail(key, "expected " + what + " (finite numbers)");
+    v[std::size_t(k)] = *x;
+  }
+  resolved_.insert_or_assign(key, toml::array{v[0], v[1]});
+  return v;
+}
+
 std::vector<std::int64_t> TableReader::integer_list(const std::string& key) {
   const toml::node* n = node(key);
   std::vector<std::int64_t> out;

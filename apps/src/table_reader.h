@@ -5,6 +5,7 @@
 // suggested), known keys that do not apply are listed as unused.
 #include <toml++/toml.h>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,8 @@ class TableReader {
   std::string string(const std::string& key, std::optional<std::string> fallback,
                      const std::vector<std::string>& choices = {});
   dem::Vec3 vec3(const std::string& key, std::optional<dem::Vec3> fallback);
+  // A required array of two finite numbers; `what` says what they are, for the message.
+  std::array<double, 2> number_pair(const std::string& key, const std::string& what);
   std::vector<std::int64_t> integer_list(const std::string& key);
   bool has(const std::string& key) const { return table_.contains(key); }
   const toml::node* node(const std::string& key);  // marks the key as read

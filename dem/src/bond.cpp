@@ -104,12 +104,10 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k,
 
   // 3. Failure, on the elastic forces (Potyondy & Cundall 2004, eq. 13–14; shear strength
   //    τ_c = max(0, c − σ·tan φ) with σ = F_n/A, tension positive).
-  r.sigma = bond_sigma(bond);
-  r.tau = bond_tau(bond);
   const double tau_c = std::max(0.0, p.cohesion - bond.normal_force / bond.area * std::tan(p.friction_angle));
-  if (r.sigma >= p.tensile_strength) {
+  if (bond_sigma(bond) >= p.tensile_strength) {
     r.failure = BondFailure::tension;
-  } else if (r.tau >= tau_c) {
+  } else if (bond_tau(bond) >= tau_c) {
     r.failure = BondFailure::shear;
   }
   if (r.failure != BondFailure::none) {
@@ -132,11 +130,12 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k,
   const Vec3 m_damp = c_b * wt + (c_t * wn) * n;
   r.dissipated = dt * (c_n * vn * vn + c_s * vt.squaredNorm() + c_b * wt.squaredNorm() + c_t * wn * wn);
 
-  r.force_a = bond.normal_force * n + bond.shear_force + f_damp;
+  BondForces& f = r.forces;
+  f.force_a = bond.normal_force * n + bond.shear_force + f_damp;
   const Vec3 moment_a = bond.bend_moment + bond.twist_moment * n + m_damp;
-  const Vec3 lever_torque = lever_a.cross(r.force_a);
-  r.torque_a = lever_torque + moment_a;
-  r.torque_b = lever_torque - moment_a;
+  const Vec3 lever_torque = lever_a.cross(f.force_a);
+  f.torque_a = lever_torque + moment_a;
+  f.torque_b = lever_torque - moment_a;
   return r;
 }
 

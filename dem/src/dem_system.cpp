@@ -113,7 +113,8 @@ void DemSystem::index_bonds() {
   bond_ia_.resize(nb);
   bond_ib_.resize(nb);
   bond_slot_.assign(nb, -1);
-  bond_res_.assign(nb, BondResult{});
+  bond_forces_.assign(nb, BondForces{});
+  bond_failure_.assign(nb, BondFailure::none);
   pair_bonded_.assign(list_.n_pairs(), 0);
   bond_offsets_.assign(n + 1, 0);
   for (std::size_t k = 0; k < nb; ++k) {
@@ -243,10 +244,7 @@ void DemSystem::remove_particles(const std::vector<std::uint8_t>& remove) {
   for (std::size_t k = 0; k < bonds_.size(); ++k) {
     if (remove[bond_ia_[k]] || remove[bond_ib_[k]]) {
       external_work_ -= bond_energy(bonds_[k]);
-      if (!bonds_[k].broken) {  // the surviving end loses the face's bond
-        if (!remove[bond_ia_[k]]) particles_.faces[bond_ia_[k]] &= std::uint8_t(~(1u << bond_face_a_[k]));
-        if (!remove[bond_ib_[k]]) particles_.faces[bond_ib_[k]] &= std::uint8_t(~(1u << opposite_face(bond_face_a_[k])));
-      }
+      if (!bonds_[k].broken) clear_bond_faces(k, !remove[bond_ia_[k]], !remove[bond_ib_[k]]);  // the survivor's face
       continue;
     }
     bonds.push_back(bonds_[k]);
@@ -264,10 +262,7 @@ void DemSystem::remove_particles(const std::vector<std::uint8_t>& remove) {
     apply_permutation(wall_hist_[w], keep);
     apply_permutation(wall_touch_[w], keep);
   }
-  power_u_.clear();
-  power_theta_.clear();
-  pair_touch_.clear();  // the old list's slots mean nothing now; `history` keeps what matters
-  rebuild_with(std::move(history));
+  rebuild_with(std::move(history));  // the power-iteration vectors restart: the size changed
 }
 
 void DemSystem::insert(const std::vector<SphereInit>& spheres, const std::vector<BondRequest>& bonds) {
@@ -283,8 +278,6 @@ void DemSystem::insert(const std::vector<SphereInit>& spheres, const std::vector
       wall_touch_[w].push_back(0);
     }
   }
-  power_u_.clear();
-  power_theta_.clear();
   rebuild();
   for (const SphereInit& s : spheres) external_work_ += particle_energy(std::size_t(index_of(s.id)));
   pending_bonds_ = bonds;
@@ -310,19 +303,28 @@ void DemSystem::compute_forces(double kick_h, double increment_dt) {
   record_breaks(time() + increment_dt);
 }
 
+void DemSystem::clear_bond_faces(std::size_t k, bool on_a, bool on_b) {
+  if (on_a) particles_.faces[bond_ia_[k]] &= std::uint8_t(~(1u << bond_face_a_[k]));
+  if (on_b) particles_.faces[bond_ib_[k]] &= std::uint8_t(~(1u << opposite_face(bond_face_a_[k])));
+}
+
 void DemSystem::record_breaks(double time) {
-  // In bond order, after the parallel pass: the events and the faces do not depend on threads.
-  for (std::size_t k = 0; k < bonds_.size(); ++k) {
-    const BondResult& r = bond_res_[k];
-    if (r.failure == BondFailure::none) continue;
-    const int ia = bond_ia_[k], ib = bond_ib_[k];
-    bond_events_.push_back(BondEvent{time, 0.5 * (particles_.x[ia] + particles_.x[ib]), r.failure, bonds_[k].a, bonds_[k].b});
-    if (bond_slot_[k] >= 0) pair_bonded_[bond_slot_[k]] = 0;
-    particles_.faces[ia] &= std::uint8_t(~(1u << bond_face_a_[k]));
-    particles_.faces[ib] &= std::uint8_t(~(1u << opposite_face(bond_face_a_[k])));
-    bond_res_[k].failure = BondFailure::none;
-    ++broken_;
-    ++broken_total_;
+  // In bond order, after the parallel pass, visiting only the blocks where bonds failed: the events
+  // and the faces do not depend on threads.
+  for (std::size_t b = 0; b < bond_block_breaks_.size(); ++b) {
+    if (bond_block_breaks_[b] == 0) continue;
+    const std::size_t k_end = std::min(bonds_.size(), (b + 1) * std::size_t(kBlock));
+    for (std::size_t k = b * kBlock; k < k_end; ++k) {
+      if (bond_failure_[k] == BondFailure::none) continue;
+      const int ia = bond_ia_[k], ib = bond_ib_[k];
+      bond_events_.push_back(
+          BondEvent{time, 0.5 * (particles_.x[ia] + particles_.x[ib]), bond_failure_[k], bonds_[k].a, bonds_[k].b});
+      if (bond_slot_[k] >= 0) pair_bonded_[bond_slot_[k]] = 0;
+      clear_bond_faces(k, true, true);
+      bond_failure_[k] = BondFailure::none;
+      ++broken_;
+      ++broken_total_;
+    }
   }
 }
 
@@ -338,6 +340,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
   const std::int64_t n_bonds = std::int64_t(bonds_.size());
   const std::int64_t bond_blocks = (n_bonds + kBlock - 1) / kBlock;
   bond_block_.assign(std::size_t(bond_blocks), 0.0);
+  bond_block_breaks_.assign(std::size_t(bond_blocks), 0);
   const bool any_bonded = !pair_bonded_.empty() && n_bonds > broken_;
   const WaterSettings& water = settings_.water;
   const bool added_mass = kick_inv_mass_.size() == P.size();
@@ -415,21 +418,25 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
 #pragma omp for schedule(static)
     for (std::int64_t b = 0; b < bond_blocks; ++b) {
       double diss = 0.0;
+      int breaks = 0;
       const std::int64_t k_end = std::min(n_bonds, (b + 1) * kBlock);
       for (std::int64_t k = b * kBlock; k < k_end; ++k) {
         Bond& bond = bonds_[k];
-        if (bond.broken) {
-          bond_res_[k] = BondResult{};
-          continue;
-        }
+        if (bond.broken) continue;  // its forces stay zero from the step it broke (update_bond)
         const int ia = bond_ia_[k], ib = bond_ib_[k];
         const BondKinematics kin{P.x[ia], P.x[ib], P.v[ia], P.w[ia], P.v[ib], P.w[ib],
                                  v_pred_[ia], w_pred_[ia], v_pred_[ib], w_pred_[ib],
                                  P.inv_mass[ia], P.inv_mass[ib], P.inv_inertia[ia], P.inv_inertia[ib]};
-        bond_res_[k] = update_bond(bond, bond_params_[bond.params], kin, increment_dt);
-        diss += bond_res_[k].dissipated;
+        const BondResult r = update_bond(bond, bond_params_[bond.params], kin, increment_dt);
+        bond_forces_[k] = r.forces;
+        diss += r.dissipated;
+        if (r.failure != BondFailure::none) {
+          bond_failure_[k] = r.failure;
+          ++breaks;
+        }
       }
       bond_block_[b] = diss;
+      bond_block_breaks_[b] = breaks;
     }
 #pragma omp single
     for (const auto& [id, force] : applied_) {
@@ -454,7 +461,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
           T += pair_torque_j_[p];
         }
         for (int e = bond_offsets_[i]; e < bond_offsets_[i + 1]; ++e) {
-          const BondResult& r = bond_res_[bond_entries_[e] >> 1];
+          const BondForces& r = bond_forces_[bond_entries_[e] >> 1];
           if (bond_entries_[e] & 1) {
             F -= r.force_a;
             T += r.torque_b;

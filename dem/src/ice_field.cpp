@@ -320,4 +320,9 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
   return body;
 }
 
+void add_lattice_body(DemSystem& system, const LatticeBody& body) {
+  for (const SphereInit& s : body.spheres) system.add_sphere(s);
+  for (const BondRequest& b : body.bonds) system.add_bond(b);
+}
+
 }  // namespace brash::dem

@@ -5,11 +5,11 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
-#include <chrono>
 #include <cmath>
 #include <memory>
 #include <random>
 
+#include "bench_support.h"
 #include "brash/dem/dem_system.h"
 
 using namespace brash::dem;
@@ -54,18 +54,7 @@ void Bed(benchmark::State& state) {
   const int n = int(state.range(0));
   omp_set_num_threads(int(state.range(1)));
   auto sys = make_bed(n);
-  for (int s = 0; s < 20; ++s) sys->step();  // warm up: first rebuild, caches
-  std::int64_t steps = 0;
-  // Wall-clock rate (CPU time of the main thread would hide the OpenMP workers).
-  const auto t0 = std::chrono::steady_clock::now();
-  for (auto _ : state) {
-    sys->step();
-    ++steps;
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double np = double(sys->particles().size());
-  state.counters["particle_steps_per_second"] = np * double(steps) / wall;
-  state.counters["particles"] = np;
+  brash::bench::measure_steps(state, *sys);
   state.counters["contacts"] = double(sys->n_contacts());
   state.counters["rebuilds"] = double(sys->n_rebuilds());
 }

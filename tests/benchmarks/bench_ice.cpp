@@ -6,10 +6,10 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
-#include <chrono>
 #include <cmath>
 #include <memory>
 
+#include "bench_support.h"
 #include "brash/dem/dem_system.h"
 #include "brash/dem/ice_field.h"
 
@@ -49,8 +49,7 @@ std::unique_ptr<DemSystem> make_ice(int n_particles, bool broken) {
   ls.velocity = s.water.current;
   ls.bond_params = sys->add_bond_params(bp);
   const LatticeBody body = build_lattice_body(field, region, ls);
-  for (const SphereInit& p : body.spheres) sys->add_sphere(p);
-  for (const BondRequest& b : body.bonds) sys->add_bond(b);
+  add_lattice_body(*sys, body);
   sys->initialize();
   sys->set_dt(0.2 * sys->estimate_time_step(0.5).dt_crit);
   return sys;
@@ -59,17 +58,7 @@ std::unique_ptr<DemSystem> make_ice(int n_particles, bool broken) {
 void run(benchmark::State& state, bool broken) {
   omp_set_num_threads(int(state.range(1)));
   auto sys = make_ice(int(state.range(0)), broken);
-  for (int s = 0; s < 20; ++s) sys->step();
-  std::int64_t steps = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (auto _ : state) {
-    sys->step();
-    ++steps;
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double np = double(sys->particles().size());
-  state.counters["particle_steps_per_second"] = np * double(steps) / wall;
-  state.counters["particles"] = np;
+  brash::bench::measure_steps(state, *sys);
   state.counters["bonds"] = double(sys->bonds().size());
   state.counters["dt"] = sys->dt();
 }

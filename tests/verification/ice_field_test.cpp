@@ -102,7 +102,7 @@ TEST(IceField, LatticeBodyHasFaceNeighbourBondsWithinFloesOnly) {
   EXPECT_EQ(std::int64_t(body.spheres.size()), 2 * f.n_cells);
   std::int64_t expected = 0;  // vertical + in-plane face neighbours of each floe
   for (const Floe& floe : f.floes) {
-    std::set<std::pair<int, int>> in(floe.cells.size() ? std::set<std::pair<int, int>>() : std::set<std::pair<int, int>>());
+    std::set<std::pair<int, int>> in;
     for (const auto& c : floe.cells) in.insert({c[0], c[1]});
     for (const auto& c : floe.cells) {
       expected += 1;  // between the two layers
@@ -139,8 +139,7 @@ TEST(IceField, BondedFloatingSheetAtEquilibriumStaysStill) {
   spec.z_bottom = -910.0 / 1025.0 * 0.2;  // the floating equilibrium
   spec.bond_params = sys.add_bond_params(bp);
   const LatticeBody body = build_lattice_body(generate_level_sheet(region, 0.1, {}), region, spec);
-  for (const SphereInit& s : body.spheres) sys.add_sphere(s);
-  for (const BondRequest& b : body.bonds) sys.add_bond(b);
+  add_lattice_body(sys, body);
   sys.initialize();
   sys.set_dt(0.25 * sys.estimate_time_step(0.1).dt_crit);
   while (sys.time() < 10.0) sys.step();

@@ -58,8 +58,6 @@ TEST(Recycling, WindowKeepsItsIceArea) {
   const double cell = 0.2;
   const double a0 = window_area(sys, cell);
   EXPECT_NEAR(a0 / (0.6 * 24.0), 1.0, 0.01);
-  const dem::ParticleId first_new = sim.ids.next_id;  // the first strip already waits upstream
-  (void)first_new;
   double worst = 0.0;
   std::int64_t steps = 0;
   while (sys.time() < scene.run.duration) {

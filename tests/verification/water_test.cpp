@@ -69,8 +69,7 @@ void add_floe(DemSystem& sys, int nx, int ny, int layers, double thickness, doub
   spec.density = kRhoI;
   spec.bond_params = sys.add_bond_params(bp);
   const LatticeBody body = build_lattice_body(field, region, spec);
-  for (const SphereInit& s : body.spheres) sys.add_sphere(s);
-  for (const BondRequest& b : body.bonds) sys.add_bond(b);
+  add_lattice_body(sys, body);
 }
 
 double mean_z(const DemSystem& sys) {

@@ -57,11 +57,14 @@ struct BondKinematics {
   double inv_mass_a = 0.0, inv_mass_b = 0.0, inv_inertia_a = 0.0, inv_inertia_b = 0.0;
 };
 
-struct BondResult {
+// What a bond applies to its two spheres (b receives −force_a).
+struct BondForces {
   Vec3 force_a = Vec3::Zero(), torque_a = Vec3::Zero(), torque_b = Vec3::Zero();
+};
+
+struct BondResult {
+  BondForces forces;
   double dissipated = 0.0;   // J, dashpots over this step (and the released energy of a break)
-  double sigma = 0.0;        // σ_max, Pa
-  double tau = 0.0;          // τ_max, Pa
   BondFailure failure = BondFailure::none;
 };
 

@@ -122,6 +122,8 @@ class DemSystem {
   void compute_forces(double kick_h, double increment_dt);
   template <class Law> void compute_forces_with(const Law& law, double kick_h, double increment_dt);
   void record_breaks(double time);
+  // Clears the face bits bond k covers, on end a and/or end b.
+  void clear_bond_faces(std::size_t k, bool on_a, bool on_b);
   double particle_energy(std::size_t i) const;  // kinetic + rotational + gravity + buoyancy
   const double* kick_inverse_mass() const {
     return kick_inv_mass_.size() == particles_.size() ? kick_inv_mass_.data() : particles_.inv_mass.data();
@@ -158,7 +160,9 @@ class DemSystem {
   std::vector<std::uint8_t> bond_face_a_;   // face of a (its lattice frame) the bond covers
   std::vector<int> bond_ia_, bond_ib_;      // current particle indices
   std::vector<int> bond_slot_;              // pair of the neighbour list, or −1
-  std::vector<BondResult> bond_res_;
+  std::vector<BondForces> bond_forces_;     // of the current step (zero for broken bonds)
+  std::vector<BondFailure> bond_failure_;   // failure found in the current step's pass
+  std::vector<int> bond_block_breaks_;      // per fixed block of bonds: failures found in the pass
   std::vector<int> bond_offsets_, bond_entries_;  // per particle: 2·bond + (0: is a, 1: is b)
   std::vector<std::uint8_t> pair_bonded_;   // per pair of the list: joined by an intact bond
   std::vector<BondEvent> bond_events_;

@@ -80,6 +80,8 @@ struct LatticeBody {
 };
 
 LatticeBody build_lattice_body(const FloeField& field, const Region2& region, const LatticeBodySpec& spec);
+// Adds the body's spheres and bonds to a system before initialize().
+void add_lattice_body(DemSystem& system, const LatticeBody& body);
 
 // Centre of lattice cell (i, j).
 inline Vec2 lattice_centre(const Region2& r, double cell, int i, int j) {

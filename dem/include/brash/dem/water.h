@@ -2,6 +2,7 @@
 // Water on particles (PHYSICS.md §1.3): buoyancy, drag on the relative velocity w = u − v, rotational
 // drag and added mass, for free spheres and for lattice spheres (which stand for one cell of a
 // simple-cubic lattice, a prism of height 2R; PHYSICS.md §1 "Represented volume").
+#include <cmath>
 #include <cstdint>
 
 #include "brash/dem/types.h"
