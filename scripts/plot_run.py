@@ -27,6 +27,16 @@ def spectrum(t, x):
     return np.fft.rfftfreq(len(x), dt), amp
 
 
+def save(fig, ax, xlabel, ylabel, path, **legend):
+    """Labels the axes, adds the legend, writes the PNG and closes the figure."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    (fig if legend.pop("figure_legend", False) else ax).legend(fontsize=8, **legend)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("history")
@@ -48,12 +58,7 @@ def main():
                 for key, style in (("mean", "--"), ("significant", "-."), ("maximum", ":")):
                     ax.axhline(s[key] / 1e3, color="k", ls=style, lw=1, label="x " + key)
                 ax.axvline(stats["from"], color="grey", lw=0.8)
-            ax.set_xlabel("time (s)")
-            ax.set_ylabel("ice load (kN)")
-            ax.legend(ncol=3, fontsize=8)
-            fig.tight_layout()
-            fig.savefig(os.path.join(out, "ice_load.png"), dpi=120)
-            plt.close(fig)
+            save(fig, ax, "time (s)", "ice load (kN)", os.path.join(out, "ice_load.png"), ncol=3)
         if "/structure/displacement" in f:
             U = f["/structure/displacement"][:]
             names = [n.decode() for n in f["/structure/monitor_names"][:]]
@@ -61,12 +66,7 @@ def main():
             for k, name in enumerate(names):
                 ax.plot(t, U[:, k, 0] * 1e3, lw=0.8, label=name + " x")
                 ax.plot(t, U[:, k, 1] * 1e3, lw=0.8, label=name + " y")
-            ax.set_xlabel("time (s)")
-            ax.set_ylabel("displacement (mm)")
-            ax.legend(fontsize=8)
-            fig.tight_layout()
-            fig.savefig(os.path.join(out, "structure.png"), dpi=120)
-            plt.close(fig)
+            save(fig, ax, "time (s)", "displacement (mm)", os.path.join(out, "structure.png"))
             if "/ice_load/force" in f and len(t) > 16:
                 fig, ax = plt.subplots(figsize=(9, 4.5))
                 fr, a1 = spectrum(t, F[:, 0])
@@ -74,23 +74,14 @@ def main():
                 fr, a2 = spectrum(t, U[:, 0, 0])
                 ax2 = ax.twinx()
                 ax2.semilogy(fr, a2 + 1e-30, lw=0.8, color="C1", label=names[0] + " x (m)")
-                ax.set_xlabel("frequency (Hz)")
-                ax.set_ylabel("load amplitude (N)")
                 ax2.set_ylabel("displacement amplitude (m)")
-                fig.legend(fontsize=8)
-                fig.tight_layout()
-                fig.savefig(os.path.join(out, "spectrum.png"), dpi=120)
-                plt.close(fig)
+                save(fig, ax, "frequency (Hz)", "load amplitude (N)", os.path.join(out, "spectrum.png"),
+                     figure_legend=True)
         fig, ax = plt.subplots(figsize=(9, 4.5))
-        for name in ("kinetic", "rotational", "elastic", "dissipated", "structure", "residual"):
+        for name in ("kinetic", "rotational", "elastic", "dissipated", "water_work", "external_work", "structure", "residual"):
             if "/energy/" + name in f:
                 ax.plot(t, f["/energy/" + name][:], lw=0.8, label=name)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("energy (J)")
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "energy.png"), dpi=120)
-        plt.close(fig)
+        save(fig, ax, "time (s)", "energy (J)", os.path.join(out, "energy.png"))
     print("figures in", out)
 
 

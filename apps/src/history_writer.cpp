@@ -74,15 +74,17 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttrib
     string_attribute(d.id, "units", s.units);
     sets_.push_back(std::move(d));
   }
-  if (!monitor_ids.empty()) {
-    const hsize_t k = monitor_ids.size();
-    const hid_t space = H5Screate_simple(1, &k, nullptr);
-    const hid_t id = H5Dcreate2(file_, "/particles/id", H5T_STD_I64LE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
-    check(H5Dwrite(id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, monitor_ids.data()), "writing /particles/id");
+  // Fixed one-dimensional datasets (written once, before SWMR starts).
+  auto write_fixed = [&](const char* path, hid_t file_type, hid_t memory_type, hsize_t n, const void* data) {
+    const hid_t space = H5Screate_simple(1, &n, nullptr);
+    const hid_t id = H5Dcreate2(file_, path, file_type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    check(H5Dwrite(id, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), std::string("writing ") + path);
     string_attribute(id, "units", "1");
     H5Dclose(id);
     H5Sclose(space);
-  }
+  };
+  if (!monitor_ids.empty())
+    write_fixed("/particles/id", H5T_STD_I64LE, H5T_NATIVE_INT64, monitor_ids.size(), monitor_ids.data());
   if (!monitor_names.empty()) {
     std::size_t len = 1;
     for (const std::string& n : monitor_names) len = std::max(len, n.size());
@@ -91,13 +93,7 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttrib
     const hid_t type = H5Tcopy(H5T_C_S1);
     H5Tset_size(type, len);
     H5Tset_strpad(type, H5T_STR_NULLPAD);
-    const hsize_t m = monitor_names.size();
-    const hid_t space = H5Screate_simple(1, &m, nullptr);
-    const hid_t id = H5Dcreate2(file_, "/structure/monitor_names", type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
-    check(H5Dwrite(id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "writing /structure/monitor_names");
-    string_attribute(id, "units", "1");
-    H5Dclose(id);
-    H5Sclose(space);
+    write_fixed("/structure/monitor_names", type, type, monitor_names.size(), buf.data());
     H5Tclose(type);
   }
   H5Pclose(lcpl);

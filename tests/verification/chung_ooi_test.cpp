@@ -71,28 +71,40 @@ struct Case1 {
   double delta_pub, f_pub, t_pub;  // Chung & Ooi's published values
 };
 
-}  // namespace
-
-class ChungOoiTest1 : public ::testing::TestWithParam<Case1> {};
-
-TEST_P(ChungOoiTest1, TwoSpheresHeadOn) {
-  const Case1 c = GetParam();
-  const auto dir = test::fresh_dir(std::string("chung_ooi_1_") + c.name);
+// Runs a Chung & Ooi scene with the case's elastic constants into a fresh directory.
+std::filesystem::path run_with_material(const std::string& scene, const std::string& tag, const Case1& c) {
+  const auto dir = test::fresh_dir(tag + c.name);
   std::ostringstream args;
-  args << "run " << (test::scenes_dir() / "chung_ooi_1.toml").string() << " -o " << dir.string()
+  args << "run " << (test::scenes_dir() / scene).string() << " -o " << dir.string()
        << " --set materials.sphere.youngs_modulus=" << c.e << " --set materials.sphere.poisson_ratio=" << c.nu
        << " --set materials.sphere.density=" << c.rho;
   const test::CommandResult r = test::run_brash(args.str());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const double R = 0.010, m = c.rho * 4.0 / 3.0 * M_PI * R * R * R;
-  const Hertz h = closed_form(0.5 * m, c.e / (2.0 * (1.0 - c.nu * c.nu)), 0.5 * R, 20.0);
-  const Measured got = measure(dir / "history.h5", [&](const double* x) { return 2 * R - (x[3] - x[0]); }, 20.0, 0);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return dir;
+}
+
+// Peak overlap, peak force and contact duration against Hertz's closed form and the published values.
+void expect_hertz_and_published(const Measured& got, const Hertz& h, const Case1& c) {
   expect_within(got.delta_max, h.delta_max, 0.01, "peak overlap");
   expect_within(got.f_max, h.f_max, 0.01, "peak force");
   expect_within(got.t_c, h.t_c, 0.01, "contact duration");
   expect_within(got.delta_max, c.delta_pub, 0.01, "peak overlap vs Chung & Ooi");
   expect_within(got.f_max, c.f_pub, 0.01, "peak force vs Chung & Ooi");
   expect_within(got.t_c, c.t_pub, 0.01, "contact duration vs Chung & Ooi");
+}
+
+}  // namespace
+
+class ChungOoiTest1 : public ::testing::TestWithParam<Case1> {};
+
+TEST_P(ChungOoiTest1, TwoSpheresHeadOn) {
+  const Case1 c = GetParam();
+  const auto dir = run_with_material("chung_ooi_1.toml", "chung_ooi_1_", c);
+  if (HasFailure()) return;
+  const double R = 0.010, m = c.rho * 4.0 / 3.0 * M_PI * R * R * R;
+  const Hertz h = closed_form(0.5 * m, c.e / (2.0 * (1.0 - c.nu * c.nu)), 0.5 * R, 20.0);
+  const Measured got = measure(dir / "history.h5", [&](const double* x) { return 2 * R - (x[3] - x[0]); }, 20.0, 0);
+  expect_hertz_and_published(got, h, c);
 }
 
 INSTANTIATE_TEST_SUITE_P(Materials, ChungOoiTest1,
@@ -104,22 +116,12 @@ class ChungOoiTest2 : public ::testing::TestWithParam<Case1> {};
 
 TEST_P(ChungOoiTest2, SphereOnRigidPlane) {
   const Case1 c = GetParam();
-  const auto dir = test::fresh_dir(std::string("chung_ooi_2_") + c.name);
-  std::ostringstream args;
-  args << "run " << (test::scenes_dir() / "chung_ooi_2.toml").string() << " -o " << dir.string()
-       << " --set materials.sphere.youngs_modulus=" << c.e << " --set materials.sphere.poisson_ratio=" << c.nu
-       << " --set materials.sphere.density=" << c.rho;
-  const test::CommandResult r = test::run_brash(args.str());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto dir = run_with_material("chung_ooi_2.toml", "chung_ooi_2_", c);
+  if (HasFailure()) return;
   const double R = 0.10, m = c.rho * 4.0 / 3.0 * M_PI * R * R * R;
   const Hertz h = closed_form(m, c.e / (1.0 - c.nu * c.nu), R, 0.2);
   const Measured got = measure(dir / "history.h5", [&](const double* x) { return R - x[2]; }, 0.2, 2);
-  expect_within(got.delta_max, h.delta_max, 0.01, "peak overlap");
-  expect_within(got.f_max, h.f_max, 0.01, "peak force");
-  expect_within(got.t_c, h.t_c, 0.01, "contact duration");
-  expect_within(got.delta_max, c.delta_pub, 0.01, "peak overlap vs Chung & Ooi");
-  expect_within(got.f_max, c.f_pub, 0.01, "peak force vs Chung & Ooi");
-  expect_within(got.t_c, c.t_pub, 0.01, "contact duration vs Chung & Ooi");
+  expect_hertz_and_published(got, h, c);
   expect_within(got.rebound, 1.0, 0.005, "elastic rebound");
 }
 
