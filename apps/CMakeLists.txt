@@ -3,6 +3,7 @@ add_library(brash_app STATIC
   src/check_command.cpp
   src/history_statistics.cpp
   src/history_writer.cpp
+  src/calibration.cpp
   src/ice_builder.cpp
   src/ice_recycler.cpp
   src/mesh_command.cpp

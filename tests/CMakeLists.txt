@@ -58,4 +58,5 @@ brash_test(verification_ice verification
   verification/bonds_test.cpp
   verification/water_test.cpp
   verification/ice_field_test.cpp
-  verification/recycling_test.cpp)
+  verification/recycling_test.cpp
+  verification/calibration_test.cpp)

@@ -40,6 +40,7 @@ class HistoryWriter {
   // Ends a sample: flushes when 0.5 s of wall time have passed since the last flush.
   void end_sample();
   void flush();
+  std::size_t n_series() const { return sets_.size(); }
   // Flushes, closes, and records the wall time in the root attributes.
   void close(double wall_time);
 

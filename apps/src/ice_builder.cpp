@@ -31,6 +31,7 @@ dem::BondParams bond_params(const BondSpec& b) {
   p.damping_ratio = b.damping_ratio;
   p.tensile_strength = b.tensile_strength;
   p.cohesion = b.cohesion;
+  p.compressive_strength = b.compressive_strength;
   p.friction_angle = b.friction_angle * M_PI / 180.0;
   return p;
 }

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
@@ -29,7 +30,8 @@ void apply_threads(int cli, int scene) {
 }
 
 // Series of history.h5 in the order the sampler appends them.
-std::vector<HistoryWriter::Series> history_layout(std::size_t k, std::size_t n_monitors, bool structure) {
+std::vector<HistoryWriter::Series> history_layout(std::size_t k, std::size_t n_monitors, bool structure,
+                                                  bool calibration) {
   std::vector<HistoryWriter::Series> s = {
       {"/time", "s", {}},
       {"/energy/kinetic", "J", {}},
@@ -41,7 +43,7 @@ std::vector<HistoryWriter::Series> history_layout(std::size_t k, std::size_t n_m
       {"/energy/water_work", "J", {}},
       {"/energy/external_work", "J", {}},
       {"/bonds/broken", "1", {}},
-      {"/bonds/events", "s, m, m, m, 1 (1 tension, 2 shear)", {5}},
+      {"/bonds/events", "s, m, m, m, 1 (1 tension, 2 shear, 3 compression)", {5}},
   };
   if (k > 0) {
     s.push_back({"/particles/position", "m", {k, 3}});
@@ -61,6 +63,12 @@ std::vector<HistoryWriter::Series> history_layout(std::size_t k, std::size_t n_m
       s.push_back({"/structure/acceleration", "m/s^2", {n_monitors, 3}});
     }
   }
+  if (calibration) {  // the last four series (see sample())
+    s.push_back({"/calibration/displacement", "m", {}});
+    s.push_back({"/calibration/force", "N", {}});
+    s.push_back({"/calibration/stress", "Pa", {}});
+    s.push_back({"/calibration/strain", "1", {}});
+  }
   return s;
 }
 
@@ -73,7 +81,8 @@ dem::ParticleId non_finite_particle(const dem::ParticleStore& P) {
 }
 
 void write_summary(const std::filesystem::path& file, const Scene& scene, const Simulation& sim,
-                   std::int64_t steps, double wall, const std::vector<std::string>& statistics) {
+                   std::int64_t steps, double wall, const std::vector<std::string>& statistics,
+                   const CalibrationResult* calib) {
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write the summary");
   out.precision(10);
@@ -99,6 +108,15 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
         << ",\n    \"history_interval\": " << sim.history_every * sim.dt << ",\n";
     for (std::size_t k = 0; k < statistics.size(); ++k) out << "    " << statistics[k] << (k + 1 < statistics.size() ? ",\n" : "\n");
     out << "  }";
+  }
+  if (calib) {
+    const bool bending = calib->test == "bending";
+    out << ",\n  \"calibration\": {\"test\": \"" << calib->test << "\", \"span\": " << calib->span
+        << ", \"width\": " << calib->width << ", \"depth\": " << calib->depth << ", \"height\": " << calib->height
+        << ", \"gauge\": " << calib->gauge << ", \"youngs_modulus\": " << calib->youngs_modulus << ", \""
+        << (bending ? "flexural_strength" : "compressive_strength") << "\": " << calib->strength
+        << ", \"peak_force\": " << calib->peak_force << ", \"strain_at_peak\": " << calib->strain_at_peak
+        << ", \"failed\": " << (calib->failed ? "true" : "false") << ", \"bonds_broken\": " << calib->bonds_broken << "}";
   }
   out << "\n}\n";
 }
@@ -132,7 +150,7 @@ int run_command(const CommonOptions& options) {
                        std::int64_t(sys.bonds().size())};
   CoupledStructure* cs = sim.structure.get();
   const std::size_t n_mon = cs ? cs->monitor_nodes.size() : 0;
-  HistoryWriter history(scene.output.dir / "history.h5", attrs, history_layout(ids.size(), n_mon, cs != nullptr), ids,
+  HistoryWriter history(scene.output.dir / "history.h5", attrs, history_layout(ids.size(), n_mon, cs != nullptr, sim.calibration != nullptr), ids,
                         cs ? cs->monitor_names : std::vector<std::string>{});
   if (cs) {
     std::cerr << "brash: structure " << scene.structure.model << ", " << cs->built.model->mesh().triangles.size()
@@ -231,6 +249,11 @@ int run_command(const CommonOptions& options) {
         history.append(k++, v.data());
         history.append(k++, a.data());
       }
+    }
+    if (sim.calibration) {
+      const CalibrationProbe::Sample c = sim.calibration->measure(sys);
+      const double values[4] = {c.displacement, c.force, c.stress, c.strain};
+      for (int q = 0; q < 4; ++q) history.append(history.n_series() - 4 + std::size_t(q), &values[q]);
     }
     history.end_sample();
   };
@@ -368,8 +391,13 @@ int run_command(const CommonOptions& options) {
       std::cerr << "brash: stopped by signal " << sig << " at t = " << sys.time() << " s; history kept\n";
       return 128 + sig;
     }
+    if (sim.calibration && sim.calibration->done()) {
+      std::cerr << "brash: the specimen failed at t = " << sys.time() << " s; calibration test complete\n";
+      break;
+    }
   }
-  progress.update(sys.time(), sim.n_steps, true);
+  const std::int64_t steps_done = sys.step_count();
+  progress.update(sys.time(), steps_done, true);
   progress.finish();
 
   // 5. Close and summarize.
@@ -389,7 +417,20 @@ int run_command(const CommonOptions& options) {
       stats.push_back(os.str());
     }
   }
-  write_summary(scene.output.dir / "summary.json", scene, sim, sim.n_steps, wall, stats);
+  std::optional<CalibrationResult> calib;
+  if (sim.calibration) {
+    calib = sim.calibration->result(sys);
+    const bool bending = calib->test == "bending";
+    std::cout.precision(4);
+    std::cout << "calibration (" << (bending ? "three-point bending" : "uniaxial compression") << "): specimen "
+              << (bending ? calib->span : calib->gauge) << " m " << (bending ? "span" : "gauge") << ", "
+              << calib->width << " m x " << (bending ? calib->height : calib->depth) << " m section\n"
+              << "  Young's modulus      " << calib->youngs_modulus / 1e9 << " GPa\n"
+              << "  " << (bending ? "flexural strength    " : "compressive strength ") << calib->strength / 1e6
+              << " MPa at strain " << calib->strain_at_peak << (calib->failed ? "" : " (no failure: the peak so far)")
+              << "\n  bonds broken         " << calib->bonds_broken << "\n";
+  }
+  write_summary(scene.output.dir / "summary.json", scene, sim, steps_done, wall, stats, calib ? &*calib : nullptr);
   std::cerr << "brash: done in " << wall << " s; wrote " << (scene.output.dir / "history.h5").string() << " and "
             << (scene.output.dir / "summary.json").string() << "\n";
   return 0;

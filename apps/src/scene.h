@@ -49,6 +49,7 @@ struct BondSpec {
   double poisson_ratio = 0.0;          // (default: the material's)
   double tensile_strength = 0.0;       // Pa; infinity = unlimited
   double cohesion = 0.0;               // Pa; infinity = unlimited
+  double compressive_strength = 0.0;   // Pa; infinity = unlimited (crushing of the bond)
   double friction_angle = 0.0;         // degrees
   double radius_ratio = 1.0;
   double damping_ratio = 0.1;
@@ -134,6 +135,16 @@ struct StructureSpec {
   std::string where;                    // file:line of [structure]
 };
 
+// [calibration]: the scene's one `level` body becomes a virtual test specimen (apps/src/calibration.h).
+struct CalibrationSpec {
+  bool present = false;
+  std::string test;                     // "bending" (three-point) | "compression" (uniaxial)
+  double rate = 0.0;                    // m/s, loader speed after the ramp
+  double ramp_time = 0.0;               // s, smooth start of the loader
+  double span = 0.0;                    // m, bending: distance of the supports
+  std::string where;
+};
+
 struct Scene {
   std::filesystem::path file;
   RunSpec run;
@@ -145,6 +156,7 @@ struct Scene {
   std::vector<WallSpec> walls;
   WaterSpec water;
   StructureSpec structure;
+  CalibrationSpec calibration;
   std::string resolved_toml;            // the scene with every default filled in
   std::vector<std::string> unused_keys; // keys that do not apply to the chosen kind/model
 

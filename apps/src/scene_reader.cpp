@@ -231,13 +231,14 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
   }
   if (b.enabled) {
     TableReader br(bn ? *bn->as_table() : empty, r.file(), r.key_path("bonds"), child_table(r.resolved(), "bonds"),
-                   {"tensile_strength", "cohesion", "friction_angle", "youngs_modulus", "poisson_ratio", "radius_ratio",
+                   {"tensile_strength", "cohesion", "compressive_strength", "friction_angle", "youngs_modulus", "poisson_ratio", "radius_ratio",
                     "damping_ratio"});
     const double inf = std::numeric_limits<double>::infinity();
     b.youngs_modulus = br.number("youngs_modulus", mat.youngs_modulus, positive());
     b.poisson_ratio = br.number("poisson_ratio", mat.poisson_ratio, Range{-1.0, 0.5, true, true});
     b.tensile_strength = br.number("tensile_strength", inf, positive());  // inf: unlimited
     b.cohesion = br.number("cohesion", inf, positive());
+    b.compressive_strength = br.number("compressive_strength", inf, positive());
     b.friction_angle = br.number("friction_angle", 0.0, Range{0.0, 90.0, false, true});
     b.radius_ratio = br.number("radius_ratio", 1.0, Range{0.0, 1.0, true, false});
     b.damping_ratio = br.number("damping_ratio", 0.1, non_negative());
@@ -504,6 +505,31 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
   r.finish(scene.unused_keys);
 }
 
+void read_calibration(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  const toml::table* t = table_at(root, "calibration", file);
+  if (!t) return;
+  TableReader r(*t, file, "calibration", child_table(resolved, "calibration"), {"test", "rate", "ramp_time", "span"});
+  CalibrationSpec& c = scene.calibration;
+  c.present = true;
+  c.where = r.where("test");
+  c.test = r.string("test", std::nullopt, {"bending", "compression"});
+  c.rate = r.number("rate", std::nullopt, positive());
+  c.ramp_time = r.number("ramp_time", 0.1, non_negative());
+  if (c.test == "bending") {
+    c.span = r.number("span", std::nullopt, positive());
+  } else {
+    r.unused({"span"});
+  }
+  r.finish(scene.unused_keys);
+  if (scene.ice.size() != 1 || scene.ice[0].kind != "level") {
+    throw InputError(c.where + ": [calibration] needs exactly one [[ice]] body of kind = \"level\" (the specimen)");
+  }
+  if (scene.water.present || scene.structure.present) {
+    throw InputError(c.where + ": [calibration] runs a specimen on its own; remove [water] and [structure]");
+  }
+  if (scene.ice[0].pusher) throw InputError(c.where + ": [calibration]: the specimen may not have a pusher");
+}
+
 }  // namespace
 
 Scene read_scene(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
@@ -521,7 +547,8 @@ Scene read_scene(const std::filesystem::path& path, const std::vector<std::strin
   }
   for (const std::string& o : overrides) apply_override(root, o);
 
-  static const std::vector<std::string> top = {"run", "output", "water", "materials", "contact", "ice", "wall", "structure"};
+  static const std::vector<std::string> top = {"run", "output", "water", "materials", "contact", "ice", "wall", "structure",
+                                                "calibration"};
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
     if (std::find(top.begin(), top.end(), key) == top.end()) {
@@ -540,6 +567,7 @@ Scene read_scene(const std::filesystem::path& path, const std::vector<std::strin
   read_walls(scene, root, resolved, file);
   read_water(scene, root, resolved, file);
   read_structure(scene, root, resolved, file);
+  read_calibration(scene, root, resolved, file);
   // With listed spheres only the ids are known now (generated ice: checked once it is built).
   const bool listed_only = std::all_of(scene.ice.begin(), scene.ice.end(), [](const IceSpec& b) { return !b.generated(); });
   const std::int64_t n = std::int64_t(scene.n_listed_particles());

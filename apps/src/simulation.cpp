@@ -68,6 +68,10 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
       GeneratedBody g = generate_body(scene, body, region, seed, obstacles, next_id, sim.ids.next_floe, bp);
       if (g.lattice.spheres.empty()) throw InputError(body.where + ": the body's region holds no ice (all of it blocked?)");
       next_id += dem::ParticleId(g.lattice.spheres.size());
+      if (scene.calibration.present) {
+        sim.calibration = std::make_unique<CalibrationProbe>(scene.calibration, body.thickness / (2.0 * body.layers),
+                                                             g.lattice, next_id);
+      }
       sim.ids.next_floe += int(g.field.floes.size());
       sim.floe_body.resize(std::size_t(sim.ids.next_floe), int(bi));
       dem::add_lattice_body(*sim.system, g.lattice);
@@ -231,6 +235,7 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
 namespace brash::app {
 
 void Simulation::step() {
+  if (calibration) calibration->drive(*system);
   if (structure) {
     structure->stepper->step();
   } else {

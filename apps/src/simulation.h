@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "brash/dem/dem_system.h"
+#include "calibration.h"
 #include "coupled_structure.h"
 #include "ice_recycler.h"
 #include "scene.h"
@@ -33,7 +34,9 @@ struct Simulation {
   IdCounter ids;
   std::vector<IceRecycler> recyclers;
   std::int64_t recycle_every = 0;               // steps between recycling passes
-  // One DEM step (and, every `substeps`, a structure step); recycling every `recycle_every` steps.
+  std::unique_ptr<CalibrationProbe> calibration;  // [calibration] scenes
+  // One DEM step (and, every `substeps`, a structure step); recycling every `recycle_every` steps; a
+  // calibration loader driven before it.
   void step();
 };
 

@@ -64,6 +64,9 @@ double bond_energy(const Bond& b) {
 }
 
 double bond_sigma(const Bond& b) { return b.normal_force / b.area + b.bend_moment.norm() * b.radius / b.inertia; }
+double bond_sigma_compressive(const Bond& b) {
+  return -b.normal_force / b.area + b.bend_moment.norm() * b.radius / b.inertia;
+}
 double bond_tau(const Bond& b) { return b.shear_force.norm() / b.area + std::abs(b.twist_moment) * b.radius / b.polar; }
 
 BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k, double dt) {
@@ -109,6 +112,8 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k,
     r.failure = BondFailure::tension;
   } else if (bond_tau(bond) >= tau_c) {
     r.failure = BondFailure::shear;
+  } else if (bond_sigma_compressive(bond) >= p.compressive_strength) {
+    r.failure = BondFailure::compression;
   }
   if (r.failure != BondFailure::none) {
     r.dissipated = bond_energy(bond);

@@ -24,9 +24,11 @@ struct BondParams {
   double tensile_strength = std::numeric_limits<double>::infinity();  // σ_t, Pa
   double cohesion = std::numeric_limits<double>::infinity();          // c, Pa
   double friction_angle = 0.0;     // φ, rad
+  // σ_c, Pa (ours, docs/physics-choices.md §29): crushing when −F_n/A + |M_b|·R_b/I ≥ σ_c
+  double compressive_strength = std::numeric_limits<double>::infinity();
 };
 
-enum class BondFailure : std::uint8_t { none = 0, tension = 1, shear = 2 };
+enum class BondFailure : std::uint8_t { none = 0, tension = 1, shear = 2, compression = 3 };
 
 struct Bond {
   ParticleId a = 0, b = 0;         // persistent ids
@@ -78,6 +80,8 @@ double bond_energy(const Bond& bond);
 
 // Outer-fibre stresses of the current state: σ_max = F_n/A + |M_b|·R_b/I, τ_max = |F_s|/A + |M_t|·R_b/J.
 double bond_sigma(const Bond& bond);
+// Outer-fibre compressive stress: σ_c,max = −F_n/A + |M_b|·R_b/I (> 0 in compression).
+double bond_sigma_compressive(const Bond& bond);
 double bond_tau(const Bond& bond);
 
 }  // namespace brash::dem

@@ -1,0 +1,82 @@
+// Calibration scenes (issue 5; PHYSICS.md §1.2 "Calibration"; docs/calibration.md): the virtual
+// uniaxial compression prism and three-point bending beam of apps/scenes/ measure the macroscopic
+// Young's modulus and strengths of the bonded simple-cubic lattice, which have closed forms:
+//
+//  compression along a lattice axis: only the axial bonds (area A_b = π·λ²·R², on a cell of 4R²)
+//    carry load, so E = π·λ²·E_b/4 and σ_c = π·λ²·σ_c,b/4 (the axial bonds crush together);
+//  bending of n layers (λ = 1): the lattice beam's EI, axial bonds at z_i = (i − (n−1)/2)·2R plus
+//    each bond's own E_b·I_b, over the gross b·h³/12 gives E = (π/4)·E_b·(1 − 1/(4n²)); the bottom
+//    bond next to the loaded column, at x = S/2 − R, reaches σ = E_b·κ·(z_o + R_b) = E_b·κ·h/2 = σ_t
+//    at σ_f = (π/4)·σ_t·(1 − 1/(4n²)) / (1 − 2R/S).
+// Tolerances: 1 % for compression (exact but for the sampling of the peak at 1 ms), 2 % for bending
+// (Euler–Bernoulli: the shear deflection of an S/h = 16 beam is below 1 %).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "brash_test_support.h"
+
+using namespace brash;
+
+namespace {
+
+struct Curve {
+  double modulus = 0.0, peak = 0.0;
+  std::vector<double> events;  // mode of each break
+};
+
+Curve run_calibration(const std::string& scene, const std::string& name, const std::string& sets) {
+  const std::filesystem::path dir = test::fresh_dir(name);
+  const test::CommandResult r =
+      test::run_brash("run " + (test::scenes_dir() / scene).string() + " -o " + dir.string() + " " + sets);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("calibration test complete"), std::string::npos) << "the specimen did not fail:\n" << r.output;
+  const auto stress = test::read_dataset(dir / "history.h5", "/calibration/stress");
+  const auto strain = test::read_dataset(dir / "history.h5", "/calibration/strain");
+  EXPECT_EQ(stress.units, "Pa");
+  Curve c;
+  std::size_t k_peak = 0;
+  for (std::size_t k = 0; k < stress.values.size(); ++k)
+    if (stress.values[k] > stress.values[k_peak]) k_peak = k;
+  c.peak = stress.values[k_peak];
+  // Slope of the rising branch between 10 % and 50 % of the peak (least squares).
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k <= k_peak; ++k) {
+    const double s = stress.values[k], e = strain.values[k];
+    if (s < 0.1 * c.peak || s > 0.5 * c.peak) continue;
+    n += 1, sx += e, sy += s, sxx += e * e, sxy += e * s;
+  }
+  EXPECT_GE(n, 10) << "too few samples on the elastic branch";
+  c.modulus = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  const auto ev = test::read_dataset(dir / "history.h5", "/bonds/events");
+  for (std::size_t k = 0; k + 4 < ev.values.size(); k += 5) c.events.push_back(ev.values[k + 4]);
+  return c;
+}
+
+constexpr double kEb = 1.27e9, kSigmaT = 0.65e6, kSigmaC = 2.5e6;  // the scenes' bond parameters
+
+}  // namespace
+
+TEST(Calibration, CompressionPrismModulusAndStrength) {
+  for (double lambda : {1.0, 0.8}) {
+    const Curve c = run_calibration("calibration_compression.toml", "calib_compression_" + std::to_string(int(lambda * 10)),
+                                    "--set ice.0.bonds.radius_ratio=" + std::to_string(lambda));
+    const double factor = M_PI * lambda * lambda / 4.0;
+    EXPECT_NEAR(c.modulus / (factor * kEb), 1.0, 0.01) << "λ = " << lambda;
+    EXPECT_NEAR(c.peak / (factor * kSigmaC), 1.0, 0.01) << "λ = " << lambda;
+    ASSERT_FALSE(c.events.empty());
+    EXPECT_EQ(c.events.front(), 3.0) << "compression prism: the axial bonds crush first (mode 3)";
+  }
+}
+
+TEST(Calibration, ThreePointBendingModulusAndFlexuralStrength) {
+  const int n = 2;
+  const double R = 0.05, S = 3.2;  // the scene's radius (0.2 m / 4) and span
+  const Curve c = run_calibration("calibration_bending.toml", "calib_bending", "");
+  const double lattice = (M_PI / 4.0) * (1.0 - 1.0 / (4.0 * n * n));
+  EXPECT_NEAR(c.modulus / (lattice * kEb), 1.0, 0.02);
+  EXPECT_NEAR(c.peak / (lattice * kSigmaT / (1.0 - 2.0 * R / S)), 1.0, 0.02);
+  ASSERT_FALSE(c.events.empty());
+  EXPECT_EQ(c.events.front(), 1.0) << "the beam fails in tension at its bottom fibre first";
+}
