@@ -4,6 +4,8 @@ add_library(brash_app STATIC
   src/history_statistics.cpp
   src/history_writer.cpp
   src/calibration.cpp
+  src/checkpoint.cpp
+  src/run_output.cpp
   src/ice_builder.cpp
   src/ice_recycler.cpp
   src/mesh_command.cpp

@@ -3,6 +3,8 @@ add_library(brash_dem
   src/contact_params.cpp
   src/bond.cpp
   src/dem_system.cpp
+  src/dem_state.cpp
+  src/state_archive.cpp
   src/ice_field.cpp
   src/voronoi_cells.cpp
   src/neighbor_list.cpp

@@ -59,4 +59,5 @@ brash_test(verification_ice verification
   verification/water_test.cpp
   verification/ice_field_test.cpp
   verification/recycling_test.cpp
-  verification/calibration_test.cpp)
+  verification/calibration_test.cpp
+  verification/restart_test.cpp)

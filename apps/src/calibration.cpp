@@ -169,4 +169,21 @@ CalibrationResult CalibrationProbe::result(const dem::DemSystem& system) const {
   return c;
 }
 
+void CalibrationProbe::archive_state(dem::StateArchive& ar) {
+  std::vector<double> flat;
+  if (!ar.loading())
+    for (const Sample& s : samples_) flat.insert(flat.end(), {s.displacement, s.force, s.stress, s.strain});
+  ar.doubles("calibration/samples", flat);
+  if (ar.loading()) {
+    samples_.resize(flat.size() / 4);
+    for (std::size_t k = 0; k < samples_.size(); ++k)
+      samples_[k] = Sample{flat[4 * k], flat[4 * k + 1], flat[4 * k + 2], flat[4 * k + 3]};
+  }
+  ar.value("calibration/peak", peak_);
+  std::int64_t at = std::int64_t(peak_at_);
+  ar.value("calibration/peak_at", at);
+  peak_at_ = std::size_t(at);
+  ar.value("calibration/done", done_);
+}
+
 }  // namespace brash::app

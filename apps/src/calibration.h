@@ -47,6 +47,8 @@ class CalibrationProbe {
   bool done() const { return done_; }
   CalibrationResult result(const dem::DemSystem& system) const;
   const std::string& test() const { return spec_.test; }
+  // Checkpoints: the curve so far and its peak.
+  void archive_state(dem::StateArchive& ar);
 
  private:
   double mean_z(const dem::DemSystem& s, const std::vector<dem::ParticleId>& ids) const;

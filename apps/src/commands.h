@@ -14,6 +14,8 @@ struct CommonOptions {
   int threads = -1;                    // --threads; −1 = the scene's run.threads
   bool force_dt = false;               // --force-dt
   std::optional<std::filesystem::path> output_dir;  // -o DIR
+  std::optional<std::filesystem::path> restart;     // run --restart CHECKPOINT
+  std::int64_t interrupt_at_step = -1;              // run --interrupt-at-step N (tests: as SIGINT after step N)
 };
 
 struct MeshCylinderOptions {

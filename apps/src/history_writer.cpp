@@ -101,6 +101,49 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttrib
   last_flush_ = std::chrono::steady_clock::now();
 }
 
+HistoryWriter::HistoryWriter(const std::filesystem::path& file, std::vector<Series> series,
+                             const std::vector<std::int64_t>& rows)
+    : path_(file) {
+  if (rows.size() != series.size())
+    throw InputError(file.string() + ": the checkpoint's history layout does not match this scene's");
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+  file_ = H5Fopen(file.string().c_str(), H5F_ACC_RDWR, fapl);
+  H5Pclose(fapl);
+  if (file_ < 0) {
+    throw InputError(file.string() + ": cannot reopen the history file to continue it (missing, or left open by a "
+                     "killed run: `h5clear -s " + file.string() + "` clears that)");
+  }
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    Dataset d;
+    d.row_shape = series[k].row_shape;
+    for (hsize_t e : d.row_shape) d.row_size *= e;
+    d.id = H5Dopen2(file_, series[k].path.c_str(), H5P_DEFAULT);
+    if (d.id < 0) throw InputError(file.string() + ": " + series[k].path + ": missing; cannot continue this history");
+    const hid_t space = H5Dget_space(d.id);
+    std::vector<hsize_t> dims(std::size_t(H5Sget_simple_extent_ndims(space)));
+    H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+    H5Sclose(space);
+    if (dims.empty() || dims[0] < hsize_t(rows[k])) {
+      throw InputError(file.string() + ": " + series[k].path + " holds fewer rows than the checkpoint recorded; the "
+                       "history does not belong to this checkpoint");
+    }
+    dims[0] = hsize_t(rows[k]);  // cut back to the checkpoint
+    check(H5Dset_extent(d.id, dims.data()), "cutting a dataset back to the checkpoint");
+    d.rows_written = hsize_t(rows[k]);
+    sets_.push_back(std::move(d));
+  }
+  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flushing the cut history");
+  check(H5Fstart_swmr_write(file_), "starting SWMR write mode");
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
+std::vector<std::int64_t> HistoryWriter::rows() const {
+  std::vector<std::int64_t> r;
+  for (const Dataset& d : sets_) r.push_back(std::int64_t(d.rows_written + d.buffer.size() / d.row_size));
+  return r;
+}
+
 HistoryWriter::~HistoryWriter() {
   if (file_ >= 0) {
     try {

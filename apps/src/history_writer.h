@@ -31,6 +31,9 @@ class HistoryWriter {
 
   HistoryWriter(const std::filesystem::path& file, const RootAttributes& attrs, std::vector<Series> series,
                 const std::vector<std::int64_t>& monitor_ids, const std::vector<std::string>& monitor_names = {});
+  // Restart: reopens an existing history.h5 whose series are `series`, cuts each back to
+  // `rows[k]` rows (the checkpoint's), and continues appending.
+  HistoryWriter(const std::filesystem::path& file, std::vector<Series> series, const std::vector<std::int64_t>& rows);
   ~HistoryWriter();
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;
@@ -41,6 +44,8 @@ class HistoryWriter {
   void end_sample();
   void flush();
   std::size_t n_series() const { return sets_.size(); }
+  // Rows of each series so far (written and buffered).
+  std::vector<std::int64_t> rows() const;
   // Flushes, closes, and records the wall time in the root attributes.
   void close(double wall_time);
 

@@ -74,4 +74,12 @@ bool IceRecycler::apply(dem::DemSystem& sys, IdCounter& ids, std::vector<int>& f
   return changed;
 }
 
+void IceRecycler::archive_state(dem::StateArchive& ar, const std::string& prefix) {
+  ar.value(prefix + "strips", strips_);
+  ar.value(prefix + "front_offset", front_offset_);
+  ar.value(prefix + "first", first_);
+  ar.value(prefix + "removed", removed_);
+  ar.value(prefix + "inserted", inserted_);
+}
+
 }  // namespace brash::app

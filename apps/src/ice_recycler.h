@@ -4,6 +4,7 @@
 // outside the region, one strip ahead, so the window around the structure stays filled. Flow runs
 // along x, downstream in the direction of the body's drive (its velocity, or the current).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "brash/dem/dem_system.h"
@@ -25,6 +26,8 @@ class IceRecycler {
   bool apply(dem::DemSystem& system, IdCounter& ids, std::vector<int>& floe_body);
   std::int64_t removed() const { return removed_; }
   std::int64_t inserted() const { return inserted_; }
+  // Checkpoints (`prefix` names the recycler): strips made, the front, the counts.
+  void archive_state(dem::StateArchive& ar, const std::string& prefix);
 
  private:
   const Scene& scene_;

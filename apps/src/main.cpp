@@ -16,8 +16,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(kVersion));
   app.require_subcommand(1);
 
-  auto add_common = [](CLI::App* cmd, CommonOptions& o) {
-    cmd->add_option("scene", o.scene, "scene file (TOML)")->required();
+  auto add_common = [](CLI::App* cmd, CommonOptions& o, bool scene_required = true) {
+    CLI::Option* scene = cmd->add_option("scene", o.scene, "scene file (TOML)");
+    if (scene_required) scene->required();
     cmd->add_option("--set", o.overrides, "override a scene key: KEY=VALUE (value as in TOML)")->allow_extra_args(false);
     cmd->add_option("--threads", o.threads, "OpenMP threads (default: run.threads; 0 = all cores)")->check(CLI::NonNegativeNumber);
     cmd->add_flag("--force-dt", o.force_dt, "accept a dt above the critical step estimate");
@@ -25,8 +26,12 @@ int main(int argc, char** argv) {
   CommonOptions run_opts, check_opts, modal_opts;
   std::string out_dir;
   CLI::App* run = app.add_subcommand("run", "run a scene; writes DIR/history.h5 and DIR/summary.json");
-  add_common(run, run_opts);
+  add_common(run, run_opts, false);
   run->add_option("-o,--output", out_dir, "output directory (overrides output.dir)");
+  std::string restart_file;
+  run->add_option("--restart", restart_file, "continue from DIR/checkpoint.h5 (no scene: the checkpoint names it)");
+  run->add_option("--interrupt-at-step", run_opts.interrupt_at_step,
+                  "testing: behave as if SIGINT arrived after step N (checkpoint, exit 130)");
   CLI::App* check = app.add_subcommand("check", "validate a scene and print counts, time steps and estimates");
   add_common(check, check_opts);
 
@@ -59,6 +64,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (!out_dir.empty()) run_opts.output_dir = out_dir;
+    if (!restart_file.empty()) run_opts.restart = restart_file;
     if (!modal_dir.empty()) modal_opts.output_dir = modal_dir;
     if (*run) return run_command(run_opts);
     if (*check) return check_command(check_opts);

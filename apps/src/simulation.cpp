@@ -245,4 +245,14 @@ void Simulation::step() {
     for (IceRecycler& r : recyclers) r.apply(*system, ids, floe_body);
 }
 
+void Simulation::archive_state(dem::StateArchive& ar) {
+  system->archive_state(ar);
+  if (structure) structure->stepper->archive_state(ar);
+  ar.value("simulation/next_id", ids.next_id);
+  ar.value("simulation/next_floe", ids.next_floe);
+  ar.array("simulation/floe_body", floe_body);
+  for (std::size_t k = 0; k < recyclers.size(); ++k) recyclers[k].archive_state(ar, "recycler/" + std::to_string(k) + "/");
+  if (calibration) calibration->archive_state(ar);
+}
+
 }  // namespace brash::app

@@ -38,6 +38,9 @@ struct Simulation {
   // One DEM step (and, every `substeps`, a structure step); recycling every `recycle_every` steps; a
   // calibration loader driven before it.
   void step();
+  // Checkpoints: the DEM system, the structure and its contacts, ids, recyclers and the calibration
+  // probe. Load into a Simulation prepared from the same scene.
+  void archive_state(dem::StateArchive& ar);
 };
 
 // Builds the particles and walls in scene order (ids 0, 1, … as INTERFACE.md numbers them), picks the

@@ -85,4 +85,21 @@ void write_pvd(const std::filesystem::path& file, const std::vector<std::pair<do
   out << "  </Collection>\n</VTKFile>\n";
 }
 
+void write_lines_vtu(const std::filesystem::path& file, const std::vector<double>& xyz,
+                     const std::vector<std::array<int, 2>>& lines, const std::vector<PointArray>& cell_arrays) {
+  const vtkIdType n = vtkIdType(xyz.size() / 3);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (vtkIdType k = 0; k < n; ++k) points->InsertNextPoint(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(points);
+  grid->Allocate(vtkIdType(lines.size()));
+  for (const auto& l : lines) {
+    const vtkIdType ids[2] = {l[0], l[1]};
+    grid->InsertNextCell(VTK_LINE, 2, ids);
+  }
+  add_arrays(grid->GetCellData(), cell_arrays, vtkIdType(lines.size()));
+  write_grid(file, grid);
+}
+
 }  // namespace brash::app

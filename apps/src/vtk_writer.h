@@ -1,5 +1,6 @@
 #pragma once
 // VTK XML output for ParaView through VTK's writers (compressed binary) and .pvd series files.
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,6 +28,10 @@ void write_shell_vtu(const std::filesystem::path& file, const fem::TriangleMesh&
 void write_points_vtu(const std::filesystem::path& file, const std::vector<double>& xyz,
                       const std::vector<PointArray>& arrays);
 
+// Line cells between points (bonds): `lines` index the points; arrays per line.
+void write_lines_vtu(const std::filesystem::path& file, const std::vector<double>& xyz,
+                     const std::vector<std::array<int, 2>>& lines, const std::vector<PointArray>& cell_arrays);
+
 // A growing ParaView series: each added frame rewrites the .pvd, so a stopped run leaves a valid one.
 class PvdSeries {
  public:
@@ -35,6 +40,9 @@ class PvdSeries {
     entries_.emplace_back(time, relative_file);
     write_pvd(file_, entries_);
   }
+  // After a restart: the frames written up to the checkpoint (the .pvd is rewritten at the next add).
+  void reset(std::vector<std::pair<double, std::string>> entries) { entries_ = std::move(entries); }
+  const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
 
  private:
   std::filesystem::path file_;

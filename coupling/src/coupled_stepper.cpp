@@ -43,3 +43,16 @@ double coupling_step_limit(const Eigen::VectorXd& nodal_mass, const dem::Particl
 }
 
 }  // namespace brash::coupling
+
+namespace brash::coupling {
+
+void CoupledStepper::archive_state(dem::StateArchive& ar) {
+  ar.value("coupling/substep_count", count_);
+  ar.value("coupling/structure_steps", structure_steps_);
+  ar.array("coupling/last_loads", last_loads_);
+  std::vector<Eigen::VectorXd*> s = structure_.state();
+  for (std::size_t k = 0; k < s.size(); ++k) ar.array("structure/state_" + std::to_string(k), *s[k]);
+  contacts_.archive_state(ar);
+}
+
+}  // namespace brash::coupling

@@ -340,3 +340,48 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
 }
 
 }  // namespace brash::coupling
+
+namespace brash::coupling {
+
+void StructureContacts::archive_state(dem::StateArchive& ar) {
+  // Histories of the particles that have them: (id, count) pairs and the entries in that order.
+  std::vector<std::int64_t> index;
+  std::vector<double> entries;
+  if (!ar.loading()) {
+    for (dem::ParticleId id : with_history_) {
+      const std::vector<History>& h = history_[std::size_t(id)];
+      index.insert(index.end(), {id, std::int64_t(h.size())});
+      for (const History& e : h)
+        entries.insert(entries.end(), {e.point.x(), e.point.y(), e.point.z(), e.xi.x(), e.xi.y(), e.xi.z(),
+                                       e.rolling.x(), e.rolling.y(), e.rolling.z()});
+    }
+  }
+  ar.integers("structure_contacts/history_index", index);
+  ar.doubles("structure_contacts/history", entries);
+  ar.array("structure_contacts/nodal_impulse", nodal_impulse_);
+  ar.value("structure_contacts/load_force_impulse", ice_.force_impulse);
+  ar.value("structure_contacts/load_moment_impulse", ice_.moment_impulse);
+  ar.value("structure_contacts/load_force_max", ice_.force_max);
+  ar.value("structure_contacts/load_duration", ice_.duration);
+  ar.value("structure_contacts/total_impulse", total_impulse_);
+  ar.value("structure_contacts/elastic", elastic_);
+  ar.value("structure_contacts/dissipated", dissipated_);
+  if (ar.loading()) {
+    for (std::vector<History>& h : history_) h.clear();
+    with_history_.clear();
+    std::size_t e = 0;
+    for (std::size_t k = 0; k + 1 < index.size(); k += 2) {
+      const auto id = std::size_t(index[k]);
+      if (history_.size() <= id) history_.resize(id + 1);
+      std::vector<History>& h = history_[id];
+      for (std::int64_t c = 0; c < index[k + 1]; ++c, e += 9) {
+        const double* r = &entries.at(e + 8) - 8;
+        h.push_back(History{Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8])});
+      }
+      with_history_.push_back(dem::ParticleId(id));
+    }
+    behind_ = -1;
+  }
+}
+
+}  // namespace brash::coupling

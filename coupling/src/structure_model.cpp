@@ -11,6 +11,7 @@ class RigidStructure final : public StructureModel {
   const Eigen::VectorXd& velocity() const override { return zero_; }
   const Eigen::VectorXd& acceleration() const override { return zero_; }
   double energy() const override { return 0.0; }
+  std::vector<Eigen::VectorXd*> state() override { return {}; }
 
  private:
   Eigen::VectorXd zero_;
@@ -37,6 +38,11 @@ class ModalStructure final : public StructureModel {
   const Eigen::VectorXd& velocity() const override { return v_; }
   const Eigen::VectorXd& acceleration() const override { return a_; }
   double energy() const override { return ms_.energy(); }
+  std::vector<Eigen::VectorXd*> state() override {
+    std::vector<Eigen::VectorXd*> s = ms_.state();
+    s.insert(s.end(), {&u_, &v_, &a_});
+    return s;
+  }
 
  private:
   const fem::ShellModel& m_;
@@ -78,6 +84,11 @@ class ShellStructure final : public StructureModel {
   double energy() const override {
     const Eigen::VectorXd u = m_.restrict_to_free(u_), v = m_.restrict_to_free(v_);
     return 0.5 * v.dot(m_.mass() * v) + 0.5 * u.dot(m_.stiffness() * u);
+  }
+  std::vector<Eigen::VectorXd*> state() override {
+    std::vector<Eigen::VectorXd*> s = nm_ ? nm_->state() : cd_->state();
+    s.insert(s.end(), {&u_, &v_, &a_});
+    return s;
   }
 
  private:

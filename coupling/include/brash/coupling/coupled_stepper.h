@@ -20,6 +20,8 @@ class CoupledStepper {
   std::int64_t structure_steps() const { return structure_steps_; }
   // The interval-average nodal loads of the last structure step.
   const Eigen::VectorXd& last_loads() const { return last_loads_; }
+  // Checkpoints: the substep count, the loads, and the structure's state.
+  void archive_state(dem::StateArchive& ar);
 
  private:
   dem::DemSystem& dem_;

@@ -15,6 +15,7 @@
 #include "brash/dem/contact_law_registry.h"
 #include "brash/dem/contact_params.h"
 #include "brash/dem/external_contacts.h"
+#include "brash/dem/state_archive.h"
 
 namespace brash::coupling {
 
@@ -55,6 +56,8 @@ class StructureContacts : public dem::ExternalContacts {
   // A particle found behind the one-sided skin (its id), or −1.
   dem::ParticleId behind_skin() const { return behind_; }
   const std::vector<ContactRecord>& contacts() const { return records_; }
+  // Checkpoints: contact histories (by particle id), accumulated impulses and energies.
+  void archive_state(dem::StateArchive& ar);
 
  private:
   struct History {

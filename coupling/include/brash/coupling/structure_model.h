@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "brash/fem/modal_solver.h"
 #include "brash/fem/shell_model.h"
@@ -24,6 +25,8 @@ class StructureModel {
   virtual const Eigen::VectorXd& acceleration() const = 0;
   // Kinetic + strain energy, J.
   virtual double energy() const = 0;
+  // The evolving state (the model's own and its integrator's), for checkpoints.
+  virtual std::vector<Eigen::VectorXd*> state() = 0;
 };
 
 std::unique_ptr<StructureModel> make_rigid_structure(int n_nodes);

@@ -19,6 +19,7 @@
 #include "brash/dem/material.h"
 #include "brash/dem/neighbor_list.h"
 #include "brash/dem/particles.h"
+#include "brash/dem/state_archive.h"
 #include "brash/dem/time_step.h"
 #include "brash/dem/wall.h"
 #include "brash/dem/water.h"
@@ -69,6 +70,12 @@ class DemSystem {
   // their bonds (not counted as broken), or adds particles and bonds; both rebuild the neighbour list.
   void remove_particles(const std::vector<std::uint8_t>& remove);
   void insert(const std::vector<SphereInit>& spheres, const std::vector<BondRequest>& bonds);
+
+  // Checkpoints: saves or loads (ar.loading()) the whole dynamic state: particles in their current
+  // order, contact and bond histories, the neighbour list with its reference positions, bonds and
+  // their events, counters and energy accounts. Load into a system built and initialized from the
+  // same scene; it then continues bit for bit as the saved one would have.
+  void archive_state(StateArchive& ar);
 
   void set_dt(double dt);
   // Contacts with an outside body (the structure); not owned; nullptr = none.

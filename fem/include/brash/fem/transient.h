@@ -11,6 +11,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
 #include <memory>
+#include <vector>
 
 #include "brash/fem/modal_solver.h"
 
@@ -36,6 +37,8 @@ class NewmarkIntegrator {
   const Eigen::VectorXd& velocity() const { return v_; }
   const Eigen::VectorXd& acceleration() const { return a_; }
   double dt() const { return dt_; }
+  // The state that evolves (u, v, a, f), for checkpoints: read or overwrite in this order.
+  std::vector<Eigen::VectorXd*> state() { return {&u_, &v_, &a_, &f_}; }
 
  private:
   const Eigen::SparseMatrix<double>& K_;
@@ -57,6 +60,7 @@ class CentralDifference {
   const Eigen::VectorXd& velocity() const { return v_; }
   const Eigen::VectorXd& acceleration() const { return a_; }
   double critical_step() const { return dt_crit_; }
+  std::vector<Eigen::VectorXd*> state() { return {&u_, &v_, &a_}; }  // for checkpoints
 
  private:
   const Eigen::SparseMatrix<double>& K_;
@@ -86,6 +90,7 @@ class ModalSuperposition {
   const Eigen::VectorXd& modal_velocities() const { return qd_; }
   // ½Σ(q̇² + ω²q²), the kinetic + strain energy of the kept modes.
   double energy() const;
+  std::vector<Eigen::VectorXd*> state() { return {&q_, &qd_, &p_, &f_}; }  // for checkpoints
 
  private:
   struct Coefficients {

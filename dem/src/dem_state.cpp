@@ -1,0 +1,143 @@
+// DemSystem checkpoints (see dem_system.h, archive_state).
+#include <stdexcept>
+
+#include "brash/dem/dem_system.h"
+
+namespace brash::dem {
+
+void DemSystem::archive_state(StateArchive& ar) {
+  ParticleStore& P = particles_;
+  ar.array("particles/id", P.id);
+  ar.array("particles/x", P.x);
+  ar.array("particles/v", P.v);
+  ar.array("particles/w", P.w);
+  ar.array("particles/f", P.f);
+  ar.array("particles/t", P.t);
+  ar.array("particles/q", P.q);
+  ar.array("particles/radius", P.radius);
+  ar.array("particles/inv_mass", P.inv_mass);
+  ar.array("particles/inv_inertia", P.inv_inertia);
+  ar.array("particles/material", P.material);
+  ar.array("particles/floe", P.floe);
+  ar.array("particles/lattice", P.lattice);
+  ar.array("particles/faces", P.faces);
+  ar.array("particles/v_pred", v_pred_);
+  ar.array("particles/w_pred", w_pred_);
+  ar.array("particles/kick_inv_mass", kick_inv_mass_);
+  ar.array("particles/power_u", power_u_);
+  ar.array("particles/power_theta", power_theta_);
+
+  // The neighbour list as built at the last rebuild, with its reference positions and pair histories.
+  ar.value("neighbors/skin", skin_);
+  ar.array("neighbors/x_ref", x_ref_);
+  ar.array("neighbors/first", list_.first);
+  ar.array("neighbors/second", list_.second);
+  ar.array("neighbors/row_start", list_.row_start);
+  ar.array("neighbors/second_offsets", list_.second_offsets);
+  ar.array("neighbors/second_pairs", list_.second_pairs);
+  ar.value("neighbors/grid_origin", list_.grid.origin);
+  ar.value("neighbors/grid_cell", list_.grid.cell);
+  ar.value("neighbors/grid_nx", list_.grid.nx);
+  ar.value("neighbors/grid_ny", list_.grid.ny);
+  ar.value("neighbors/grid_nz", list_.grid.nz);
+  ar.array("neighbors/near_walls", near_walls_);
+  ar.array("pairs/xi", pair_xi_);
+  ar.array("pairs/roll", pair_roll_);
+  ar.array("pairs/touch", pair_touch_);
+  ar.array("pairs/force", pair_force_);
+  ar.array("pairs/torque_j", pair_torque_j_);
+  std::int64_t n_walls = std::int64_t(walls_.size());
+  ar.value("walls/count", n_walls);
+  if (n_walls != std::int64_t(walls_.size())) throw std::runtime_error("checkpoint: the number of walls differs");
+  wall_hist_.resize(walls_.size());
+  wall_touch_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const std::string g = "walls/" + std::to_string(w) + "/";
+    std::vector<Vec3> xi(wall_hist_[w].size()), roll(wall_hist_[w].size());
+    for (std::size_t i = 0; i < xi.size(); ++i) xi[i] = wall_hist_[w][i].xi, roll[i] = wall_hist_[w][i].rolling;
+    ar.array(g + "xi", xi);
+    ar.array(g + "rolling", roll);
+    ar.array(g + "touch", wall_touch_[w]);
+    wall_hist_[w].resize(xi.size());
+    for (std::size_t i = 0; i < xi.size(); ++i) wall_hist_[w][i] = ContactHistory{xi[i], roll[i]};
+  }
+
+  // Bonds (their reference state: L₀, frame and elastic forces) and their events.
+  std::vector<std::int64_t> ends, flags;
+  std::vector<double> rec;
+  constexpr int kWidth = 20;
+  if (!ar.loading()) {
+    for (const Bond& b : bonds_) {
+      ends.insert(ends.end(), {b.a, b.b, b.params});
+      flags.push_back(b.broken ? 1 : 0);
+      rec.insert(rec.end(), {b.length0, b.radius, b.area, b.inertia, b.polar, b.k_n, b.k_s, b.k_b, b.k_t,
+                             b.normal.x(), b.normal.y(), b.normal.z(), b.normal_force, b.shear_force.x(),
+                             b.shear_force.y(), b.shear_force.z(), b.bend_moment.x(), b.bend_moment.y(),
+                             b.bend_moment.z(), b.twist_moment});
+    }
+  }
+  ar.integers("bonds/ends", ends);
+  ar.integers("bonds/broken", flags);
+  ar.doubles("bonds/state", rec);
+  ar.array("bonds/face_a", bond_face_a_);
+  if (ar.loading()) {
+    bonds_.resize(flags.size());
+    for (std::size_t k = 0; k < bonds_.size(); ++k) {
+      Bond& b = bonds_[k];
+      b.a = ends[3 * k], b.b = ends[3 * k + 1], b.params = int(ends[3 * k + 2]);
+      b.broken = flags[k] != 0;
+      const double* r = &rec[k * kWidth];
+      b.length0 = r[0], b.radius = r[1], b.area = r[2], b.inertia = r[3], b.polar = r[4];
+      b.k_n = r[5], b.k_s = r[6], b.k_b = r[7], b.k_t = r[8];
+      b.normal = Vec3(r[9], r[10], r[11]);
+      b.normal_force = r[12];
+      b.shear_force = Vec3(r[13], r[14], r[15]);
+      b.bend_moment = Vec3(r[16], r[17], r[18]);
+      b.twist_moment = r[19];
+    }
+  }
+  std::vector<double> ev;
+  std::vector<std::int64_t> ev_ids;
+  if (!ar.loading())
+    for (const BondEvent& e : bond_events_) {
+      ev.insert(ev.end(), {e.time, e.position.x(), e.position.y(), e.position.z(), double(int(e.mode))});
+      ev_ids.insert(ev_ids.end(), {e.a, e.b});
+    }
+  ar.doubles("bonds/events", ev);
+  ar.integers("bonds/event_ends", ev_ids);
+  if (ar.loading()) {
+    bond_events_.resize(ev.size() / 5);
+    for (std::size_t k = 0; k < bond_events_.size(); ++k) {
+      const double* r = &ev[5 * k];
+      bond_events_[k] = BondEvent{r[0], Vec3(r[1], r[2], r[3]), BondFailure(int(r[4])), ev_ids[2 * k], ev_ids[2 * k + 1]};
+    }
+  }
+  ar.value("bonds/n_broken", broken_);
+  ar.value("bonds/n_broken_total", broken_total_);
+
+  // Clock, counters and energy accounts.
+  ar.value("clock/dt", settings_.dt);
+  ar.value("clock/time_origin", time_origin_);
+  ar.value("clock/step_origin", step_origin_);
+  ar.value("clock/step", step_);
+  ar.value("clock/rebuilds", rebuilds_);
+  ar.value("energy/dissipated", dissipated_);
+  ar.value("energy/water_work", water_work_);
+  ar.value("energy/external_work", external_work_);
+  ar.value("energy/initial_total", initial_total_);
+
+  if (ar.loading()) {
+    const std::size_t n = P.size();
+    if (P.x.size() != n || v_pred_.size() != n || x_ref_.size() != n || list_.row_start.size() != n + 1 ||
+        pair_touch_.size() != list_.n_pairs() || ends.size() != 3 * bonds_.size() || rec.size() != kWidth * bonds_.size())
+      throw std::runtime_error("checkpoint: inconsistent DEM state (array sizes differ)");
+    ParticleId id_max = -1;
+    for (ParticleId id : P.id) id_max = std::max(id_max, id);
+    index_of_id_.assign(std::size_t(id_max + 1), -1);
+    for (std::size_t i = 0; i < n; ++i) index_of_id_[std::size_t(P.id[i])] = int(i);
+    pending_bonds_.clear();
+    index_bonds();
+  }
+}
+
+}  // namespace brash::dem

@@ -1,0 +1,132 @@
+// Checkpoints and restart (issue 6; INTERFACE.md "Checkpoints"): a run interrupted by SIGINT writes
+// DIR/checkpoint.h5 and exits 130; `brash run --restart DIR/checkpoint.h5` cuts history.h5 back to the
+// checkpoint and continues, and every dataset then equals, bit for bit, that of the uninterrupted
+// run: particles in their order, contact, wall and structure-contact histories, bonds with their
+// reference state and breaks, the structure's state, recycled ice and its random strips, interval
+// accumulators. Identity, not a tolerance: the restarted run must do exactly the same arithmetic.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "brash_test_support.h"
+
+using namespace brash;
+
+namespace {
+
+void expect_same_history(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const std::vector<std::string> names = test::dataset_names(a / "history.h5");
+  ASSERT_FALSE(names.empty());
+  EXPECT_EQ(names, test::dataset_names(b / "history.h5"));
+  for (const std::string& n : names) {
+    if (!test::is_float_dataset(a / "history.h5", n)) continue;
+    const test::Dataset x = test::read_dataset(a / "history.h5", n), y = test::read_dataset(b / "history.h5", n);
+    ASSERT_EQ(x.dims, y.dims) << n;
+    ASSERT_EQ(x.values.size(), y.values.size()) << n;
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < x.values.size(); ++k)
+      if (std::memcmp(&x.values[k], &y.values[k], sizeof(double)) != 0) ++differ;
+    EXPECT_EQ(differ, 0u) << n << ": " << differ << " of " << x.values.size() << " values differ";
+  }
+}
+
+// Runs `scene` (with `sets`) once straight through and once interrupted after step `at` and restarted.
+void check_restart(const std::string& name, const std::filesystem::path& scene, const std::string& sets, int at) {
+  const std::filesystem::path full = test::fresh_dir(name + "_full"), cut = test::fresh_dir(name + "_cut");
+  const std::string run = "run " + scene.string() + " " + sets + " -o ";
+  test::CommandResult r = test::run_brash(run + full.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = test::run_brash(run + cut.string() + " --interrupt-at-step " + std::to_string(at));
+  ASSERT_EQ(r.exit_code, 130) << r.output;
+  ASSERT_TRUE(std::filesystem::exists(cut / "checkpoint.h5"));
+  r = test::run_brash("run --restart " + (cut / "checkpoint.h5").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("restarting from"), std::string::npos);
+  expect_same_history(full, cut);
+}
+
+}  // namespace
+
+TEST(Restart, CoupledShellBrokenIceInWaterIsBitIdentical) {
+  // Bonded floes in a current on the shell pile; the cut falls inside a structure step (10 substeps)
+  // and inside a history interval.
+  check_restart("restart_shell", test::scenes_dir() / "broken_ice_pile.toml", "--set run.duration=0.3", 3337);
+}
+
+TEST(Restart, BreakingLevelIceIsBitIdentical) {
+  // A pushed sheet breaking on the rigid pile: bonds break before and after the cut.
+  check_restart("restart_level", test::scenes_dir() / "level_ice_pile.toml", "--set run.duration=0.6", 2501);
+}
+
+TEST(Restart, RecycledWindowIsBitIdentical) {
+  const std::filesystem::path dir = test::fresh_dir("restart_window_scene");
+  const std::filesystem::path scene = test::write_file(dir / "window.toml", R"(
+[run]
+duration = 3.0
+dt = "auto"
+[output]
+history_interval = 0.01
+vtk_interval = 0.5
+[water]
+current = [1.0, 0.0, 0.0]
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e7
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.3
+[[ice]]
+kind = "broken"
+material = "ice"
+region = { x = [-3.0, 3.0], y = [-2.0, 2.0] }
+thickness = 0.2
+layers = 1
+concentration = 0.6
+floe_size = [0.4, 0.7]
+recycle = true
+)");
+  check_restart("restart_window", scene, "", 5001);
+}
+
+TEST(Restart, RealSigintThenRestartIsBitIdentical) {
+  // The signal itself (timeout sends SIGINT after 2 s of a run of about 7 s here); a signal that came
+  // while the system was still being built stops the run at its first step, so any moment works.
+  const std::filesystem::path scene = test::scenes_dir() / "level_ice_pile.toml";
+  const std::filesystem::path full = test::fresh_dir("sigint_full"), cut = test::fresh_dir("sigint_cut");
+  test::CommandResult r = test::run_brash("run " + scene.string() + " -o " + full.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const int rc = std::system(("timeout --preserve-status -s INT 2 " + std::string(BRASH_EXECUTABLE) + " run " + scene.string() +
+                              " -o " + cut.string() + " > " + (cut / "log.txt").string() + " 2>&1")
+                                 .c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  ASSERT_EQ(WEXITSTATUS(rc), 130) << "the run finished within 2 s or did not stop on SIGINT";
+  r = test::run_brash("run --restart " + (cut / "checkpoint.h5").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_history(full, cut);
+}
+
+TEST(Restart, EditedSceneOrMissingCheckpointIsRefused) {
+  const std::filesystem::path dir = test::fresh_dir("restart_refused");
+  std::filesystem::copy_file(test::scenes_dir() / "level_ice_pile.toml", dir / "scene.toml");
+  test::CommandResult r = test::run_brash("run " + (dir / "scene.toml").string() + " --set run.duration=0.2 -o " +
+                                          (dir / "out").string() + " --interrupt-at-step 100");
+  ASSERT_EQ(r.exit_code, 130) << r.output;
+  {
+    std::ifstream in(dir / "scene.toml");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t at = text.find("friction = 0.3\n");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 15, "friction = 0.31\n");
+    std::ofstream(dir / "scene.toml") << text;
+  }
+  r = test::run_brash("run --restart " + (dir / "out" / "checkpoint.h5").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("has changed since the checkpoint"), std::string::npos) << r.output;
+  r = test::run_brash("run --restart " + (dir / "nowhere.h5").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no such checkpoint file"), std::string::npos) << r.output;
+}
