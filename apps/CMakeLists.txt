@@ -6,6 +6,8 @@ add_library(brash_app STATIC
   src/calibration.cpp
   src/checkpoint.cpp
   src/run_output.cpp
+  src/study_command.cpp
+  src/study_statistics.cpp
   src/ice_builder.cpp
   src/ice_recycler.cpp
   src/mesh_command.cpp

@@ -60,4 +60,5 @@ brash_test(verification_ice verification
   verification/ice_field_test.cpp
   verification/recycling_test.cpp
   verification/calibration_test.cpp
-  verification/restart_test.cpp)
+  verification/restart_test.cpp
+  verification/study_test.cpp)

@@ -1,6 +1,8 @@
 #pragma once
 // The brash commands (INTERFACE.md "Command line"). Each returns the process exit code; input errors
 // and instabilities are thrown (InputError → 2, InstabilityError → 3) and mapped in main.cpp.
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -30,7 +32,25 @@ struct StatsOptions {
   double from = -1.0;  // < 0: output.spin_up of the run
 };
 
-int run_command(const CommonOptions& options);
+// What a finished run reports (for `study`).
+struct RunReport {
+  double wall_time = 0.0, simulated_time = 0.0, particle_steps_per_second = 0.0;
+  std::int64_t steps = 0, particles = 0, bonds_broken = 0;
+  bool has_loads = false;
+  std::array<std::array<double, 3>, 3> loads{};  // [x, y, z][mean, significant, maximum], N
+  bool has_calibration = false;
+  double calibration_modulus = 0.0, calibration_strength = 0.0;  // Pa
+};
+
+struct StudyOptions {
+  CommonOptions common;                // scene, --set, --threads, --force-dt, -o
+  std::vector<std::string> vary;       // KEY=V1,V2,...
+  int seeds = 1;
+  bool keep_vtk = false;
+};
+
+int run_command(const CommonOptions& options, RunReport* report = nullptr);
+int study_command(const StudyOptions& options);
 int stats_command(const StatsOptions& options);
 int mesh_cylinder_command(const MeshCylinderOptions& options);
 int check_command(const CommonOptions& options);

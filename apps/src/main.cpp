@@ -39,6 +39,15 @@ int main(int argc, char** argv) {
   add_common(modal, modal_opts);
   std::string modal_dir;
   modal->add_option("-o,--output", modal_dir, "output directory (overrides output.dir)");
+  StudyOptions study_opts;
+  CLI::App* study = app.add_subcommand("study", "run a scene over a grid of settings and seeds; DIR/study.csv with 95 % intervals");
+  add_common(study, study_opts.common);
+  std::string study_dir;
+  study->add_option("-o,--output", study_dir, "study directory (default: output.dir/study)");
+  study->add_option("--vary", study_opts.vary, "KEY=V1,V2,... (several make a grid; values split at top-level commas)")
+      ->allow_extra_args(false);
+  study->add_option("--seeds", study_opts.seeds, "runs per setting, run.seed = the scene's + 0 … N−1")->check(CLI::PositiveNumber);
+  study->add_flag("--keep-vtk", study_opts.keep_vtk, "keep the scene's VTK output in each run (default: none)");
   StatsOptions stats_opts;
   CLI::App* stats = app.add_subcommand("stats", "ice-load statistics of a finished run (mean, significant, maximum)");
   stats->add_option("history", stats_opts.history, "DIR/history.h5")->required();
@@ -71,6 +80,10 @@ int main(int argc, char** argv) {
     if (*cylinder) return mesh_cylinder_command(cyl);
     if (*modal) return modal_command(modal_opts);
     if (*stats) return stats_command(stats_opts);
+    if (*study) {
+      if (!study_dir.empty()) study_opts.common.output_dir = study_dir;
+      return study_command(study_opts);
+    }
   } catch (const InputError& e) {
     std::cerr << "brash: error: " << e.what() << "\n";
     return 2;

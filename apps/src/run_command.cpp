@@ -77,7 +77,7 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
 
 }  // namespace
 
-int run_command(const CommonOptions& given) {
+int run_command(const CommonOptions& given, RunReport* report) {
   const auto t0 = std::chrono::steady_clock::now();
   // Signals from the start: one that arrives while the system is built stops the run at its first step.
   g_signal.store(0);
@@ -245,11 +245,14 @@ int run_command(const CommonOptions& given) {
   out.close(wall);
   // Statistics of the stored series (PHYSICS.md §4), the same numbers `brash stats` gives.
   std::vector<std::string> stats;
+  RunReport rep;
   if (cs) {
     const RunLoadStatistics r = history_load_statistics(scene.output.dir / "history.h5", scene.output.spin_up);
     const char* names[3] = {"x", "y", "z"};
+    rep.has_loads = true;
     for (int d = 0; d < 3; ++d) {
       const LoadStatistics& st = r.direction[std::size_t(d)];
+      rep.loads[std::size_t(d)] = {st.mean, st.significant, st.maximum};
       std::ostringstream os;
       os.precision(10);
       os << "\"" << names[d] << "\": {\"mean\": " << st.mean << ", \"significant\": " << st.significant
@@ -271,6 +274,20 @@ int run_command(const CommonOptions& given) {
               << "\n  bonds broken         " << calib->bonds_broken << "\n";
   }
   write_summary(scene.output.dir / "summary.json", scene, sim, steps_done, wall, stats, calib ? &*calib : nullptr);
+  if (report) {
+    rep.wall_time = wall;
+    rep.simulated_time = sys.time();
+    rep.steps = steps_done;
+    rep.particles = std::int64_t(sys.particles().size());
+    rep.bonds_broken = sys.n_bonds_broken();
+    rep.particle_steps_per_second = wall > 0.0 ? double(rep.particles) * double(steps_done) / wall : 0.0;
+    if (calib) {
+      rep.has_calibration = true;
+      rep.calibration_modulus = calib->youngs_modulus;
+      rep.calibration_strength = calib->strength;
+    }
+    *report = rep;
+  }
   std::cerr << "brash: done in " << wall << " s; wrote " << (scene.output.dir / "history.h5").string() << " and "
             << (scene.output.dir / "summary.json").string() << "\n";
   return 0;

@@ -126,3 +126,28 @@ velocity = [1.0, 0.0, 0.0]
   EXPECT_NEAR(st[0].mean, st[1].mean, 1e-9 * std::abs(st[0].mean));
   EXPECT_EQ(st[0].maximum, st[1].maximum);
 }
+
+// Study statistics (issue 6): Student's t quantiles (Abramowitz & Stegun Table 26.10) and the 95 %
+// interval of a mean; --vary values split at top-level commas.
+#include "study_statistics.h"
+
+TEST(StudyStatistics, StudentQuantilesAndInterval) {
+  EXPECT_NEAR(brash::app::student_t975(1), 12.706, 1e-3);
+  EXPECT_NEAR(brash::app::student_t975(4), 2.776, 1e-3);
+  EXPECT_NEAR(brash::app::student_t975(30), 2.042, 1e-3);
+  EXPECT_NEAR(brash::app::student_t975(60), 2.000, 1e-3);    // table value 2.000
+  EXPECT_NEAR(brash::app::student_t975(120), 1.980, 1e-3);   // table value 1.980
+  const brash::app::MeanInterval m = brash::app::mean_interval({1, 2, 3, 4, 5});
+  EXPECT_DOUBLE_EQ(m.mean, 3.0);
+  EXPECT_NEAR(m.half_width, 2.776 * std::sqrt(2.5) / std::sqrt(5.0), 1e-9);  // s² = 2.5
+  EXPECT_TRUE(std::isnan(brash::app::mean_interval({7.0}).half_width));      // one seed: no interval
+}
+
+TEST(StudyStatistics, SplitsValuesAtTopLevelCommas) {
+  const auto v = brash::app::split_top_level("0.05, [0.075, 0.0, 0.0],{ a = 1, b = 2 },\"x,y\"");
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_EQ(v[0], "0.05");
+  EXPECT_EQ(v[1], "[0.075, 0.0, 0.0]");
+  EXPECT_EQ(v[2], "{ a = 1, b = 2 }");
+  EXPECT_EQ(v[3], "\"x,y\"");
+}

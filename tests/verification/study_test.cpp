@@ -1,0 +1,120 @@
+// `brash study` (issue 6; INTERFACE.md): a 2 × 2 grid with 2 seeds writes study.csv with one row per
+// setting (the varied keys, seeds, statistics with their 95 % intervals, timing columns) and
+// runs.csv with one row per run; each row's mean and interval agree with the runs it summarizes,
+// computed here independently (mean, s/√n × t(0.975, 1) = 12.706).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "brash_test_support.h"
+
+using namespace brash;
+
+namespace {
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) out.emplace_back();
+    else out.back() += c;
+  }
+  return out;
+}
+
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) rows.push_back(split_csv(line));
+  return rows;
+}
+
+int column(const std::vector<std::string>& head, const std::string& name) {
+  for (std::size_t k = 0; k < head.size(); ++k)
+    if (head[k] == name) return int(k);
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+}  // namespace
+
+TEST(Study, GridOfTwoByTwoWithTwoSeeds) {
+  const std::filesystem::path dir = test::fresh_dir("study_grid");
+  const std::filesystem::path scene = test::write_file(dir / "scene.toml", R"(
+[run]
+duration = 0.4
+[output]
+history_interval = 1e-3
+spin_up = 0.05
+[water]
+current = [0.5, 0.0, 0.0]
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e8
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.2
+[materials.steel]
+density = 7850.0
+youngs_modulus = 2.1e11
+poisson_ratio = 0.3
+restitution = 0.5
+friction = 0.15
+[[ice]]
+kind = "broken"
+material = "ice"
+region = { x = [-1.6, -0.3], y = [-0.6, 0.6] }
+thickness = 0.1
+layers = 1
+concentration = 0.5
+floe_size = [0.2, 0.5]
+[structure]
+model = "rigid"
+cylinder = { diameter = 0.55, height = 1.0, base_z = -0.5, elements = 300 }
+material = "steel"
+thickness = 0.01
+clamp = ["base"]
+)");
+  const test::CommandResult r = test::run_brash("study " + scene.string() +
+                                                " --vary materials.ice.friction=0.1,0.4 --vary 'water.current=[0.4, 0.0, 0.0],[0.6, 0.0, 0.0]'"
+                                                " --seeds 2 -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto study = read_csv(dir / "out" / "study.csv");
+  const auto runs = read_csv(dir / "out" / "runs.csv");
+  ASSERT_EQ(study.size(), 5u) << "header + one row per setting";
+  ASSERT_EQ(runs.size(), 9u) << "header + one row per run";
+  const auto& head = study[0];
+  EXPECT_EQ(head[0], "materials.ice.friction");
+  EXPECT_EQ(head[1], "water.current");
+  for (const char* c : {"seeds", "Fx_mean", "Fx_mean_ci95", "Fx_significant_ci95", "Fx_max", "wall_time",
+                        "wall_time_ci95", "steps", "particles", "particle_steps_per_second"})
+    column(head, c);
+  const int c_mean = column(head, "Fx_mean"), c_ci = column(head, "Fx_mean_ci95");
+  const int r_mean = column(runs[0], "Fx_mean"), r_set = column(runs[0], "setting");
+  for (std::size_t g = 1; g < study.size(); ++g) {
+    EXPECT_EQ(study[g][column(head, "seeds")], "2");
+    EXPECT_EQ(study[g][column(head, "failed")], "0");
+    std::vector<double> x;
+    for (std::size_t k = 1; k < runs.size(); ++k)
+      if (std::stoi(runs[k][r_set]) == int(g - 1)) x.push_back(std::stod(runs[k][r_mean]));
+    ASSERT_EQ(x.size(), 2u);
+    const double mean = 0.5 * (x[0] + x[1]);
+    const double hw = 12.706 * std::abs(x[0] - x[1]) / std::sqrt(2.0) / std::sqrt(2.0);
+    EXPECT_NEAR(std::stod(study[g][c_mean]), mean, 1e-5 * std::abs(mean) + 1e-9);
+    EXPECT_NEAR(std::stod(study[g][c_ci]), hw, 1e-5 * hw + 1e-9);
+    EXPECT_GT(std::stod(study[g][column(head, "particle_steps_per_second")]), 0.0);
+    EXPECT_GT(mean, 0.0) << "the ice drifts in +x onto the pile";
+  }
+  // The two seeds of a setting are different fields: different loads.
+  EXPECT_NE(runs[1][r_mean], runs[2][r_mean]);
+}
+
+TEST(Study, BadVaryIsAnInputError) {
+  const test::CommandResult r =
+      test::run_brash("study " + (test::scenes_dir() / "example.toml").string() + " --vary run.nonsense=1,2");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("nonsense"), std::string::npos) << r.output;
+}
