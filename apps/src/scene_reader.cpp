@@ -166,7 +166,6 @@ void read_output(Scene& scene, const toml::table& root, toml::table& resolved, c
   out.checkpoint_interval = r.number("checkpoint_interval", 0.0, non_negative());
   out.spin_up = r.number("spin_up", 0.0, non_negative());
   out.monitor_particles = r.integer_list("monitor_particles");
-  if (out.checkpoint_interval > 0.0) scene.unused_keys.push_back("output.checkpoint_interval (checkpoints are not in this version yet)");
   r.finish(scene.unused_keys);
 }
 
