@@ -6,6 +6,7 @@ add_library(brash_coupling
   src/structure_model.cpp
   src/structure_contacts.cpp
   src/structure_surface.cpp
+  src/waterline.cpp
 )
 target_include_directories(brash_coupling PUBLIC include)
 target_link_libraries(brash_coupling PUBLIC brash_dem brash_fem)

@@ -37,16 +37,19 @@ brash_test(verification_fem verification
   verification/shell_static_test.cpp
   verification/shell_dynamics_test.cpp)
 brash_test(unit_coupling unit
-  unit/load_transfer_test.cpp)
+  unit/load_transfer_test.cpp
+  unit/waterline_test.cpp)
 brash_test(verification_coupling verification
-  verification/coupling_test.cpp)
+  verification/coupling_test.cpp
+  verification/waterline_run_test.cpp)
 brash_test(unit_app unit
   unit/scene_reader_test.cpp
   unit/history_writer_test.cpp
   unit/modal_command_test.cpp
   unit/coupled_run_test.cpp
   unit/statistics_test.cpp
-  unit/exit_codes_test.cpp)
+  unit/exit_codes_test.cpp
+  unit/error_classes_test.cpp)
 brash_test(verification_dem verification
   verification/chung_ooi_test.cpp
   verification/restitution_test.cpp

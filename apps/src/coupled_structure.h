@@ -2,6 +2,8 @@
 // The structure side of a coupled run: the assembled shell, its contact surface and contacts, the
 // structure model the scene asks for (rigid, modal, shell) and the staggered stepper.
 #include <memory>
+
+#include "brash/coupling/waterline.h"
 #include <string>
 #include <vector>
 
@@ -26,6 +28,7 @@ struct CoupledStructure {
   std::vector<int> monitor_nodes;
   std::vector<double> frequencies;  // Hz (modal and shell models)
   fem::Rayleigh rayleigh;           // the damping used for the support reactions
+  std::unique_ptr<coupling::WaterlineMonitor> waterline;  // /waterline/* (PHYSICS.md §4)
 };
 
 }  // namespace brash::app

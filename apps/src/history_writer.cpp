@@ -37,7 +37,7 @@ void scalar_attribute(hid_t obj, const char* name, hid_t type, T value) {
 
 HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttributes& attrs,
                              std::vector<Series> series, const std::vector<std::int64_t>& monitor_ids,
-                             const std::vector<std::string>& monitor_names)
+                             const std::vector<std::string>& monitor_names, const std::vector<Fixed>& fixed)
     : path_(file) {
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
@@ -75,11 +75,12 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttrib
     sets_.push_back(std::move(d));
   }
   // Fixed one-dimensional datasets (written once, before SWMR starts).
-  auto write_fixed = [&](const char* path, hid_t file_type, hid_t memory_type, hsize_t n, const void* data) {
+  auto write_fixed = [&](const char* path, hid_t file_type, hid_t memory_type, hsize_t n, const void* data,
+                         const char* units = "1") {
     const hid_t space = H5Screate_simple(1, &n, nullptr);
     const hid_t id = H5Dcreate2(file_, path, file_type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
     check(H5Dwrite(id, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), std::string("writing ") + path);
-    string_attribute(id, "units", "1");
+    string_attribute(id, "units", units);
     H5Dclose(id);
     H5Sclose(space);
   };
@@ -96,6 +97,8 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttrib
     write_fixed("/structure/monitor_names", type, type, monitor_names.size(), buf.data());
     H5Tclose(type);
   }
+  for (const Fixed& f : fixed)
+    write_fixed(f.path.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.values.size(), f.values.data(), f.units.c_str());
   H5Pclose(lcpl);
   check(H5Fstart_swmr_write(file_), "starting SWMR write mode");
   last_flush_ = std::chrono::steady_clock::now();

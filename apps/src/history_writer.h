@@ -29,8 +29,14 @@ class HistoryWriter {
     std::vector<hsize_t> row_shape;
   };
 
+  // A fixed one-dimensional float64 dataset written once (e.g. /waterline/sector_angle).
+  struct Fixed {
+    std::string path, units;
+    std::vector<double> values;
+  };
   HistoryWriter(const std::filesystem::path& file, const RootAttributes& attrs, std::vector<Series> series,
-                const std::vector<std::int64_t>& monitor_ids, const std::vector<std::string>& monitor_names = {});
+                const std::vector<std::int64_t>& monitor_ids, const std::vector<std::string>& monitor_names = {},
+                const std::vector<Fixed>& fixed = {});
   // Restart: reopens an existing history.h5 whose series are `series`, cuts each back to
   // `rows[k]` rows (the checkpoint's), and continues appending.
   HistoryWriter(const std::filesystem::path& file, std::vector<Series> series, const std::vector<std::int64_t>& rows);

@@ -12,7 +12,7 @@ namespace {
 
 // Series of history.h5 in the order the sampler appends them.
 std::vector<HistoryWriter::Series> history_layout(std::size_t k, std::size_t n_monitors, bool structure,
-                                                  bool calibration) {
+                                                  bool calibration, std::size_t sectors) {
   std::vector<HistoryWriter::Series> s = {
       {"/time", "s", {}},
       {"/energy/kinetic", "J", {}},
@@ -38,6 +38,9 @@ std::vector<HistoryWriter::Series> history_layout(std::size_t k, std::size_t n_m
     s.push_back({"/ice_load/force_max", "N", {3}});
     s.push_back({"/energy/structure", "J", {}});
     s.push_back({"/structure/base_reaction", "N (0:3), N*m (3:6)", {6}});
+    s.push_back({"/waterline/pressure", "Pa", {sectors}});
+    s.push_back({"/waterline/excursion", "m", {sectors}});
+    s.push_back({"/waterline/abrasion", "m", {sectors}});
     if (n_monitors > 0) {
       s.push_back({"/structure/displacement", "m", {n_monitors, 3}});
       s.push_back({"/structure/velocity", "m/s", {n_monitors, 3}});
@@ -68,7 +71,8 @@ RunOutput::RunOutput(const Scene& scene, Simulation& sim, dem::StateArchive* res
   const std::vector<std::int64_t>& ids = scene.output.monitor_particles;
   CoupledStructure* cs = sim.structure.get();
   const std::size_t n_mon = cs ? cs->monitor_nodes.size() : 0;
-  std::vector<HistoryWriter::Series> layout = history_layout(ids.size(), n_mon, cs != nullptr, sim.calibration != nullptr);
+  std::vector<HistoryWriter::Series> layout = history_layout(ids.size(), n_mon, cs != nullptr, sim.calibration != nullptr,
+                                                              cs ? std::size_t(cs->waterline->sectors()) : 0);
   const std::filesystem::path file = scene.output.dir / "history.h5";
   vtk_every_ = scene.output.vtk_interval > 0.0
                    ? std::max<std::int64_t>(1, std::llround(scene.output.vtk_interval / sim.dt))
@@ -85,6 +89,11 @@ RunOutput::RunOutput(const Scene& scene, Simulation& sim, dem::StateArchive* res
       pvd_contacts_ = std::make_unique<PvdSeries>(vtk_dir_ / "contacts.pvd");
     }
   }
+  {
+    const dem::EnergyReport e0 = sys.energy();
+    energy_in0_ = e0.kinetic + e0.rotational + std::abs(e0.elastic);
+    potential0_ = e0.potential;
+  }
   if (restart) {
     std::vector<std::int64_t> rows;
     restart->integers("output/history_rows", rows);
@@ -93,8 +102,10 @@ RunOutput::RunOutput(const Scene& scene, Simulation& sim, dem::StateArchive* res
   } else {
     RootAttributes attrs{kVersion, scene.resolved_toml, sim.dt, std::int64_t(sys.particles().size()),
                          std::int64_t(sys.bonds().size())};
+    std::vector<HistoryWriter::Fixed> fixed;
+    if (cs) fixed.push_back({"/waterline/sector_angle", "degree (sector centres from +x)", cs->waterline->sector_angles()});
     history_ = std::make_unique<HistoryWriter>(file, attrs, layout, ids,
-                                               cs ? cs->monitor_names : std::vector<std::string>{});
+                                               cs ? cs->monitor_names : std::vector<std::string>{}, fixed);
   }
 }
 
@@ -107,6 +118,8 @@ void RunOutput::archive_state(dem::StateArchive& ar) {
   ar.value("output/bond_events_written", events);
   events_written_ = std::size_t(events);
   ar.value("output/vtk_frames", frame_);
+  ar.value("output/energy_in0", energy_in0_);
+  ar.value("output/potential0", potential0_);
   // The frames' times; the file names follow from the frame numbers.
   std::vector<double> times;
   if (!ar.loading() && pvd_particles_)
@@ -145,6 +158,20 @@ std::optional<std::string> RunOutput::sample() {
       if (bad >= 0) os << "particle " << bad << " has a non-finite position or velocity";
       else os << "the energy is not finite";
       return os.str();
+    }
+    {
+      // Runaway: energy created out of nothing (the balance, the structure's energy counted in) beyond
+      // half of all the energy that was there at the start, entered, left or changed form since.
+      const double created = e.residual + (cs ? cs->model->energy() : 0.0);
+      const double budget = energy_in0_ + std::abs(e.water_work) + std::abs(e.external_work) + std::abs(e.dissipated) +
+                            std::abs(e.potential - potential0_) + std::abs(e.elastic);
+      if (created > 0.5 * budget + 1e-9) {
+        std::ostringstream os;
+        os << "the energy balance has run away: " << created << " J created against " << budget
+           << " J present, entered or converted (kinetic, rotational, elastic, potential change, water and "
+              "pusher work, dissipated); lower run.dt or run.dt_safety";
+        return os.str();
+      }
     }
     const double t = sys.time();
     history_->append(0, &t);
@@ -209,6 +236,10 @@ std::optional<std::string> RunOutput::sample() {
         }
       }
       history_->append(k++, reaction);
+      const std::vector<double> pressure = cs->waterline->take_pressure();
+      history_->append(k++, pressure.data());
+      history_->append(k++, cs->waterline->excursion().data());
+      history_->append(k++, cs->waterline->abrasion().data());
       if (n_mon > 0) {
         std::vector<double> u, v, a;
         for (int node : cs->monitor_nodes)

@@ -42,6 +42,8 @@ class RunOutput {
   std::filesystem::path vtk_dir_;
   std::unique_ptr<PvdSeries> pvd_particles_, pvd_bonds_, pvd_structure_, pvd_contacts_;
   int frame_ = 0;
+  // For the runaway check: kinetic, rotational and elastic energy at the start, and the potential.
+  double energy_in0_ = 0.0, potential0_ = 0.0;
 };
 
 }  // namespace brash::app

@@ -131,7 +131,8 @@ struct StructureSpec {
   std::vector<std::pair<std::string, dem::Vec3>> monitor;
   double waterline_z = 0.0, waterline_band = 0.2;
   int waterline_sectors = 36;
-  std::string abrasion_law = "none";
+  std::string abrasion_law = "none";     // "none" | "linear"
+  std::array<double, 3> abrasion_coefficients{};  // linear: a (mm/km), b (mm/km per MPa), c (mm/km per °C)
   std::string where;                    // file:line of [structure]
 };
 

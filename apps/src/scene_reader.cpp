@@ -483,11 +483,29 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     const toml::node* n = r.node("waterline");
     if (n && !n->is_table()) r.fail("waterline", "expected a table { z, band, sectors, abrasion_law }");
     TableReader wr(n ? *n->as_table() : empty, file, "structure.waterline", child_table(r.resolved(), "waterline"),
-                   {"z", "band", "sectors", "abrasion_law"});
+                   {"z", "band", "sectors", "abrasion_law", "abrasion_coefficients"});
     st.waterline_z = wr.number("z", scene.water.present ? scene.water.level : 0.0, any_number());
     st.waterline_band = wr.number("band", 0.2, positive());
     st.waterline_sectors = int(wr.integer("sectors", 36, 1, 100000));
-    st.abrasion_law = wr.string("abrasion_law", "none");
+    st.abrasion_law = wr.string("abrasion_law", "none", {"none", "linear"});
+    if (st.abrasion_law == "linear") {
+      const toml::node* c = wr.node("abrasion_coefficients");
+      const toml::array* a = c ? c->as_array() : nullptr;
+      if (!a || a->size() != 3) {
+        wr.fail("abrasion_coefficients", "expected [a, b, c]: rate = a + b·p + c·T in mm of abrasion per km of ice "
+                                         "sliding, p in MPa, T in °C (abrasion_law = \"linear\")");
+      }
+      toml::array out;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::optional<double> v = a->get(k)->value<double>();
+        if (!v || !std::isfinite(*v)) wr.fail("abrasion_coefficients", "expected three finite numbers [a, b, c]");
+        st.abrasion_coefficients[k] = *v;
+        out.push_back(*v);
+      }
+      wr.resolved().insert_or_assign("abrasion_coefficients", out);
+    } else {
+      wr.unused({"abrasion_coefficients"});
+    }
     wr.finish(scene.unused_keys);
   }
   // Keys that do not apply to the chosen model (listed as unused, not errors).

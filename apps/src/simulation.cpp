@@ -134,6 +134,18 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
     cs.contacts = std::make_unique<coupling::StructureContacts>(*cs.surface, sim.system->pair_table(), scene.contact,
                                                                scene.structure.material, dem::Vec3(0, 0, cs.built.base_z));
     sim.system->set_external_contacts(cs.contacts.get());
+    coupling::WaterlineSettings ws;
+    ws.z = scene.structure.waterline_z;
+    ws.band = scene.structure.waterline_band;
+    ws.sectors = scene.structure.waterline_sectors;
+    ws.outer_radius = obstacles.radius;
+    ws.ice_temperature = scene.materials[std::size_t(scene.ice.front().material)].temperature;
+    if (scene.structure.abrasion_law == "linear") {
+      const std::array<double, 3> c = scene.structure.abrasion_coefficients;
+      ws.law = std::make_shared<coupling::AbrasionLaw>(coupling::AbrasionLaw{
+          "linear", [c](double p, double T) { return 1e-6 * (c[0] + c[1] * p / 1e6 + c[2] * T); }});  // mm/km → m/m
+    }
+    cs.waterline = std::make_unique<coupling::WaterlineMonitor>(ws);
     for (const auto& [name, point] : scene.structure.monitor) {
       int best = 0;
       for (int n = 1; n < int(m.mesh().nodes.size()); ++n)
@@ -238,6 +250,7 @@ void Simulation::step() {
   if (calibration) calibration->drive(*system);
   if (structure) {
     structure->stepper->step();
+    structure->waterline->accumulate(structure->contacts->contacts(), system->dt());
   } else {
     system->step();
   }
@@ -247,7 +260,10 @@ void Simulation::step() {
 
 void Simulation::archive_state(dem::StateArchive& ar) {
   system->archive_state(ar);
-  if (structure) structure->stepper->archive_state(ar);
+  if (structure) {
+    structure->stepper->archive_state(ar);
+    structure->waterline->archive_state(ar);
+  }
   ar.value("simulation/next_id", ids.next_id);
   ar.value("simulation/next_floe", ids.next_floe);
   ar.array("simulation/floe_body", floe_body);

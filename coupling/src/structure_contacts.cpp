@@ -326,6 +326,10 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         rec.force = res.force_i;
         rec.normal_force = res.normal_force;
         rec.overlap = overlap;
+        {
+          const Vec3 v_rel = v_pred[i] + w_pred[i].cross(-g.lever_i * nc) - vs;
+          rec.slip = v_rel - v_rel.dot(nc) * nc;
+        }
         per_particle_[k].push_back(rec);
         results_[k].push_back(res);
         bary_[k].push_back(tc->cp.bary);

@@ -27,6 +27,7 @@ struct ContactRecord {
   Vec3 force = Vec3::Zero();       // on the particle
   double normal_force = 0.0;
   double overlap = 0.0;
+  Vec3 slip = Vec3::Zero();        // tangential velocity of the particle's contact point relative to the surface
 };
 
 class StructureContacts : public dem::ExternalContacts {
