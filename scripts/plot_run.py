@@ -5,8 +5,9 @@
 
 Writes ice_load.png (interval-average load per direction with the mean, significant and maximum of
 summary.json or of `brash stats`), structure.png (monitor displacements), spectrum.png (amplitude
-spectra of the ice load and the first monitor's displacement) and energy.png. The waterline polar plot
-comes with the waterline datasets.
+spectra of the ice load and the first monitor's displacement), energy.png and waterline.png (polar:
+mean contact pressure per sector at the waterline after spin-up, accumulated ice excursion and,
+with an abrasion law, abrasion depth).
 """
 import argparse
 import json
@@ -77,6 +78,26 @@ def main():
                 ax2.set_ylabel("displacement amplitude (m)")
                 save(fig, ax, "frequency (Hz)", "load amplitude (N)", os.path.join(out, "spectrum.png"),
                      figure_legend=True)
+        if "/waterline/pressure" in f and len(t) > 0:
+            ang = np.radians(f["/waterline/sector_angle"][:])
+            P = f["/waterline/pressure"][:]
+            start = stats["from"] if stats else 0.0
+            dt = np.diff(np.concatenate(([0.0], t)))
+            w = np.where(t > start, dt, 0.0)
+            p_mean = (P * w[:, None]).sum(axis=0) / max(w.sum(), 1e-300)
+            width = 2 * np.pi / len(ang)
+            panels = [("mean pressure (kPa)", p_mean / 1e3), ("excursion (m)", f["/waterline/excursion"][-1, :])]
+            if np.any(f["/waterline/abrasion"][-1, :] > 0):
+                panels.append(("abrasion (µm)", f["/waterline/abrasion"][-1, :] * 1e6))
+            fig = plt.figure(figsize=(4.2 * len(panels), 4.5))
+            for k, (label, values) in enumerate(panels):
+                ax = fig.add_subplot(1, len(panels), k + 1, projection="polar")
+                ax.bar(ang, values, width=width, bottom=0.0, color="C%d" % k, edgecolor="k", lw=0.3)
+                ax.set_title(label, fontsize=9)
+            fig.suptitle("waterline, after t = %.3g s (0° = +x, the ice drifts in +x)" % start, fontsize=9)
+            fig.tight_layout()
+            fig.savefig(os.path.join(out, "waterline.png"), dpi=120)
+            plt.close(fig)
         fig, ax = plt.subplots(figsize=(9, 4.5))
         for name in ("kinetic", "rotational", "elastic", "dissipated", "water_work", "external_work", "structure", "residual"):
             if "/energy/" + name in f:

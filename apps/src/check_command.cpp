@@ -125,12 +125,18 @@ int check_command(const CommonOptions& options) {
   // Bytes per particle and per neighbour pair of DemSystem's arrays (docs/performance.md).
   const double per_particle = 285.0 + 49.0 * double(scene.walls.size());
   const double per_pair = 85.0 + (scene.contact.rolling_friction > 0.0 ? 24.0 : 0.0);
-  const double bytes = n * per_particle + pairs * per_pair;
-  std::printf("memory: about %.3g MB (%.0f B per particle, %.0f B per neighbour pair)\n", bytes / 1e6,
-              per_particle, per_pair);
-  const int probe_steps = int(std::min<std::int64_t>(sim.n_steps, 20));
+  // Per bond: the bond, its forces, two indices, its pair slot, face and failure flags, two adjacency entries.
+  const double per_bond = double(sizeof(dem::Bond) + sizeof(dem::BondForces) + 3 * sizeof(int) + 2 + 2 * sizeof(int));
+  const double bonds = double(sim.system->bonds().size());
+  const double bytes = n * per_particle + pairs * per_pair + bonds * per_bond;
+  std::printf("memory: about %.3g MB for the DEM state (%.0f B per particle, %.0f B per neighbour pair, %.0f B per bond), "
+              "twice that with the last-good-state snapshot a run keeps for checkpoints\n",
+              bytes / 1e6, per_particle, per_pair, per_bond);
+  // A few coupled steps (DEM, structure contacts, and every `substeps` a structure step).
+  const int substeps = sim.structure ? sim.structure->substeps : 1;
+  const int probe_steps = int(std::min<std::int64_t>(sim.n_steps, std::max(20, 3 * substeps)));
   const auto t0 = std::chrono::steady_clock::now();
-  for (int s = 0; s < probe_steps; ++s) sim.system->step();
+  for (int s = 0; s < probe_steps; ++s) sim.step();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double per_step = probe_steps > 0 ? wall / probe_steps : 0.0;
   std::printf("run-time estimate: %lld steps × %.3g s/step (measured over %d steps, %d threads) ≈ %.3g s (%.3g particle-steps/s)\n",

@@ -28,7 +28,8 @@ struct CoupledStructure {
   std::vector<int> monitor_nodes;
   std::vector<double> frequencies;  // Hz (modal and shell models)
   fem::Rayleigh rayleigh;           // the damping used for the support reactions
-  std::unique_ptr<coupling::WaterlineMonitor> waterline;  // /waterline/* (PHYSICS.md §4)
+  std::unique_ptr<coupling::WaterlineMonitor> waterline;
+  double outer_radius = 0.0;        // m, largest node radius + t/2  // /waterline/* (PHYSICS.md §4)
 };
 
 }  // namespace brash::app

@@ -4,6 +4,8 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,9 +28,9 @@ std::vector<double> read_series(hid_t f, const std::string& file, const char* na
   return v;
 }
 
-// output.spin_up of the resolved scene in the root attribute `scene` (0 if absent).
-double stored_spin_up(hid_t f) {
-  if (H5Aexists(f, "scene") <= 0) return 0.0;
+// The resolved scene stored in the root attribute `scene` (empty table if absent or unreadable).
+toml::table stored_scene(hid_t f) {
+  if (H5Aexists(f, "scene") <= 0) return {};
   const hid_t a = H5Aopen(f, "scene", H5P_DEFAULT);
   const hid_t type = H5Aget_type(a);
   std::string text(H5Tget_size(type), '\0');
@@ -36,11 +38,36 @@ double stored_spin_up(hid_t f) {
   H5Tclose(type);
   H5Aclose(a);
   try {
-    const toml::table scene = toml::parse(text.c_str());
-    return scene["output"]["spin_up"].value_or(0.0);
+    return toml::parse(text.c_str());
   } catch (const toml::parse_error&) {
-    return 0.0;
+    return {};
   }
+}
+
+double norm_of(const toml::node_view<const toml::node> v) {
+  const toml::array* a = v.as_array();
+  if (!a || a->size() != 3) return -1.0;
+  double s = 0.0;
+  for (std::size_t k = 0; k < 3; ++k) s += std::pow(a->get(k)->value_or(0.0), 2);
+  return std::sqrt(s);
+}
+
+// ρ_i·v²·D·h of the stored scene (see RunLoadStatistics), or 0.
+double coefficient_scale(const toml::table& scene, double stored_diameter, std::string& basis) {
+  const auto ice = scene["ice"][0];
+  const double h = ice["thickness"].value_or(0.0);
+  const std::string material = ice["material"].value_or(std::string());
+  const double rho = scene["materials"][material]["density"].value_or(0.0);
+  const double D = stored_diameter > 0.0 ? stored_diameter : scene["structure"]["cylinder"]["diameter"].value_or(0.0);
+  double v = norm_of(ice["pusher"]["velocity"]);
+  std::string from = "pusher velocity";
+  if (v < 0.0) v = norm_of(ice["velocity"]), from = "ice velocity";
+  if (v < 0.0) v = norm_of(scene["water"]["current"]), from = "current";
+  if (!(h > 0.0 && rho > 0.0 && D > 0.0 && v > 0.0)) return 0.0;
+  std::ostringstream os;
+  os << "rho_i = " << rho << " kg/m3, v = " << v << " m/s (" << from << "), D = " << D << " m, h = " << h << " m";
+  basis = os.str();
+  return rho * v * v * D * h;
 }
 
 }  // namespace
@@ -56,7 +83,15 @@ RunLoadStatistics history_load_statistics(const std::filesystem::path& history, 
     t = read_series(f, file, "/time");
     avg = read_series(f, file, "/ice_load/force");
     mx = read_series(f, file, "/ice_load/force_max");
-    out.from = from ? *from : stored_spin_up(f);
+    const toml::table scene = stored_scene(f);
+    out.from = from ? *from : scene["output"]["spin_up"].value_or(0.0);
+    double diameter = 0.0;
+    if (H5Aexists(f, "structure_outer_diameter") > 0) {
+      const hid_t a = H5Aopen(f, "structure_outer_diameter", H5P_DEFAULT);
+      H5Aread(a, H5T_NATIVE_DOUBLE, &diameter);
+      H5Aclose(a);
+    }
+    out.coefficient_scale = coefficient_scale(scene, diameter, out.coefficient_basis);
   } catch (...) {
     H5Fclose(f);
     throw;

@@ -50,6 +50,8 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttrib
   scalar_attribute(file_, "dt", H5T_NATIVE_DOUBLE, attrs.dt);
   scalar_attribute(file_, "n_particles", H5T_NATIVE_INT64, attrs.n_particles);
   scalar_attribute(file_, "n_bonds", H5T_NATIVE_INT64, attrs.n_bonds);
+  if (attrs.structure_diameter > 0.0)
+    scalar_attribute(file_, "structure_outer_diameter", H5T_NATIVE_DOUBLE, attrs.structure_diameter);
   scalar_attribute(file_, "wall_time", H5T_NATIVE_DOUBLE, 0.0);
 
   const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);

@@ -18,6 +18,7 @@ struct RootAttributes {
   double dt = 0.0;
   std::int64_t n_particles = 0;
   std::int64_t n_bonds = 0;
+  double structure_diameter = 0.0;  // m, outer diameter of the structure (0: none)
 };
 
 class HistoryWriter {

@@ -245,6 +245,7 @@ int run_command(const CommonOptions& given, RunReport* report) {
   out.close(wall);
   // Statistics of the stored series (PHYSICS.md §4), the same numbers `brash stats` gives.
   std::vector<std::string> stats;
+  std::string coefficient_text;
   RunReport rep;
   if (cs) {
     const RunLoadStatistics r = history_load_statistics(scene.output.dir / "history.h5", scene.output.spin_up);
@@ -253,6 +254,14 @@ int run_command(const CommonOptions& given, RunReport* report) {
     for (int d = 0; d < 3; ++d) {
       const LoadStatistics& st = r.direction[std::size_t(d)];
       rep.loads[std::size_t(d)] = {st.mean, st.significant, st.maximum};
+      if (d == 0 && r.coefficient_scale > 0.0) {
+        std::ostringstream cs_text;
+        cs_text.precision(10);
+        cs_text << "\"force_coefficient_x\": {\"mean\": " << st.mean / r.coefficient_scale << ", \"significant\": "
+                << st.significant / r.coefficient_scale << ", \"maximum\": " << st.maximum / r.coefficient_scale
+                << ", \"scale\": " << r.coefficient_scale << ", \"basis\": \"" << r.coefficient_basis << "\"}";
+        coefficient_text = cs_text.str();
+      }
       std::ostringstream os;
       os.precision(10);
       os << "\"" << names[d] << "\": {\"mean\": " << st.mean << ", \"significant\": " << st.significant
@@ -260,6 +269,7 @@ int run_command(const CommonOptions& given, RunReport* report) {
       stats.push_back(os.str());
     }
   }
+  if (!coefficient_text.empty()) stats.push_back(coefficient_text);
   std::optional<CalibrationResult> calib;
   if (sim.calibration) {
     calib = sim.calibration->result(sys);

@@ -101,7 +101,7 @@ RunOutput::RunOutput(const Scene& scene, Simulation& sim, dem::StateArchive* res
     archive_state(*restart);
   } else {
     RootAttributes attrs{kVersion, scene.resolved_toml, sim.dt, std::int64_t(sys.particles().size()),
-                         std::int64_t(sys.bonds().size())};
+                         std::int64_t(sys.bonds().size()), cs ? 2.0 * cs->outer_radius : 0.0};
     std::vector<HistoryWriter::Fixed> fixed;
     if (cs) fixed.push_back({"/waterline/sector_angle", "degree (sector centres from +x)", cs->waterline->sector_angles()});
     history_ = std::make_unique<HistoryWriter>(file, attrs, layout, ids,

@@ -139,6 +139,7 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
     ws.band = scene.structure.waterline_band;
     ws.sectors = scene.structure.waterline_sectors;
     ws.outer_radius = obstacles.radius;
+    cs.outer_radius = obstacles.radius;
     ws.ice_temperature = scene.materials[std::size_t(scene.ice.front().material)].temperature;
     if (scene.structure.abrasion_law == "linear") {
       const std::array<double, 3> c = scene.structure.abrasion_coefficients;

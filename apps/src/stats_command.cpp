@@ -18,6 +18,12 @@ int stats_command(const StatsOptions& o) {
     const LoadStatistics& s = r.direction[std::size_t(d)];
     std::printf("%10s %14.6g %14.6g %14.6g %8d\n", names[d], s.mean, s.significant, s.maximum, s.n_peaks);
   }
+  if (r.coefficient_scale > 0.0) {
+    const LoadStatistics& x = r.direction[0];
+    const double c = r.coefficient_scale;
+    std::printf("force coefficient C = F_x/(rho_i v^2 D h), %s: mean %.4g, significant %.4g, maximum %.4g\n",
+                r.coefficient_basis.c_str(), x.mean / c, x.significant / c, x.maximum / c);
+  }
   if (r.direction[0].n_samples == 0) std::cerr << "brash: warning: the analysis window after t = " << r.from << " s is empty\n";
   return 0;
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "brash_test_support.h"
@@ -107,6 +108,20 @@ clamp = ["base"]
     EXPECT_NEAR(std::stod(study[g][c_ci]), hw, 1e-5 * hw + 1e-9);
     EXPECT_GT(std::stod(study[g][column(head, "particle_steps_per_second")]), 0.0);
     EXPECT_GT(mean, 0.0) << "the ice drifts in +x onto the pile";
+  }
+  // Each run's summary has the ice force coefficient C = F/(ρ_i·v²·D·h) (PHYSICS.md §4) on the scale
+  // 910 kg/m³ × (0.4 m/s)² × 0.55 m × 0.1 m for the first setting.
+  {
+    std::ifstream in(dir / "out" / "runs" / "000_seed1" / "summary.json");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t at = text.find("\"force_coefficient_x\"");
+    ASSERT_NE(at, std::string::npos) << text;
+    auto number_after = [&](const std::string& key) {
+      const std::size_t k = text.find("\"" + key + "\": ", at);
+      return std::stod(text.substr(k + key.size() + 4));
+    };
+    EXPECT_NEAR(number_after("scale"), 910.0 * 0.16 * 0.55 * 0.1, 1e-9);
+    EXPECT_NEAR(number_after("mean") * number_after("scale"), std::stod(runs[1][r_mean]), 1e-5 * std::abs(std::stod(runs[1][r_mean])));
   }
   // The two seeds of a setting are different fields: different loads.
   EXPECT_NE(runs[1][r_mean], runs[2][r_mean]);
