@@ -64,4 +64,5 @@ brash_test(verification_ice verification
   verification/recycling_test.cpp
   verification/calibration_test.cpp
   verification/restart_test.cpp
-  verification/study_test.cpp)
+  verification/study_test.cpp
+  verification/vtk_bonds_test.cpp)

@@ -104,6 +104,7 @@ RunOutput::RunOutput(const Scene& scene, Simulation& sim, dem::StateArchive* res
                          std::int64_t(sys.bonds().size()), cs ? 2.0 * cs->outer_radius : 0.0};
     std::vector<HistoryWriter::Fixed> fixed;
     if (cs) fixed.push_back({"/waterline/sector_angle", "degree (sector centres from +x)", cs->waterline->sector_angles()});
+    if (cs && !cs->frequencies.empty()) fixed.push_back({"/structure/modes/frequency", "Hz", cs->frequencies});
     history_ = std::make_unique<HistoryWriter>(file, attrs, layout, ids,
                                                cs ? cs->monitor_names : std::vector<std::string>{}, fixed);
   }

@@ -65,6 +65,7 @@ TEST(ExitCodes, SignalsStopTheRunAndKeepTheHistory) {
     ASSERT_NE(at, std::string::npos) << text;
     EXPECT_EQ(std::stoi(text.substr(at + 5)), code) << sig << ": " << text;
     EXPECT_NE(text.find("stopped by signal"), std::string::npos) << text;
+    EXPECT_TRUE(std::filesystem::exists(out / "checkpoint.h5")) << "the checkpoint comes before the exit";
     const test::Dataset t = test::read_dataset(out / "history.h5", "/time");
     EXPECT_GT(t.values.size(), 10u) << "history rows kept";
     const test::Dataset x = test::read_dataset(out / "history.h5", "/particles/position");
