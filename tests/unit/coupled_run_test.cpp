@@ -3,6 +3,7 @@
 // particle behind the skin stopping the run with exit 3.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -78,6 +79,26 @@ TEST(CoupledRun, HistoryHasTheCoupledDatasets) {
       EXPECT_FALSE(d.units.empty());
     }
     EXPECT_EQ(test::read_dataset(h5, "/energy/structure").dims, std::vector<std::uint64_t>{n});
+    // Every dataset has units; every series has a row per sample; the fixed ones their own length.
+    const std::vector<std::string> fixed = {"particles/id", "structure/monitor_names", "waterline/sector_angle",
+                                            "structure/modes/frequency", "bonds/events"};
+    for (std::string name : test::dataset_names(h5)) {
+      if (!test::is_float_dataset(h5, name)) continue;
+      const test::Dataset d = test::read_dataset(h5, name);
+      if (name.front() == '/') name.erase(0, 1);
+      EXPECT_FALSE(d.units.empty()) << name;
+      if (std::find(fixed.begin(), fixed.end(), name) == fixed.end()) EXPECT_EQ(d.dims.at(0), n) << name;
+    }
+    for (const char* name : {"/waterline/pressure", "/waterline/excursion", "/waterline/abrasion"})
+      EXPECT_EQ(test::read_dataset(h5, name).dims, (std::vector<std::uint64_t>{n, 36})) << name;
+    EXPECT_EQ(test::has_dataset(h5, "/structure/modes/frequency"), model != "rigid");
+    if (model == "rigid") {
+      // A closed, damped scene (one sphere bouncing off a rigid pile, no gravity or water): the energy
+      // balance closes to 1 % of the sphere's kinetic energy at every sample.
+      const test::Dataset res = test::read_dataset(h5, "/energy/residual");
+      const double ke0 = 0.5 * 910.0 * 4.0 / 3.0 * M_PI * 0.05 * 0.05 * 0.05 * 1.0;
+      for (double e : res.values) EXPECT_LT(std::abs(e), 0.01 * ke0);
+    }
     EXPECT_EQ(test::read_dataset(h5, "/structure/displacement").dims, (std::vector<std::uint64_t>{n, 1, 3}));
     // Momentum: the sphere's momentum change equals the impulse of the recorded ice load
     // (Σ interval-average force × interval) within 1e-6.
