@@ -171,6 +171,9 @@ struct Scene {
 
 // Reads, overrides (`--set KEY=VALUE`, applied in order) and validates a scene. Throws InputError.
 Scene read_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+// The same from the scene's text; `file` names it in messages and anchors its relative paths.
+Scene read_scene_text(const std::string& text, const std::filesystem::path& file,
+                      const std::vector<std::string>& overrides);
 
 // Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);

@@ -550,13 +550,23 @@ void read_calibration(Scene& scene, const toml::table& root, toml::table& resolv
 }  // namespace
 
 Scene read_scene(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  const std::string file = path.string();
+  if (!std::filesystem::exists(path)) throw InputError(file + ": no such scene file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file + ": cannot read the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return read_scene_text(text.str(), path, overrides);
+}
+
+Scene read_scene_text(const std::string& text, const std::filesystem::path& path,
+                      const std::vector<std::string>& overrides) {
   Scene scene;
   scene.file = path;
   const std::string file = path.string();
-  if (!std::filesystem::exists(path)) throw InputError(file + ": no such scene file");
   toml::table root;
   try {
-    root = toml::parse_file(file);
+    root = toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << file << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
