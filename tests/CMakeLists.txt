@@ -57,7 +57,9 @@ brash_test(verification_dem verification
   verification/tangential_test.cpp
   verification/conservation_test.cpp
   verification/threads_test.cpp
-  verification/extremes_test.cpp)
+  verification/extremes/dem_core_test.cpp
+  verification/extremes/dem_sweep_test.cpp
+  verification/extremes/structure_sweep_test.cpp)
 brash_test(verification_ice verification
   verification/bonds_test.cpp
   verification/water_test.cpp

@@ -193,6 +193,17 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
        << "run.force_dt = true or --force-dt";
     throw InputError(os.str());
   }
+  // A flexible structure needs at least one DEM step per structure step: "auto" keeps dt within the
+  // coupling limit √(m_node/k_c) (PHYSICS.md §3); an explicit dt above it is refused below.
+  if (sim.structure && scene.structure.model != "rigid" && !scene.run.dt) {
+    const double limit = coupling::coupling_step_limit(sim.structure->built.model->lumped_nodal_mass(),
+                                                       sim.system->particles(), sim.system->pair_table(), scene.contact,
+                                                       scene.structure.material, sim.impact_speed);
+    if (sim.dt > limit) {
+      sim.dt = limit;
+      sim.dt_auto = limit;
+    }
+  }
   sim.system->set_dt(sim.dt);
   sim.n_steps = std::max<std::int64_t>(1, std::llround(scene.run.duration / sim.dt));
   // 4. The structure model and the coupling step (PHYSICS.md §3): substeps lowered to the coupling

@@ -31,15 +31,21 @@ double coupling_step_limit(const Eigen::VectorXd& nodal_mass, const dem::Particl
   double m_node = std::numeric_limits<double>::infinity();
   for (int k = 0; k < nodal_mass.size(); ++k)
     if (nodal_mass(k) > 0.0) m_node = std::min(m_node, nodal_mass(k));
-  double k_c = 0.0;
+  // Per particle, the contact spring k_c and dashpot c = 2γ√(k_c·m_p) acting on the lightest node:
+  // the node oscillator is stable (explicit, lowered for damping as PHYSICS.md §1.4 does) for
+  // Δt ≤ (1/ω)(√(1 + ζ²) − ζ) with ω = √(k_c/m_node), ζ = γ·√(m_p/m_node) (docs/physics-choices.md §30).
+  double limit = std::numeric_limits<double>::infinity();
   const dem::ContactLaw law = dem::make_contact_law(contact);
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.inv_mass[i] == 0.0) continue;
-    k_c = std::max(k_c, dem::spring_at_impact(law, pairs(P.material[i], material), 1.0 / P.inv_mass[i], P.radius[i], v)
-                            .normal_stiffness);
+    const double m_p = 1.0 / P.inv_mass[i];
+    const dem::PairParams& pp = pairs(P.material[i], material);
+    const double k_c = dem::spring_at_impact(law, pp, m_p, P.radius[i], v).normal_stiffness;
+    if (!(k_c > 0.0)) continue;
+    const double zeta = pp.gamma * std::sqrt(m_p / m_node);
+    limit = std::min(limit, std::sqrt(m_node / k_c) * (std::sqrt(1.0 + zeta * zeta) - zeta));
   }
-  if (!(k_c > 0.0)) return std::numeric_limits<double>::infinity();
-  return std::sqrt(m_node / k_c);
+  return limit;
 }
 
 }  // namespace brash::coupling
