@@ -59,7 +59,8 @@ brash_test(verification_dem verification
   verification/threads_test.cpp
   verification/extremes/dem_core_test.cpp
   verification/extremes/dem_sweep_test.cpp
-  verification/extremes/structure_sweep_test.cpp)
+  verification/extremes/structure_sweep_test.cpp
+  verification/extremes/ice_sweep_test.cpp)
 brash_test(verification_ice verification
   verification/bonds_test.cpp
   verification/water_test.cpp
