@@ -71,7 +71,9 @@ velocity = [0.5, 0.0, 0.0]
     double sum = 0.0;
     for (std::size_t k = 0; k < 35; ++k) {
       sum += p.values[35 * row + k] * area;
-      if (k != 17) EXPECT_EQ(p.values[35 * row + k], 0.0) << "row " << row << " sector " << k;
+      if (k != 17) {
+        EXPECT_EQ(p.values[35 * row + k], 0.0) << "row " << row << " sector " << k;
+      }
     }
     const double fx = f.values[3 * row];
     EXPECT_NEAR(sum, fx, 1e-6 * std::abs(fx) + 1e-12) << "row " << row;

@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""Tables and figures of the speed–accuracy study (scripts/accuracy_study.sh).
+
+    /usr/bin/python3 scripts/accuracy_tables.py STUDY_DIR [--figures docs/figures]
+
+Reads STUDY_DIR/<sweep>/study.csv and prints, per sweep, a markdown table: each setting's mean,
+significant and maximum ice load F_x with the 95 % half-widths over the seeds, its difference from
+the finest setting (marked as a difference only where it exceeds the two intervals combined,
+sqrt(ci_a² + ci_b²)), wall time and particle-steps per second; and writes load-against-cost PNGs.
+"""
+import argparse
+import csv
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+# sweep: (varied column, finest value, label)
+SWEEPS = {
+    "layers": ("ice.0.layers", "max", "layers through the thickness"),
+    "dt_safety": ("run.dt_safety", "min", "run.dt_safety"),
+    "model": ("structure.model", '"shell"', "structure model"),
+    "substeps": ("structure.substeps", "min", "DEM steps per structure step"),
+    "domain": ("ice.0.region.x", None, "domain"),
+}
+STATS = [("Fx_mean", "mean"), ("Fx_significant", "significant"), ("Fx_max", "maximum")]
+
+
+def num(s):
+    try:
+        return float(s)
+    except ValueError:
+        return float("nan")
+
+
+def read(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def finest_row(rows, key, rule):
+    if rule in ("max", "min"):
+        vals = [num(r[key]) for r in rows]
+        pick = max(vals) if rule == "max" else min(vals)
+        return rows[vals.index(pick)]
+    for r in rows:
+        if r[key] == rule:
+            return r
+    return rows[0]
+
+
+def table(name, rows, key, rule, label):
+    ref = finest_row(rows, key, rule) if rule else None
+    out = ["### %s (%s)" % (label, name), ""]
+    head = "| %s | seeds | " % key + " | ".join("F_x %s (N)" % s for _, s in STATS)
+    head += " | wall (s) | particle-steps/s |"
+    out += [head, "|" + "---|" * (4 + len(STATS))]
+    for r in rows:
+        cells = []
+        for col, _ in STATS:
+            m, ci = num(r[col]), num(r[col + "_ci95"])
+            text = "%.4g ± %.2g" % (m, ci) if not math.isnan(ci) else "%.4g" % m
+            if ref is not None and r is not ref:
+                d = m - num(ref[col])
+                comb = math.hypot(ci, num(ref[col + "_ci95"]))
+                if not math.isnan(comb) and abs(d) > comb:
+                    text += " (**%+.0f %%**)" % (100.0 * d / num(ref[col])) if num(ref[col]) else ""
+                else:
+                    text += " (≈)"
+            elif r is ref:
+                text += " (finest)"
+            cells.append(text)
+        out.append("| %s | %s | %s | %.3g | %.3g |" % (r[key], r["seeds"], " | ".join(cells), num(r["wall_time"]),
+                                                      num(r["particle_steps_per_second"])))
+    return "\n".join(out) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("study_dir")
+    ap.add_argument("--figures", default=None)
+    a = ap.parse_args()
+    figs = a.figures or os.path.join(a.study_dir, "figures")
+    os.makedirs(figs, exist_ok=True)
+    for name, (key, rule, label) in SWEEPS.items():
+        path = os.path.join(a.study_dir, name, "study.csv")
+        if not os.path.exists(path):
+            continue
+        rows = read(path)
+        print(table(name, rows, key, rule, label))
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for col, stat in STATS:
+            x = [num(r["wall_time"]) for r in rows]
+            y = [num(r[col]) for r in rows]
+            e = [0.0 if math.isnan(num(r[col + "_ci95"])) else num(r[col + "_ci95"]) for r in rows]
+            ax.errorbar(x, y, yerr=e, marker="o", capsize=3, label=stat)
+            for xi, yi, r in zip(x, y, rows):
+                ax.annotate(r[key], (xi, yi), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        ax.set_xscale("log")
+        ax.set_xlabel("wall time per run (s)")
+        ax.set_ylabel("ice load F_x (N)")
+        ax.set_title("%s: load against cost" % label, fontsize=9)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(figs, "accuracy_%s.png" % name), dpi=120)
+        plt.close(fig)
+    print("figures in", figs)
+
+
+if __name__ == "__main__":
+    main()
