@@ -3,14 +3,14 @@
 # resolution (layers), time step (dt_safety), structure substeps, structure model, and the recycled
 # window against a large domain, each with SEEDS seeds, DURATION s of simulated time. Writes
 # STUDY_DIR/<name>/study.csv per sweep and then the tables and figures (scripts/accuracy_tables.py).
-#   scripts/accuracy_study.sh                         # DURATION=50 SEEDS=3: about 100 impacts per run
+#   scripts/accuracy_study.sh                         # DURATION=80 SEEDS=3: about 100 impacts per run
 #   DURATION=10 SEEDS=2 LAYERS=1,2 scripts/accuracy_study.sh   # the pilot in docs/accuracy-vs-speed.md
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 brash="$root/build/apps/brash"
 scene="$root/apps/scenes/study_broken_ice.toml"
 out="${STUDY_DIR:-$root/apps/scenes/runs/accuracy_study}"
-duration="${DURATION:-50}"
+duration="${DURATION:-80}"
 seeds="${SEEDS:-3}"
 layers="${LAYERS:-1,2,3,4}"
 base_layers="${BASE_LAYERS:-1}"
