@@ -41,6 +41,37 @@ def read(path):
         return list(csv.DictReader(f))
 
 
+T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228]
+
+
+def aggregate(runs, key):
+    """study.csv rows from runs.csv (a study stopped before it wrote study.csv): mean and 95 %
+    half-width t(0.975, n-1)·s/√n per setting, as brash study computes them."""
+    groups = {}
+    for r in runs:
+        groups.setdefault(r["setting"], []).append(r)
+    rows = []
+    for g in sorted(groups, key=int):
+        rs = groups[g]
+        row = {key: rs[0][key], "seeds": str(len(rs)), "failed": "0"}
+        for col in rs[0]:
+            if col in ("setting", "seed", key) or col.endswith("_ci95"):
+                continue
+            try:
+                x = [float(r[col]) for r in rs]
+            except ValueError:
+                continue
+            m = sum(x) / len(x)
+            if len(x) > 1:
+                sd = math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
+                ci = T975[min(len(x) - 2, len(T975) - 1)] * sd / math.sqrt(len(x))
+            else:
+                ci = float("nan")
+            row[col], row[col + "_ci95"] = str(m), str(ci)
+        rows.append(row)
+    return rows
+
+
 def finest_row(rows, key, rule):
     if rule in ("max", "min"):
         vals = [num(r[key]) for r in rows]
@@ -66,7 +97,9 @@ def table(name, rows, key, rule, label):
             if ref is not None and r is not ref:
                 d = m - num(ref[col])
                 comb = math.hypot(ci, num(ref[col + "_ci95"]))
-                if not math.isnan(comb) and abs(d) > comb:
+                if math.isnan(comb):
+                    text += " (%+.0f %%, one seed: no interval)" % (100.0 * d / num(ref[col])) if num(ref[col]) else ""
+                elif abs(d) > comb:
                     text += " (**%+.0f %%**)" % (100.0 * d / num(ref[col])) if num(ref[col]) else ""
                 else:
                     text += " (≈)"
@@ -87,9 +120,14 @@ def main():
     os.makedirs(figs, exist_ok=True)
     for name, (key, rule, label) in SWEEPS.items():
         path = os.path.join(a.study_dir, name, "study.csv")
-        if not os.path.exists(path):
+        runs_path = os.path.join(a.study_dir, name, "runs.csv")
+        if os.path.exists(path):
+            rows = read(path)
+        elif os.path.exists(runs_path):
+            rows = aggregate(read(runs_path), key)
+            print("(%s: aggregated from runs.csv: the study was stopped before it finished)\n" % name)
+        else:
             continue
-        rows = read(path)
         print(table(name, rows, key, rule, label))
         fig, ax = plt.subplots(figsize=(6, 4))
         for col, stat in STATS:
