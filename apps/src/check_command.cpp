@@ -82,7 +82,7 @@ int check_command(const CommonOptions& options) {
               sim.dt / e.dt_crit, e.contact_time / sim.dt, sim.dt > e.dt_crit ? "  ABOVE dt_crit (forced)" : "");
   if (sim.structure) {
     const CoupledStructure& cs = *sim.structure;
-    std::printf("  coupling limit    %.6g s = √(m_node/k_c) (PHYSICS.md §3)\n", cs.coupling_limit);
+    std::printf("  coupling limit    %.6g s = √(m_node/k_c)·(√(1+ζ²) − ζ) (PHYSICS.md §3, docs/physics-choices.md §30)\n", cs.coupling_limit);
     std::printf("  substeps          %d DEM steps per structure step (requested %d%s); structure step %.6g s\n",
                 cs.substeps, cs.substeps_requested, cs.substeps < cs.substeps_requested ? ", lowered to the limit" : "",
                 cs.substeps * sim.dt);

@@ -34,7 +34,8 @@ class CoupledStepper {
   Eigen::VectorXd last_loads_;
 };
 
-// The coupling limit √(m_node/k_c) (= 0.5·2√(m_node/k_c)): m_node the smallest lumped nodal mass,
+// The coupling limit √(m_node/k_c)·(√(1+ζ²) − ζ), ζ = γ·√(m_p/m_node) the contact dashpot on the node
+// (docs/physics-choices.md §30; √(m_node/k_c) = 0.5·2√(m_node/k_c) undamped): m_node the smallest lumped nodal mass,
 // k_c the normal contact stiffness at the overlap of an impact at `impact_speed` (largest over the
 // particles).
 double coupling_step_limit(const Eigen::VectorXd& nodal_mass, const dem::ParticleStore& particles,
