@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds brash and runs the whole test suite (ctest): the Release build runs every test; a Debug
 # build with AddressSanitizer + UndefinedBehaviorSanitizer runs the unit tests (label "unit"); a
-# clang build fuzzes the scene and mesh readers for 30 s each (scripts/fuzz.sh; a crash fails).
+# clang build fuzzes the scene and mesh readers (scripts/fuzz.sh ci: a fixed seed and input count;
+# a crash fails).
 # Usage: scripts/test.sh [--no-sanitize] [--no-fuzz]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -24,5 +25,5 @@ if [ "$sanitize" = 1 ]; then
      ctest --output-on-failure -j 2 -L unit)
 fi
 if [ "$fuzz" = 1 ]; then
-  bash "$root/scripts/fuzz.sh" 30
+  bash "$root/scripts/fuzz.sh" ci
 fi
