@@ -193,15 +193,16 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
        << "run.force_dt = true or --force-dt";
     throw InputError(os.str());
   }
-  // A flexible structure needs at least one DEM step per structure step: "auto" keeps dt within the
-  // coupling limit √(m_node/k_c) (PHYSICS.md §3); an explicit dt above it is refused below.
-  if (sim.structure && scene.structure.model != "rigid" && !scene.run.dt) {
-    const double limit = coupling::coupling_step_limit(sim.structure->built.model->lumped_nodal_mass(),
-                                                       sim.system->particles(), sim.system->pair_table(), scene.contact,
-                                                       scene.structure.material, sim.impact_speed);
-    if (sim.dt > limit) {
-      sim.dt = limit;
-      sim.dt_auto = limit;
+  // The coupling limit (PHYSICS.md §3, docs/physics-choices.md §30). A flexible structure needs at
+  // least one DEM step per structure step: "auto" keeps dt within it; an explicit dt above it is
+  // refused below.
+  if (sim.structure) {
+    sim.structure->coupling_limit = coupling::coupling_step_limit(
+        sim.structure->built.model->lumped_nodal_mass(), sim.system->particles(), sim.system->pair_table(),
+        scene.contact, scene.structure.material, sim.impact_speed);
+    if (scene.structure.model != "rigid" && !scene.run.dt && sim.dt > sim.structure->coupling_limit) {
+      sim.dt = sim.structure->coupling_limit;
+      sim.dt_auto = sim.dt;
     }
   }
   sim.system->set_dt(sim.dt);
@@ -212,9 +213,6 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
     CoupledStructure& cs = *sim.structure;
     const fem::ShellModel& m = *cs.built.model;
     const StructureSpec& st = scene.structure;
-    cs.coupling_limit = coupling::coupling_step_limit(m.lumped_nodal_mass(), sim.system->particles(),
-                                                      sim.system->pair_table(), scene.contact, st.material,
-                                                      sim.impact_speed);
     cs.substeps_requested = st.substeps;
     cs.substeps = st.substeps;
     if (st.model != "rigid") {

@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -126,6 +127,22 @@ double read_double_attribute(const std::filesystem::path& file, const std::strin
 double crossing_time(const std::vector<double>& t, const std::vector<double>& y, std::size_t k) {
   const double s = y[k - 1] / (y[k - 1] - y[k]);
   return t[k - 1] + s * (t[k] - t[k - 1]);
+}
+
+std::string first_non_finite(const std::filesystem::path& h5) {
+  for (const std::string& name : dataset_names(h5)) {
+    if (!is_float_dataset(h5, name)) continue;
+    for (double v : read_dataset(h5, name).values)
+      if (!std::isfinite(v)) return name;
+  }
+  return "";
+}
+
+double printed_dt_crit(const std::string& out) {
+  const std::size_t at = out.find("dt_crit");
+  if (at == std::string::npos) return std::nan("");
+  const std::size_t num = out.find_first_of("0123456789", at);
+  return num == std::string::npos ? std::nan("") : std::stod(out.substr(num));
 }
 
 }  // namespace brash::test

@@ -37,6 +37,13 @@ bool has_dataset(const std::filesystem::path& file, const std::string& name);
 std::vector<std::string> dataset_names(const std::filesystem::path& file);
 double read_double_attribute(const std::filesystem::path& file, const std::string& name);
 
+// The first non-finite value of a history file's float datasets: the dataset's name, or "" if all
+// values are finite.
+std::string first_non_finite(const std::filesystem::path& h5);
+
+// dt_crit as `brash check` prints it (the number after "dt_crit"); NaN if the output has none.
+double printed_dt_crit(const std::string& check_output);
+
 // Time where a sampled signal crosses zero between samples k−1 and k (linear interpolation).
 double crossing_time(const std::vector<double>& t, const std::vector<double>& y, std::size_t k);
 

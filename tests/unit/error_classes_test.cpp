@@ -6,6 +6,8 @@
 // keys that do not apply to the chosen model are warnings, not errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "brash_test_support.h"
 
 using namespace brash;
@@ -62,12 +64,9 @@ Outcome run(const std::string& name, const std::string& scene, const std::string
 double critical_step(const std::string& name, const std::string& scene) {
   const test::CommandResult c = test::run_brash("check " + test::write_file(test::fresh_dir(name) / "s.toml", scene).string());
   EXPECT_EQ(c.exit_code, 0) << c.output;
-  const std::size_t at = c.output.find("dt_crit");
-  if (at == std::string::npos) {
-    ADD_FAILURE() << c.output;
-    return 0.0;
-  }
-  return std::stod(c.output.substr(c.output.find_first_of("0123456789", at)));
+  const double dt_crit = test::printed_dt_crit(c.output);
+  EXPECT_TRUE(std::isfinite(dt_crit)) << c.output;
+  return dt_crit;
 }
 
 void expect_input_error(const Outcome& o, const std::vector<std::string>& fragments) {

@@ -55,12 +55,7 @@ std::string pair_scene(double vel, double pos) {
   return s;
 }
 
-void expect_all_finite(const std::filesystem::path& h5) {
-  for (const std::string& name : test::dataset_names(h5)) {
-    const test::Dataset d = test::read_dataset(h5, name);
-    for (double v : d.values) ASSERT_TRUE(std::isfinite(v)) << name;
-  }
-}
+void expect_all_finite(const std::filesystem::path& h5) { EXPECT_EQ(test::first_non_finite(h5), ""); }
 
 }  // namespace
 

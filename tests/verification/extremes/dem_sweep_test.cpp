@@ -61,19 +61,15 @@ TEST(ExtremesDem, ImpactsAtTheCornersOfTheRanges) {
           const std::filesystem::path file = test::write_file(dir / "s.toml", scene(c, duration));
           const test::CommandResult chk = test::run_brash("check " + file.string());
           ASSERT_EQ(chk.exit_code, 0) << tag.str() << "\n" << chk.output;
-          const std::size_t at = chk.output.find("dt_crit");
-          ASSERT_NE(at, std::string::npos);
-          const double dt_crit = std::stod(chk.output.substr(chk.output.find_first_of("0123456789", at)));
+          const double dt_crit = test::printed_dt_crit(chk.output);
+          ASSERT_TRUE(std::isfinite(dt_crit)) << chk.output;
           std::ostringstream dt;
           dt.precision(17);
           dt << f * dt_crit;
           const test::CommandResult r = test::run_brash("run " + file.string() + " --set run.dt=" + dt.str() + " -o " + (dir / "out").string());
           ASSERT_EQ(r.exit_code, 0) << tag.str() << "\n" << r.output;
           const std::filesystem::path h5 = dir / "out" / "history.h5";
-          for (const std::string& name : test::dataset_names(h5)) {
-            if (!test::is_float_dataset(h5, name)) continue;
-            for (double x : test::read_dataset(h5, name).values) ASSERT_TRUE(std::isfinite(x)) << tag.str() << " " << name;
-          }
+          ASSERT_EQ(test::first_non_finite(h5), "") << tag.str();
           const test::Dataset vel = test::read_dataset(h5, "/particles/velocity");
           const test::Dataset pos = test::read_dataset(h5, "/particles/position");
           const test::Dataset res = test::read_dataset(h5, "/energy/residual");

@@ -51,12 +51,7 @@ test::CommandResult run(const std::string& name, const std::string& scene, std::
   return test::run_brash("run " + file.string() + " -o " + (dir / "out").string());
 }
 
-void expect_finite(const std::filesystem::path& h5) {
-  for (const std::string& name : test::dataset_names(h5)) {
-    if (!test::is_float_dataset(h5, name)) continue;
-    for (double x : test::read_dataset(h5, name).values) ASSERT_TRUE(std::isfinite(x)) << name;
-  }
-}
+void expect_finite(const std::filesystem::path& h5) { EXPECT_EQ(test::first_non_finite(h5), ""); }
 
 }  // namespace
 

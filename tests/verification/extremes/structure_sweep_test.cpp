@@ -46,10 +46,7 @@ Outcome run(const std::string& name, double thickness, double radius, const std:
 }
 
 void expect_finite(const std::filesystem::path& h5, const std::string& tag) {
-  for (const std::string& name : test::dataset_names(h5)) {
-    if (!test::is_float_dataset(h5, name)) continue;
-    for (double x : test::read_dataset(h5, name).values) ASSERT_TRUE(std::isfinite(x)) << tag << " " << name;
-  }
+  EXPECT_EQ(test::first_non_finite(h5), "") << tag;
 }
 
 }  // namespace
