@@ -33,6 +33,10 @@ dem::BondParams bond_params(const BondSpec& b) {
   p.cohesion = b.cohesion;
   p.compressive_strength = b.compressive_strength;
   p.friction_angle = b.friction_angle * M_PI / 180.0;
+  p.rate_transition = b.strain_rate_transition;
+  p.rate_exponent = b.strain_rate_exponent;
+  p.brittle_ratio = b.brittle_ratio;
+  p.rate_time = b.strain_rate_time;
   return p;
 }
 

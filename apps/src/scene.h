@@ -53,6 +53,11 @@ struct BondSpec {
   double friction_angle = 0.0;         // degrees
   double radius_ratio = 1.0;
   double damping_ratio = 0.1;
+  // Strain-rate-dependent c and σ_c (docs/physics-choices.md §31); transition 0 = off.
+  double strain_rate_transition = 0.0; // 1/s
+  double strain_rate_exponent = 0.22;
+  double brittle_ratio = 0.5;
+  double strain_rate_time = 0.01;      // s
 };
 
 struct IceSpec {
@@ -68,6 +73,7 @@ struct IceSpec {
   std::optional<dem::Vec3> velocity;   // nullopt = the current
   bool recycle = false;
   std::optional<dem::Vec3> pusher;     // prescribed velocity of the upstream edge
+  bool pusher_follows_current = false; // pusher = { velocity = "current" }: *pusher is the current
   BondSpec bonds;
   std::string where;                   // file:line of the body
   bool generated() const { return kind != "spheres"; }

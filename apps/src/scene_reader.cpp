@@ -213,9 +213,16 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
   }
   body.recycle = r.boolean("recycle", false);
   if (const toml::node* n = r.node("pusher")) {
-    if (!n->is_table()) r.fail("pusher", "expected a table { velocity = [vx, vy, vz] }");
+    if (!n->is_table()) r.fail("pusher", "expected a table { velocity = [vx, vy, vz] } or { velocity = \"current\" }");
     TableReader pr(*n->as_table(), r.file(), r.key_path("pusher"), child_table(r.resolved(), "pusher"), {"velocity"});
-    body.pusher = pr.vec3("velocity", std::nullopt);
+    if (const toml::node* pv = pr.node("velocity"); pv && pv->is_string()) {
+      if (pv->value<std::string>().value() != "current") pr.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
+      body.pusher = dem::Vec3::Zero();  // the current, once [water] is read (read_scene)
+      body.pusher_follows_current = true;
+      pr.resolved().insert_or_assign("velocity", "current");
+    } else {
+      body.pusher = pr.vec3("velocity", std::nullopt);
+    }
     std::vector<std::string> unused;
     pr.finish(unused);
   }
@@ -231,7 +238,8 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
   if (b.enabled) {
     TableReader br(bn ? *bn->as_table() : empty, r.file(), r.key_path("bonds"), child_table(r.resolved(), "bonds"),
                    {"tensile_strength", "cohesion", "compressive_strength", "friction_angle", "youngs_modulus", "poisson_ratio", "radius_ratio",
-                    "damping_ratio"});
+                    "damping_ratio", "strain_rate_transition", "strain_rate_exponent", "brittle_ratio",
+                    "strain_rate_time"});
     const double inf = std::numeric_limits<double>::infinity();
     b.youngs_modulus = br.number("youngs_modulus", mat.youngs_modulus, positive());
     b.poisson_ratio = br.number("poisson_ratio", mat.poisson_ratio, Range{-1.0, 0.5, true, true});
@@ -241,6 +249,16 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
     b.friction_angle = br.number("friction_angle", 0.0, Range{0.0, 90.0, false, true});
     b.radius_ratio = br.number("radius_ratio", 1.0, Range{0.0, 1.0, true, false});
     b.damping_ratio = br.number("damping_ratio", 0.1, non_negative());
+    b.strain_rate_transition = br.number("strain_rate_transition", 0.0, non_negative());
+    if (b.strain_rate_transition > 0.0) {
+      b.strain_rate_exponent = br.number("strain_rate_exponent", 0.22, Range{0.0, 1.0, true, true});
+      b.brittle_ratio = br.number("brittle_ratio", 0.5, Range{0.0, 1.0, false, true});
+      b.strain_rate_time = br.number("strain_rate_time", 0.01, positive());
+      if (!std::isfinite(b.cohesion) && !std::isfinite(b.compressive_strength))
+        br.fail("strain_rate_transition", "scales cohesion and compressive_strength, and both are unlimited");
+    } else {
+      br.unused({"strain_rate_exponent", "brittle_ratio", "strain_rate_time"});
+    }
     br.finish(scene.unused_keys);
   }
 }
@@ -593,6 +611,12 @@ Scene read_scene_text(const std::string& text, const std::filesystem::path& path
   read_ice(scene, root, resolved, file);
   read_walls(scene, root, resolved, file);
   read_water(scene, root, resolved, file);
+  for (IceSpec& body : scene.ice) {
+    if (!body.pusher_follows_current) continue;
+    if (!scene.water.present)
+      throw InputError(body.where + ": pusher velocity = \"current\" needs a [water] table with a current");
+    body.pusher = scene.water.current;
+  }
   read_structure(scene, root, resolved, file);
   read_calibration(scene, root, resolved, file);
   // With listed spheres only the ids are known now (generated ice: checked once it is built).

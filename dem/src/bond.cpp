@@ -69,6 +69,13 @@ double bond_sigma_compressive(const Bond& b) {
 }
 double bond_tau(const Bond& b) { return b.shear_force.norm() / b.area + std::abs(b.twist_moment) * b.radius / b.polar; }
 
+double rate_factor(const BondParams& p, double rate) {
+  if (!(p.rate_transition > 0.0)) return 1.0;
+  const double r = std::abs(rate);
+  if (r >= p.rate_transition) return p.brittle_ratio;
+  return std::pow(std::max(r, 1e-3 * p.rate_transition) / p.rate_transition, p.rate_exponent);
+}
+
 BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k, double dt) {
   BondResult r;
   if (bond.broken) return r;
@@ -104,15 +111,23 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k,
     bond.twist_moment += bond.k_t * dt * w_n;
   }
   bond.normal_force = bond.k_n * (length - bond.length0);
+  if (dt > 0.0 && p.rate_transition > 0.0) {
+    // First-order low-pass filter of ε̇ = v_rel·n / L₀ (the signed rate: oscillations average out).
+    const double a = std::min(1.0, dt / p.rate_time);
+    bond.strain_rate += a * (v_rel.dot(n) / bond.length0 - bond.strain_rate);
+  }
 
   // 3. Failure, on the elastic forces (Potyondy & Cundall 2004, eq. 13–14; shear strength
   //    τ_c = max(0, c − σ·tan φ) with σ = F_n/A, tension positive).
-  const double tau_c = std::max(0.0, p.cohesion - bond.normal_force / bond.area * std::tan(p.friction_angle));
+  //    With rate dependence, c and σ_c are scaled by rate_factor (the tensile strength is not).
+  const double f_rate = rate_factor(p, bond.strain_rate);
+  const double tau_c =
+      std::max(0.0, f_rate * p.cohesion - bond.normal_force / bond.area * std::tan(p.friction_angle));
   if (bond_sigma(bond) >= p.tensile_strength) {
     r.failure = BondFailure::tension;
   } else if (bond_tau(bond) >= tau_c) {
     r.failure = BondFailure::shear;
-  } else if (bond_sigma_compressive(bond) >= p.compressive_strength) {
+  } else if (bond_sigma_compressive(bond) >= f_rate * p.compressive_strength) {
     r.failure = BondFailure::compression;
   }
   if (r.failure != BondFailure::none) {

@@ -65,7 +65,7 @@ void DemSystem::archive_state(StateArchive& ar) {
   // Bonds (their reference state: L₀, frame and elastic forces) and their events.
   std::vector<std::int64_t> ends, flags;
   std::vector<double> rec;
-  constexpr int kWidth = 20;
+  constexpr int kWidth = 21;
   if (!ar.loading()) {
     for (const Bond& b : bonds_) {
       ends.insert(ends.end(), {b.a, b.b, b.params});
@@ -73,7 +73,7 @@ void DemSystem::archive_state(StateArchive& ar) {
       rec.insert(rec.end(), {b.length0, b.radius, b.area, b.inertia, b.polar, b.k_n, b.k_s, b.k_b, b.k_t,
                              b.normal.x(), b.normal.y(), b.normal.z(), b.normal_force, b.shear_force.x(),
                              b.shear_force.y(), b.shear_force.z(), b.bend_moment.x(), b.bend_moment.y(),
-                             b.bend_moment.z(), b.twist_moment});
+                             b.bend_moment.z(), b.twist_moment, b.strain_rate});
     }
   }
   ar.integers("bonds/ends", ends);
@@ -94,6 +94,7 @@ void DemSystem::archive_state(StateArchive& ar) {
       b.shear_force = Vec3(r[13], r[14], r[15]);
       b.bend_moment = Vec3(r[16], r[17], r[18]);
       b.twist_moment = r[19];
+      b.strain_rate = r[20];
     }
   }
   std::vector<double> ev;

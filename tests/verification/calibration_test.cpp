@@ -80,3 +80,27 @@ TEST(Calibration, ThreePointBendingModulusAndFlexuralStrength) {
   ASSERT_FALSE(c.events.empty());
   EXPECT_EQ(c.events.front(), 1.0) << "the beam fails in tension at its bottom fibre first";
 }
+
+// Strain-rate-dependent strength (docs/physics-choices.md §31). In the prism every axial bond strains
+// at the specimen's rate ε̇ = v/L, L = 0.7 m the centre distance of the platen layers (8 layers of
+// 2R = 0.1 m), so the compressive strength is π·σ_c,b/4 · f(ε̇): (ε̇/ε̇_t)^0.22 below the transition
+// (ductile; Timco & Frederking 1990's exponent), brittle_ratio above it. The ramp (10 ms) and the
+// rate filter (2 ms) settle long before the peak (about 40–140 ms). Tolerance 2 %: the 1 ms sampling
+// of the peak and the filter's lag, largest at the fastest rate.
+TEST(Calibration, RateDependentCompressiveStrength) {
+  const double L = 0.7, factor = M_PI / 4.0;
+  const std::string common =
+      " --set calibration.ramp_time=0.01 --set ice.0.bonds.strain_rate_time=0.002 --set ice.0.bonds.strain_rate_transition=";
+  for (double v : {0.005, 0.02}) {
+    const Curve c = run_calibration("calibration_compression.toml", "calib_rate_" + std::to_string(int(v * 1000)),
+                                    "--set calibration.rate=" + std::to_string(v) + common + "1.0");
+    const double f = std::pow(v / L, 0.22);
+    EXPECT_NEAR(c.peak / (factor * kSigmaC * f), 1.0, 0.02) << "ductile branch, platen at " << v << " m/s";
+    ASSERT_FALSE(c.events.empty());
+    EXPECT_EQ(c.events.front(), 3.0);
+  }
+  // Above the transition (ε̇ = 0.0143 s⁻¹ > 10⁻³ s⁻¹): the brittle strength, independent of rate.
+  const Curve b = run_calibration("calibration_compression.toml", "calib_rate_brittle",
+                                  "--set calibration.rate=0.01 --set ice.0.bonds.brittle_ratio=0.6" + common + "0.001");
+  EXPECT_NEAR(b.peak / (factor * kSigmaC * 0.6), 1.0, 0.02) << "brittle branch";
+}

@@ -26,7 +26,19 @@ struct BondParams {
   double friction_angle = 0.0;     // φ, rad
   // σ_c, Pa (ours, docs/physics-choices.md §29): crushing when −F_n/A + |M_b|·R_b/I ≥ σ_c
   double compressive_strength = std::numeric_limits<double>::infinity();
+  // Strain-rate dependence of the compressive strength σ_c and the cohesion c (ours,
+  // docs/physics-choices.md §31): both are multiplied by rate_factor(ε̇) of the bond's low-pass
+  // filtered axial strain rate. rate_transition = ε̇_t > 0 switches it on (0: rate-independent).
+  double rate_transition = 0.0;    // ε̇_t, 1/s: the ductile-to-brittle transition
+  double rate_exponent = 0.22;     // m: ductile branch σ ∝ ε̇^m (Timco & Frederking 1990)
+  double brittle_ratio = 0.5;      // strength above ε̇_t over the strength at ε̇_t
+  double rate_time = 0.01;         // τ, s: time constant of the strain-rate filter
 };
+
+// The strength factor at filtered axial strain rate `rate` (1/s, either sign): 1 without rate
+// dependence; (max(|ε̇|, 10⁻³·ε̇_t)/ε̇_t)^m below ε̇_t (ductile: strength rises with rate, held
+// at its value three decades below the transition); brittle_ratio at and above ε̇_t.
+double rate_factor(const BondParams& p, double rate);
 
 enum class BondFailure : std::uint8_t { none = 0, tension = 1, shear = 2, compression = 3 };
 
@@ -42,6 +54,7 @@ struct Bond {
   Vec3 shear_force = Vec3::Zero(); // elastic, on a, in the tangent plane
   Vec3 bend_moment = Vec3::Zero(); // on a, in the tangent plane
   double twist_moment = 0.0;       // on a, along n
+  double strain_rate = 0.0;        // low-pass filtered axial strain rate, 1/s (> 0 extending)
   bool broken = false;
 };
 
