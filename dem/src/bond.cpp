@@ -76,7 +76,14 @@ double rate_factor(const BondParams& p, double rate) {
   return std::pow(std::max(r, 1e-3 * p.rate_transition) / p.rate_transition, p.rate_exponent);
 }
 
-BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k, double dt) {
+BondConstants bond_constants(const BondParams& p) {
+  BondConstants c;
+  c.tan_friction = std::tan(p.friction_angle);
+  if (p.rate_transition > 0.0) c.min_rate_factor = std::min(p.brittle_ratio, std::pow(1e-3, p.rate_exponent));
+  return c;
+}
+
+BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, const BondKinematics& k, double dt) {
   BondResult r;
   if (bond.broken) return r;
   const Vec3 d = k.x_b - k.x_a;
@@ -119,16 +126,22 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k,
 
   // 3. Failure, on the elastic forces (Potyondy & Cundall 2004, eq. 13–14; shear strength
   //    τ_c = max(0, c − σ·tan φ) with σ = F_n/A, tension positive).
-  //    With rate dependence, c and σ_c are scaled by rate_factor (the tensile strength is not).
-  const double f_rate = rate_factor(p, bond.strain_rate);
-  const double tau_c =
-      std::max(0.0, f_rate * p.cohesion - bond.normal_force / bond.area * std::tan(p.friction_angle));
+  //    With rate dependence, c and σ_c are scaled by rate_factor (the tensile strength is not). The
+  //    factor is evaluated only where the stresses reach the strengths at its smallest value.
+  const double sigma_n = bond.normal_force / bond.area;
   if (bond_sigma(bond) >= p.tensile_strength) {
     r.failure = BondFailure::tension;
-  } else if (bond_tau(bond) >= tau_c) {
-    r.failure = BondFailure::shear;
-  } else if (bond_sigma_compressive(bond) >= f_rate * p.compressive_strength) {
-    r.failure = BondFailure::compression;
+  } else {
+    const double tau = bond_tau(bond), sigma_c = bond_sigma_compressive(bond);
+    const double f_lo = c.min_rate_factor;
+    if (tau >= std::max(0.0, f_lo * p.cohesion - sigma_n * c.tan_friction) || sigma_c >= f_lo * p.compressive_strength) {
+      const double f_rate = f_lo == 1.0 ? 1.0 : rate_factor(p, bond.strain_rate);
+      if (tau >= std::max(0.0, f_rate * p.cohesion - sigma_n * c.tan_friction)) {
+        r.failure = BondFailure::shear;
+      } else if (sigma_c >= f_rate * p.compressive_strength) {
+        r.failure = BondFailure::compression;
+      }
+    }
   }
   if (r.failure != BondFailure::none) {
     r.dissipated = bond_energy(bond);

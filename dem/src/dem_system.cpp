@@ -37,6 +37,7 @@ DemSystem::DemSystem(std::vector<Material> materials, DemSettings settings,
 
 int DemSystem::add_bond_params(const BondParams& p) {
   bond_params_.push_back(p);
+  bond_constants_.push_back(bond_constants(p));
   return int(bond_params_.size()) - 1;
 }
 
@@ -427,7 +428,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         const BondKinematics kin{P.x[ia], P.x[ib], P.v[ia], P.w[ia], P.v[ib], P.w[ib],
                                  v_pred_[ia], w_pred_[ia], v_pred_[ib], w_pred_[ib],
                                  P.inv_mass[ia], P.inv_mass[ib], P.inv_inertia[ia], P.inv_inertia[ib]};
-        const BondResult r = update_bond(bond, bond_params_[bond.params], kin, increment_dt);
+        const BondResult r = update_bond(bond, bond_params_[bond.params], bond_constants_[bond.params], kin, increment_dt);
         bond_forces_[k] = r.forces;
         diss += r.dissipated;
         if (r.failure != BondFailure::none) {

@@ -77,7 +77,7 @@ WaterLoad water_load(const WaterSettings& w, bool lattice, double radius, const 
   load.drag = drag;
   load.force = drag + Vec3(0.0, 0.0, rho * w.gravity * load.submerged_volume);
   if (w.rotational_drag > 0.0) {
-    load.torque = (-w.rotational_drag * rho * std::pow(R, 5) * (load.submerged_volume / volume) * omega.norm()) * omega;
+    load.torque = (-w.rotational_drag * rho * (R * R * R * R * R) * (load.submerged_volume / volume) * omega.norm()) * omega;
   }
   return load;
 }

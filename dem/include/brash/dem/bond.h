@@ -83,10 +83,21 @@ struct BondResult {
   BondFailure failure = BondFailure::none;
 };
 
+// Constants of a parameter set that the per-step update would otherwise recompute (tan φ, and the
+// smallest rate factor, min(brittle_ratio, 10^(−3m)), which lets most bonds skip the rate factor).
+struct BondConstants {
+  double tan_friction = 0.0;
+  double min_rate_factor = 1.0;
+};
+BondConstants bond_constants(const BondParams& p);
+
 // Advances the bond by `dt` (0 at start-up: no increment), checks failure, and returns the force and
 // torques it applies (zero once broken, including the step at which it breaks; its elastic energy is
-// then reported as dissipated).
-BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k, double dt);
+// then reported as dissipated). `c` = bond_constants(p).
+BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, const BondKinematics& k, double dt);
+inline BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k, double dt) {
+  return update_bond(bond, p, bond_constants(p), k, dt);
+}
 
 // Elastic energy stored in an intact bond, J.
 double bond_energy(const Bond& bond);

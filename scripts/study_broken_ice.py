@@ -1,0 +1,162 @@
+#!/usr/bin/python3
+"""Tables and figures of study 1 (scripts/study_broken_ice.sh, docs/studies/broken_ice_model_test.md).
+
+    /usr/bin/python3 scripts/study_broken_ice.py STUDY_DIR [--figures docs/studies/figures]
+
+Reads STUDY_DIR/{rigid,flexible,friction_*}/runs.csv and the runs' history.h5; prints markdown
+tables (per velocity: mean, significant and maximum F_x as the mean over seeds ± the 95 % Student-t
+half-width; the measured model-test loads of VERIFICATION.md beside them; the load–velocity
+exponent from a least-squares fit of ln F on ln v over all runs) and writes PNG figures.
+"""
+import argparse
+import csv
+import glob
+import math
+import os
+
+import h5py
+import matplotlib
+import numpy as np
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+# VERIFICATION.md: measured mean / significant / maximum ice load of the model test, N.
+MEASURED = {0.05: (160.0, 360.0, 640.0), 0.125: (1290.0, 2170.0, 3950.0)}
+STATS = [("Fx_mean", "mean"), ("Fx_significant", "significant"), ("Fx_max", "maximum")]
+T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228]
+
+
+def read(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def speed(row):
+    return float(row["water.current"].strip("[]").split(",")[0]) if "water.current" in row and row["water.current"] else None
+
+
+def mean_ci(values):
+    v = np.array(values, float)
+    if len(v) < 2:
+        return v.mean(), float("nan")
+    return v.mean(), T975[min(len(v) - 2, len(T975) - 1)] * v.std(ddof=1) / math.sqrt(len(v))
+
+
+def fmt(m, ci):
+    return f"{m:.4g}" if math.isnan(ci) else f"{m:.4g} ± {ci:.2g}"
+
+
+def run_dirs(study, name):
+    return sorted(glob.glob(os.path.join(study, name, "runs", "*")))
+
+
+def peaks_of(run_dir):
+    import json
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        return json.load(f)["ice_load_statistics"]["x"]["peaks"]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("study")
+    ap.add_argument("--figures", default="docs/studies/figures")
+    a = ap.parse_args()
+    os.makedirs(a.figures, exist_ok=True)
+    rigid = read(os.path.join(a.study, "rigid", "runs.csv"))
+    by_v = {}
+    for r, d in zip(rigid, run_dirs(a.study, "rigid")):
+        by_v.setdefault(speed(r), []).append((r, d))
+
+    print("### Rigid cylinder: F_x per velocity (N)\n")
+    print("| v (m/s) | runs | load peaks per run | mean | significant | maximum | measured mean / sig. / max | wall per run (s) |")
+    print("|---|---|---|---|---|---|---|---|")
+    for v in sorted(by_v):
+        rows = by_v[v]
+        cells = [fmt(*mean_ci([float(r[c]) for r, _ in rows])) for c, _ in STATS]
+        peaks = "–".join(sorted({str(peaks_of(d)) for _, d in rows}, key=int))
+        meas = " / ".join(f"{x:.0f}" for x in MEASURED[v]) if v in MEASURED else "withheld (blind case)"
+        wall = np.mean([float(r["wall_time"]) for r, _ in rows])
+        print(f"| {v} | {len(rows)} | {peaks} | " + " | ".join(cells) + f" | {meas} | {wall:.0f} |")
+
+    print("\n### Load–velocity exponent n (F ∝ vⁿ, least squares over all rigid runs)\n")
+    print("| statistic | n (this study) | n (measured, 0.05 → 0.125 m/s) |")
+    print("|---|---|---|")
+    for c, label in STATS:
+        vs = np.array([speed(r) for r in rigid])
+        fs = np.array([float(r[c]) for r in rigid])
+        ok = fs > 0
+        n = np.polyfit(np.log(vs[ok]), np.log(fs[ok]), 1)[0] if ok.sum() >= 2 else float("nan")
+        k = [s for s, _ in STATS].index(c)
+        nm = math.log(MEASURED[0.125][k] / MEASURED[0.05][k]) / math.log(0.125 / 0.05)
+        print(f"| {label} | {n:.2f} | {nm:.2f} |")
+
+    flex_path = os.path.join(a.study, "flexible", "runs.csv")
+    if os.path.exists(flex_path):
+        print("\n### Flexible (modal) against rigid, seed 1 (the same initial ice), F_x (N)\n")
+        print("| v (m/s) | model | mean | significant | maximum | wall (s) |")
+        print("|---|---|---|---|---|---|")
+        flex = read(flex_path)
+        for f in flex:
+            v = speed(f)
+            rr = [r for r, _ in by_v.get(v, []) if r["seed"] == f["seed"]]
+            for label, r in (("rigid", rr[0] if rr else None), ("modal", f)):
+                if r is None:
+                    continue
+                print(f"| {v} | {label} | " + " | ".join(f"{float(r[c]):.4g}" for c, _ in STATS) + f" | {float(r['wall_time']):.0f} |")
+
+    fr = sorted(glob.glob(os.path.join(a.study, "friction_*", "runs.csv")))
+    if fr:
+        print("\n### Friction sensitivity at 0.125 m/s, seed 1, F_x (N)\n")
+        print("| friction | mean | significant | maximum |")
+        print("|---|---|---|---|")
+        rows = [(0.3, [r for r, _ in by_v.get(0.125, []) if r["seed"] == "1"])]
+        rows += [(float(os.path.basename(os.path.dirname(p)).split("_")[1]), read(p)) for p in fr]
+        for mu, rs in sorted(rows):
+            if rs:
+                print(f"| {mu} | " + " | ".join(f"{float(rs[0][c]):.4g}" for c, _ in STATS) + " |")
+
+    # Time histories: seed 1 of each velocity, rigid (and modal where run).
+    vs = sorted(by_v)
+    fig, axes = plt.subplots(len(vs), 1, figsize=(9, 2.6 * len(vs)), sharex=True)
+    axes = np.atleast_1d(axes)
+    flex_dirs = dict()
+    if os.path.exists(flex_path):
+        for f, d in zip(read(flex_path), run_dirs(a.study, "flexible")):
+            flex_dirs[speed(f)] = d
+    for ax, v in zip(axes, vs):
+        for label, d, style in (("rigid", by_v[v][0][1], "-"), ("modal", flex_dirs.get(v), "-")):
+            if d is None:
+                continue
+            with h5py.File(os.path.join(d, "history.h5"), "r") as h:
+                ax.plot(h["/time"][:], h["/ice_load/force"][:, 0] / 1e3, style, lw=0.6, label=label, alpha=0.85)
+        if v in MEASURED:
+            for val, ls in zip(MEASURED[v], (":", "--", "-.")):
+                ax.axhline(val / 1e3, color="k", ls=ls, lw=0.8)
+        ax.set_ylabel("F_x (kN)")
+        ax.set_title(f"v = {v} m/s (black: measured mean, significant, maximum)", fontsize=9)
+        ax.legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("time (s)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.figures, "broken_ice_histories.png"), dpi=120)
+
+    # Statistics against velocity, log–log, with the measured points.
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for k, ((c, label), mk) in enumerate(zip(STATS, ("o", "s", "^"))):
+        xs = np.array([speed(r) for r in rigid])
+        ys = np.array([float(r[c]) for r in rigid])
+        ax.plot(xs[ys > 0], ys[ys > 0], mk, mfc="none", color=f"C{k}", label=f"{label} (runs)")
+        mv = sorted(MEASURED)
+        ax.plot(mv, [MEASURED[v][k] for v in mv], mk, color=f"C{k}", ms=9, label=f"{label} (measured)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("current speed v (m/s)")
+    ax.set_ylabel("F_x (N)")
+    ax.legend(fontsize=7)
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.figures, "broken_ice_load_velocity.png"), dpi=120)
+
+
+if __name__ == "__main__":
+    main()
