@@ -33,6 +33,7 @@ NewmarkIntegrator::NewmarkIntegrator(const Eigen::SparseMatrix<double>& K, const
   beta_ = 0.25 * (1.0 - alpha_) * (1.0 - alpha_);
   C_ = d.mass_factor * M + d.stiffness_factor * K;
   const Eigen::SparseMatrix<double> eff = M + ((1.0 + alpha_) * gamma_ * dt) * C_ + ((1.0 + alpha_) * beta_ * dt * dt) * K;
+  eff_.setMode(Eigen::CholmodSimplicialLLt);  // repeated solves: no BLAS-2 calls on small supernodes
   eff_.compute(eff);
   if (eff_.info() != Eigen::Success) throw std::runtime_error("Newmark: the effective matrix is not positive definite");
 }
@@ -52,8 +53,10 @@ void NewmarkIntegrator::step(const Eigen::VectorXd& f_next) {
   const double dt = dt_;
   const Eigen::VectorXd u_pred = u_ + dt * v_ + ((0.5 - beta_) * dt * dt) * a_;
   const Eigen::VectorXd v_pred = v_ + ((1.0 - gamma_) * dt) * a_;
-  const Eigen::VectorXd rhs = (1.0 + alpha_) * f_next - alpha_ * f_ - (1.0 + alpha_) * (C_ * v_pred + K_ * u_pred) +
-                              alpha_ * (C_ * v_ + K_ * u_);
+  // (1+α)(C ṽ + K ũ) − α(C v₀ + K u₀) = C w + K z: two sparse products instead of four.
+  const Eigen::VectorXd w = (1.0 + alpha_) * v_pred - alpha_ * v_;
+  const Eigen::VectorXd z = (1.0 + alpha_) * u_pred - alpha_ * u_;
+  const Eigen::VectorXd rhs = (1.0 + alpha_) * f_next - alpha_ * f_ - (C_ * w + K_ * z);
   a_ = eff_.solve(rhs);
   u_ = u_pred + (beta_ * dt * dt) * a_;
   v_ = v_pred + (gamma_ * dt) * a_;
@@ -146,7 +149,9 @@ ModalSuperposition::ModalSuperposition(const Modes& modes, const Eigen::VectorXd
     coef_[i] = q;
   }
   if (K) {
-    kfac_ = std::make_unique<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>>(*K);
+    kfac_ = std::make_unique<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>>();
+    kfac_->setMode(Eigen::CholmodSimplicialLLt);  // a solve every step: see NewmarkIntegrator
+    kfac_->compute(*K);
     if (kfac_->info() != Eigen::Success) throw std::runtime_error("modal superposition: K is not positive definite");
   }
 }
