@@ -62,6 +62,19 @@ TEST(Restart, BreakingLevelIceIsBitIdentical) {
   check_restart("restart_level", test::scenes_dir() / "level_ice_pile.toml", "--set run.duration=0.6", 2501);
 }
 
+TEST(Restart, RateDependentBondsAreBitIdentical) {
+  // The same sheet with strain-rate-dependent strength (docs/physics-choices.md §31): each bond's
+  // filtered strain rate is state, and a restart that lost it would break other bonds. Strong
+  // tensile bonds, so that the sheet fails in compression, where the rate applies; a long filter
+  // (0.2 s) and a transition at 1 s⁻¹ keep the bonds' factors in the ductile branch, above its
+  // floor; the cut (step 7000, t = 0.22 s) falls inside the crushing, which starts at 0.18 s.
+  // (Checked: with the filtered rate zeroed on loading, /bonds/broken differs in 376 of 599 rows.)
+  check_restart("restart_rate", test::scenes_dir() / "level_ice_pile.toml",
+                "--set run.duration=0.6 --set ice.0.bonds.tensile_strength=3e6 --set ice.0.bonds.compressive_strength=0.6e6 "
+                "--set ice.0.bonds.strain_rate_transition=1 --set ice.0.bonds.strain_rate_time=0.2",
+                7000);
+}
+
 TEST(Restart, RecycledWindowIsBitIdentical) {
   const std::filesystem::path dir = test::fresh_dir("restart_window_scene");
   const std::filesystem::path scene = test::write_file(dir / "window.toml", R"(
