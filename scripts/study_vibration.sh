@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Study 3 (docs/studies/ice_induced_vibration.md): level ice on the 1 Hz monopile-like tube at ice
 # speeds VELOCITIES with the modal model, and the shell model at SHELL_VELOCITIES.
-#   scripts/study_vibration.sh          # THREADS=1, about 45 min here
+#   scripts/study_vibration.sh          # THREADS=1, about 35 min here
 # Then: /usr/bin/python3 scripts/study_vibration.py STUDY_DIR docs/studies
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -15,8 +15,8 @@ mkdir -p "$out"
 run() { name=$1; shift; echo "== $name $(date +%T)"
   "$brash" run "$scene" -o "$out/$name" --threads "$threads" "$@" > "$out/$name.log" 2>&1 ||
     echo "run $name failed (exit $?), see $out/$name.log"; }
-for v in ${VELOCITIES:-0.005 0.02 0.08}; do run "modal_v$v" --set "water.current=[$v, 0.0, 0.0]"; done
-for v in ${SHELL_VELOCITIES:-0.02}; do
+for v in ${VELOCITIES:-0.02 0.05 0.1}; do run "modal_v$v" --set "water.current=[$v, 0.0, 0.0]"; done
+for v in ${SHELL_VELOCITIES:-0.05}; do
   run "shell_v$v" --set "water.current=[$v, 0.0, 0.0]" --set 'structure.model="shell"'
 done
 echo "== done $(date +%T)"

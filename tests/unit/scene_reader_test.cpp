@@ -98,3 +98,51 @@ TEST(SceneReader, ErrorsNameTheKey) {
   e = error_of("[run\nduration = 1");
   EXPECT_NE(e.find("scene.toml:1"), std::string::npos) << e;
 }
+
+// pusher = { velocity = "current" } (the study scenes: one key changes the ice's and the pusher's
+// speed) and the strain-rate keys of [ice.bonds] (docs/physics-choices.md §31).
+TEST(SceneReader, PusherFollowsTheCurrentAndRateKeys) {
+  const std::string level = R"(
+[run]
+duration = 0.01
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e9
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.2
+[water]
+density = 1025.0
+current = [0.07, 0.0, 0.0]
+[[ice]]
+kind = "level"
+material = "ice"
+region = { x = [-1.0, 0.0], y = [-0.5, 0.5] }
+thickness = 0.2
+pusher = { velocity = "current" }
+[ice.bonds]
+cohesion = 1.0e6
+strain_rate_transition = 0.06
+)";
+  const auto dir = test::fresh_dir("scene_reader_pusher");
+  const app::Scene sc = app::read_scene(test::write_file(dir / "scene.toml", level), {"water.current=[0.03, 0.0, 0.0]"});
+  ASSERT_TRUE(sc.ice[0].pusher.has_value());
+  EXPECT_EQ(sc.ice[0].pusher->x(), 0.03) << "the pusher takes the overridden current";
+  EXPECT_EQ(sc.ice[0].bonds.strain_rate_transition, 0.06);
+  EXPECT_EQ(sc.ice[0].bonds.strain_rate_exponent, 0.22);
+  EXPECT_EQ(sc.ice[0].bonds.brittle_ratio, 0.5);
+  std::string e = error_of(level.substr(0, level.find("[water]")) + level.substr(level.find("[[ice]]")));
+  EXPECT_NE(e.find("pusher velocity = \"current\" needs a [water] table"), std::string::npos) << e;
+  std::string t = level;
+  t.replace(t.find("\"current\" }"), 11, "\"wind\" }");
+  e = error_of(t);
+  EXPECT_NE(e.find("ice.0.pusher.velocity"), std::string::npos) << e;
+  t = level;
+  t.replace(t.find("cohesion = 1.0e6\n"), 17, "");
+  e = error_of(t);
+  EXPECT_NE(e.find("strain_rate_transition"), std::string::npos) << e;
+  EXPECT_NE(e.find("both are unlimited"), std::string::npos) << e;
+  t = level + "brittle_ratio = 1.5\n";
+  e = error_of(t);
+  EXPECT_NE(e.find("ice.0.bonds.brittle_ratio"), std::string::npos) << e;
+}
