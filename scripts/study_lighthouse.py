@@ -11,6 +11,7 @@ end. Prints markdown tables and writes PNG figures.
 """
 import argparse
 import glob
+import subprocess
 import json
 import math
 import os
@@ -29,10 +30,25 @@ def iso19906(w, h, c_r=1.8e6):
     return c_r * h ** n * (w / h) ** -0.16 * w * h
 
 
+def stats_from(run, t_from, t_to=None):
+    """F_x mean, significant, maximum (N) of `brash stats --from t_from [--to t_to]` (PHYSICS.md §4)."""
+    brash = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "apps", "brash")
+    cmd = [brash, "stats", os.path.join(run, "history.h5"), "--from", str(t_from)]
+    if t_to is not None:
+        cmd += ["--to", str(t_to)]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    for line in out.splitlines():
+        f = line.split()
+        if f and f[0] == "x":
+            return float(f[1]), float(f[2]), float(f[3])
+    raise RuntimeError("no x row in brash stats output")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("study")
     ap.add_argument("--figures", default="docs/studies/figures")
+    ap.add_argument("--waterline-from", type=float, default=0.5, help="start of the waterline window, s")
     a = ap.parse_args()
     os.makedirs(a.figures, exist_ok=True)
     W, H = 7.2, 0.5
@@ -41,22 +57,42 @@ def main():
     runs = [r for r in runs if os.path.exists(os.path.join(r, "summary.json"))]
     print(f"ISO 19906 global crushing load for w = {W} m, h = {H} m, C_R = 1.8 MPa: {F_iso / 1e6:.2f} MN; "
           f"plausibility band 0.3–1.5 × = {0.3 * F_iso / 1e6:.2f}–{1.5 * F_iso / 1e6:.2f} MN\n")
-    print("| v (m/s) | simulated (s) | F_x mean (MN) | F_x significant (MN) | F_x maximum (MN) | significant / ISO | in band | broken bonds | wall (s) |")
+    print("Three windows: after the scene's spin-up (output.spin_up); from 0.5 s (the crushing that "
+          "starts at once from the indented state included); and the first crushing phase, from 0.5 s "
+          "until the load falls below 5 % of its largest value so far for 0.5 s.\n")
+    print("| v (m/s) | window | F_x mean (MN) | F_x significant (MN) | F_x maximum (MN) | significant / ISO | in band | broken bonds | wall (s) |")
     print("|---|---|---|---|---|---|---|---|---|")
     data = {}
     for r in runs:
         v = float(os.path.basename(r)[1:])
         with open(os.path.join(r, "summary.json")) as f:
             s = json.load(f)
-        st = s["ice_load_statistics"]["x"]
-        ratio = st["significant"] / F_iso
-        print(f"| {v} | {s['simulated_time']:.1f} | {st['mean'] / 1e6:.3f} | {st['significant'] / 1e6:.3f} | "
-              f"{st['maximum'] / 1e6:.3f} | {ratio:.2f} | {'yes' if 0.3 <= ratio <= 1.5 else 'no'} | "
-              f"{s['n_bonds_broken']} | {s['wall_time']:.0f} |")
+        t_spin = s["ice_load_statistics"]["from"]
+        with h5py.File(os.path.join(r, "history.h5"), "r") as h:
+            t, F = h["/time"][:], h["/ice_load/force"][:, 0]
+        # The first crushing phase: from 0.5 s until the load first falls below 5 % of its largest
+        # value so far and stays there for 0.5 s (the sheet has lost contact).
+        run_max, low_since, t_end = 0.0, None, t[-1]
+        for tk, fk in zip(t, F):
+            run_max = max(run_max, fk)
+            if tk > 0.5 and fk < 0.05 * run_max:
+                low_since = tk if low_since is None else low_since
+                if tk - low_since >= 0.5:
+                    t_end = low_since
+                    break
+            else:
+                low_since = None
+        windows = [(t_spin, None, "after spin-up"), (0.5, None, "from 0.5 s"), (0.5, t_end, "first crushing")]
+        for t_from, t_to, label in windows:
+            mean, sig, mx = stats_from(r, t_from, t_to)
+            ratio = sig / F_iso
+            span = f"{t_from:g}–{(t_to if t_to else s['simulated_time']):.1f} s"
+            print(f"| {v} | {label}, {span} | {mean / 1e6:.3f} | {sig / 1e6:.3f} | "
+                  f"{mx / 1e6:.3f} | {ratio:.2f} | {'yes' if 0.3 <= ratio <= 1.5 else 'no'} | "
+                  f"{s['n_bonds_broken']} | {s['wall_time']:.0f} |")
         with h5py.File(os.path.join(r, "history.h5"), "r") as h:
             t = h["/time"][:]
-            t0 = s["ice_load_statistics"]["from"]
-            m = t > t0
+            m = t > a.waterline_from
             d = dict(t=t, F=h["/ice_load/force"][:, 0], angle=h["/waterline/sector_angle"][:],
                      p=h["/waterline/pressure"][:], exc=h["/waterline/excursion"][:],
                      abr=h["/waterline/abrasion"][:], mask=m)
@@ -67,7 +103,7 @@ def main():
             d["span"] = t[-1] - t[k0]
             data[v] = d
 
-    print("\n### Waterline, per sector (after the spin-up): time-mean pressure p̄, largest interval-mean "
+    print(f"\n### Waterline, per sector (from t = {a.waterline_from} s): time-mean pressure p̄, largest interval-mean "
           "pressure p_max, ice excursion and abrasion depth (law rate = b·p, b = 1 (mm/km)/MPa)\n")
     for v, d in data.items():
         pm = d["p"][d["mask"]].mean(axis=0)
@@ -78,7 +114,8 @@ def main():
               f"{loaded.sum() * 360 / len(pm):.0f}° ({', '.join(f'{x:.0f}' for x in d['angle'][loaded])}°); "
               f"largest p̄ {pm.max() / 1e6:.3f} MPa at {d['angle'][front]:.0f}°, largest p_max "
               f"{px.max() / 1e6:.2f} MPa; excursion up to {d['exc_w'].max():.3f} m, abrasion up to "
-              f"{d['abr_w'].max() * 1e9:.3g} nm (largest at {d['angle'][np.argmax(d['abr_w'])]:.0f}°)\n")
+              f"{d['abr_w'].max() * 1e9:.3g} nm (largest at {d['angle'][np.argmax(d['abr_w'])]:.0f}°), i.e. "
+              f"{d['abr_w'].max() / (v * d['span']) * 1e6:.3g} mm per km of ice drift past the structure\n")
         print("| sector centre (°) | " + " | ".join(f"{x:.0f}" for x in d["angle"][loaded]) + " |")
         print("|---|" + "---|" * loaded.sum())
         print("| p̄ (MPa) | " + " | ".join(f"{x / 1e6:.3f}" for x in pm[loaded]) + " |")
@@ -102,9 +139,9 @@ def main():
         close = lambda y: np.append(y, y[0])
         axes[0].plot(th, close(d["p"][d["mask"]].mean(axis=0) / 1e6), label=f"{v} m/s")
         axes[1].plot(th, close(d["exc_w"]), label=f"{v} m/s")
-        axes[2].plot(th, close(d["abr_w"] / d["span"] * 3600 * 24 * 1e3), label=f"{v} m/s")
+        axes[2].plot(th, close(d["abr_w"] / (v * d["span"]) * 1e6), label=f"{v} m/s")
     for ax, title in zip(axes, ("mean contact pressure (MPa)", "ice excursion (m)",
-                                "abrasion rate (mm/day of this drift, b = 1 (mm/km)/MPa)")):
+                                "abrasion per km of ice drift (mm/km; b = 1 (mm/km)/MPa)")):
         ax.set_title(title, fontsize=9)
         ax.set_theta_zero_location("E")
     axes[0].legend(fontsize=7, loc="lower left", bbox_to_anchor=(-0.2, -0.15))

@@ -30,6 +30,7 @@ struct MeshCylinderOptions {
 struct StatsOptions {
   std::filesystem::path history;
   double from = -1.0;  // < 0: output.spin_up of the run
+  double to = -1.0;    // < 0: the end of the run
 };
 
 // What a finished run reports (for `study`).

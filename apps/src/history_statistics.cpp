@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -72,7 +73,8 @@ double coefficient_scale(const toml::table& scene, double stored_diameter, std::
 
 }  // namespace
 
-RunLoadStatistics history_load_statistics(const std::filesystem::path& history, std::optional<double> from) {
+RunLoadStatistics history_load_statistics(const std::filesystem::path& history, std::optional<double> from,
+                                          std::optional<double> to) {
   const std::string file = history.string();
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -85,6 +87,8 @@ RunLoadStatistics history_load_statistics(const std::filesystem::path& history, 
     mx = read_series(f, file, "/ice_load/force_max");
     const toml::table scene = stored_scene(f);
     out.from = from ? *from : scene["output"]["spin_up"].value_or(0.0);
+    out.to = to ? *to : std::numeric_limits<double>::infinity();
+    if (!(out.to > out.from)) throw InputError(file + ": the analysis window needs --to > --from (or output.spin_up)");
     double diameter = 0.0;
     if (H5Aexists(f, "structure_outer_diameter") > 0) {
       const hid_t a = H5Aopen(f, "structure_outer_diameter", H5P_DEFAULT);
@@ -106,7 +110,7 @@ RunLoadStatistics history_load_statistics(const std::filesystem::path& history, 
       a[k] = avg[3 * k + std::size_t(d)];
       m[k] = mx[3 * k + std::size_t(d)];
     }
-    out.direction[std::size_t(d)] = load_statistics(t, a, m, out.from);
+    out.direction[std::size_t(d)] = load_statistics(t, a, m, out.from, out.to);
   }
   return out;
 }

@@ -12,6 +12,7 @@ namespace brash::app {
 
 struct RunLoadStatistics {
   double from = 0.0;              // start of the analysis window, s
+  double to = 0.0;                // its end, s (infinity: the end of the run)
   double history_interval = 0.0;  // s (first interval)
   std::array<LoadStatistics, 3> direction;  // x, y, z
   // Ice force coefficient C = F/(ρ_i·v²·D·h) (PHYSICS.md §4): the scale ρ_i·v²·D·h in N from the stored
@@ -21,7 +22,9 @@ struct RunLoadStatistics {
   std::string coefficient_basis;  // how the scale was made, for the reader
 };
 
-// `from` defaults to output.spin_up of the resolved scene stored in the file. Throws InputError.
-RunLoadStatistics history_load_statistics(const std::filesystem::path& history, std::optional<double> from);
+// `from` defaults to output.spin_up of the resolved scene stored in the file, `to` to the end of the
+// run. Throws InputError.
+RunLoadStatistics history_load_statistics(const std::filesystem::path& history, std::optional<double> from,
+                                          std::optional<double> to = std::nullopt);
 
 }  // namespace brash::app

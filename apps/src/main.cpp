@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   CLI::App* stats = app.add_subcommand("stats", "ice-load statistics of a finished run (mean, significant, maximum)");
   stats->add_option("history", stats_opts.history, "DIR/history.h5")->required();
   stats->add_option("--from", stats_opts.from, "start of the analysis window, s (default: output.spin_up)");
+  stats->add_option("--to", stats_opts.to, "end of the analysis window, s (default: the end of the run)");
   CLI::App* mesh = app.add_subcommand("mesh", "make structure meshes through gmsh");
   mesh->require_subcommand(1);
   MeshCylinderOptions cyl;

@@ -24,14 +24,14 @@ std::vector<double> peaks_between_upcrossings(const std::vector<double>& x, doub
 }
 
 LoadStatistics load_statistics(const std::vector<double>& t, const std::vector<double>& avg,
-                               const std::vector<double>& mx, double from) {
+                               const std::vector<double>& mx, double from, double to) {
   LoadStatistics s;
   std::vector<double> window;
   double weighted = 0.0, duration = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k) {
     const double start = k == 0 ? 0.0 : t[k - 1];
-    if (t[k] <= from) continue;
-    const double len = t[k] - std::max(start, from);
+    if (t[k] <= from || start >= to) continue;
+    const double len = std::min(t[k], to) - std::max(start, from);
     const double full = t[k] - start;
     if (len <= 0.0 || full <= 0.0) continue;
     weighted += avg[k] * len;

@@ -4,6 +4,7 @@
 // the maximum from the interval maxima (independent of the interval), and the significant load:
 // the mean of the highest third of the peaks of the interval-average series, a peak being the
 // largest value between two successive up-crossings of the mean.
+#include <limits>
 #include <vector>
 
 namespace brash::app {
@@ -18,10 +19,11 @@ struct LoadStatistics {
 };
 
 // t: end times of the intervals; avg: interval averages; max: interval maxima (signed, largest
-// magnitude). Samples whose interval ends after `from` are used (an interval straddling `from`
-// counts from `from`).
+// magnitude). The window is [from, to]: intervals overlapping it are used, an interval straddling
+// an end counting only its part inside the window.
 LoadStatistics load_statistics(const std::vector<double>& t, const std::vector<double>& avg,
-                               const std::vector<double>& max, double from);
+                               const std::vector<double>& max, double from,
+                               double to = std::numeric_limits<double>::infinity());
 
 // Peaks between successive up-crossings of `level` (the values only).
 std::vector<double> peaks_between_upcrossings(const std::vector<double>& x, double level);

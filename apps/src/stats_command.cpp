@@ -1,4 +1,4 @@
-// `brash stats DIR/history.h5 [--from T]`: ice-load statistics of a finished run (PHYSICS.md §4).
+// `brash stats DIR/history.h5 [--from T] [--to T]`: ice-load statistics of a finished run (PHYSICS.md §4).
 #include <cstdio>
 #include <iostream>
 
@@ -9,9 +9,12 @@ namespace brash::app {
 
 int stats_command(const StatsOptions& o) {
   const RunLoadStatistics r =
-      history_load_statistics(o.history, o.from >= 0.0 ? std::optional<double>(o.from) : std::nullopt);
-  std::printf("ice load statistics of %s after t = %.6g s (%s); history interval %.6g s\n", o.history.string().c_str(),
-              r.from, o.from >= 0.0 ? "--from" : "output.spin_up", r.history_interval);
+      history_load_statistics(o.history, o.from >= 0.0 ? std::optional<double>(o.from) : std::nullopt,
+                              o.to >= 0.0 ? std::optional<double>(o.to) : std::nullopt);
+  std::printf("ice load statistics of %s after t = %.6g s (%s)", o.history.string().c_str(), r.from,
+              o.from >= 0.0 ? "--from" : "output.spin_up");
+  if (o.to >= 0.0) std::printf(" up to t = %.6g s (--to)", r.to);
+  std::printf("; history interval %.6g s\n", r.history_interval);
   std::printf("%10s %14s %14s %14s %8s\n", "direction", "mean (N)", "significant (N)", "maximum (N)", "peaks");
   const char* names[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d) {

@@ -62,7 +62,7 @@ void Bed(benchmark::State& state) {
 }  // namespace
 
 // Named exactly Bed/<particles>/<threads>.
-BENCHMARK(Bed)->Args({10000, 1})->Args({10000, 2})->Args({100000, 1})->Args({100000, 2})
+BENCHMARK(Bed)->Args({10000, 1})->Args({10000, 2})->Args({100000, 1})->Args({100000, 2})->Args({1000000, 1})->Args({1000000, 2})
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -151,3 +151,26 @@ TEST(StudyStatistics, SplitsValuesAtTopLevelCommas) {
   EXPECT_EQ(v[2], "{ a = 1, b = 2 }");
   EXPECT_EQ(v[3], "\"x,y\"");
 }
+
+// The window [from, to]: a load of 2 on (1, 2] and 0 elsewhere on (0, 3], sampled every 0.1 s. Over
+// [0.5, 2.5] the mean is 2·1/2 = 1 (the time-weighted average, intervals cut at both ends: a window
+// end inside an interval counts only that interval's part); over [1.25, 1.75] it is 2; the maximum
+// is taken from the intervals overlapping the window only.
+TEST(Statistics, WindowFromTo) {
+  std::vector<double> t, x;
+  for (int k = 0; k < 30; ++k) {
+    t.push_back(0.1 * (k + 1));
+    x.push_back(t.back() > 1.0 + 1e-9 && t.back() <= 2.0 + 1e-9 ? 2.0 : 0.0);
+  }
+  std::vector<double> mx = x;
+  mx[28] = 7.0;  // a spike at (2.8, 2.9], outside both windows
+  app::LoadStatistics s = app::load_statistics(t, x, mx, 0.5, 2.5);
+  EXPECT_NEAR(s.mean, 1.0, 1e-12);
+  EXPECT_NEAR(s.window, 2.0, 1e-12);
+  EXPECT_EQ(s.maximum, 2.0);
+  s = app::load_statistics(t, x, mx, 1.25, 1.75);
+  EXPECT_NEAR(s.mean, 2.0, 1e-12);
+  EXPECT_NEAR(s.window, 0.5, 1e-12);
+  s = app::load_statistics(t, x, mx, 0.5);
+  EXPECT_EQ(s.maximum, 7.0) << "no end: to the end of the series";
+}
