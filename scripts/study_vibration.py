@@ -6,11 +6,14 @@
 For each run STUDY_DIR/{modal,shell}_v<v>/ (after output.spin_up): the ice load F_x and the top
 displacement u_x; the response amplitude (standard deviation of u_x, and half its peak-to-peak);
 the dominant frequencies of load and response (largest peak of the one-sided power spectral density
-of the detrended signal, Welch's method with 4 s Hann segments, half overlap); the ratio of the
-load's dominant frequency to the first natural frequency f₁; and the indicators of the regime:
-  lock-in:        load and response dominant at f₁ (within 10 %) and the response's velocity
-                  amplitude (2π·f₁·σ_u·√2) at least 0.5 × the ice speed;
-  intermittent:   the load's dominant frequency below 0.5·f₁ (saw-tooth: build-up, then a drop);
+of the detrended signal, Welch's method with 4 s Hann segments, half overlap; for the load, its
+fundamental: the largest peak in 0.2 Hz – 1.5·f₁, since a spiky load has strong harmonics); the
+ratio of the load's fundamental to the first natural frequency f₁; and the regime:
+  lock-in:        the load's fundamental at f₁ (within 10 %) and the response's velocity amplitude
+                  2π·f₁·σ_u·√2 at least half the ice speed (the structure moves with the ice for
+                  part of each cycle, which is what lowers the relative strain rate);
+  load at f₁:     the load's fundamental at f₁ but the response's velocity amplitude below that;
+  intermittent:   the load's fundamental below 0.5·f₁ (saw-tooth: build-up, then a drop);
   continuous:     otherwise (a broad-band load, a small response at f₁).
 """
 import argparse
@@ -73,7 +76,7 @@ def main():
             runs[(model, float(v))] = load(r)
     f1 = next((d["f1"] for d in runs.values() if d["f1"]), None)
     print(f"first natural frequency f1 = {f1:.3f} Hz (modal analysis of the scene)\n")
-    print("| model | v (m/s) | F_x mean (kN) | F_x max (kN) | σ_u top (mm) | u top p-p/2 (mm) | f_load (Hz) | f_load/f₁ "
+    print("| model | v (m/s) | F_x mean (kN) | F_x max (kN) | σ_u top (mm) | u top p-p/2 (mm) | load fundamental (Hz) | ÷ f₁ "
           "| f_resp (Hz) | 2π f₁ σ_u √2 / v | regime | broken bonds | wall (s) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     rows = {}
@@ -84,11 +87,12 @@ def main():
         dt = float(np.median(np.diff(t)))
         fF, pF = psd(F, dt)
         fu, pu = psd(u, dt)
-        f_load, f_resp = dominant(fF, pF), dominant(fu, pu)
+        band = fF <= 1.5 * f1
+        f_load, f_resp = dominant(fF[band], pF[band]), dominant(fu, pu)
         su = u.std()
         ratio_v = 2 * np.pi * f1 * su * np.sqrt(2) / v
-        if abs(f_load / f1 - 1) <= 0.1 and abs(f_resp / f1 - 1) <= 0.1 and ratio_v >= 0.5:
-            regime = "lock-in"
+        if abs(f_load / f1 - 1) <= 0.1:
+            regime = "lock-in" if ratio_v >= 0.5 else "load at f₁"
         elif f_load < 0.5 * f1:
             regime = "intermittent"
         else:
