@@ -28,7 +28,7 @@ for part in $parts; do
                 --vary "water.current=$flex_velocities" ;;
     friction) for mu in 0.2 0.4; do
                 run "friction_$mu" --seeds 1 --set "water.current=[0.125, 0.0, 0.0]" \
-                  --set "materials.ice.friction=$mu" --set "contact.pair.0.friction=$mu"
+                  --vary "materials.ice.friction=$mu" --set "contact.pair.0.friction=$mu"
               done ;;
     *) echo "unknown part $part (rigid, flexible, friction)"; exit 2 ;;
   esac

@@ -125,6 +125,9 @@ def main():
         ls = "-" if model == "modal" else "--"
         a1.semilogy(r["fF"], r["pF"], ls, lw=0.8, label=f"{model} {v} m/s")
         a2.semilogy(r["fu"], r["pu"], ls, lw=0.8, label=f"{model} {v} m/s")
+    for ax, key in ((a1, "pF"), (a2, "pu")):
+        top = max(r[key].max() for r in rows.values())
+        ax.set_ylim(top * 1e-6, top * 3)
     for ax, title in ((a1, "ice load F_x: PSD (N²/Hz)"), (a2, "top displacement u_x: PSD (m²/Hz)")):
         ax.axvline(f1, color="k", lw=0.6, ls=":")
         ax.set_xlim(0, 6)
