@@ -53,7 +53,8 @@ def main():
     os.makedirs(a.figures, exist_ok=True)
     W, H = 7.2, 0.5
     F_iso = iso19906(W, H)
-    runs = sorted(glob.glob(os.path.join(a.study, "v*")), key=lambda p: float(os.path.basename(p)[1:]))
+    runs = [p for p in glob.glob(os.path.join(a.study, "v*")) if os.path.isdir(p)]
+    runs = sorted(runs, key=lambda p: float(os.path.basename(p)[1:]))
     runs = [r for r in runs if os.path.exists(os.path.join(r, "summary.json"))]
     print(f"ISO 19906 global crushing load for w = {W} m, h = {H} m, C_R = 1.8 MPa: {F_iso / 1e6:.2f} MN; "
           f"plausibility band 0.3–1.5 × = {0.3 * F_iso / 1e6:.2f}–{1.5 * F_iso / 1e6:.2f} MN\n")
@@ -87,8 +88,12 @@ def main():
             mean, sig, mx = stats_from(r, t_from, t_to)
             ratio = sig / F_iso
             span = f"{t_from:g}–{(t_to if t_to else s['simulated_time']):.1f} s"
-            print(f"| {v} | {label}, {span} | {mean / 1e6:.3f} | {sig / 1e6:.3f} | "
-                  f"{mx / 1e6:.3f} | {ratio:.2f} | {'yes' if 0.3 <= ratio <= 1.5 else 'no'} | "
+            if sig == 0.0:  # no complete load cycle (up-crossing to up-crossing) in the window
+                sig_s, ratio_s, band = "— (no full cycle)", "—", "—"
+            else:
+                sig_s, ratio_s, band = f"{sig / 1e6:.3f}", f"{ratio:.2f}", "yes" if 0.3 <= ratio <= 1.5 else "no"
+            print(f"| {v} | {label}, {span} | {mean / 1e6:.3f} | {sig_s} | "
+                  f"{mx / 1e6:.3f} | {ratio_s} | {band} | "
                   f"{s['n_bonds_broken']} | {s['wall_time']:.0f} |")
         with h5py.File(os.path.join(r, "history.h5"), "r") as h:
             t = h["/time"][:]
