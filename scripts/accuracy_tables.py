@@ -9,11 +9,12 @@ the finest setting (marked as a difference only where it exceeds the two interva
 sqrt(ci_a² + ci_b²)), wall time and particle-steps per second; and writes load-against-cost PNGs.
 """
 import argparse
-import csv
 import math
 import os
 
 import matplotlib
+
+from study_common import mean_ci, read_csv as read
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -36,14 +37,6 @@ def num(s):
         return float("nan")
 
 
-def read(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
-
-
-T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228]
-
-
 def aggregate(runs, key):
     """study.csv rows from runs.csv (a study stopped before it wrote study.csv): mean and 95 %
     half-width t(0.975, n-1)·s/√n per setting, as brash study computes them."""
@@ -61,12 +54,7 @@ def aggregate(runs, key):
                 x = [float(r[col]) for r in rs]
             except ValueError:
                 continue
-            m = sum(x) / len(x)
-            if len(x) > 1:
-                sd = math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
-                ci = T975[min(len(x) - 2, len(T975) - 1)] * sd / math.sqrt(len(x))
-            else:
-                ci = float("nan")
+            m, ci = mean_ci(x)
             row[col], row[col + "_ci95"] = str(m), str(ci)
         rows.append(row)
     return rows

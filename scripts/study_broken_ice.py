@@ -9,7 +9,6 @@ half-width; the measured model-test loads of VERIFICATION.md beside them; the lo
 exponent from a least-squares fit of ln F on ln v over all runs) and writes PNG figures.
 """
 import argparse
-import csv
 import glob
 import math
 import os
@@ -18,29 +17,16 @@ import h5py
 import matplotlib
 import numpy as np
 
+from study_common import mean_ci, read_csv as read, save_log_x
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 # VERIFICATION.md: measured mean / significant / maximum ice load of the model test, N.
 MEASURED = {0.05: (160.0, 360.0, 640.0), 0.125: (1290.0, 2170.0, 3950.0)}
 STATS = [("Fx_mean", "mean"), ("Fx_significant", "significant"), ("Fx_max", "maximum")]
-T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228]
-
-
-def read(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
-
-
 def speed(row):
     return float(row["water.current"].strip("[]").split(",")[0]) if "water.current" in row and row["water.current"] else None
-
-
-def mean_ci(values):
-    v = np.array(values, float)
-    if len(v) < 2:
-        return v.mean(), float("nan")
-    return v.mean(), T975[min(len(v) - 2, len(T975) - 1)] * v.std(ddof=1) / math.sqrt(len(v))
 
 
 def fmt(m, ci):
@@ -148,14 +134,8 @@ def main():
         ax.plot(xs[ys > 0], ys[ys > 0], mk, mfc="none", color=f"C{k}", label=f"{label} (runs)")
         mv = sorted(MEASURED)
         ax.plot(mv, [MEASURED[v][k] for v in mv], mk, color=f"C{k}", ms=9, label=f"{label} (measured)")
-    ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("current speed v (m/s)")
-    ax.set_ylabel("F_x (N)")
-    ax.legend(fontsize=7)
-    ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.figures, "broken_ice_load_velocity.png"), dpi=120)
+    save_log_x(fig, ax, "current speed v (m/s)", "F_x (N)", os.path.join(a.figures, "broken_ice_load_velocity.png"), 7)
 
 
 if __name__ == "__main__":

@@ -25,6 +25,8 @@ import h5py
 import matplotlib
 import numpy as np
 
+from study_common import save_log_x
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -144,13 +146,7 @@ def main():
             continue
         amp = [runs[(model, v)]["u"][runs[(model, v)]["t"] > runs[(model, v)]["from"]].std() * 1e3 for v in vs]
         ax.plot(vs, amp, mk, label=f"{model}: σ of u_x top")
-    ax.set_xscale("log")
-    ax.set_xlabel("ice speed (m/s)")
-    ax.set_ylabel("response amplitude (mm)")
-    ax.legend(fontsize=8)
-    ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.figures, "vibration_amplitude.png"), dpi=120)
+    save_log_x(fig, ax, "ice speed (m/s)", "response amplitude (mm)", os.path.join(a.figures, "vibration_amplitude.png"))
 
 
 if __name__ == "__main__":

@@ -135,7 +135,7 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
     const double tau = bond_tau(bond), sigma_c = bond_sigma_compressive(bond);
     const double f_lo = c.min_rate_factor;
     if (tau >= std::max(0.0, f_lo * p.cohesion - sigma_n * c.tan_friction) || sigma_c >= f_lo * p.compressive_strength) {
-      const double f_rate = f_lo == 1.0 ? 1.0 : rate_factor(p, bond.strain_rate);
+      const double f_rate = rate_factor(p, bond.strain_rate);
       if (tau >= std::max(0.0, f_rate * p.cohesion - sigma_n * c.tan_friction)) {
         r.failure = BondFailure::shear;
       } else if (sigma_c >= f_rate * p.compressive_strength) {

@@ -51,15 +51,15 @@ void NewmarkIntegrator::step(const Eigen::VectorXd& f_next) {
   // M a₁ + (1+α)(C v₁ + K u₁) − α(C v₀ + K u₀) = (1+α) f₁ − α f₀ with the Newmark updates
   // u₁ = ũ + βΔt² a₁, v₁ = ṽ + γΔt a₁ (predictors ũ, ṽ from the old state).
   const double dt = dt_;
-  const Eigen::VectorXd u_pred = u_ + dt * v_ + ((0.5 - beta_) * dt * dt) * a_;
-  const Eigen::VectorXd v_pred = v_ + ((1.0 - gamma_) * dt) * a_;
+  u_pred_ = u_ + dt * v_ + ((0.5 - beta_) * dt * dt) * a_;
+  v_pred_ = v_ + ((1.0 - gamma_) * dt) * a_;
   // (1+α)(C ṽ + K ũ) − α(C v₀ + K u₀) = C w + K z: two sparse products instead of four.
-  const Eigen::VectorXd w = (1.0 + alpha_) * v_pred - alpha_ * v_;
-  const Eigen::VectorXd z = (1.0 + alpha_) * u_pred - alpha_ * u_;
-  const Eigen::VectorXd rhs = (1.0 + alpha_) * f_next - alpha_ * f_ - (C_ * w + K_ * z);
-  a_ = eff_.solve(rhs);
-  u_ = u_pred + (beta_ * dt * dt) * a_;
-  v_ = v_pred + (gamma_ * dt) * a_;
+  w_ = (1.0 + alpha_) * v_pred_ - alpha_ * v_;
+  z_ = (1.0 + alpha_) * u_pred_ - alpha_ * u_;
+  rhs_ = (1.0 + alpha_) * f_next - alpha_ * f_ - (C_ * w_ + K_ * z_);
+  a_ = eff_.solve(rhs_);
+  u_ = u_pred_ + (beta_ * dt * dt) * a_;
+  v_ = v_pred_ + (gamma_ * dt) * a_;
   f_ = f_next;
 }
 

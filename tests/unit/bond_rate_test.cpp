@@ -31,7 +31,8 @@ TEST(BondRate, FilterConvergesToTheAxialStrainRate) {
   p.rate_time = 1e-3;
   const double R = 0.05, u = 1e-3, dt = 1e-5;
   Bond b = make_bond(0, 1, 0, p, R, R, Vec3::Zero(), Vec3(2 * R, 0, 0));
-  BondKinematics k;
+  BondKinematics k;  // Eigen vectors start uninitialized: every velocity zero but b's
+  k.v_a = k.w_a = k.w_b = k.v_a_damp = k.w_a_damp = k.w_b_damp = Vec3::Zero();
   k.inv_mass_a = k.inv_mass_b = 1.0;
   k.inv_inertia_a = k.inv_inertia_b = 1.0;
   const int n = 1000;  // 10 τ

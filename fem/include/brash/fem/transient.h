@@ -47,6 +47,7 @@ class NewmarkIntegrator {
   double dt_, alpha_, beta_, gamma_;
   Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> eff_;
   Eigen::VectorXd u_, v_, a_, f_;
+  Eigen::VectorXd u_pred_, v_pred_, w_, z_, rhs_;  // per-step scratch (no allocation in step)
 };
 
 class CentralDifference {
