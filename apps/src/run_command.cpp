@@ -57,6 +57,14 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
       << "  \"wall_time\": " << wall << ",\n"
       << "  \"threads\": " << omp_get_max_threads() << ",\n"
       << "  \"particle_steps_per_second\": " << (wall > 0.0 ? n * double(steps) / wall : 0.0);
+  if (sim.structure) {
+    // Where the stepping time went (wall clock, this process: a restarted run counts from the restart).
+    const coupling::CoupledStepper::Timing t = sim.structure->stepper->timing();
+    const double coupling_s = t.structure + t.contacts;
+    out << ",\n  \"step_time\": {\"total\": " << t.step << ", \"dem\": " << t.step - coupling_s
+        << ", \"contacts\": " << t.contacts << ", \"structure\": " << t.structure
+        << ", \"structure_and_coupling_fraction\": " << (t.step > 0.0 ? coupling_s / t.step : 0.0) << "}";
+  }
   if (!statistics.empty()) {
     out << ",\n  \"ice_load_statistics\": {\n    \"from\": " << scene.output.spin_up
         << ",\n    \"history_interval\": " << sim.history_every * sim.dt << ",\n";
@@ -297,6 +305,13 @@ int run_command(const CommonOptions& given, RunReport* report) {
       rep.calibration_strength = calib->strength;
     }
     *report = rep;
+  }
+  if (sim.structure) {
+    const coupling::CoupledStepper::Timing t = sim.structure->stepper->timing();
+    if (t.step > 0.0)
+      std::cerr << "brash: stepping " << t.step << " s: DEM " << 100.0 * (t.step - t.structure - t.contacts) / t.step
+                << " %, particle-structure contacts " << 100.0 * t.contacts / t.step << " %, structure "
+                << 100.0 * t.structure / t.step << " %\n";
   }
   std::cerr << "brash: done in " << wall << " s; wrote " << (scene.output.dir / "history.h5").string() << " and "
             << (scene.output.dir / "summary.json").string() << "\n";

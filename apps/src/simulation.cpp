@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "errors.h"
@@ -196,10 +197,17 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
   // The coupling limit (PHYSICS.md §3, docs/physics-choices.md §30). A flexible structure needs at
   // least one DEM step per structure step: "auto" keeps dt within it; an explicit dt above it is
   // refused below.
+  // The modal model without static correction moves a node only through its modes: to an impulse
+  // it responds as the node's modal mass 1/Σ_i φ_i², not as the lumped mass (docs/physics-choices.md §32).
+  std::optional<ModalResult> modes;
+  if (sim.structure && scene.structure.model != "rigid") modes = structure_modes(scene, *sim.structure->built.model);
   if (sim.structure) {
+    const bool modal_only = scene.structure.model == "modal" && !scene.structure.static_correction;
     sim.structure->coupling_limit = coupling::coupling_step_limit(
-        sim.structure->built.model->lumped_nodal_mass(), sim.system->particles(), sim.system->pair_table(),
-        scene.contact, scene.structure.material, sim.impact_speed);
+        modal_only ? coupling::modal_nodal_mass(*sim.structure->built.model, modes->modes)
+                   : sim.structure->built.model->lumped_nodal_mass(),
+        sim.system->particles(), sim.system->pair_table(), scene.contact, scene.structure.material, sim.impact_speed,
+        modal_only ? coupling::kModalStepsPerContact : 0);
     if (scene.structure.model != "rigid" && !scene.run.dt && sim.dt > sim.structure->coupling_limit) {
       sim.dt = sim.structure->coupling_limit;
       sim.dt_auto = sim.dt;
@@ -222,24 +230,23 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
            << cs.coupling_limit << " s = √(m_node/k_c); lower run.dt or use model = \"rigid\"";
         throw InputError(os.str());
       }
-      cs.substeps = std::max(1, std::min(st.substeps, int(std::floor(cs.coupling_limit / sim.dt))));
+      cs.substeps = std::max(1, int(std::min(double(st.substeps), std::floor(cs.coupling_limit / sim.dt))));
     }
     const double dts = cs.substeps * sim.dt;
     const int n_nodes = int(m.mesh().nodes.size());
     if (st.model == "rigid") {
       cs.model = coupling::make_rigid_structure(n_nodes);
     } else {
-      const ModalResult modes = structure_modes(scene, m);
-      cs.frequencies.assign(modes.frequency.data(), modes.frequency.data() + modes.frequency.size());
-      cs.rayleigh = modes.rayleigh;
+      cs.frequencies.assign(modes->frequency.data(), modes->frequency.data() + modes->frequency.size());
+      cs.rayleigh = modes->rayleigh;
       try {
         if (st.model == "modal") {
-          cs.model = coupling::make_modal_structure(m, modes.modes, modes.damping_ratio, dts, st.static_correction);
+          cs.model = coupling::make_modal_structure(m, modes->modes, modes->damping_ratio, dts, st.static_correction);
         } else {
           const coupling::Integrator integ = st.integrator == "hht" ? coupling::Integrator::hht
                                              : st.integrator == "central" ? coupling::Integrator::central
                                                                           : coupling::Integrator::newmark;
-          cs.model = coupling::make_shell_structure(m, modes.rayleigh, dts, integ, st.hht_alpha);
+          cs.model = coupling::make_shell_structure(m, modes->rayleigh, dts, integ, st.hht_alpha);
         }
       } catch (const std::invalid_argument& e) {
         throw InputError(st.where + ": structure.integrator: " + e.what());

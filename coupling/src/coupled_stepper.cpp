@@ -1,5 +1,6 @@
 #include "brash/coupling/coupled_stepper.h"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -11,23 +12,60 @@ CoupledStepper::CoupledStepper(dem::DemSystem& dem, StructureSurface& surface, S
   last_loads_ = Eigen::VectorXd::Zero(structure.displacement().size());
 }
 
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+}  // namespace
+
+CoupledStepper::Timing CoupledStepper::timing() const {
+  return Timing{step_seconds_, structure_seconds_, contacts_.seconds()};
+}
+
 void CoupledStepper::step() {
+  const Clock::time_point t0 = Clock::now();
+  Clock::time_point t1 = t0;
   // The surface moves with the structure's last velocity during the substeps: the forces of DEM
   // substep j (at t_s + j·Δt_d) see it where that velocity has carried it by then.
-  surface_.update(structure_.displacement() + (double(count_ + 1) * dem_.dt()) * structure_.velocity(),
-                  structure_.velocity());
+  if (surface_stale_) {
+    surface_.update(structure_.displacement(), structure_.velocity(), double(substeps_) * dem_.dt());
+    surface_stale_ = false;
+    t1 = Clock::now();
+    structure_seconds_ += seconds(t0, t1);
+  }
+  surface_.advance_to(double(count_ + 1) * dem_.dt());
   dem_.step();
+  Clock::time_point t2 = Clock::now();
   if (++count_ == substeps_) {
     const double dts = double(substeps_) * dem_.dt();
     last_loads_ = contacts_.take_nodal_impulse() / dts;
     structure_.advance(last_loads_);
     count_ = 0;
     ++structure_steps_;
+    surface_stale_ = true;
+    const Clock::time_point t3 = Clock::now();
+    structure_seconds_ += seconds(t2, t3);
+    t2 = t3;
   }
+  step_seconds_ += seconds(t0, t2);
+}
+
+Eigen::VectorXd modal_nodal_mass(const fem::ShellModel& model, const fem::Modes& modes) {
+  const Eigen::Index n_nodes = Eigen::Index(model.mesh().nodes.size());
+  Eigen::MatrixXd compliance = Eigen::MatrixXd::Zero(3, n_nodes);  // Σ_i φ_i(n, d)², d = x, y, z
+  for (Eigen::Index i = 0; i < modes.shapes.cols(); ++i) {
+    const Eigen::VectorXd phi = model.expand_to_full(modes.shapes.col(i));
+    for (Eigen::Index n = 0; n < n_nodes; ++n) compliance.col(n) += phi.segment<3>(6 * n).cwiseAbs2();
+  }
+  Eigen::VectorXd mass(n_nodes);
+  for (Eigen::Index n = 0; n < n_nodes; ++n) {
+    const double c = compliance.col(n).maxCoeff();
+    mass(n) = c > 0.0 ? 1.0 / c : std::numeric_limits<double>::infinity();
+  }
+  return mass;
 }
 
 double coupling_step_limit(const Eigen::VectorXd& nodal_mass, const dem::ParticleStore& P, const dem::PairTable& pairs,
-                           const dem::ContactSettings& contact, int material, double v) {
+                           const dem::ContactSettings& contact, int material, double v, int min_steps_per_contact) {
   double m_node = std::numeric_limits<double>::infinity();
   for (int k = 0; k < nodal_mass.size(); ++k)
     if (nodal_mass(k) > 0.0) m_node = std::min(m_node, nodal_mass(k));
@@ -44,6 +82,8 @@ double coupling_step_limit(const Eigen::VectorXd& nodal_mass, const dem::Particl
     if (!(k_c > 0.0)) continue;
     const double zeta = pp.gamma * std::sqrt(m_p / m_node);
     limit = std::min(limit, std::sqrt(m_node / k_c) * (std::sqrt(1.0 + zeta * zeta) - zeta));
+    // Accuracy: the structure step resolves the contact (half period π√(m_p/k_c) on a fixed wall).
+    if (min_steps_per_contact > 0) limit = std::min(limit, M_PI * std::sqrt(m_p / k_c) / double(min_steps_per_contact));
   }
   return limit;
 }
@@ -59,6 +99,7 @@ void CoupledStepper::archive_state(dem::StateArchive& ar) {
   std::vector<Eigen::VectorXd*> s = structure_.state();
   for (std::size_t k = 0; k < s.size(); ++k) ar.array("structure/state_" + std::to_string(k), *s[k]);
   contacts_.archive_state(ar);
+  if (ar.loading()) surface_stale_ = true;
 }
 
 }  // namespace brash::coupling

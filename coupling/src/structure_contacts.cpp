@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "brash/coupling/load_transfer.h"
@@ -56,6 +57,7 @@ double StructureContacts::omega2_bound(const dem::ParticleStore& P, double v) co
 void StructureContacts::add_forces(const dem::ParticleStore& P, const std::vector<Vec3>& v_pred,
                                    const std::vector<Vec3>& w_pred, std::vector<Vec3>& f, std::vector<Vec3>& t,
                                    double dt) {
+  const auto t0 = std::chrono::steady_clock::now();
   // 1. Particles whose reach overlaps the surface's box.
   near_.clear();
   const Vec3 lo = surface_.box_lo(), hi = surface_.box_hi();
@@ -114,6 +116,7 @@ void StructureContacts::add_forces(const dem::ParticleStore& P, const std::vecto
     if (std::abs(step_force[c]) > std::abs(ice_.force_max[c])) ice_.force_max[c] = step_force[c];
   ice_.duration += dt;
   elastic_ = elastic;
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 template <class Law>
@@ -129,13 +132,15 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
   elastic_part_.assign(std::size_t(m), 0.0);
   behind_part_.assign(std::size_t(m), -1);
   const bool two_sided = surface_.two_sided();
-#pragma omp parallel
+#pragma omp parallel if (m >= 32)
   {
     // Per-thread scratch, reused for every particle: no allocation per particle once warm.
     std::vector<int> cand, faces, verts_seen;
     std::vector<std::pair<int, int>> edges_seen, edges_ok;
     std::vector<Touch> touches;
     std::vector<const Touch*> accepted;
+    std::vector<History> new_hist;
+    std::vector<char> used;
 #pragma omp for schedule(dynamic, 8)
     for (int k = 0; k < m; ++k) {
       const int i = near_[k];
@@ -147,8 +152,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
       std::vector<History>& hist = history_[std::size_t(P.id[i])];
       const Vec3 x = P.x[i];
       const double R = P.radius[i];
-      const double reach = R + surface_.max_half_thickness();
-      surface_.candidates(x - Vec3::Constant(reach), x + Vec3::Constant(reach), cand);
+      surface_.candidates_near(x, R, cand);  // the bounding spheres include the skin
       touches.clear();
       for (int tr : cand) {
         const auto& n = surface_.triangle(tr);
@@ -272,8 +276,8 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         accepted.push_back(&tc);
       }
       // Contact law for each accepted feature.
-      std::vector<History> new_hist;
-      std::vector<char> used(hist.size(), 0);
+      new_hist.clear();
+      used.assign(hist.size(), 0);
       for (const Touch* tc : accepted) {
         const double h = surface_.half_thickness(tc->tri);
         const Vec3 nc = nc_of(*tc);
@@ -338,7 +342,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         diss_[k] += res.dissipated;
         elastic_part_[k] += res.elastic_energy;
       }
-      hist.swap(new_hist);
+      hist.assign(new_hist.begin(), new_hist.end());
     }
   }
 }

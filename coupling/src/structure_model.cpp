@@ -20,26 +20,39 @@ class RigidStructure final : public StructureModel {
 class ModalStructure final : public StructureModel {
  public:
   ModalStructure(const fem::ShellModel& m, const fem::Modes& modes, const Eigen::VectorXd& zeta, double dt, bool sc)
-      : m_(m), ms_(modes, zeta, dt, sc ? &m.stiffness() : nullptr), dt_(dt) {
+      : m_(m), ms_(modes, zeta, dt, sc ? &m.stiffness() : nullptr), dt_(dt), static_correction_(sc) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.n_free());
     ms_.initialize(zero, zero, m.mass(), zero);
     u_ = v_ = a_ = Eigen::VectorXd::Zero(m.n_dof());
   }
   void advance(const Eigen::VectorXd& loads) override {
-    const Eigen::VectorXd f = m_.restrict_to_free(loads);
-    const Eigen::VectorXd v_old = ms_.velocity();
-    ms_.step_constant(f);
-    u_ = m_.expand_to_full(ms_.displacement());
-    const Eigen::VectorXd vf = ms_.velocity();
-    v_ = m_.expand_to_full(vf);
-    a_ = m_.expand_to_full((vf - v_old) / dt_);  // mean acceleration over the step
+    qd_old_ = ms_.modal_velocities();
+    ms_.step_constant(m_.restrict_to_free(loads));
+    // u = Φq (+ the static correction) and v = Φq̇ now (the surface needs them); the acceleration
+    // Φ(q̇ − q̇_old)/Δt (the mean over the step) only when asked (output).
+    if (static_correction_) {
+      u_ = m_.expand_to_full(ms_.displacement());
+    } else {
+      free_.noalias() = ms_.shapes() * ms_.modal_coordinates();
+      u_ = m_.expand_to_full(free_);
+    }
+    free_.noalias() = ms_.shapes() * ms_.modal_velocities();
+    v_ = m_.expand_to_full(free_);
+    a_current_ = false;
   }
   const Eigen::VectorXd& displacement() const override { return u_; }
   const Eigen::VectorXd& velocity() const override { return v_; }
-  const Eigen::VectorXd& acceleration() const override { return a_; }
+  const Eigen::VectorXd& acceleration() const override {
+    if (!a_current_) {
+      a_ = m_.expand_to_full(ms_.shapes() * ((ms_.modal_velocities() - qd_old_) / dt_));
+      a_current_ = true;
+    }
+    return a_;
+  }
   double energy() const override { return ms_.energy(); }
   std::vector<Eigen::VectorXd*> state() override {
     std::vector<Eigen::VectorXd*> s = ms_.state();
+    acceleration();  // current before it is saved or overwritten
     s.insert(s.end(), {&u_, &v_, &a_});
     return s;
   }
@@ -48,7 +61,10 @@ class ModalStructure final : public StructureModel {
   const fem::ShellModel& m_;
   fem::ModalSuperposition ms_;
   double dt_;
-  Eigen::VectorXd u_, v_, a_;
+  bool static_correction_;
+  Eigen::VectorXd u_, v_, free_, qd_old_;
+  mutable Eigen::VectorXd a_;
+  mutable bool a_current_ = true;
 };
 
 class ShellStructure final : public StructureModel {

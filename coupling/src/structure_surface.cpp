@@ -8,8 +8,7 @@ namespace brash::coupling {
 
 StructureSurface::StructureSurface(const fem::TriangleMesh& mesh, std::vector<double> half_thickness, bool two_sided,
                                    Outward outward)
-    : tris_(mesh.triangles), x0_(mesh.nodes), x_(mesh.nodes), v_(mesh.nodes.size(), Vec3::Zero()),
-      w_(mesh.nodes.size(), Vec3::Zero()), half_t_(std::move(half_thickness)), two_sided_(two_sided),
+    : tris_(mesh.triangles), x0_(mesh.nodes), half_t_(std::move(half_thickness)), two_sided_(two_sided),
       outward_(outward), node_faces_(mesh.nodes.size()) {
   for (double h : half_t_) max_half_t_ = std::max(max_half_t_, h);
   for (int t = 0; t < int(tris_.size()); ++t) {
@@ -19,7 +18,6 @@ StructureSurface::StructureSurface(const fem::TriangleMesh& mesh, std::vector<do
       node_faces_[a].push_back(t);
     }
   }
-  normal_.resize(tris_.size());
   update(Eigen::VectorXd::Zero(6 * Eigen::Index(x0_.size())), Eigen::VectorXd::Zero(6 * Eigen::Index(x0_.size())));
 }
 
@@ -27,27 +25,48 @@ const std::vector<int>& StructureSurface::edge_faces(int a, int b) const {
   return edges_.at({std::min(a, b), std::max(a, b)});
 }
 
-void StructureSurface::update(const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
-  for (std::size_t n = 0; n < x0_.size(); ++n) {
-    x_[n] = x0_[n] + u.segment<3>(Eigen::Index(6 * n));
-    v_[n] = v.segment<3>(Eigen::Index(6 * n));
-    w_[n] = v.segment<3>(Eigen::Index(6 * n + 3));
-  }
-  for (std::size_t t = 0; t < tris_.size(); ++t) {
-    const Vec3& a = x_[tris_[t][0]];
-    Vec3 n = (x_[tris_[t][1]] - a).cross(x_[tris_[t][2]] - a).normalized();
-    const Vec3 c = (a + x_[tris_[t][1]] + x_[tris_[t][2]]) / 3.0;
-    const Vec3 radial(c.x(), c.y(), 0.0);
-    if (outward_ == Outward::radial && n.dot(radial) < 0.0) n = -n;  // outward: away from the z axis
-    normal_[t] = n;
-  }
+void StructureSurface::update(const Eigen::VectorXd& u, const Eigen::VectorXd& v, double horizon) {
+  u_ = u;
+  v_ = v;
+  horizon_ = std::max(0.0, horizon);
+  // The grid must hold over the whole interval: the motion is linear in s, so a node's largest
+  // distance from its grid position is at one end. Check the far end first, then the near one
+  // (which rebuilds at s = 0 if needed, after which the far end is checked again by advance_to).
+  s_ = horizon_;
+  check_grid();
+  s_ = 0.0;
+  check_grid();
+}
+
+void StructureSurface::advance_to(double s) {
+  s_ = s;
+  if (s > horizon_ || s < 0.0) check_grid();  // outside the interval update() checked
+}
+
+void StructureSurface::check_grid() {
   double moved2 = x_grid_.empty() ? 1e300 : 0.0;
-  for (std::size_t n = 0; n < x_grid_.size(); ++n) moved2 = std::max(moved2, (x_[n] - x_grid_[n]).squaredNorm());
-  if (moved2 > margin_ * margin_) rebuild_grid();
+  for (std::size_t n = 0; n < x_grid_.size(); ++n) moved2 = std::max(moved2, (node(int(n)) - x_grid_[n]).squaredNorm());
+  if (moved2 > margin_ * margin_) {
+    rebuild_grid();
+    // After a rebuild at the current s, the rest of the interval is checked step by step.
+    horizon_ = s_;
+  }
+}
+
+Vec3 StructureSurface::outward_normal(int t) const {
+  const auto& tri = tris_[std::size_t(t)];
+  const Vec3 a = node(tri[0]), b = node(tri[1]), c = node(tri[2]);
+  Vec3 n = (b - a).cross(c - a).normalized();
+  const Vec3 m = (a + b + c) / 3.0;
+  const Vec3 radial(m.x(), m.y(), 0.0);
+  if (outward_ == Outward::radial && n.dot(radial) < 0.0) n = -n;  // outward: away from the z axis
+  return n;
 }
 
 void StructureSurface::rebuild_grid() {
-  x_grid_ = x_;
+  x_grid_.resize(x0_.size());
+  for (std::size_t n = 0; n < x0_.size(); ++n) x_grid_[n] = node(int(n));
+  const std::vector<Vec3>& x_ = x_grid_;
   lo_ = x_[0];
   hi_ = x_[0];
   for (const Vec3& p : x_) {
@@ -84,6 +103,15 @@ void StructureSurface::rebuild_grid() {
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) cells[std::size_t(i) + std::size_t(nx_) * (std::size_t(j) + std::size_t(ny_) * k)].push_back(t);
   }
+  sphere_centre_.resize(tris_.size());
+  sphere_radius_.resize(tris_.size());
+  for (std::size_t t = 0; t < tris_.size(); ++t) {
+    const Vec3 c = (x_[tris_[t][0]] + x_[tris_[t][1]] + x_[tris_[t][2]]) / 3.0;
+    double r2 = 0.0;
+    for (int k = 0; k < 3; ++k) r2 = std::max(r2, (x_[tris_[t][k]] - c).squaredNorm());
+    sphere_centre_[t] = c;
+    sphere_radius_[t] = std::sqrt(r2) + half_t_[t] + margin_;
+  }
   cell_start_.assign(nc + 1, 0);
   for (std::size_t c = 0; c < nc; ++c) cell_start_[c + 1] = cell_start_[c] + int(cells[c].size());
   cell_tris_.clear();
@@ -103,6 +131,33 @@ void StructureSurface::candidates(const Vec3& lo, const Vec3& hi, std::vector<in
       for (int i = i0; i <= i1; ++i) {
         const std::size_t c = std::size_t(i) + std::size_t(nx_) * (std::size_t(j) + std::size_t(ny_) * k);
         out.insert(out.end(), cell_tris_.begin() + cell_start_[c], cell_tris_.begin() + cell_start_[c + 1]);
+      }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+}  // namespace brash::coupling
+
+namespace brash::coupling {
+
+void StructureSurface::candidates_near(const Vec3& x, double reach, std::vector<int>& out) const {
+  out.clear();
+  const double box = reach + max_half_t_;  // as candidates() is asked (a superset of the cells needed)
+  const Vec3 lo = x - Vec3::Constant(box), hi = x + Vec3::Constant(box);
+  if ((lo.array() > hi_.array()).any() || (hi.array() < lo_.array()).any()) return;
+  auto clampi = [](int v, int n) { return std::min(std::max(v, 0), n - 1); };
+  const int i0 = clampi(int(std::floor((lo.x() - lo_.x()) / cell_)), nx_), i1 = clampi(int(std::floor((hi.x() - lo_.x()) / cell_)), nx_);
+  const int j0 = clampi(int(std::floor((lo.y() - lo_.y()) / cell_)), ny_), j1 = clampi(int(std::floor((hi.y() - lo_.y()) / cell_)), ny_);
+  const int k0 = clampi(int(std::floor((lo.z() - lo_.z()) / cell_)), nz_), k1 = clampi(int(std::floor((hi.z() - lo_.z()) / cell_)), nz_);
+  for (int k = k0; k <= k1; ++k)
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const std::size_t c = std::size_t(i) + std::size_t(nx_) * (std::size_t(j) + std::size_t(ny_) * k);
+        for (int e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
+          const int t = cell_tris_[std::size_t(e)];
+          const double r = reach + sphere_radius_[std::size_t(t)];
+          if ((x - sphere_centre_[std::size_t(t)]).squaredNorm() <= r * r) out.push_back(t);
+        }
       }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());

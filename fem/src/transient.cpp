@@ -166,6 +166,11 @@ void ModalSuperposition::initialize(const Eigen::VectorXd& u0, const Eigen::Vect
 
 void ModalSuperposition::step(const Eigen::VectorXd& f_next) {
   const Eigen::VectorXd p1 = modes_.shapes.transpose() * f_next;
+  advance_modal(p1);
+  f_ = f_next;
+}
+
+void ModalSuperposition::advance_modal(const Eigen::VectorXd& p1) {
   for (int i = 0; i < int(coef_.size()); ++i) {
     const Coefficients& c = coef_[i];
     const double q = q_(i), qd = qd_(i);
@@ -173,13 +178,22 @@ void ModalSuperposition::step(const Eigen::VectorXd& f_next) {
     qd_(i) = c.Ap * q + c.Bp * qd + c.Cp * p_(i) + c.Dp * p1(i);
   }
   p_ = p1;
-  f_ = f_next;
 }
 
 void ModalSuperposition::step_constant(const Eigen::VectorXd& f) {
-  p_ = modes_.shapes.transpose() * f;
+  // The modal load Φᵀf; contact loads touch a few DOF, so sum only their rows when they are few.
+  nonzero_.clear();
+  for (Eigen::Index d = 0; d < f.size() && Eigen::Index(nonzero_.size()) * 8 < f.size(); ++d)
+    if (f(d) != 0.0) nonzero_.push_back(d);
+  if (Eigen::Index(nonzero_.size()) * 8 < f.size()) {
+    p_.setZero(modes_.shapes.cols());
+    for (Eigen::Index d : nonzero_) p_ += f(d) * modes_.shapes.row(d).transpose();
+  } else {
+    p_ = modes_.shapes.transpose() * f;
+  }
+  // The load of the step's start is the held one.
   f_ = f;
-  step(f);
+  advance_modal(p_);
 }
 
 double ModalSuperposition::energy() const {

@@ -4,6 +4,7 @@
 // modal and shell models against each other on a stiff pile.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "brash/coupling/coupled_stepper.h"
@@ -423,4 +424,101 @@ TEST(Coupling, RigidModalAndShellAgreeOnAStiffPile) {
   EXPECT_NEAR(s.impulse, r.impulse, 0.02 * r.impulse);
   EXPECT_NEAR(m.peak, r.peak, 0.02 * r.peak);
   EXPECT_NEAR(s.peak, r.peak, 0.02 * r.peak);
+}
+
+// Mass-normalized modes give Φ·Φᵀ = M⁻¹ over all modes; with a lumped (diagonal) M every node's
+// Σ_i φ_i(n, d)² is 1/m_n, so the modal nodal mass of the complete set is the lumped nodal mass
+// (to round-off), and any truncated set only raises it (the sums lose non-negative terms). This is
+// the mass the modal model's coupling limit uses (docs/physics-choices.md §32).
+TEST(Coupling, ModalNodalMassIsTheLumpedMassWithEveryMode) {
+  const fem::ShellModel m = clamped_plate_model(0.01, 1.0);
+  const Eigen::MatrixXd K(m.stiffness()), M(m.mass());
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, M);
+  ASSERT_EQ(eig.info(), Eigen::Success);
+  fem::Modes all{eig.eigenvalues(), eig.eigenvectors()};
+  const Eigen::VectorXd full = coupling::modal_nodal_mass(m, all);
+  const Eigen::VectorXd& lumped = m.lumped_nodal_mass();
+  int free_nodes = 0;
+  for (Eigen::Index n = 0; n < full.size(); ++n) {
+    if (std::isinf(full(n))) continue;  // a clamped node: the modes do not move it
+    ++free_nodes;
+    EXPECT_NEAR(full(n), lumped(n), 1e-9 * lumped(n)) << "node " << n;
+  }
+  EXPECT_EQ(free_nodes, 49);  // the 7×7 inner nodes of the 8×8 plate
+  fem::Modes six{eig.eigenvalues().head(6), eig.eigenvectors().leftCols(6)};
+  const Eigen::VectorXd part = coupling::modal_nodal_mass(m, six);
+  double smallest_ratio = 1e300;
+  for (Eigen::Index n = 0; n < full.size(); ++n) {
+    if (std::isinf(full(n))) continue;
+    EXPECT_GE(part(n), full(n) * (1.0 - 1e-12));
+    smallest_ratio = std::min(smallest_ratio, part(n) / full(n));
+  }
+  std::printf("six modes: the lightest modal nodal mass is %.3g x the lumped\n", smallest_ratio);
+  EXPECT_GT(smallest_ratio, 1.5);
+}
+
+// The modal model (six modes, no static correction, undamped) under the steel sphere of
+// SphereOnShellPlateMomentumAndEnergy (60 DEM steps per contact). Its modal nodal mass gives a
+// stability limit 5× the lumped-mass one, longer than a third of the contact: there the energy of
+// sphere + modes after the impact is off by 10 % (fewer than two structure steps per contact), so the
+// limit also keeps 8 structure steps per contact half period (docs/physics-choices.md §32). At that
+// guarded limit: momentum balance to 1e-6 and energy within 1 %.
+TEST(Coupling, ModalPlateIsStableAtItsModalCouplingLimit) {
+  const double R = 0.01, v = 0.5, t = 0.004, a = 0.4;
+  auto run = [&](double limit_factor, double* energy_error, int* substeps_used, double* ratio) {
+    dem::DemSettings ds;
+    ds.gravity = Vec3::Zero();
+    dem::Material ball{"ball", 7850.0, 2.1e11, 0.3, 1.0, 0.0, false, -5};
+    dem::DemSystem sys({ball, kSteel}, ds);
+    sys.add_sphere(sphere(Vec3(0.5 * a + 0.003, 0.5 * a + 0.002, R + 0.5 * t + 1e-5), R, 7850.0, Vec3(0, 0, -v)));
+    ClampedPlate pl(sys, t, a);
+    const double m_s = 7850.0 * 4.0 / 3.0 * M_PI * R * R * R;
+    const double e_star = 1.0 / (2 * (1 - 0.09) / 2.1e11);
+    const double tc = 2.9432 * std::pow(15 * m_s * v * v / (16 * e_star * std::sqrt(R)), 0.4) / v;
+    const double dt = tc / 60.0;
+    sys.set_dt(dt);
+    sys.initialize();
+    const Eigen::MatrixXd K(pl.model.stiffness()), M(pl.model.mass());
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, M);
+    const fem::Modes six{eig.eigenvalues().head(6), eig.eigenvectors().leftCols(6)};
+    const double modal_limit = coupling::coupling_step_limit(coupling::modal_nodal_mass(pl.model, six), sys.particles(),
+                                                             sys.pair_table(), dem::ContactSettings{}, 1, v);
+    const double guarded = coupling::coupling_step_limit(coupling::modal_nodal_mass(pl.model, six), sys.particles(),
+                                                         sys.pair_table(), dem::ContactSettings{}, 1, v,
+                                                         coupling::kModalStepsPerContact);
+    const double lumped_limit = coupling::coupling_step_limit(pl.model.lumped_nodal_mass(), sys.particles(),
+                                                              sys.pair_table(), dem::ContactSettings{}, 1, v);
+    *ratio = modal_limit / lumped_limit;
+    const int substeps = limit_factor < 0 ? int(-limit_factor) : std::max(1, int(std::floor(limit_factor * guarded / dt)));
+    *substeps_used = substeps;
+    auto structure = coupling::make_modal_structure(pl.model, six, Eigen::VectorXd::Zero(6), substeps * dt, false);
+    coupling::CoupledStepper stepper(sys, pl.surf, pl.sc, *structure, substeps);
+    auto total = [&]() {
+      const dem::EnergyReport e = sys.energy();
+      return e.kinetic + e.rotational + e.elastic + structure->energy();
+    };
+    const double e0 = total();
+    const Vec3 p0 = sys.particles().v[0] * m_s;
+    bool touched = false;
+    for (int s = 0; s < 200000; ++s) {
+      stepper.step();
+      const bool c = !pl.sc.contacts().empty();
+      touched = touched || c;
+      if (touched && !c && s % substeps == substeps - 1) break;
+    }
+    EXPECT_TRUE(touched);
+    const Vec3 dp = sys.particles().v[0] * m_s - p0;
+    EXPECT_LT((dp + pl.sc.total_force_impulse()).norm() / dp.norm(), 1e-6);
+    *energy_error = std::abs(total() - e0) / e0;
+  };
+  double err = 0, coarse = 0, ratio = 0;
+  int n = 0, n_coarse = 0;
+  run(-32.0, &coarse, &n_coarse, &ratio);
+  run(1.0, &err, &n, &ratio);
+  std::printf("modal stability limit %.3g x the lumped one; guarded: %d substeps, energy error %.3e; %d substeps: %.3e\n",
+              ratio, n, err, n_coarse, coarse);
+  EXPECT_GT(ratio, 1.5);
+  EXPECT_GT(n, 1);
+  EXPECT_LT(err, 0.01);
+  EXPECT_GT(coarse, 0.05) << "two structure steps per contact should be visibly wrong (the guard's reason)";
 }

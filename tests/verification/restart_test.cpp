@@ -54,7 +54,14 @@ void check_restart(const std::string& name, const std::filesystem::path& scene, 
 TEST(Restart, CoupledShellBrokenIceInWaterIsBitIdentical) {
   // Bonded floes in a current on the shell pile; the cut falls inside a structure step (10 substeps)
   // and inside a history interval.
-  check_restart("restart_shell", test::scenes_dir() / "broken_ice_pile.toml", "--set run.duration=0.3", 3337);
+  check_restart("restart_shell", test::scenes_dir() / "broken_ice_pile.toml",
+                "--set run.duration=0.3 --set structure.model=shell", 3337);
+}
+
+TEST(Restart, CoupledModalBrokenIceInWaterIsBitIdentical) {
+  // The main example as it is (12 modes, no static correction, 10 DEM steps per structure step):
+  // the modal coordinates and the acceleration the model computes only when asked are state.
+  check_restart("restart_modal", test::scenes_dir() / "broken_ice_pile.toml", "--set run.duration=0.3", 3337);
 }
 
 TEST(Restart, BreakingLevelIceIsBitIdentical) {

@@ -57,6 +57,8 @@ class StructureContacts : public dem::ExternalContacts {
   // A particle found behind the one-sided skin (its id), or −1.
   dem::ParticleId behind_skin() const { return behind_; }
   const std::vector<ContactRecord>& contacts() const { return records_; }
+  // Wall-clock seconds spent in add_forces so far.
+  double seconds() const { return seconds_; }
   // Checkpoints: contact histories (by particle id), accumulated impulses and energies.
   void archive_state(dem::StateArchive& ar);
 
@@ -90,6 +92,7 @@ class StructureContacts : public dem::ExternalContacts {
   Vec3 total_impulse_ = Vec3::Zero();
   double elastic_ = 0.0, dissipated_ = 0.0;
   dem::ParticleId behind_ = -1;
+  double seconds_ = 0.0;
 };
 
 }  // namespace brash::coupling

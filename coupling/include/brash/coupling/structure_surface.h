@@ -26,15 +26,21 @@ class StructureSurface {
   StructureSurface(const fem::TriangleMesh& mesh, std::vector<double> half_thickness, bool two_sided,
                    Outward outward = Outward::radial);
 
-  // Node displacements and velocities, 6 per node (translations, rotations) as the FEM orders them.
-  void update(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity);
+  // Node displacements and velocities, 6 per node (translations, rotations) as the FEM orders them,
+  // and the longest time `horizon` the surface will be moved on by advance_to before the next update
+  // (the grid is checked over the whole interval once, here). The surface is then at s = 0.
+  void update(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity, double horizon = 0.0);
+  // Moves the surface to s = `s` since the last update (node n at x0 + (u + s·v)).
+  void advance_to(double s);
 
   int n_triangles() const { return int(tris_.size()); }
   const std::array<int, 3>& triangle(int t) const { return tris_[t]; }
-  const Vec3& node(int n) const { return x_[n]; }
-  const Vec3& node_velocity(int n) const { return v_[n]; }
-  const Vec3& node_rotation_rate(int n) const { return w_[n]; }
-  const Vec3& outward_normal(int t) const { return normal_[t]; }
+  Vec3 node(int n) const {
+    return x0_[std::size_t(n)] + (u_.segment<3>(6 * Eigen::Index(n)) + s_ * v_.segment<3>(6 * Eigen::Index(n)));
+  }
+  Vec3 node_velocity(int n) const { return v_.segment<3>(6 * Eigen::Index(n)); }
+  Vec3 node_rotation_rate(int n) const { return v_.segment<3>(6 * Eigen::Index(n) + 3); }
+  Vec3 outward_normal(int t) const;
   double half_thickness(int t) const { return half_t_[t]; }
   double max_half_thickness() const { return max_half_t_; }
   bool two_sided() const { return two_sided_; }
@@ -43,17 +49,25 @@ class StructureSurface {
   const std::vector<int>& node_faces(int n) const { return node_faces_[n]; }
   // Triangles whose grid cells overlap the box [lo, hi] (may repeat none; ascending).
   void candidates(const Vec3& lo, const Vec3& hi, std::vector<int>& out) const;
+  // Those of them whose skin may come within `reach` of x: the triangle's bounding sphere (taken at
+  // the grid's build, grown by the skin and the margin) is within `reach` of x. Ascending.
+  void candidates_near(const Vec3& x, double reach, std::vector<int>& out) const;
   const Vec3& box_lo() const { return lo_; }
   const Vec3& box_hi() const { return hi_; }
 
  private:
   void rebuild_grid();
+  // Rebuilds the grid if some node at the current s is farther than the margin from where it was.
+  void check_grid();
   // Node positions at the last grid build; the grid's boxes are inflated by margin_, so it stays a
   // superset of the candidates until some node has moved more than margin_ (then it is rebuilt).
   std::vector<Vec3> x_grid_;
   double margin_ = 0.0;
   std::vector<std::array<int, 3>> tris_;
-  std::vector<Vec3> x0_, x_, v_, w_, normal_;
+  std::vector<Vec3> x0_;
+  Eigen::VectorXd u_, v_;  // the structure's displacement and velocity at the last update
+  double s_ = 0.0;         // time since the last update
+  double horizon_ = 0.0;   // the grid holds for s in [0, horizon_] (checked at update)
   std::vector<double> half_t_;
   double max_half_t_ = 0.0;
   bool two_sided_ = false;
@@ -65,6 +79,8 @@ class StructureSurface {
   double cell_ = 1.0;
   int nx_ = 1, ny_ = 1, nz_ = 1;
   std::vector<int> cell_start_, cell_tris_;
+  std::vector<Vec3> sphere_centre_;     // per triangle, at the grid's build
+  std::vector<double> sphere_radius_;   // circumradius about the centroid + half thickness + margin
 };
 
 }  // namespace brash::coupling

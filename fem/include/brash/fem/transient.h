@@ -88,6 +88,7 @@ class ModalSuperposition {
   Eigen::VectorXd displacement() const;
   Eigen::VectorXd velocity() const { return modes_.shapes * qd_; }
   const Eigen::VectorXd& modal_coordinates() const { return q_; }
+  const Eigen::MatrixXd& shapes() const { return modes_.shapes; }
   const Eigen::VectorXd& modal_velocities() const { return qd_; }
   // ½Σ(q̇² + ω²q²), the kinetic + strain energy of the kept modes.
   double energy() const;
@@ -99,8 +100,10 @@ class ModalSuperposition {
   };
   Modes modes_;
   std::vector<Coefficients> coef_;
+  void advance_modal(const Eigen::VectorXd& p_next);  // q, q̇ over one step, modal load p_ → p_next
   Eigen::VectorXd q_, qd_, p_;   // modal coordinates, velocities, modal loads Φᵀf
   Eigen::VectorXd f_;            // current load (for the static correction)
+  std::vector<Eigen::Index> nonzero_;  // scratch of step_constant
   std::unique_ptr<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>> kfac_;
 };
 
