@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <functional>
 
 #include "brash/coupling/coupled_stepper.h"
 #include "brash/coupling/sphere_triangle.h"
@@ -227,13 +228,18 @@ TEST(Coupling, ChungOoiTest2OnTriangulatedPlate) {
 namespace {
 struct PlateRun {
   double energy_error = 0, momentum_error = 0, impulse = 0, mass_ratio = 0;
-  int steps_per_contact = 0;
+  int steps_per_contact = 0, substeps = 0;
 };
 // An elastic frictionless steel sphere (R = 10 mm, 0.0329 kg) hitting the centre of an undamped
 // clamped steel plate (0.4 m square, t = 4 mm, 5.02 kg, 8×8 cells): sphere-to-plate mass ratio
 // 0.0065; coupled through `substeps` DEM steps per structure step, 60 DEM steps per rigid-plane
 // contact time.
-PlateRun sphere_on_plate(int substeps, double plate_damping = 0.0) {
+// The structure of a run: the substeps and the model stepped at substeps·dt, chosen from the
+// system (for the coupling limit), the plate's model and the DEM step.
+using PlateStructure = std::function<std::pair<int, std::unique_ptr<coupling::StructureModel>>(
+    const dem::DemSystem&, const fem::ShellModel&, double dt)>;
+
+PlateRun sphere_on_plate(const PlateStructure& make_structure, bool damped = false) {
   const double R = 0.01, v = 0.5, t = 0.004, a = 0.4;
   dem::DemSettings ds;
   ds.gravity = Vec3::Zero();
@@ -248,8 +254,7 @@ PlateRun sphere_on_plate(int substeps, double plate_damping = 0.0) {
   const double dt = tc / 60.0;
   sys.set_dt(dt);
   sys.initialize();
-  auto structure = coupling::make_shell_structure(pl.model, fem::rayleigh_damping(plate_damping, 100.0, 300.0),
-                                                  substeps * dt, coupling::Integrator::newmark, 0.0);
+  auto [substeps, structure] = make_structure(sys, pl.model, dt);
   coupling::CoupledStepper stepper(sys, pl.surf, pl.sc, *structure, substeps);
   auto total = [&]() {
     const dem::EnergyReport e = sys.energy();
@@ -268,13 +273,24 @@ PlateRun sphere_on_plate(int substeps, double plate_damping = 0.0) {
     if (touched && !c && s % substeps == substeps - 1) break;
   }
   const dem::EnergyReport e = sys.energy();
-  out.energy_error = plate_damping > 0 ? (total() + e.dissipated + 0.0) : std::abs(total() - e0) / e0;
+  out.energy_error = damped ? (total() + e.dissipated + 0.0) : std::abs(total() - e0) / e0;
   const Vec3 dp = sys.particles().v[0] * m_s - p0;
   out.impulse = pl.sc.total_force_impulse().norm();
   out.momentum_error = (dp + pl.sc.total_force_impulse()).norm() / dp.norm();
   out.mass_ratio = m_s / (7850.0 * t * a * a);
   out.steps_per_contact = in_contact;
+  out.substeps = substeps;
   return out;
+}
+
+// The shell plate (Newmark) at `substeps`, with Rayleigh damping ζ at 100 and 300 Hz.
+PlateRun sphere_on_plate(int substeps, double plate_damping = 0.0) {
+  return sphere_on_plate(
+      [&](const dem::DemSystem&, const fem::ShellModel& model, double dt) {
+        return std::make_pair(substeps, coupling::make_shell_structure(model, fem::rayleigh_damping(plate_damping, 100.0, 300.0),
+                                                                       substeps * dt, coupling::Integrator::newmark, 0.0));
+      },
+      plate_damping > 0);
 }
 }  // namespace
 
@@ -464,61 +480,31 @@ TEST(Coupling, ModalNodalMassIsTheLumpedMassWithEveryMode) {
 // limit also keeps 8 structure steps per contact half period (docs/physics-choices.md §32). At that
 // guarded limit: momentum balance to 1e-6 and energy within 1 %.
 TEST(Coupling, ModalPlateIsStableAtItsModalCouplingLimit) {
-  const double R = 0.01, v = 0.5, t = 0.004, a = 0.4;
-  auto run = [&](double limit_factor, double* energy_error, int* substeps_used, double* ratio) {
-    dem::DemSettings ds;
-    ds.gravity = Vec3::Zero();
-    dem::Material ball{"ball", 7850.0, 2.1e11, 0.3, 1.0, 0.0, false, -5};
-    dem::DemSystem sys({ball, kSteel}, ds);
-    sys.add_sphere(sphere(Vec3(0.5 * a + 0.003, 0.5 * a + 0.002, R + 0.5 * t + 1e-5), R, 7850.0, Vec3(0, 0, -v)));
-    ClampedPlate pl(sys, t, a);
-    const double m_s = 7850.0 * 4.0 / 3.0 * M_PI * R * R * R;
-    const double e_star = 1.0 / (2 * (1 - 0.09) / 2.1e11);
-    const double tc = 2.9432 * std::pow(15 * m_s * v * v / (16 * e_star * std::sqrt(R)), 0.4) / v;
-    const double dt = tc / 60.0;
-    sys.set_dt(dt);
-    sys.initialize();
-    const Eigen::MatrixXd K(pl.model.stiffness()), M(pl.model.mass());
-    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, M);
-    const fem::Modes six{eig.eigenvalues().head(6), eig.eigenvectors().leftCols(6)};
-    const double modal_limit = coupling::coupling_step_limit(coupling::modal_nodal_mass(pl.model, six), sys.particles(),
-                                                             sys.pair_table(), dem::ContactSettings{}, 1, v);
-    const double guarded = coupling::coupling_step_limit(coupling::modal_nodal_mass(pl.model, six), sys.particles(),
-                                                         sys.pair_table(), dem::ContactSettings{}, 1, v,
-                                                         coupling::kModalStepsPerContact);
-    const double lumped_limit = coupling::coupling_step_limit(pl.model.lumped_nodal_mass(), sys.particles(),
-                                                              sys.pair_table(), dem::ContactSettings{}, 1, v);
-    *ratio = modal_limit / lumped_limit;
-    const int substeps = limit_factor < 0 ? int(-limit_factor) : std::max(1, int(std::floor(limit_factor * guarded / dt)));
-    *substeps_used = substeps;
-    auto structure = coupling::make_modal_structure(pl.model, six, Eigen::VectorXd::Zero(6), substeps * dt, false);
-    coupling::CoupledStepper stepper(sys, pl.surf, pl.sc, *structure, substeps);
-    auto total = [&]() {
-      const dem::EnergyReport e = sys.energy();
-      return e.kinetic + e.rotational + e.elastic + structure->energy();
+  const double v = 0.5;
+  double ratio = 0.0;
+  // substeps < 0: the guarded modal limit; otherwise as given.
+  auto modal = [&](int fixed_substeps) {
+    return [&ratio, fixed_substeps, v](const dem::DemSystem& sys, const fem::ShellModel& model, double dt) {
+      const Eigen::MatrixXd K(model.stiffness()), M(model.mass());
+      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, M);
+      const fem::Modes six{eig.eigenvalues().head(6), eig.eigenvectors().leftCols(6)};
+      const Eigen::VectorXd m_modal = coupling::modal_nodal_mass(model, six);
+      auto limit = [&](const Eigen::VectorXd& m, int per_contact) {
+        return coupling::coupling_step_limit(m, sys.particles(), sys.pair_table(), dem::ContactSettings{}, 1, v, per_contact);
+      };
+      ratio = limit(m_modal, 0) / limit(model.lumped_nodal_mass(), 0);
+      const int substeps = fixed_substeps > 0 ? fixed_substeps
+                                              : std::max(1, int(std::floor(limit(m_modal, coupling::kModalStepsPerContact) / dt)));
+      return std::make_pair(substeps, coupling::make_modal_structure(model, six, Eigen::VectorXd::Zero(6), substeps * dt, false));
     };
-    const double e0 = total();
-    const Vec3 p0 = sys.particles().v[0] * m_s;
-    bool touched = false;
-    for (int s = 0; s < 200000; ++s) {
-      stepper.step();
-      const bool c = !pl.sc.contacts().empty();
-      touched = touched || c;
-      if (touched && !c && s % substeps == substeps - 1) break;
-    }
-    EXPECT_TRUE(touched);
-    const Vec3 dp = sys.particles().v[0] * m_s - p0;
-    EXPECT_LT((dp + pl.sc.total_force_impulse()).norm() / dp.norm(), 1e-6);
-    *energy_error = std::abs(total() - e0) / e0;
   };
-  double err = 0, coarse = 0, ratio = 0;
-  int n = 0, n_coarse = 0;
-  run(-32.0, &coarse, &n_coarse, &ratio);
-  run(1.0, &err, &n, &ratio);
+  const PlateRun coarse = sphere_on_plate(modal(32));
+  const PlateRun guarded = sphere_on_plate(modal(-1));
   std::printf("modal stability limit %.3g x the lumped one; guarded: %d substeps, energy error %.3e; %d substeps: %.3e\n",
-              ratio, n, err, n_coarse, coarse);
+              ratio, guarded.substeps, guarded.energy_error, coarse.substeps, coarse.energy_error);
   EXPECT_GT(ratio, 1.5);
-  EXPECT_GT(n, 1);
-  EXPECT_LT(err, 0.01);
-  EXPECT_GT(coarse, 0.05) << "two structure steps per contact should be visibly wrong (the guard's reason)";
+  EXPECT_GT(guarded.substeps, 1);
+  EXPECT_LT(guarded.momentum_error, 1e-6);
+  EXPECT_LT(guarded.energy_error, 0.01);
+  EXPECT_GT(coarse.energy_error, 0.05) << "two structure steps per contact should be visibly wrong (the guard's reason)";
 }

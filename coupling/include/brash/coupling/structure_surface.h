@@ -59,6 +59,9 @@ class StructureSurface {
   void rebuild_grid();
   // Rebuilds the grid if some node at the current s is farther than the margin from where it was.
   void check_grid();
+  // The triangles of the grid cells overlapping [lo, hi] for which keep(t) holds, ascending, once each.
+  template <class Keep>
+  void collect(const Vec3& lo, const Vec3& hi, const Keep& keep, std::vector<int>& out) const;
   // Node positions at the last grid build; the grid's boxes are inflated by margin_, so it stays a
   // superset of the candidates until some node has moved more than margin_ (then it is rebuilt).
   std::vector<Vec3> x_grid_;
