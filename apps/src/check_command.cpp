@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "brash/coupling/coupled_stepper.h"
 #include "brash/dem/contact_law_registry.h"
 #include "brash/dem/restitution_probe.h"
 #include "commands.h"
@@ -82,7 +83,12 @@ int check_command(const CommonOptions& options) {
               sim.dt / e.dt_crit, e.contact_time / sim.dt, sim.dt > e.dt_crit ? "  ABOVE dt_crit (forced)" : "");
   if (sim.structure) {
     const CoupledStructure& cs = *sim.structure;
-    std::printf("  coupling limit    %.6g s = √(m_node/k_c)·(√(1+ζ²) − ζ) (PHYSICS.md §3, docs/physics-choices.md §30)\n", cs.coupling_limit);
+    if (scene.structure.model == "modal" && !scene.structure.static_correction)
+      std::printf("  coupling limit    %.6g s = min(√(m_modal/k_c)·(√(1+ζ²) − ζ), π√(m_p/k_c)/%d), m_modal = 1/Σφ² "
+                  "(docs/physics-choices.md §32)\n", cs.coupling_limit, coupling::kModalStepsPerContact);
+    else
+      std::printf("  coupling limit    %.6g s = √(m_node/k_c)·(√(1+ζ²) − ζ) (PHYSICS.md §3, docs/physics-choices.md §30)\n",
+                  cs.coupling_limit);
     std::printf("  substeps          %d DEM steps per structure step (requested %d%s); structure step %.6g s\n",
                 cs.substeps, cs.substeps_requested, cs.substeps < cs.substeps_requested ? ", lowered to the limit" : "",
                 cs.substeps * sim.dt);
