@@ -129,8 +129,8 @@ int check_command(const CommonOptions& options) {
   const double n = double(sim.system->particles().size());
   const double pairs = double(sim.system->neighbor_list().n_pairs());
   // Bytes per particle and per neighbour pair of DemSystem's arrays (docs/performance.md).
-  const double per_particle = 285.0 + 49.0 * double(scene.walls.size());
-  const double per_pair = 85.0 + (scene.contact.rolling_friction > 0.0 ? 24.0 : 0.0);
+  const double per_particle = 289.0 + 49.0 * double(scene.walls.size());
+  const double per_pair = 89.0 + (scene.contact.rolling_friction > 0.0 ? 24.0 : 0.0);
   // Per bond: the bond, its forces, two indices, its pair slot, face and failure flags, two adjacency entries.
   const double per_bond = double(sizeof(dem::Bond) + sizeof(dem::BondForces) + 3 * sizeof(int) + 2 + 2 * sizeof(int));
   const double bonds = double(sim.system->bonds().size());

@@ -109,6 +109,22 @@ void DemSystem::make_pending_bonds() {
   index_bonds();
 }
 
+void DemSystem::index_cross_pairs() {
+  // Pairs whose second particle lies in a later fixed block than the first: pass 1 leaves their
+  // second share in the pair's slot and pass 2 sums it, grouped by second particle in pair order.
+  // The shares of the pairs within a block are added by pass 1 directly.
+  const std::size_t n = particles_.size();
+  cross_offsets_.assign(n + 1, 0);
+  cross_pairs_.clear();
+  for (std::size_t j = 0; j < n; ++j) {
+    for (int e = list_.second_offsets[j]; e < list_.second_offsets[j + 1]; ++e) {
+      const int p = list_.second_pairs[e];
+      if (list_.first[p] / kBlock != int(j) / kBlock) cross_pairs_.push_back(p);
+    }
+    cross_offsets_[j + 1] = int(cross_pairs_.size());
+  }
+}
+
 void DemSystem::index_bonds() {
   const std::size_t n = particles_.size(), nb = bonds_.size();
   bond_ia_.resize(nb);
@@ -141,6 +157,7 @@ void DemSystem::index_bonds() {
     bond_entries_[fill[bond_ia_[k]]++] = int(2 * k);
     bond_entries_[fill[bond_ib_[k]]++] = int(2 * k + 1);
   }
+  index_cross_pairs();
 }
 
 DemSystem::PairHistoryCopy DemSystem::take_pair_history() {
@@ -364,6 +381,12 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
     for (std::int64_t b = 0; b < blocks; ++b) {
       double diss = 0.0;
       const std::int64_t i_end = std::min(n, (b + 1) * kBlock);
+      // The block's second shares of its own pairs accumulate in f and t as the rows go (in pair
+      // order); those of pairs reaching into later blocks wait in the pair's slot for pass 2.
+      for (std::int64_t i = b * kBlock; i < i_end; ++i) {
+        P.f[i].setZero();
+        P.t[i].setZero();
+      }
       for (std::int64_t i = b * kBlock; i < i_end; ++i) {
         Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
         for (int p = list_.row_start[i]; p < list_.row_start[i + 1]; ++p) {
@@ -402,15 +425,20 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
           contact_force(law, pp, g, k, body, dt, hist, res);
           pair_xi_[p] = hist.xi;
           if (rolling_) pair_roll_[p] = hist.rolling;
-          pair_force_[p] = res.force_i;
-          pair_torque_j_[p] = res.torque_j;
+          if (j < i_end) {
+            P.f[j] -= res.force_i;
+            P.t[j] += res.torque_j;
+          } else {
+            pair_force_[p] = res.force_i;
+            pair_torque_j_[p] = res.torque_j;
+          }
           pair_touch_[p] = 1;
           Fi += res.force_i;
           Ti += res.torque_i;
           diss += res.dissipated;
         }
-        P.f[i] = Fi;
-        P.t[i] = Ti;
+        P.f[i] += Fi;
+        P.t[i] += Ti;
       }
       block_sum_[b] = diss;
     }
@@ -455,8 +483,8 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       const std::int64_t i_end = std::min(n, (b + 1) * kBlock);
       for (std::int64_t i = b * kBlock; i < i_end; ++i) {
         Vec3 F = P.f[i], T = P.t[i];
-        for (int e = list_.second_offsets[i]; e < list_.second_offsets[i + 1]; ++e) {
-          const int p = list_.second_pairs[e];
+        for (int e = cross_offsets_[i]; e < cross_offsets_[i + 1]; ++e) {
+          const int p = cross_pairs_[e];
           if (!pair_touch_[p]) continue;
           F -= pair_force_[p];
           T += pair_torque_j_[p];

@@ -4,9 +4,10 @@
 // (PHYSICS.md §1.1, §1.4; ARCHITECTURE.md "The flow of one coupled step").
 //
 // Determinism: every pair's force is computed once; the first particle of the pair sums it in list
-// order at once, the second later from the pair's slot, in pair order; reductions run over fixed
-// blocks in a fixed order. A run therefore gives the
-// same bits at any OpenMP thread count (same build, same machine).
+// order at once; the second adds its share at once when it lies in the same fixed block of
+// particles (rows run in order within a block), else later from the pair's slot, in pair order;
+// reductions run over fixed blocks in a fixed order. A run therefore gives the same bits at any
+// OpenMP thread count (same build, same machine).
 #include <cstdint>
 #include <vector>
 
@@ -123,7 +124,8 @@ class DemSystem {
   void rebuild() { rebuild_with(take_pair_history()); }
   void rebuild_with(PairHistoryCopy old);
   void make_pending_bonds();
-  void index_bonds();  // particle indices, pair slots and per-particle adjacency of the bonds
+  void index_bonds();  // particle indices, pair slots and per-particle adjacency of the bonds; then:
+  void index_cross_pairs();  // cross_offsets_, cross_pairs_
   // Forces and torques at the current positions; then v += kick_h·F/m_eff (0 at start-up). Bonds
   // advance by `increment_dt` (0 at start-up).
   void compute_forces(double kick_h, double increment_dt);
@@ -151,7 +153,8 @@ class DemSystem {
   std::vector<Vec3> pair_xi_;               // per pair of the list: tangential spring ξ
   std::vector<Vec3> pair_roll_;             // per pair: rolling spring moment (only with rolling)
   std::vector<std::uint8_t> pair_touch_;    // 1 while the pair is in contact
-  std::vector<Vec3> pair_force_, pair_torque_j_;  // per pair: force on i, torque on j
+  std::vector<Vec3> pair_force_, pair_torque_j_;  // per pair: force on i, torque on j (pairs across blocks)
+  std::vector<int> cross_offsets_, cross_pairs_;  // per particle: the pairs across blocks where it is second
   std::vector<std::vector<ContactHistory>> wall_hist_;   // [wall][particle]
   std::vector<std::vector<std::uint8_t>> wall_touch_;
   std::vector<Vec3> x_ref_;                 // positions at the last rebuild
