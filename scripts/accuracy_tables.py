@@ -23,7 +23,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 SWEEPS = {
     "layers": ("ice.0.layers", "max", "layers through the thickness"),
     "dt_safety": ("run.dt_safety", "min", "run.dt_safety"),
-    "model": ("structure.model", '"shell"', "structure model"),
+    "model": ("structure.model", ('"shell"', '"modal"'), "structure model"),
     "substeps": ("structure.substeps", "min", "DEM steps per structure step"),
     "domain": ("ice.0.region.x", None, "domain"),
 }
@@ -65,9 +65,10 @@ def finest_row(rows, key, rule):
         vals = [num(r[key]) for r in rows]
         pick = max(vals) if rule == "max" else min(vals)
         return rows[vals.index(pick)]
-    for r in rows:
-        if r[key] == rule:
-            return r
+    for wanted in (rule if isinstance(rule, tuple) else (rule,)):  # the first present is the finest
+        for r in rows:
+            if r[key] == wanted:
+                return r
     return rows[0]
 
 
