@@ -29,7 +29,7 @@ want() { [[ "$sweeps" == *" $1 "* ]]; }
 modal=(--set 'structure.model="modal"' --set structure.static_correction=false)
 want layers && run layers --vary "ice.0.layers=$layers"
 want dt_safety && run dt_safety --set "ice.0.layers=$base_layers" --vary "run.dt_safety=0.05,0.1,0.2,0.5"
-want substeps && run substeps --set "ice.0.layers=$base_layers" "${modal[@]}" --vary "structure.substeps=1,2,4,8"
+want substeps && run substeps --set "ice.0.layers=$base_layers" "${modal[@]}" --vary "structure.substeps=1,3,10"
 want model && run model --set "ice.0.layers=$base_layers" --set structure.static_correction=false \
   --vary 'structure.model="rigid","modal","shell"'
 # The window against a large domain: the same field without recycling, long enough upstream that the
