@@ -76,8 +76,8 @@ def table(name, rows, key, rule, label):
     ref = finest_row(rows, key, rule) if rule else None
     out = ["### %s (%s)" % (label, name), ""]
     head = "| %s | seeds | " % key + " | ".join("F_x %s (N)" % s for _, s in STATS)
-    head += " | wall (s) | particle-steps/s |"
-    out += [head, "|" + "---|" * (4 + len(STATS))]
+    head += " | DEM steps | particles (end) | wall (s) | particle-steps/s |"
+    out += [head, "|" + "---|" * (6 + len(STATS))]
     for r in rows:
         cells = []
         for col, _ in STATS:
@@ -95,8 +95,9 @@ def table(name, rows, key, rule, label):
             elif r is ref:
                 text += " (finest)"
             cells.append(text)
-        out.append("| %s | %s | %s | %.3g | %.3g |" % (r[key], r["seeds"], " | ".join(cells), num(r["wall_time"]),
-                                                      num(r["particle_steps_per_second"])))
+        out.append("| %s | %s | %s | %.3g | %.0f | %.3g | %.3g |" % (
+            r[key], r["seeds"], " | ".join(cells), num(r["steps"]), num(r["particles"]), num(r["wall_time"]),
+            num(r["particle_steps_per_second"])))
     return "\n".join(out) + "\n"
 
 
