@@ -66,16 +66,16 @@ Vec3 StructureSurface::outward_normal(int t) const {
 void StructureSurface::rebuild_grid() {
   x_grid_.resize(x0_.size());
   for (std::size_t n = 0; n < x0_.size(); ++n) x_grid_[n] = node(int(n));
-  const std::vector<Vec3>& x_ = x_grid_;
-  lo_ = x_[0];
-  hi_ = x_[0];
-  for (const Vec3& p : x_) {
+  const std::vector<Vec3>& pos = x_grid_;  // the node positions now
+  lo_ = pos[0];
+  hi_ = pos[0];
+  for (const Vec3& p : pos) {
     lo_ = lo_.cwiseMin(p);
     hi_ = hi_.cwiseMax(p);
   }
   // Cells about two mean triangle edges wide; boxes inflated by a margin of a tenth of an edge.
   double edge = 0.0;
-  for (const auto& t : tris_) edge += (x_[t[1]] - x_[t[0]]).norm();
+  for (const auto& t : tris_) edge += (pos[t[1]] - pos[t[0]]).norm();
   edge /= double(tris_.size());
   margin_ = 0.1 * edge;
   lo_ -= Vec3::Constant(max_half_t_ + margin_);
@@ -89,10 +89,10 @@ void StructureSurface::rebuild_grid() {
   std::vector<std::vector<int>> cells(nc);
   auto clampi = [](int v, int hi) { return std::min(std::max(v, 0), hi - 1); };
   for (int t = 0; t < int(tris_.size()); ++t) {
-    Vec3 a = x_[tris_[t][0]], b = a;
+    Vec3 a = pos[tris_[t][0]], b = a;
     for (int k = 1; k < 3; ++k) {
-      a = a.cwiseMin(x_[tris_[t][k]]);
-      b = b.cwiseMax(x_[tris_[t][k]]);
+      a = a.cwiseMin(pos[tris_[t][k]]);
+      b = b.cwiseMax(pos[tris_[t][k]]);
     }
     a -= Vec3::Constant(half_t_[t] + margin_);
     b += Vec3::Constant(half_t_[t] + margin_);
@@ -106,9 +106,9 @@ void StructureSurface::rebuild_grid() {
   sphere_centre_.resize(tris_.size());
   sphere_radius_.resize(tris_.size());
   for (std::size_t t = 0; t < tris_.size(); ++t) {
-    const Vec3 c = (x_[tris_[t][0]] + x_[tris_[t][1]] + x_[tris_[t][2]]) / 3.0;
+    const Vec3 c = (pos[tris_[t][0]] + pos[tris_[t][1]] + pos[tris_[t][2]]) / 3.0;
     double r2 = 0.0;
-    for (int k = 0; k < 3; ++k) r2 = std::max(r2, (x_[tris_[t][k]] - c).squaredNorm());
+    for (int k = 0; k < 3; ++k) r2 = std::max(r2, (pos[tris_[t][k]] - c).squaredNorm());
     sphere_centre_[t] = c;
     sphere_radius_[t] = std::sqrt(r2) + half_t_[t] + margin_;
   }
