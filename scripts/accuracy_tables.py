@@ -115,21 +115,25 @@ def main():
             rows = read(path)
         elif os.path.exists(runs_path):
             rows = aggregate(read(runs_path), key)
-            print("(%s: aggregated from runs.csv: the study was stopped before it finished)\n" % name)
+            print("(%s: aggregated from runs.csv: the study stopped before it wrote study.csv, or its runs were merged)\n" % name)
         else:
             continue
         print(table(name, rows, key, rule, label))
         fig, ax = plt.subplots(figsize=(6, 4))
+        ref = finest_row(rows, key, rule) if rule else rows[0]
         for col, stat in STATS:
+            # Each statistic relative to the finest setting's, so that the three share one axis.
+            scale = num(ref[col]) if num(ref[col]) else 1.0
             x = [num(r["wall_time"]) for r in rows]
-            y = [num(r[col]) for r in rows]
-            e = [0.0 if math.isnan(num(r[col + "_ci95"])) else num(r[col + "_ci95"]) for r in rows]
+            y = [num(r[col]) / scale for r in rows]
+            e = [0.0 if math.isnan(num(r[col + "_ci95"])) else num(r[col + "_ci95"]) / scale for r in rows]
             ax.errorbar(x, y, yerr=e, marker="o", capsize=3, label=stat)
             for xi, yi, r in zip(x, y, rows):
                 ax.annotate(r[key], (xi, yi), fontsize=7, xytext=(3, 3), textcoords="offset points")
         ax.set_xscale("log")
         ax.set_xlabel("wall time per run (s)")
-        ax.set_ylabel("ice load F_x (N)")
+        ax.set_ylabel("F_x statistic / the finest setting's" if rule else "F_x statistic / the first row's")
+        ax.axhline(1.0, color="0.7", lw=0.8)
         ax.set_title("%s: load against cost" % label, fontsize=9)
         ax.legend(fontsize=8)
         fig.tight_layout()
