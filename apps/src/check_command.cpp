@@ -83,7 +83,7 @@ int check_command(const CommonOptions& options) {
               sim.dt / e.dt_crit, e.contact_time / sim.dt, sim.dt > e.dt_crit ? "  ABOVE dt_crit (forced)" : "");
   if (sim.structure) {
     const CoupledStructure& cs = *sim.structure;
-    if (scene.structure.model == "modal" && !scene.structure.static_correction)
+    if (cs.modal_coupling_limit)
       std::printf("  coupling limit    %.6g s = min(√(m_modal/k_c)·(√(1+ζ²) − ζ), π√(m_p/k_c)/%d), m_modal = 1/Σφ² "
                   "(docs/physics-choices.md §32)\n", cs.coupling_limit, coupling::kModalStepsPerContact);
     else

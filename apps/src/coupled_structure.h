@@ -24,6 +24,7 @@ struct CoupledStructure {
   int substeps_requested = 1;
   int substeps = 1;
   double coupling_limit = 0.0;      // s, √(m_node/k_c)
+  bool modal_coupling_limit = false; // the limit from the modal nodal mass (docs/physics-choices.md §32)
   std::vector<std::string> monitor_names;
   std::vector<int> monitor_nodes;
   std::vector<double> frequencies;  // Hz (modal and shell models)

@@ -60,10 +60,8 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
   if (sim.structure) {
     // Where the stepping time went (wall clock, this process: a restarted run counts from the restart).
     const coupling::CoupledStepper::Timing t = sim.structure->stepper->timing();
-    const double coupling_s = t.structure + t.contacts;
-    out << ",\n  \"step_time\": {\"total\": " << t.step << ", \"dem\": " << t.step - coupling_s
-        << ", \"contacts\": " << t.contacts << ", \"structure\": " << t.structure
-        << ", \"structure_and_coupling_fraction\": " << (t.step > 0.0 ? coupling_s / t.step : 0.0) << "}";
+    out << ",\n  \"step_time\": {\"total\": " << t.step << ", \"dem\": " << t.dem() << ", \"contacts\": " << t.contacts
+        << ", \"structure\": " << t.structure << ", \"structure_and_coupling_fraction\": " << t.coupling_fraction() << "}";
   }
   if (!statistics.empty()) {
     out << ",\n  \"ice_load_statistics\": {\n    \"from\": " << scene.output.spin_up
@@ -309,7 +307,7 @@ int run_command(const CommonOptions& given, RunReport* report) {
   if (sim.structure) {
     const coupling::CoupledStepper::Timing t = sim.structure->stepper->timing();
     if (t.step > 0.0)
-      std::cerr << "brash: stepping " << t.step << " s: DEM " << 100.0 * (t.step - t.structure - t.contacts) / t.step
+      std::cerr << "brash: stepping " << t.step << " s: DEM " << 100.0 * t.dem() / t.step
                 << " %, particle-structure contacts " << 100.0 * t.contacts / t.step << " %, structure "
                 << 100.0 * t.structure / t.step << " %\n";
   }

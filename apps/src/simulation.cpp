@@ -203,6 +203,7 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
   if (sim.structure && scene.structure.model != "rigid") modes = structure_modes(scene, *sim.structure->built.model);
   if (sim.structure) {
     const bool modal_only = scene.structure.model == "modal" && !scene.structure.static_correction;
+    sim.structure->modal_coupling_limit = modal_only;
     sim.structure->coupling_limit = coupling::coupling_step_limit(
         modal_only ? coupling::modal_nodal_mass(*sim.structure->built.model, modes->modes)
                    : sim.structure->built.model->lumped_nodal_mass(),

@@ -23,14 +23,12 @@ CoupledStepper::Timing CoupledStepper::timing() const {
 
 void CoupledStepper::step() {
   const Clock::time_point t0 = Clock::now();
-  Clock::time_point t1 = t0;
   // The surface moves with the structure's last velocity during the substeps: the forces of DEM
   // substep j (at t_s + j·Δt_d) see it where that velocity has carried it by then.
   if (surface_stale_) {
     surface_.update(structure_.displacement(), structure_.velocity(), double(substeps_) * dem_.dt());
     surface_stale_ = false;
-    t1 = Clock::now();
-    structure_seconds_ += seconds(t0, t1);
+    structure_seconds_ += seconds(t0, Clock::now());
   }
   surface_.advance_to(double(count_ + 1) * dem_.dt());
   dem_.step();

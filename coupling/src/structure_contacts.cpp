@@ -342,7 +342,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         diss_[k] += res.dissipated;
         elastic_part_[k] += res.elastic_energy;
       }
-      hist.assign(new_hist.begin(), new_hist.end());
+      hist.swap(new_hist);  // the old entries become the next particle's (cleared) scratch
     }
   }
 }

@@ -20,7 +20,7 @@ class RigidStructure final : public StructureModel {
 class ModalStructure final : public StructureModel {
  public:
   ModalStructure(const fem::ShellModel& m, const fem::Modes& modes, const Eigen::VectorXd& zeta, double dt, bool sc)
-      : m_(m), ms_(modes, zeta, dt, sc ? &m.stiffness() : nullptr), dt_(dt), static_correction_(sc) {
+      : m_(m), ms_(modes, zeta, dt, sc ? &m.stiffness() : nullptr), dt_(dt) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.n_free());
     ms_.initialize(zero, zero, m.mass(), zero);
     u_ = v_ = a_ = Eigen::VectorXd::Zero(m.n_dof());
@@ -30,14 +30,8 @@ class ModalStructure final : public StructureModel {
     ms_.step_constant(m_.restrict_to_free(loads));
     // u = Φq (+ the static correction) and v = Φq̇ now (the surface needs them); the acceleration
     // Φ(q̇ − q̇_old)/Δt (the mean over the step) only when asked (output).
-    if (static_correction_) {
-      u_ = m_.expand_to_full(ms_.displacement());
-    } else {
-      free_.noalias() = ms_.shapes() * ms_.modal_coordinates();
-      u_ = m_.expand_to_full(free_);
-    }
-    free_.noalias() = ms_.shapes() * ms_.modal_velocities();
-    v_ = m_.expand_to_full(free_);
+    u_ = m_.expand_to_full(ms_.displacement());
+    v_ = m_.expand_to_full(ms_.velocity());
     a_current_ = false;
   }
   const Eigen::VectorXd& displacement() const override { return u_; }
@@ -61,8 +55,7 @@ class ModalStructure final : public StructureModel {
   const fem::ShellModel& m_;
   fem::ModalSuperposition ms_;
   double dt_;
-  bool static_correction_;
-  Eigen::VectorXd u_, v_, free_, qd_old_;
+  Eigen::VectorXd u_, v_, qd_old_;
   mutable Eigen::VectorXd a_;
   mutable bool a_current_ = true;
 };

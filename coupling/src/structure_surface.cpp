@@ -119,9 +119,9 @@ void StructureSurface::rebuild_grid() {
   for (const auto& c : cells) cell_tris_.insert(cell_tris_.end(), c.begin(), c.end());
 }
 
-template <class Keep>
-void StructureSurface::collect(const Vec3& lo, const Vec3& hi, const Keep& keep, std::vector<int>& out) const {
+void StructureSurface::candidates_near(const Vec3& x, double reach, std::vector<int>& out) const {
   out.clear();
+  const Vec3 lo = x - Vec3::Constant(reach + max_half_t_), hi = x + Vec3::Constant(reach + max_half_t_);
   if ((lo.array() > hi_.array()).any() || (hi.array() < lo_.array()).any()) return;
   auto clampi = [](int v, int n) { return std::min(std::max(v, 0), n - 1); };
   const int i0 = clampi(int(std::floor((lo.x() - lo_.x()) / cell_)), nx_), i1 = clampi(int(std::floor((hi.x() - lo_.x()) / cell_)), nx_);
@@ -131,25 +131,14 @@ void StructureSurface::collect(const Vec3& lo, const Vec3& hi, const Keep& keep,
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
         const std::size_t c = std::size_t(i) + std::size_t(nx_) * (std::size_t(j) + std::size_t(ny_) * k);
-        for (int e = cell_start_[c]; e < cell_start_[c + 1]; ++e)
-          if (keep(cell_tris_[std::size_t(e)])) out.push_back(cell_tris_[std::size_t(e)]);
+        for (int e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
+          const int t = cell_tris_[std::size_t(e)];
+          const double r = reach + sphere_radius_[std::size_t(t)];
+          if ((x - sphere_centre_[std::size_t(t)]).squaredNorm() <= r * r) out.push_back(t);
+        }
       }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
-void StructureSurface::candidates(const Vec3& lo, const Vec3& hi, std::vector<int>& out) const {
-  collect(lo, hi, [](int) { return true; }, out);
-}
-
-void StructureSurface::candidates_near(const Vec3& x, double reach, std::vector<int>& out) const {
-  const double box = reach + max_half_t_;  // as candidates() is asked (a superset of the cells needed)
-  auto near = [&](int t) {
-    const double r = reach + sphere_radius_[std::size_t(t)];
-    return (x - sphere_centre_[std::size_t(t)]).squaredNorm() <= r * r;
-  };
-  collect(x - Vec3::Constant(box), x + Vec3::Constant(box), near, out);
-}
-
 }  // namespace brash::coupling
-

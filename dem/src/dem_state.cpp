@@ -137,7 +137,7 @@ void DemSystem::archive_state(StateArchive& ar) {
     index_of_id_.assign(std::size_t(id_max + 1), -1);
     for (std::size_t i = 0; i < n; ++i) index_of_id_[std::size_t(P.id[i])] = int(i);
     pending_bonds_.clear();
-    index_bonds();
+    index_list();
   }
 }
 

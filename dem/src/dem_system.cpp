@@ -106,7 +106,12 @@ void DemSystem::make_pending_bonds() {
     particles_.faces[ib] |= std::uint8_t(1u << opposite_face(face));
   }
   pending_bonds_.clear();
+  index_list();
+}
+
+void DemSystem::index_list() {
   index_bonds();
+  index_cross_pairs();
 }
 
 void DemSystem::index_cross_pairs() {
@@ -157,7 +162,6 @@ void DemSystem::index_bonds() {
     bond_entries_[fill[bond_ia_[k]]++] = int(2 * k);
     bond_entries_[fill[bond_ib_[k]]++] = int(2 * k + 1);
   }
-  index_cross_pairs();
 }
 
 DemSystem::PairHistoryCopy DemSystem::take_pair_history() {
@@ -236,7 +240,7 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
   for (ParticleId id : particles_.id) id_max = std::max(id_max, id);
   index_of_id_.assign(std::size_t(id_max + 1), -1);
   for (std::size_t i = 0; i < n; ++i) index_of_id_[particles_.id[i]] = int(i);
-  index_bonds();
+  index_list();
   ++rebuilds_;
 }
 

@@ -164,9 +164,19 @@ void ModalSuperposition::initialize(const Eigen::VectorXd& u0, const Eigen::Vect
   f_ = f0;
 }
 
+Eigen::VectorXd ModalSuperposition::modal_load(const Eigen::VectorXd& f) {
+  // Φᵀf; contact loads touch a few DOF, so sum only their rows when they are few.
+  nonzero_.clear();
+  for (Eigen::Index d = 0; d < f.size() && Eigen::Index(nonzero_.size()) * 8 < f.size(); ++d)
+    if (f(d) != 0.0) nonzero_.push_back(d);
+  if (Eigen::Index(nonzero_.size()) * 8 >= f.size()) return modes_.shapes.transpose() * f;
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(modes_.shapes.cols());
+  for (Eigen::Index d : nonzero_) p += f(d) * modes_.shapes.row(d).transpose();
+  return p;
+}
+
 void ModalSuperposition::step(const Eigen::VectorXd& f_next) {
-  const Eigen::VectorXd p1 = modes_.shapes.transpose() * f_next;
-  advance_modal(p1);
+  advance_modal(modal_load(f_next));
   f_ = f_next;
 }
 
@@ -181,17 +191,7 @@ void ModalSuperposition::advance_modal(const Eigen::VectorXd& p1) {
 }
 
 void ModalSuperposition::step_constant(const Eigen::VectorXd& f) {
-  // The modal load Φᵀf; contact loads touch a few DOF, so sum only their rows when they are few.
-  nonzero_.clear();
-  for (Eigen::Index d = 0; d < f.size() && Eigen::Index(nonzero_.size()) * 8 < f.size(); ++d)
-    if (f(d) != 0.0) nonzero_.push_back(d);
-  if (Eigen::Index(nonzero_.size()) * 8 < f.size()) {
-    p_.setZero(modes_.shapes.cols());
-    for (Eigen::Index d : nonzero_) p_ += f(d) * modes_.shapes.row(d).transpose();
-  } else {
-    p_ = modes_.shapes.transpose() * f;
-  }
-  // The load of the step's start is the held one.
+  p_ = modal_load(f);  // the load of the step's start is the held one
   f_ = f;
   advance_modal(p_);
 }

@@ -27,6 +27,8 @@ class CoupledStepper {
   // DEM's own share is the rest of the step.
   struct Timing {
     double step = 0.0, structure = 0.0, contacts = 0.0;
+    double dem() const { return step - structure - contacts; }
+    double coupling_fraction() const { return step > 0.0 ? (structure + contacts) / step : 0.0; }
   };
   Timing timing() const;
   // Checkpoints: the substep count, the loads, and the structure's state.

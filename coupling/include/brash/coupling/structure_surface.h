@@ -47,10 +47,9 @@ class StructureSurface {
   // Triangles sharing the edge (a, b) (one or two), and the triangles around node n.
   const std::vector<int>& edge_faces(int a, int b) const;
   const std::vector<int>& node_faces(int n) const { return node_faces_[n]; }
-  // Triangles whose grid cells overlap the box [lo, hi] (may repeat none; ascending).
-  void candidates(const Vec3& lo, const Vec3& hi, std::vector<int>& out) const;
-  // Those of them whose skin may come within `reach` of x: the triangle's bounding sphere (taken at
-  // the grid's build, grown by the skin and the margin) is within `reach` of x. Ascending.
+  // Triangles whose skin may come within `reach` of x (ascending, once each): those of the grid
+  // cells x ± (reach + the largest half thickness) overlaps whose bounding sphere (taken at the
+  // grid's build, grown by the skin and the margin) is within `reach` of x.
   void candidates_near(const Vec3& x, double reach, std::vector<int>& out) const;
   const Vec3& box_lo() const { return lo_; }
   const Vec3& box_hi() const { return hi_; }
@@ -59,9 +58,6 @@ class StructureSurface {
   void rebuild_grid();
   // Rebuilds the grid if some node at the current s is farther than the margin from where it was.
   void check_grid();
-  // The triangles of the grid cells overlapping [lo, hi] for which keep(t) holds, ascending, once each.
-  template <class Keep>
-  void collect(const Vec3& lo, const Vec3& hi, const Keep& keep, std::vector<int>& out) const;
   // Node positions at the last grid build; the grid's boxes are inflated by margin_, so it stays a
   // superset of the candidates until some node has moved more than margin_ (then it is rebuilt).
   std::vector<Vec3> x_grid_;

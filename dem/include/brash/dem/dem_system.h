@@ -124,7 +124,9 @@ class DemSystem {
   void rebuild() { rebuild_with(take_pair_history()); }
   void rebuild_with(PairHistoryCopy old);
   void make_pending_bonds();
-  void index_bonds();  // particle indices, pair slots and per-particle adjacency of the bonds; then:
+  // After the list or the bonds changed: index_bonds, then index_cross_pairs.
+  void index_list();
+  void index_bonds();        // particle indices, pair slots and per-particle adjacency of the bonds
   void index_cross_pairs();  // cross_offsets_, cross_pairs_
   // Forces and torques at the current positions; then v += kick_h·F/m_eff (0 at start-up). Bonds
   // advance by `increment_dt` (0 at start-up).

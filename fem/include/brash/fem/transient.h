@@ -101,9 +101,10 @@ class ModalSuperposition {
   Modes modes_;
   std::vector<Coefficients> coef_;
   void advance_modal(const Eigen::VectorXd& p_next);  // q, q̇ over one step, modal load p_ → p_next
+  Eigen::VectorXd modal_load(const Eigen::VectorXd& f);  // Φᵀf (over f's nonzero DOF when few)
   Eigen::VectorXd q_, qd_, p_;   // modal coordinates, velocities, modal loads Φᵀf
   Eigen::VectorXd f_;            // current load (for the static correction)
-  std::vector<Eigen::Index> nonzero_;  // scratch of step_constant
+  std::vector<Eigen::Index> nonzero_;  // scratch of modal_load
   std::unique_ptr<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>> kfac_;
 };
 
