@@ -33,6 +33,9 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG")
 set(CMAKE_CXX_FLAGS_DEBUG "-O1 -g")
 add_compile_options(-ffp-contract=off)
+# errno is never read: without it a square root is one instruction and loops over contacts vectorize
+# (dem/src/contact_batch.cpp); results are unchanged.
+add_compile_options(-fno-math-errno)
 if(BRASH_NATIVE)
   add_compile_options(-march=native)
 endif()

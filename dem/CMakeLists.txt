@@ -1,4 +1,5 @@
 add_library(brash_dem
+  src/contact_batch.cpp
   src/contact_law_registry.cpp
   src/contact_params.cpp
   src/bond.cpp
@@ -17,3 +18,6 @@ add_library(brash_dem
 target_include_directories(brash_dem PUBLIC include)
 target_link_libraries(brash_dem PUBLIC Eigen3::Eigen)
 brash_target_defaults(brash_dem)
+# The batched kernel's selects (a ? b : c over quotients and roots formed for every lane) become
+# SIMD blends only when the compiler may evaluate both sides; no value changes (contact_batch.h).
+set_source_files_properties(src/contact_batch.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")

@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "brash/dem/contact_batch.h"
 
 namespace brash::dem {
 namespace {
@@ -379,6 +382,9 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
 
 #pragma omp parallel if (n + n_pairs + n_bonds > kParallelMin)
   {
+    // The thread's contacts gathered for the SIMD kernel (contact_batch.h).
+    const std::unique_ptr<ContactBatch> batch = std::make_unique<ContactBatch>();
+    ContactBatch& B = *batch;
     // Pass 1, over the rows of the list: each pair's force is computed once; the first particle
     // sums its row in order at once, the second particle's share goes to the pair's slot.
 #pragma omp for schedule(static)
@@ -391,13 +397,57 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         P.f[i].setZero();
         P.t[i].setZero();
       }
+      // Contacts are gathered into the thread's batch in pair order, computed together, and their
+      // results added in that order: the first particle's row sum, then its own f and t.
+      B.size = 0;
+      std::int64_t row = -1;
+      Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
+      auto flush = [&] {
+        pair_geometry(B);
+        batch_contact_forces(law, B, dt);
+        for (int c = 0; c < B.size; ++c) {
+          const int p = B.tag[c], i = B.tag_i[c], j = B.tag_j[c];
+          ContactResult res = B.result(c);
+          pair_xi_[p] = B.history(c);
+          if (rolling_) {
+            const PairParams& pp = pairs_(P.material[i], P.material[j]);
+            ContactBody body;
+            body.r_star = B.r_star[c];
+            if (pp.rolling_friction > 0.0) {
+              const double li = B.lever_i[c], lj = B.lever_j[c];
+              const double ri = P.inv_inertia[i] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[i] + li * li / P.inv_mass[i]) : 0.0;
+              const double rj = P.inv_inertia[j] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[j] + lj * lj / P.inv_mass[j]) : 0.0;
+              body.rolling_inertia = (ri + rj) > 0.0 ? 1.0 / (ri + rj) : 0.0;
+              add_rolling_resistance(pp, B.normal(c), B.w_i(c), B.w_j(c), body, B.sn[c], dt, pair_roll_[p], res);
+            }
+          }
+          if (i != row) {
+            if (row >= 0) {
+              P.f[row] += Fi;
+              P.t[row] += Ti;
+            }
+            row = i;
+            Fi.setZero();
+            Ti.setZero();
+          }
+          if (j < i_end) {
+            P.f[j] -= res.force_i;
+            P.t[j] += res.torque_j;
+          } else {
+            pair_force_[p] = res.force_i;
+            pair_torque_j_[p] = res.torque_j;
+          }
+          Fi += res.force_i;
+          Ti += res.torque_i;
+          diss += res.dissipated;
+        }
+        B.size = 0;
+      };
       for (std::int64_t i = b * kBlock; i < i_end; ++i) {
-        Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
         for (int p = list_.row_start[i]; p < list_.row_start[i + 1]; ++p) {
           const int j = list_.second[p];
-          const Vec3 d = P.x[j] - P.x[i];
           const double r_sum = P.radius[i] + P.radius[j];
-          const double dist2 = d.squaredNorm();
+          const double dist2 = (P.x[j] - P.x[i]).squaredNorm();
           const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
           if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0 || (any_bonded && pair_bonded_[p])) {
             if (pair_touch_[p]) {  // contact ended: history reset; pass 2 skips the pair
@@ -407,42 +457,17 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
             }
             continue;
           }
-          const double dist = std::sqrt(dist2);
-          ContactGeometry g;
-          g.normal = d * (1.0 / dist);
-          g.overlap = r_sum - dist;
-          g.lever_i = P.radius[i] - 0.5 * g.overlap;
-          g.lever_j = P.radius[j] - 0.5 * g.overlap;
-          ContactBody body;
-          body.m_star = 1.0 / inv_sum;
-          body.r_star = P.radius[i] * P.radius[j] / r_sum;
-          const PairParams& pp = pairs_(P.material[i], P.material[j]);
-          if (pp.rolling_friction > 0.0) {
-            const double ri = P.inv_inertia[i] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i / P.inv_mass[i]) : 0.0;
-            const double rj = P.inv_inertia[j] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[j] + g.lever_j * g.lever_j / P.inv_mass[j]) : 0.0;
-            body.rolling_inertia = (ri + rj) > 0.0 ? 1.0 / (ri + rj) : 0.0;
-          }
-          const ContactKinematics k{predicted_v(i), predicted_w(i), predicted_v(j), predicted_w(j)};
-          ContactResult res;
-          // History split by part: the rolling spring is stored only when rolling resistance is on.
-          ContactHistory hist{pair_xi_[p], rolling_ ? pair_roll_[p] : Vec3::Zero()};
-          contact_force(law, pp, g, k, body, dt, hist, res);
-          pair_xi_[p] = hist.xi;
-          if (rolling_) pair_roll_[p] = hist.rolling;
-          if (j < i_end) {
-            P.f[j] -= res.force_i;
-            P.t[j] += res.torque_j;
-          } else {
-            pair_force_[p] = res.force_i;
-            pair_torque_j_[p] = res.torque_j;
-          }
           pair_touch_[p] = 1;
-          Fi += res.force_i;
-          Ti += res.torque_i;
-          diss += res.dissipated;
+          if (B.full()) flush();
+          B.push_pair(p, int(i), j, P.x[i], P.x[j], P.radius[i], P.radius[j], P.inv_mass[i], P.inv_mass[j],
+                      predicted_v(i), predicted_w(i), predicted_v(j), predicted_w(j), pair_xi_[p],
+                      pairs_(P.material[i], P.material[j]));
         }
-        P.f[i] += Fi;
-        P.t[i] += Ti;
+      }
+      flush();
+      if (row >= 0) {
+        P.f[row] += Fi;
+        P.t[row] += Ti;
       }
       block_sum_[b] = diss;
     }
@@ -485,6 +510,54 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
     for (std::int64_t b = 0; b < blocks; ++b) {
       double diss = 0.0, water_w = 0.0, ext_w = 0.0;
       const std::int64_t i_end = std::min(n, (b + 1) * kBlock);
+      // Wall contacts go through the batch like pairs; their results are added to f and t after the
+      // cross-block pairs and bonds, in particle and wall order.
+      B.size = 0;
+      auto flush_walls = [&] {
+        batch_contact_forces(law, B, dt);
+        for (int c = 0; c < B.size; ++c) {
+          const int wi = B.tag[c], i = B.tag_i[c];
+          ContactResult res = B.result(c);
+          ContactHistory& hist = wall_hist_[wi][i];
+          hist.xi = B.history(c);
+          if (rolling_) {
+            const PairParams& pp = pairs_(P.material[i], walls_[wi].material);
+            ContactBody body;
+            body.r_star = B.r_star[c];
+            if (pp.rolling_friction > 0.0) {
+              if (P.inv_inertia[i] > 0.0) body.rolling_inertia = 1.0 / P.inv_inertia[i] + B.lever_i[c] * B.lever_i[c] * B.m_star[c];
+              add_rolling_resistance(pp, B.normal(c), B.w_i(c), Vec3::Zero(), body, B.sn[c], dt, hist.rolling, res);
+            }
+          }
+          P.f[i] += res.force_i;
+          P.t[i] += res.torque_i;
+          diss += res.dissipated;
+        }
+        B.size = 0;
+      };
+      auto wall_contact = [&](std::int64_t i, int wi) {
+        const Wall& wall = walls_[wi];
+        const double overlap = P.radius[i] - wall.distance(P.x[i]);
+        if (overlap <= 0.0 || P.inv_mass[i] == 0.0) {
+          if (wall_touch_[wi][i]) {
+            wall_touch_[wi][i] = 0;
+            wall_hist_[wi][i] = ContactHistory{};
+          }
+          return;
+        }
+        ContactGeometry g;
+        g.normal = -wall.normal;
+        g.overlap = overlap;
+        g.lever_i = P.radius[i] - 0.5 * overlap;
+        g.lever_j = 0.0;
+        ContactBody body;
+        body.m_star = 1.0 / P.inv_mass[i];
+        body.r_star = P.radius[i];
+        wall_touch_[wi][i] = 1;
+        if (B.full()) flush_walls();
+        B.push_contact(wi, int(i), -1, g, body, predicted_v(i), predicted_w(i), Vec3::Zero(), Vec3::Zero(),
+                       wall_hist_[wi][i].xi, pairs_(P.material[i], wall.material));
+      };
       for (std::int64_t i = b * kBlock; i < i_end; ++i) {
         Vec3 F = P.f[i], T = P.t[i];
         for (int e = cross_offsets_[i]; e < cross_offsets_[i + 1]; ++e) {
@@ -503,39 +576,15 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
             T += r.torque_a;
           }
         }
-        auto wall_contact = [&](int wi) {
-          const Wall& wall = walls_[wi];
-          const double overlap = P.radius[i] - wall.distance(P.x[i]);
-          if (overlap <= 0.0 || P.inv_mass[i] == 0.0) {
-            if (wall_touch_[wi][i]) {
-              wall_touch_[wi][i] = 0;
-              wall_hist_[wi][i] = ContactHistory{};
-            }
-            return;
-          }
-          ContactGeometry g;
-          g.normal = -wall.normal;
-          g.overlap = overlap;
-          g.lever_i = P.radius[i] - 0.5 * overlap;
-          g.lever_j = 0.0;
-          ContactBody body;
-          body.m_star = 1.0 / P.inv_mass[i];
-          body.r_star = P.radius[i];
-          const PairParams& pp = pairs_(P.material[i], wall.material);
-          if (pp.rolling_friction > 0.0 && P.inv_inertia[i] > 0.0) {
-            body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;
-          }
-          const ContactKinematics k{predicted_v(i), predicted_w(i), Vec3::Zero(), Vec3::Zero()};
-          ContactResult res;
-          contact_force(law, pp, g, k, body, dt, wall_hist_[wi][i], res);
-          wall_touch_[wi][i] = 1;
-          F += res.force_i;
-          T += res.torque_i;
-          diss += res.dissipated;
-        };
+        P.f[i] = F;
+        P.t[i] = T;
         // Walls within reach at the last rebuild, in wall order; walls past the 64th always.
-        for (std::uint64_t mask = near_walls_[i]; mask != 0; mask &= mask - 1) wall_contact(__builtin_ctzll(mask));
-        for (int wi = 64; wi < n_walls; ++wi) wall_contact(wi);
+        for (std::uint64_t mask = near_walls_[i]; mask != 0; mask &= mask - 1) wall_contact(i, __builtin_ctzll(mask));
+        for (int wi = 64; wi < n_walls; ++wi) wall_contact(i, wi);
+      }
+      flush_walls();
+      for (std::int64_t i = b * kBlock; i < i_end; ++i) {
+        Vec3 F = P.f[i], T = P.t[i];
         double inv_m = P.inv_mass[i];
         if (inv_m > 0.0) {
           F += gravity / inv_m;

@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
+#include "brash/dem/contact_batch.h"
 #include "brash/dem/contact_kernel.h"
 
 using namespace brash::dem;
@@ -72,3 +75,60 @@ TEST(ContactKernel, AngularMomentumBalance) {
   const Vec3 total = xi.cross(r.force_i) + r.torque_i + xj.cross(-r.force_i) + r.torque_j;
   EXPECT_LT(total.norm(), 1e-12 * (r.force_i.norm() * 1.0 + 1e-30));
 }
+
+// The batched kernel (contact_batch.h, SIMD lanes) gives the one-contact kernel's numbers bit for
+// bit: random contacts that stick and slip, with and without history, for both laws, including the
+// pair geometry formed from centres, radii and inverse masses.
+template <class Law>
+void expect_batch_equals_scalar(const Law& law) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  ContactBatch batch;
+  std::vector<ContactResult> expected;
+  std::vector<Vec3> expected_xi;
+  for (int c = 0; c < ContactBatch::kCapacity; ++c) {
+    PairParams p = params(c % 3 == 0 ? 0.0 : 0.6 * pos(rng), 0.5 * pos(rng));
+    p.tangential_damping_scale = std::sqrt(4.0 * p.g_star / p.e_star);
+    const double ri = 0.02 + 0.05 * pos(rng), rj = 0.02 + 0.05 * pos(rng);
+    const Vec3 n = Vec3(u(rng), u(rng), u(rng)).normalized();
+    const double dist = (ri + rj) * (1.0 - 0.01 * pos(rng));
+    const Vec3 xi_pos(u(rng), u(rng), u(rng)), xj_pos = xi_pos + dist * n;
+    const double inv_mi = 1.0 + pos(rng), inv_mj = c % 5 == 0 ? 0.0 : 1.0 + pos(rng);
+    const ContactKinematics k{Vec3(u(rng), u(rng), u(rng)), 10.0 * Vec3(u(rng), u(rng), u(rng)),
+                              Vec3(u(rng), u(rng), u(rng)), 10.0 * Vec3(u(rng), u(rng), u(rng))};
+    ContactHistory h;
+    if (c % 4 != 0) h.xi = 1e-5 * Vec3(u(rng), u(rng), u(rng)) * (c % 7 == 0 ? 100.0 : 1.0);
+    batch.push_pair(c, 0, 1, xi_pos, xj_pos, ri, rj, inv_mi, inv_mj, k.v_i, k.w_i, k.v_j, k.w_j, h.xi, p);
+    // The same contact through the pair loop's formulas and the one-contact kernel.
+    const Vec3 d = xj_pos - xi_pos;
+    const double dd = d.norm();
+    const double overlap = ri + rj - dd;
+    const ContactGeometry g{d * (1.0 / dd), overlap, ri - 0.5 * overlap, rj - 0.5 * overlap};
+    const ContactBody b{1.0 / (inv_mi + inv_mj), ri * rj / (ri + rj), 0.0};
+    ContactResult r;
+    contact_force(law, p, g, k, b, 1e-4, h, r);
+    expected.push_back(r);
+    expected_xi.push_back(h.xi);
+  }
+  pair_geometry(batch);
+  batch_contact_forces(law, batch, 1e-4);
+  int slipping = 0;
+  for (int c = 0; c < batch.size; ++c) {
+    const ContactResult r = batch.result(c);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(r.force_i[a], expected[c].force_i[a]) << "contact " << c;
+      EXPECT_EQ(r.torque_i[a], expected[c].torque_i[a]) << "contact " << c;
+      EXPECT_EQ(r.torque_j[a], expected[c].torque_j[a]) << "contact " << c;
+      EXPECT_EQ(batch.history(c)[a], expected_xi[c][a]) << "contact " << c;
+    }
+    EXPECT_EQ(r.normal_force, expected[c].normal_force);
+    EXPECT_EQ(r.dissipated, expected[c].dissipated);
+    const Vec3 ft = r.force_i + r.normal_force * batch.normal(c);
+    if (ft.norm() >= batch.friction[c] * r.normal_force * (1 - 1e-12)) ++slipping;
+  }
+  EXPECT_GT(slipping, 10);  // both branches of the slider are exercised
+  EXPECT_LT(slipping, batch.size - 10);
+}
+
+TEST(ContactKernel, BatchEqualsOneByOneHertz) { expect_batch_equals_scalar(HertzMindlinLaw{}); }
+TEST(ContactKernel, BatchEqualsOneByOneLinear) { expect_batch_equals_scalar(LinearSpringLaw{5e5, 2.0 / 7.0}); }

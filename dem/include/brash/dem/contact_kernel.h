@@ -51,80 +51,146 @@ struct ContactResult {
   double dissipated = 0.0;       // energy dissipated over this step (damping, slip), J
 };
 
+// Plain 3-vectors for contact_core: a loop over many contacts vectorizes across contacts with
+// these, while Eigen's 3-vectors use partial SIMD packets of their own that block it. The order of
+// operations is Eigen's (dot and squared norm summed x, y, z), so both give the same bits.
+namespace kernel {
+struct V3 {
+  double x, y, z;
+};
+inline V3 v3(const Vec3& a) { return V3{a.x(), a.y(), a.z()}; }
+inline Vec3 vec(const V3& a) { return Vec3(a.x, a.y, a.z); }
+inline V3 operator+(const V3& a, const V3& b) { return V3{a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator-(const V3& a, const V3& b) { return V3{a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator-(const V3& a) { return V3{-a.x, -a.y, -a.z}; }
+inline V3 operator*(double s, const V3& a) { return V3{s * a.x, s * a.y, s * a.z}; }
+inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline V3 cross(const V3& a, const V3& b) {
+  return V3{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+}  // namespace kernel
+
+// One contact's inputs and results for contact_core.
+struct CoreContact {
+  kernel::V3 normal;                      // unit, from i to j
+  double overlap, lever_i, lever_j;       // as ContactGeometry
+  double m_star, r_star;                  // as ContactBody
+  kernel::V3 v_i, w_i, v_j, w_j;          // as ContactKinematics
+  double e_star, g_star, gamma, friction, tangential_damping_scale;  // as PairParams
+};
+struct CoreResult {
+  kernel::V3 force_i, torque_i, torque_j;
+  double normal_force, normal_stiffness, elastic_energy, dissipated;
+};
+
+// Normal and tangential spring–damper–slider, without rolling resistance. Written without branches
+// (every quotient and root is formed, then selected), so that a loop over many contacts vectorizes
+// (contact_batch.h); the selected values are exactly those of the branching form.
+template <class Law>
+[[gnu::always_inline]] inline CoreResult contact_core(const Law& law, const CoreContact& c, double dt, kernel::V3& xi) {
+  using namespace kernel;
+  const V3& n = c.normal;
+  const NormalElastic el = law.normal(c.e_star, c.g_star, c.r_star, c.overlap);
+
+  // Velocity of i relative to j at the contact point.
+  const V3 r_i = c.lever_i * n;
+  const V3 r_j = -c.lever_j * n;
+  const V3 vc = (c.v_i + cross(c.w_i, r_i)) - (c.v_j + cross(c.w_j, r_j));
+  const double vn = dot(vc, n);  // overlap rate δ̇
+  const V3 vt = vc - vn * n;
+
+  // Normal force, clipped at zero.
+  const double damp = 2.0 * c.gamma * Law::damping_factor;
+  const double c_n = damp * std::sqrt(el.normal_stiffness * c.m_star);
+  const double fn_raw = el.force + c_n * vn;
+  const double fn = fn_raw > 0.0 ? fn_raw : 0.0;
+
+  // Tangential spring–dashpot–slider.
+  const double kt = el.tangential_stiffness;
+  const double c_t = c_n * c.tangential_damping_scale;  // = damp·√(k_t m*): k_t/S_n is constant
+  // ξ rotated into the current tangent plane, keeping its length.
+  const double xi2_0 = dot(xi, xi);
+  V3 x = xi - dot(n, xi) * n;
+  const double xi2_1 = dot(x, x);
+  const bool rotate = (xi2_0 > 0.0) & (xi2_1 > 0.0);  // &, not &&: no branch
+  const double keep_length = std::sqrt(xi2_0 / (rotate ? xi2_1 : 1.0));
+  x = (rotate ? keep_length : 1.0) * x;
+  const double e_t_before = 0.5 * kt * dot(x, x);
+  x = x + dt * vt;
+  V3 ft = (-kt) * x - c_t * vt;
+  const double ft_max = c.friction * fn;
+  const double ft2 = dot(ft, ft);
+  const bool slip = ft2 > ft_max * ft_max;  // Coulomb slider: |F_t| = μF_n and |k_t ξ| = μF_n
+  const double ft_scale = ft_max / std::sqrt(slip ? ft2 : 1.0);
+  ft = (slip ? ft_scale : 1.0) * ft;
+  const double xi_len = std::sqrt(dot(x, x));
+  const bool rescale = slip & (xi_len > 0.0);
+  const double xi_scale = ft_max / (kt * (rescale ? xi_len : 1.0));
+  x = (rescale ? xi_scale : 1.0) * x;
+  const double e_t_after = 0.5 * kt * dot(x, x);
+  xi = x;
+
+  CoreResult out;
+  out.force_i = (-fn) * n + ft;
+  out.torque_i = cross(r_i, ft);
+  out.torque_j = cross(r_j, -ft);
+  out.normal_force = fn;
+  out.normal_stiffness = el.normal_stiffness;
+  out.elastic_energy = el.energy + e_t_after;
+  out.dissipated = ((fn - el.force) * vn - dot(ft, vt)) * dt - (e_t_after - e_t_before);
+  return out;
+}
+
+// Rolling resistance, added to `out` after contact_core (model C of Ai et al. 2011).
+inline void add_rolling_resistance(const PairParams& p, const Vec3& n, const Vec3& w_i, const Vec3& w_j,
+                                   const ContactBody& b, double normal_stiffness, double dt, Vec3& rolling,
+                                   ContactResult& out) {
+  const double fn = out.normal_force;
+  const double kr = 2.25 * normal_stiffness * p.rolling_friction * p.rolling_friction * b.r_star * b.r_star;
+  const Vec3 w_rel = w_i - w_j;
+  const Vec3 w_r = w_rel - n * n.dot(w_rel);
+  const double m_len0 = rolling.norm();
+  rolling -= n * n.dot(rolling);
+  const double m_len1 = rolling.norm();
+  if (m_len1 > 0.0) rolling *= m_len0 / m_len1;
+  const double e_r_before = kr > 0.0 ? 0.5 * rolling.squaredNorm() / kr : 0.0;
+  rolling -= kr * dt * w_r;
+  const double m_max = p.rolling_friction * b.r_star * fn;
+  const double m_len = rolling.norm();
+  Vec3 m_total;
+  if (m_len >= m_max) {
+    if (m_len > 0.0) rolling *= m_max / m_len;
+    m_total = rolling;  // fully mobilised: damping off (model C with f = 0)
+  } else {
+    const double c_r = 2.0 * p.rolling_damping * std::sqrt(b.rolling_inertia * kr);
+    m_total = rolling - c_r * w_r;
+  }
+  const double e_r_after = kr > 0.0 ? 0.5 * rolling.squaredNorm() / kr : 0.0;
+  out.torque_i += m_total;
+  out.torque_j -= m_total;
+  out.elastic_energy += e_r_after;
+  out.dissipated += -m_total.dot(w_r) * dt - (e_r_after - e_r_before);
+}
+
+// One contact: contact_core, then rolling resistance where the pair has it.
 template <class Law>
 [[gnu::always_inline]] inline void contact_force(const Law& law, const PairParams& p, const ContactGeometry& g,
                           const ContactKinematics& k, const ContactBody& b, double dt,
                           ContactHistory& h, ContactResult& out) {
-  const Vec3& n = g.normal;
-  const NormalElastic el = law.normal(p.e_star, p.g_star, b.r_star, g.overlap);
-
-  // Velocity of i relative to j at the contact point.
-  const Vec3 r_i = g.lever_i * n;
-  const Vec3 r_j = -g.lever_j * n;
-  const Vec3 vc = (k.v_i + k.w_i.cross(r_i)) - (k.v_j + k.w_j.cross(r_j));
-  const double vn = vc.dot(n);  // overlap rate δ̇
-  const Vec3 vt = vc - vn * n;
-
-  // Normal force, clipped at zero.
-  const double damp = 2.0 * p.gamma * Law::damping_factor;
-  const double c_n = damp * std::sqrt(el.normal_stiffness * b.m_star);
-  const double fn = std::max(0.0, el.force + c_n * vn);
-
-  // Tangential spring–dashpot–slider.
-  const double kt = el.tangential_stiffness;
-  const double c_t = c_n * p.tangential_damping_scale;  // = damp·√(k_t m*): k_t/S_n is constant
-  const double xi2_0 = h.xi.squaredNorm();
-  if (xi2_0 > 0.0) {  // rotate ξ into the current tangent plane, keeping its length
-    h.xi -= n * n.dot(h.xi);
-    const double xi2_1 = h.xi.squaredNorm();
-    if (xi2_1 > 0.0) h.xi *= std::sqrt(xi2_0 / xi2_1);
-  }
-  const double e_t_before = 0.5 * kt * h.xi.squaredNorm();
-  h.xi += vt * dt;
-  Vec3 ft = -kt * h.xi - c_t * vt;
-  const double ft_max = p.friction * fn;
-  const double ft2 = ft.squaredNorm();
-  if (ft2 > ft_max * ft_max) {  // Coulomb slider
-    ft *= ft_max / std::sqrt(ft2);
-    const double xi_len = h.xi.norm();
-    if (xi_len > 0.0) h.xi *= ft_max / (kt * xi_len);
-  }
-  const double e_t_after = 0.5 * kt * h.xi.squaredNorm();
-
-  out.force_i = -fn * n + ft;
-  out.torque_i = r_i.cross(ft);
-  out.torque_j = r_j.cross(-ft);
-  out.normal_force = fn;
-  out.elastic_energy = el.energy + e_t_after;
-  out.dissipated = ((fn - el.force) * vn - ft.dot(vt)) * dt - (e_t_after - e_t_before);
-
-  if (p.rolling_friction > 0.0) {
-    const double kr = 2.25 * el.normal_stiffness * p.rolling_friction * p.rolling_friction *
-                      b.r_star * b.r_star;
-    const Vec3 w_rel = k.w_i - k.w_j;
-    const Vec3 w_r = w_rel - n * n.dot(w_rel);
-    const double m_len0 = h.rolling.norm();
-    h.rolling -= n * n.dot(h.rolling);
-    const double m_len1 = h.rolling.norm();
-    if (m_len1 > 0.0) h.rolling *= m_len0 / m_len1;
-    const double e_r_before = kr > 0.0 ? 0.5 * h.rolling.squaredNorm() / kr : 0.0;
-    h.rolling -= kr * dt * w_r;
-    const double m_max = p.rolling_friction * b.r_star * fn;
-    const double m_len = h.rolling.norm();
-    Vec3 m_total;
-    if (m_len >= m_max) {
-      if (m_len > 0.0) h.rolling *= m_max / m_len;
-      m_total = h.rolling;  // fully mobilised: damping off (model C with f = 0)
-    } else {
-      const double c_r = 2.0 * p.rolling_damping * std::sqrt(b.rolling_inertia * kr);
-      m_total = h.rolling - c_r * w_r;
-    }
-    const double e_r_after = kr > 0.0 ? 0.5 * h.rolling.squaredNorm() / kr : 0.0;
-    out.torque_i += m_total;
-    out.torque_j -= m_total;
-    out.elastic_energy += e_r_after;
-    out.dissipated += -m_total.dot(w_r) * dt - (e_r_after - e_r_before);
-  }
+  using kernel::v3;
+  const CoreContact c{v3(g.normal), g.overlap, g.lever_i, g.lever_j, b.m_star, b.r_star,
+                      v3(k.v_i), v3(k.w_i), v3(k.v_j), v3(k.w_j),
+                      p.e_star, p.g_star, p.gamma, p.friction, p.tangential_damping_scale};
+  kernel::V3 xi = v3(h.xi);
+  const CoreResult r = contact_core(law, c, dt, xi);
+  h.xi = kernel::vec(xi);
+  out.force_i = kernel::vec(r.force_i);
+  out.torque_i = kernel::vec(r.torque_i);
+  out.torque_j = kernel::vec(r.torque_j);
+  out.normal_force = r.normal_force;
+  out.elastic_energy = r.elastic_energy;
+  out.dissipated = r.dissipated;
+  if (p.rolling_friction > 0.0) add_rolling_resistance(p, g.normal, k.w_i, k.w_j, b, r.normal_stiffness, dt, h.rolling, out);
 }
 
 // Hertz overlap and stiffness at the peak of an impact at relative speed v (for the time step).
