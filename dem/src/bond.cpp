@@ -7,24 +7,26 @@
 namespace brash::dem {
 namespace {
 
-// Rotates v by the smallest rotation taking unit vector a onto unit vector b (Rodrigues' formula with
-// (1 − cos θ)/sin²θ = 1/(1 + cos θ), exact and stable unless b = −a).
-Vec3 rotate_between(const Vec3& v, const Vec3& a, const Vec3& b) {
-  const Vec3 axis = a.cross(b);
-  const double c = a.dot(b);
-  if (c <= -1.0 + 1e-12) return -v;
-  return c * v + axis.cross(v) + axis * (axis.dot(v) / (1.0 + c));
-}
-
-// Rotates a vector perpendicular to unit n by angle phi about n.
-Vec3 spin_about(const Vec3& v, const Vec3& n, double phi) {
-  if (phi == 0.0) return v;
-  const double p2 = phi * phi;
-  // Below |φ| = 1e-3 the series to φ⁴ equal cos and sin to round-off (next terms < 1e-18).
-  const double c = p2 < 1e-6 ? 1.0 - 0.5 * p2 * (1.0 - p2 / 12.0) : std::cos(phi);
-  const double s = p2 < 1e-6 ? phi * (1.0 - p2 / 6.0 * (1.0 - p2 / 20.0)) : std::sin(phi);
-  return c * v + s * n.cross(v);
-}
+// Carries the tangent-plane vectors of a bond from its old normal a to the new normal b: the
+// smallest rotation taking a onto b (Rodrigues' formula with (1 − cos θ)/sin²θ = 1/(1 + cos θ), exact
+// and stable unless b = −a), then a spin by phi about b.
+struct FrameCarry {
+  Vec3 axis, n;
+  double c_turn, c_spin, s_spin;
+  bool flip;
+  FrameCarry(const Vec3& a, const Vec3& b, double phi) : axis(a.cross(b)), n(b), c_turn(a.dot(b)), flip(c_turn <= -1.0 + 1e-12) {
+    const double p2 = phi * phi;
+    // Below |φ| = 1e-3 the series to φ⁴ equal cos and sin to round-off (next terms < 1e-18).
+    c_spin = p2 < 1e-6 ? 1.0 - 0.5 * p2 * (1.0 - p2 / 12.0) : std::cos(phi);
+    s_spin = p2 < 1e-6 ? phi * (1.0 - p2 / 6.0 * (1.0 - p2 / 20.0)) : std::sin(phi);
+    if (phi == 0.0) c_spin = 1.0, s_spin = 0.0;
+  }
+  Vec3 operator()(const Vec3& v) const {
+    const Vec3 t = flip ? Vec3(-v) : Vec3(c_turn * v + axis.cross(v) + axis * (axis.dot(v) / (1.0 + c_turn)));
+    if (s_spin == 0.0 && c_spin == 1.0) return t;
+    return c_spin * t + s_spin * n.cross(t);
+  }
+};
 
 double damper(double zeta, double k, double inv_sum) {
   if (zeta <= 0.0 || inv_sum <= 0.0) return 0.0;
@@ -83,7 +85,15 @@ BondConstants bond_constants(const BondParams& p) {
   return c;
 }
 
-BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, const BondKinematics& k, double dt) {
+BondDampers bond_dampers(const Bond& bond, const BondParams& p, double inv_mass_a, double inv_mass_b,
+                         double inv_inertia_a, double inv_inertia_b) {
+  const double inv_m = inv_mass_a + inv_mass_b, inv_i = inv_inertia_a + inv_inertia_b;
+  return BondDampers{damper(p.damping_ratio, bond.k_n, inv_m), damper(p.damping_ratio, bond.k_s, inv_m),
+                     damper(p.damping_ratio, bond.k_b, inv_i), damper(p.damping_ratio, bond.k_t, inv_i)};
+}
+
+BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, const BondDampers& dampers,
+                       const BondKinematics& k, double dt) {
   BondResult r;
   if (bond.broken) return r;
   const Vec3 d = k.x_b - k.x_a;
@@ -95,8 +105,9 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   //    then the mean spin of the two spheres about n (Potyondy & Cundall 2004, eq. 8 and after).
   if (dt > 0.0) {
     const double spin = 0.5 * (k.w_a + k.w_b).dot(n) * dt;
-    bond.shear_force = spin_about(rotate_between(bond.shear_force, bond.normal, n), n, spin);
-    bond.bend_moment = spin_about(rotate_between(bond.bend_moment, bond.normal, n), n, spin);
+    const FrameCarry carry(bond.normal, n, spin);
+    bond.shear_force = carry(bond.shear_force);
+    bond.bend_moment = carry(bond.bend_moment);
     bond.shear_force -= bond.shear_force.dot(n) * n;  // round-off
     bond.bend_moment -= bond.bend_moment.dot(n) * n;
   }
@@ -152,9 +163,7 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   // 4. Dashpots on the velocities at the force time, ζ_b of critical for each mode.
   Vec3 v_d, w_d;
   relative(k.v_a_damp, k.w_a_damp, k.v_b_damp, k.w_b_damp, v_d, w_d);
-  const double inv_m = k.inv_mass_a + k.inv_mass_b, inv_i = k.inv_inertia_a + k.inv_inertia_b;
-  const double c_n = damper(p.damping_ratio, bond.k_n, inv_m), c_s = damper(p.damping_ratio, bond.k_s, inv_m);
-  const double c_b = damper(p.damping_ratio, bond.k_b, inv_i), c_t = damper(p.damping_ratio, bond.k_t, inv_i);
+  const double c_n = dampers.c_n, c_s = dampers.c_s, c_b = dampers.c_b, c_t = dampers.c_t;
   const double vn = v_d.dot(n);
   const Vec3 vt = v_d - vn * n;
   const double wn = w_d.dot(n);

@@ -138,6 +138,7 @@ void DemSystem::index_bonds() {
   bond_ia_.resize(nb);
   bond_ib_.resize(nb);
   bond_slot_.assign(nb, -1);
+  bond_dampers_.resize(nb);
   bond_forces_.assign(nb, BondForces{});
   bond_failure_.assign(nb, BondFailure::none);
   pair_bonded_.assign(list_.n_pairs(), 0);
@@ -145,6 +146,10 @@ void DemSystem::index_bonds() {
   for (std::size_t k = 0; k < nb; ++k) {
     bond_ia_[k] = index_of(bonds_[k].a);
     bond_ib_[k] = index_of(bonds_[k].b);
+    const ParticleStore& P = particles_;
+    if (bond_ia_[k] >= 0 && bond_ib_[k] >= 0)
+      bond_dampers_[k] = bond_dampers(bonds_[k], bond_params_[bonds_[k].params], P.inv_mass[bond_ia_[k]],
+                                    P.inv_mass[bond_ib_[k]], P.inv_inertia[bond_ia_[k]], P.inv_inertia[bond_ib_[k]]);
     if (bonds_[k].broken) continue;
     ++bond_offsets_[bond_ia_[k] + 1];
     ++bond_offsets_[bond_ib_[k] + 1];
@@ -485,7 +490,8 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         const BondKinematics kin{P.x[ia], P.x[ib], P.v[ia], P.w[ia], P.v[ib], P.w[ib],
                                  v_pred_[ia], w_pred_[ia], v_pred_[ib], w_pred_[ib],
                                  P.inv_mass[ia], P.inv_mass[ib], P.inv_inertia[ia], P.inv_inertia[ib]};
-        const BondResult r = update_bond(bond, bond_params_[bond.params], bond_constants_[bond.params], kin, increment_dt);
+        const BondResult r = update_bond(bond, bond_params_[bond.params], bond_constants_[bond.params], bond_dampers_[k], kin,
+                                         increment_dt);
         bond_forces_[k] = r.forces;
         diss += r.dissipated;
         if (r.failure != BondFailure::none) {

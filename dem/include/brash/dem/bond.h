@@ -91,12 +91,22 @@ struct BondConstants {
 };
 BondConstants bond_constants(const BondParams& p);
 
+// The bond's dashpot coefficients c = 2ζ_b·√(k/(1/m_a + 1/m_b)) for the normal and shear modes and
+// 2ζ_b·√(k/(1/I_a + 1/I_b)) for bending and twist: constant while the bond and its spheres are.
+struct BondDampers {
+  double c_n = 0.0, c_s = 0.0, c_b = 0.0, c_t = 0.0;
+};
+BondDampers bond_dampers(const Bond& bond, const BondParams& p, double inv_mass_a, double inv_mass_b,
+                         double inv_inertia_a, double inv_inertia_b);
+
 // Advances the bond by `dt` (0 at start-up: no increment), checks failure, and returns the force and
 // torques it applies (zero once broken, including the step at which it breaks; its elastic energy is
-// then reported as dissipated). `c` = bond_constants(p).
-BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, const BondKinematics& k, double dt);
+// then reported as dissipated). `c` = bond_constants(p), `d` = bond_dampers(bond, p, masses of k).
+BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, const BondDampers& d,
+                       const BondKinematics& k, double dt);
 inline BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k, double dt) {
-  return update_bond(bond, p, bond_constants(p), k, dt);
+  return update_bond(bond, p, bond_constants(p),
+                     bond_dampers(bond, p, k.inv_mass_a, k.inv_mass_b, k.inv_inertia_a, k.inv_inertia_b), k, dt);
 }
 
 // Elastic energy stored in an intact bond, J.

@@ -168,6 +168,7 @@ class DemSystem {
   // Bonds (PHYSICS.md §1.2).
   std::vector<BondParams> bond_params_;
   std::vector<BondConstants> bond_constants_;  // bond_constants(bond_params_[k])
+  std::vector<BondDampers> bond_dampers_;  // per bond, from its spheres' masses (index_bonds)
   std::vector<BondRequest> pending_bonds_;
   std::vector<Bond> bonds_;
   std::vector<std::uint8_t> bond_face_a_;   // face of a (its lattice frame) the bond covers
