@@ -73,44 +73,41 @@ void StructureSurface::rebuild_grid() {
     lo_ = lo_.cwiseMin(p);
     hi_ = hi_.cwiseMax(p);
   }
-  // Cells about two mean triangle edges wide; boxes inflated by a margin of a tenth of an edge.
+  // Cells one mean triangle edge wide (measured best for the sphere-centre listing below); spheres
+  // inflated by a margin of a tenth of an edge.
   double edge = 0.0;
   for (const auto& t : tris_) edge += (pos[t[1]] - pos[t[0]]).norm();
   edge /= double(tris_.size());
   margin_ = 0.1 * edge;
   lo_ -= Vec3::Constant(max_half_t_ + margin_);
   hi_ += Vec3::Constant(max_half_t_ + margin_);
-  cell_ = std::max(2.0 * edge, 1e-9);
+  cell_ = std::max(edge, 1e-9);
   const Vec3 span = hi_ - lo_;
   nx_ = std::max(1, int(std::ceil(span.x() / cell_)));
   ny_ = std::max(1, int(std::ceil(span.y() / cell_)));
   nz_ = std::max(1, int(std::ceil(span.z() / cell_)));
   const std::size_t nc = std::size_t(nx_) * ny_ * nz_;
-  std::vector<std::vector<int>> cells(nc);
-  auto clampi = [](int v, int hi) { return std::min(std::max(v, 0), hi - 1); };
-  for (int t = 0; t < int(tris_.size()); ++t) {
-    Vec3 a = pos[tris_[t][0]], b = a;
-    for (int k = 1; k < 3; ++k) {
-      a = a.cwiseMin(pos[tris_[t][k]]);
-      b = b.cwiseMax(pos[tris_[t][k]]);
-    }
-    a -= Vec3::Constant(half_t_[t] + margin_);
-    b += Vec3::Constant(half_t_[t] + margin_);
-    const int i0 = clampi(int(std::floor((a.x() - lo_.x()) / cell_)), nx_), i1 = clampi(int(std::floor((b.x() - lo_.x()) / cell_)), nx_);
-    const int j0 = clampi(int(std::floor((a.y() - lo_.y()) / cell_)), ny_), j1 = clampi(int(std::floor((b.y() - lo_.y()) / cell_)), ny_);
-    const int k0 = clampi(int(std::floor((a.z() - lo_.z()) / cell_)), nz_), k1 = clampi(int(std::floor((b.z() - lo_.z()) / cell_)), nz_);
-    for (int k = k0; k <= k1; ++k)
-      for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i) cells[std::size_t(i) + std::size_t(nx_) * (std::size_t(j) + std::size_t(ny_) * k)].push_back(t);
-  }
+  // Bounding spheres about the centroids; each triangle is listed once, in the cell of its centre
+  // (a query walks the cells within its reach plus the largest sphere radius).
   sphere_centre_.resize(tris_.size());
   sphere_radius_.resize(tris_.size());
+  max_sphere_radius_ = 0.0;
   for (std::size_t t = 0; t < tris_.size(); ++t) {
     const Vec3 c = (pos[tris_[t][0]] + pos[tris_[t][1]] + pos[tris_[t][2]]) / 3.0;
     double r2 = 0.0;
     for (int k = 0; k < 3; ++k) r2 = std::max(r2, (pos[tris_[t][k]] - c).squaredNorm());
     sphere_centre_[t] = c;
     sphere_radius_[t] = std::sqrt(r2) + half_t_[t] + margin_;
+    max_sphere_radius_ = std::max(max_sphere_radius_, sphere_radius_[t]);
+  }
+  std::vector<std::vector<int>> cells(nc);
+  auto clampi = [](int v, int hi) { return std::min(std::max(v, 0), hi - 1); };
+  for (int t = 0; t < int(tris_.size()); ++t) {
+    const Vec3& c = sphere_centre_[std::size_t(t)];
+    const int i = clampi(int(std::floor((c.x() - lo_.x()) / cell_)), nx_);
+    const int j = clampi(int(std::floor((c.y() - lo_.y()) / cell_)), ny_);
+    const int k = clampi(int(std::floor((c.z() - lo_.z()) / cell_)), nz_);
+    cells[std::size_t(i) + std::size_t(nx_) * (std::size_t(j) + std::size_t(ny_) * k)].push_back(t);
   }
   cell_start_.assign(nc + 1, 0);
   for (std::size_t c = 0; c < nc; ++c) cell_start_[c + 1] = cell_start_[c] + int(cells[c].size());
@@ -121,24 +118,23 @@ void StructureSurface::rebuild_grid() {
 
 void StructureSurface::candidates_near(const Vec3& x, double reach, std::vector<int>& out) const {
   out.clear();
-  const Vec3 lo = x - Vec3::Constant(reach + max_half_t_), hi = x + Vec3::Constant(reach + max_half_t_);
+  const double w = reach + max_sphere_radius_;  // centres farther than this cannot qualify
+  const Vec3 lo = x - Vec3::Constant(w), hi = x + Vec3::Constant(w);
   if ((lo.array() > hi_.array()).any() || (hi.array() < lo_.array()).any()) return;
   auto clampi = [](int v, int n) { return std::min(std::max(v, 0), n - 1); };
   const int i0 = clampi(int(std::floor((lo.x() - lo_.x()) / cell_)), nx_), i1 = clampi(int(std::floor((hi.x() - lo_.x()) / cell_)), nx_);
   const int j0 = clampi(int(std::floor((lo.y() - lo_.y()) / cell_)), ny_), j1 = clampi(int(std::floor((hi.y() - lo_.y()) / cell_)), ny_);
   const int k0 = clampi(int(std::floor((lo.z() - lo_.z()) / cell_)), nz_), k1 = clampi(int(std::floor((hi.z() - lo_.z()) / cell_)), nz_);
   for (int k = k0; k <= k1; ++k)
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) {
-        const std::size_t c = std::size_t(i) + std::size_t(nx_) * (std::size_t(j) + std::size_t(ny_) * k);
-        for (int e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
-          const int t = cell_tris_[std::size_t(e)];
-          const double r = reach + sphere_radius_[std::size_t(t)];
-          if ((x - sphere_centre_[std::size_t(t)]).squaredNorm() <= r * r) out.push_back(t);
-        }
+    for (int j = j0; j <= j1; ++j) {
+      const std::size_t row = std::size_t(nx_) * (std::size_t(j) + std::size_t(ny_) * k);
+      for (int e = cell_start_[row + i0]; e < cell_start_[row + i1 + 1]; ++e) {  // cells i0..i1 are contiguous
+        const int t = cell_tris_[std::size_t(e)];
+        const double r = reach + sphere_radius_[std::size_t(t)];
+        if ((x - sphere_centre_[std::size_t(t)]).squaredNorm() <= r * r) out.push_back(t);
       }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+    }
+  std::sort(out.begin(), out.end());  // each triangle is listed once; in index order for the caller
 }
 
 }  // namespace brash::coupling

@@ -80,6 +80,7 @@ class StructureSurface {
   std::vector<int> cell_start_, cell_tris_;
   std::vector<Vec3> sphere_centre_;     // per triangle, at the grid's build
   std::vector<double> sphere_radius_;   // circumradius about the centroid + half thickness + margin
+  double max_sphere_radius_ = 0.0;
 };
 
 }  // namespace brash::coupling
