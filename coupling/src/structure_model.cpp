@@ -20,25 +20,32 @@ class RigidStructure final : public StructureModel {
 class ModalStructure final : public StructureModel {
  public:
   ModalStructure(const fem::ShellModel& m, const fem::Modes& modes, const Eigen::VectorXd& zeta, double dt, bool sc)
-      : m_(m), ms_(modes, zeta, dt, sc ? &m.stiffness() : nullptr), dt_(dt) {
+      : m_(m), ms_(modes, zeta, dt, sc ? &m.stiffness() : nullptr), dt_(dt), static_correction_(sc) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.n_free());
     ms_.initialize(zero, zero, m.mass(), zero);
     u_ = v_ = a_ = Eigen::VectorXd::Zero(m.n_dof());
+    // The shapes on every DOF (zero rows on the supports): the fields come from one product each.
+    phi_full_.resize(m.n_dof(), modes.shapes.cols());
+    for (Eigen::Index k = 0; k < modes.shapes.cols(); ++k) phi_full_.col(k) = m.expand_to_full(modes.shapes.col(k));
   }
   void advance(const Eigen::VectorXd& loads) override {
     qd_old_ = ms_.modal_velocities();
     ms_.step_constant(m_.restrict_to_free(loads));
     // u = Φq (+ the static correction) and v = Φq̇ now (the surface needs them); the acceleration
     // Φ(q̇ − q̇_old)/Δt (the mean over the step) only when asked (output).
-    u_ = m_.expand_to_full(ms_.displacement());
-    v_ = m_.expand_to_full(ms_.velocity());
+    if (static_correction_) {
+      u_ = m_.expand_to_full(ms_.displacement());
+    } else {
+      u_.noalias() = phi_full_ * ms_.modal_coordinates();
+    }
+    v_.noalias() = phi_full_ * ms_.modal_velocities();
     a_current_ = false;
   }
   const Eigen::VectorXd& displacement() const override { return u_; }
   const Eigen::VectorXd& velocity() const override { return v_; }
   const Eigen::VectorXd& acceleration() const override {
     if (!a_current_) {
-      a_ = m_.expand_to_full(ms_.shapes() * ((ms_.modal_velocities() - qd_old_) / dt_));
+      a_.noalias() = phi_full_ * ((ms_.modal_velocities() - qd_old_) / dt_);
       a_current_ = true;
     }
     return a_;
@@ -55,6 +62,8 @@ class ModalStructure final : public StructureModel {
   const fem::ShellModel& m_;
   fem::ModalSuperposition ms_;
   double dt_;
+  bool static_correction_;
+  Eigen::MatrixXd phi_full_;  // Φ on all DOF
   Eigen::VectorXd u_, v_, qd_old_;
   mutable Eigen::VectorXd a_;
   mutable bool a_current_ = true;
