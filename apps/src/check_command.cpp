@@ -131,8 +131,10 @@ int check_command(const CommonOptions& options) {
   // Bytes per particle and per neighbour pair of DemSystem's arrays (docs/performance.md).
   const double per_particle = 289.0 + 49.0 * double(scene.walls.size());
   const double per_pair = 89.0 + (scene.contact.rolling_friction > 0.0 ? 24.0 : 0.0);
-  // Per bond: the bond, its forces, two indices, its pair slot, face and failure flags, two adjacency entries.
-  const double per_bond = double(sizeof(dem::Bond) + sizeof(dem::BondForces) + 3 * sizeof(int) + 2 + 2 * sizeof(int));
+  // Per bond: the bond, its forces and dashpots, two indices, its pair slot, face and failure flags, two
+  // adjacency entries.
+  const double per_bond = double(sizeof(dem::Bond) + sizeof(dem::BondForces) + sizeof(dem::BondDampers) + 3 * sizeof(int) + 2 +
+                                 2 * sizeof(int));
   const double bonds = double(sim.system->bonds().size());
   const double bytes = n * per_particle + pairs * per_pair + bonds * per_bond;
   std::printf("memory: about %.3g MB for the DEM state (%.0f B per particle, %.0f B per neighbour pair, %.0f B per bond), "
