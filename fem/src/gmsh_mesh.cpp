@@ -8,20 +8,44 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "brash/fem/mesh.h"
 
 namespace brash::fem {
 namespace {
 
-// gmsh keeps one global state: initialize and finalize around each use.
+// gmsh keeps one global state: initialize and finalize around each use. gmsh::initialize sets the
+// process's OpenMP thread count to its option General.NumThreads (1 by default), which silently made
+// every run that reads or makes a mesh single-threaded; the count in force before is put back.
 struct GmshSession {
-  GmshSession() {
+  GmshSession() : threads_(max_threads()) {
     gmsh::initialize(0, nullptr, false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.Verbosity", 1);
+    restore();
   }
-  ~GmshSession() { gmsh::finalize(); }
+  ~GmshSession() {
+    gmsh::finalize();
+    restore();
+  }
+
+ private:
+  static int max_threads() {
+#ifdef _OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+  }
+  void restore() const {
+#ifdef _OPENMP
+    omp_set_num_threads(threads_);
+#endif
+  }
+  int threads_;
 };
 
 // The current gmsh model as a TriangleMesh.

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "brash/fem/mesh.h"
 #include "brash_test_support.h"
@@ -104,3 +107,19 @@ TEST(GmshMesh, MeshCommand) {
   r = test::run_brash("mesh cylinder --outer-diameter 0.55 --height 2 --base-z -1 --elements 1400 -o " + out.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
 }
+
+#ifdef _OPENMP
+// gmsh::initialize sets the OpenMP thread count to gmsh's General.NumThreads (1): making or reading
+// a mesh must leave the count the run asked for (before the fix every coupled run was single-threaded).
+TEST(GmshMesh, LeavesTheOpenMPThreadCountAlone) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(3);
+  const auto dir = test::fresh_dir("gmsh_threads");
+  fem::CylinderMeshSpec s{0.55, 0.01, 2.0, -1.0, 200, 0.0, 0.0};
+  fem::make_cylinder_mesh(s, (dir / "c.msh").string());
+  EXPECT_EQ(omp_get_max_threads(), 3);
+  fem::read_gmsh((dir / "c.msh").string());
+  EXPECT_EQ(omp_get_max_threads(), 3);
+  omp_set_num_threads(before);
+}
+#endif
