@@ -40,7 +40,8 @@ brash_test(verification_fem verification
   verification/shell_dynamics_test.cpp)
 brash_test(unit_coupling unit
   unit/load_transfer_test.cpp
-  unit/waterline_test.cpp)
+  unit/waterline_test.cpp
+  unit/surface_candidates_test.cpp)
 brash_test(verification_coupling verification
   verification/coupling_test.cpp
   verification/waterline_run_test.cpp)

@@ -69,6 +69,7 @@ void StructureContacts::add_forces(const dem::ParticleStore& P, const std::vecto
     near_.push_back(int(i));
   }
   if (history_.size() < std::size_t(id_max + 1)) history_.resize(std::size_t(id_max + 1));
+  if (candidate_lists_.size() < history_.size()) candidate_lists_.resize(history_.size());
   // 2. Narrow phase and contact law (parallel over the near particles, each writing its own slots).
   std::visit([&](const auto& law) { evaluate(law, P, v_pred, w_pred, dt); }, law_);
   // Particles that are no longer near lose their history (near_mark_ is reset after use).
@@ -152,7 +153,18 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
       std::vector<History>& hist = history_[std::size_t(P.id[i])];
       const Vec3 x = P.x[i];
       const double R = P.radius[i];
-      surface_.candidates_near(x, R, cand);  // the bounding spheres include the skin
+      // Candidates from the particle's list, retaken when it has moved a quarter radius or the grid
+      // was rebuilt (the bounding spheres include the structure's skin).
+      CandidateList& list = candidate_lists_[std::size_t(P.id[i])];
+      const double list_skin = 0.25 * R;
+      if (list.generation != surface_.grid_generation() || list.radius != R ||
+          (x - list.x).squaredNorm() > list_skin * list_skin) {
+        surface_.candidates_near(x, R + list_skin, list.listed);
+        list.x = x;
+        list.radius = R;
+        list.generation = surface_.grid_generation();
+      }
+      surface_.candidates_among(x, R, list.listed, cand);
       touches.clear();
       for (int tr : cand) {
         const auto& n = surface_.triangle(tr);

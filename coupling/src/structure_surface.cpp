@@ -64,6 +64,7 @@ Vec3 StructureSurface::outward_normal(int t) const {
 }
 
 void StructureSurface::rebuild_grid() {
+  ++grid_generation_;
   x_grid_.resize(x0_.size());
   for (std::size_t n = 0; n < x0_.size(); ++n) x_grid_[n] = node(int(n));
   const std::vector<Vec3>& pos = x_grid_;  // the node positions now
@@ -135,6 +136,15 @@ void StructureSurface::candidates_near(const Vec3& x, double reach, std::vector<
       }
     }
   std::sort(out.begin(), out.end());  // each triangle is listed once; in index order for the caller
+}
+
+void StructureSurface::candidates_among(const Vec3& x, double reach, const std::vector<int>& listed,
+                                        std::vector<int>& out) const {
+  out.clear();
+  for (const int t : listed) {  // the same test as candidates_near, so the same triangles
+    const double r = reach + sphere_radius_[std::size_t(t)];
+    if ((x - sphere_centre_[std::size_t(t)]).squaredNorm() <= r * r) out.push_back(t);
+  }
 }
 
 }  // namespace brash::coupling

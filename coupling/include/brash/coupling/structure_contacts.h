@@ -76,6 +76,15 @@ class StructureContacts : public dem::ExternalContacts {
   int material_;
   Vec3 origin_;
   std::vector<std::vector<History>> history_;   // by particle id
+  // Per particle id: the triangles within reach R + s of where the list was taken (s = a quarter of
+  // R); while the particle stays within s of it and the grid is the same, its candidates are among them.
+  struct CandidateList {
+    Vec3 x = Vec3::Zero();
+    double radius = -1.0;
+    std::int64_t generation = -1;
+    std::vector<int> listed;
+  };
+  std::vector<CandidateList> candidate_lists_;
   std::vector<int> near_;                       // particle indices near the surface this step
   std::vector<dem::ParticleId> with_history_;   // ids whose history is not empty
   std::vector<char> near_mark_;                 // by id, scratch of add_forces (all zero between calls)

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <map>
+#include <cstdint>
 #include <vector>
 
 #include "brash/fem/mesh.h"
@@ -51,6 +52,12 @@ class StructureSurface {
   // cells x ± (reach + the largest half thickness) overlaps whose bounding sphere (taken at the
   // grid's build, grown by the skin and the margin) is within `reach` of x.
   void candidates_near(const Vec3& x, double reach, std::vector<int>& out) const;
+  // The triangles of `listed` (ascending) that candidates_near(x, reach) would return. `listed` must
+  // hold all of them: candidates_near(x_l, reach + s) at some x_l with |x − x_l| ≤ s, taken while
+  // the grid was the current one (same grid_generation()).
+  void candidates_among(const Vec3& x, double reach, const std::vector<int>& listed, std::vector<int>& out) const;
+  // Counts the grid's rebuilds: lists from candidates_near hold only while it is unchanged.
+  std::int64_t grid_generation() const { return grid_generation_; }
   const Vec3& box_lo() const { return lo_; }
   const Vec3& box_hi() const { return hi_; }
 
@@ -81,6 +88,7 @@ class StructureSurface {
   std::vector<Vec3> sphere_centre_;     // per triangle, at the grid's build
   std::vector<double> sphere_radius_;   // circumradius about the centroid + half thickness + margin
   double max_sphere_radius_ = 0.0;
+  std::int64_t grid_generation_ = 0;
 };
 
 }  // namespace brash::coupling
