@@ -131,8 +131,7 @@ void StructureSurface::candidates_near(const Vec3& x, double reach, std::vector<
       const std::size_t row = std::size_t(nx_) * (std::size_t(j) + std::size_t(ny_) * k);
       for (int e = cell_start_[row + i0]; e < cell_start_[row + i1 + 1]; ++e) {  // cells i0..i1 are contiguous
         const int t = cell_tris_[std::size_t(e)];
-        const double r = reach + sphere_radius_[std::size_t(t)];
-        if ((x - sphere_centre_[std::size_t(t)]).squaredNorm() <= r * r) out.push_back(t);
+        if (within_reach(x, reach, t)) out.push_back(t);
       }
     }
   std::sort(out.begin(), out.end());  // each triangle is listed once; in index order for the caller
@@ -141,10 +140,8 @@ void StructureSurface::candidates_near(const Vec3& x, double reach, std::vector<
 void StructureSurface::candidates_among(const Vec3& x, double reach, const std::vector<int>& listed,
                                         std::vector<int>& out) const {
   out.clear();
-  for (const int t : listed) {  // the same test as candidates_near, so the same triangles
-    const double r = reach + sphere_radius_[std::size_t(t)];
-    if ((x - sphere_centre_[std::size_t(t)]).squaredNorm() <= r * r) out.push_back(t);
-  }
+  for (const int t : listed)  // the same test as candidates_near, so the same triangles
+    if (within_reach(x, reach, t)) out.push_back(t);
 }
 
 }  // namespace brash::coupling

@@ -13,18 +13,17 @@ namespace {
 struct FrameCarry {
   Vec3 axis, n;
   double c_turn, c_spin, s_spin;
-  bool flip;
-  FrameCarry(const Vec3& a, const Vec3& b, double phi) : axis(a.cross(b)), n(b), c_turn(a.dot(b)), flip(c_turn <= -1.0 + 1e-12) {
+  bool flip, spin;
+  FrameCarry(const Vec3& a, const Vec3& b, double phi)
+      : axis(a.cross(b)), n(b), c_turn(a.dot(b)), flip(c_turn <= -1.0 + 1e-12), spin(phi != 0.0) {
     const double p2 = phi * phi;
     // Below |φ| = 1e-3 the series to φ⁴ equal cos and sin to round-off (next terms < 1e-18).
     c_spin = p2 < 1e-6 ? 1.0 - 0.5 * p2 * (1.0 - p2 / 12.0) : std::cos(phi);
     s_spin = p2 < 1e-6 ? phi * (1.0 - p2 / 6.0 * (1.0 - p2 / 20.0)) : std::sin(phi);
-    if (phi == 0.0) c_spin = 1.0, s_spin = 0.0;
   }
   Vec3 operator()(const Vec3& v) const {
     const Vec3 t = flip ? Vec3(-v) : Vec3(c_turn * v + axis.cross(v) + axis * (axis.dot(v) / (1.0 + c_turn)));
-    if (s_spin == 0.0 && c_spin == 1.0) return t;
-    return c_spin * t + s_spin * n.cross(t);
+    return spin ? Vec3(c_spin * t + s_spin * n.cross(t)) : t;
   }
 };
 

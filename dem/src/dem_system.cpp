@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -387,9 +386,9 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
 
 #pragma omp parallel if (n + n_pairs + n_bonds > kParallelMin)
   {
-    // The thread's contacts gathered for the SIMD kernel (contact_batch.h).
-    const std::unique_ptr<ContactBatch> batch = std::make_unique<ContactBatch>();
-    ContactBatch& B = *batch;
+    // The thread's contacts gathered for the SIMD kernel (contact_batch.h); one per thread for the
+    // process, not allocated per step (compute_forces does not nest).
+    static thread_local ContactBatch B;
     // Pass 1, over the rows of the list: each pair's force is computed once; the first particle
     // sums its row in order at once, the second particle's share goes to the pair's slot.
 #pragma omp for schedule(static)

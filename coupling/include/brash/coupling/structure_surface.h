@@ -62,6 +62,11 @@ class StructureSurface {
   const Vec3& box_hi() const { return hi_; }
 
  private:
+  // The one broad-phase test: triangle t's bounding sphere within `reach` of x.
+  bool within_reach(const Vec3& x, double reach, int t) const {
+    const double r = reach + sphere_radius_[std::size_t(t)];
+    return (x - sphere_centre_[std::size_t(t)]).squaredNorm() <= r * r;
+  }
   void rebuild_grid();
   // Rebuilds the grid if some node at the current s is farther than the margin from where it was.
   void check_grid();

@@ -11,7 +11,6 @@
 // Rolling:    Ai, Chen, Rotter & Ooi (2011), Powder Technol. 206:269, model C (elastic–plastic
 //             spring–dashpot): k_r = 2.25 k_n μ_r² R*², |M_k| ≤ μ_r R* F_n, damping
 //             C_r = 2η_r√(I_r k_r), switched off while the spring torque is at its limit.
-#include <algorithm>
 #include <cmath>
 
 #include "brash/dem/contact_params.h"
