@@ -3,7 +3,7 @@
 
     /usr/bin/python3 scripts/accuracy_tables.py STUDY_DIR [--figures docs/figures]
 
-Reads STUDY_DIR/<sweep>/study.csv and prints, per sweep, a markdown table: each setting's mean,
+Reads STUDY_DIR/<sweep>/study.csv (and runs.csv: settings it adds, or has with more seeds) and prints, per sweep, a markdown table: each setting's mean,
 significant and maximum ice load F_x with the 95 % half-widths over the seeds, its difference from
 the finest setting (marked as a difference only where it exceeds the two intervals combined,
 sqrt(ci_a² + ci_b²)), wall time and particle-steps per second; and writes load-against-cost PNGs.
@@ -38,14 +38,14 @@ def num(s):
 
 
 def aggregate(runs, key):
-    """study.csv rows from runs.csv (a study stopped before it wrote study.csv): mean and 95 %
+    """study.csv rows from runs.csv (a study stopped before it wrote study.csv, runs appended from
+    several studies): one per value of the varied key, in order of first appearance; mean and 95 %
     half-width t(0.975, n-1)·s/√n per setting, as brash study computes them."""
-    groups = {}
+    groups = {}  # by the varied value, in order of first appearance
     for r in runs:
-        groups.setdefault(r["setting"], []).append(r)
+        groups.setdefault(r[key], []).append(r)
     rows = []
-    for g in sorted(groups, key=int):
-        rs = groups[g]
+    for rs in groups.values():
         row = {key: rs[0][key], "seeds": str(len(rs)), "failed": "0"}
         for col in rs[0]:
             if col in ("setting", "seed", key) or col.endswith("_ci95"):
@@ -111,12 +111,24 @@ def main():
     for name, (key, rule, label) in SWEEPS.items():
         path = os.path.join(a.study_dir, name, "study.csv")
         runs_path = os.path.join(a.study_dir, name, "runs.csv")
-        if os.path.exists(path):
-            rows = read(path)
-        elif os.path.exists(runs_path):
-            rows = aggregate(read(runs_path), key)
-            print("(%s: aggregated from runs.csv: the study stopped before it wrote study.csv, or its runs were merged)\n" % name)
-        else:
+        rows = read(path) if os.path.exists(path) else []
+        if os.path.exists(runs_path):
+            # Settings that runs.csv has and study.csv lacks, or has with more seeds (a study
+            # stopped before it wrote study.csv, runs merged in, seeds added later), come from
+            # runs.csv; the others stay as study.csv gives them.
+            taken = []
+            for r in aggregate(read(runs_path), key):
+                old = [i for i, o in enumerate(rows) if o[key] == r[key]]
+                if not old:
+                    rows.append(r)
+                elif int(r["seeds"]) > int(rows[old[0]]["seeds"]):
+                    rows[old[0]] = r
+                else:
+                    continue
+                taken.append(r[key])
+            if taken:
+                print("(%s: %s aggregated from runs.csv)\n" % (name, ", ".join(taken)))
+        if not rows:
             continue
         print(table(name, rows, key, rule, label))
         fig, ax = plt.subplots(figsize=(6, 4))
