@@ -7,7 +7,7 @@ set -euo pipefail
 filter=$1; rounds=$2; shift 2
 for r in $(seq "$rounds"); do
   for b in "$@"; do
-    "$b" --benchmark_filter="$filter" --benchmark_min_time=1 2>&1 | grep "^Bed" |
+    "$b" --benchmark_filter="$filter" --benchmark_min_time=1 2>&1 | grep "particle_steps_per_second=" |
       awk -v b="$b" '{for (i = 1; i <= NF; i++) if ($i ~ /particle_steps_per_second/) {split($i, a, "="); v = a[2]; sub("M", "", v); print b, $1, v}}'
   done
 done | /usr/bin/python3 -c '

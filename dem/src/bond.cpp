@@ -64,11 +64,15 @@ double bond_energy(const Bond& b) {
   return e;
 }
 
-double bond_sigma(const Bond& b) { return b.normal_force / b.area + b.bend_moment.norm() * b.radius / b.inertia; }
-double bond_sigma_compressive(const Bond& b) {
-  return -b.normal_force / b.area + b.bend_moment.norm() * b.radius / b.inertia;
-}
-double bond_tau(const Bond& b) { return b.shear_force.norm() / b.area + std::abs(b.twist_moment) * b.radius / b.polar; }
+namespace {
+// The terms of the outer-fibre stresses (bond.h): bending |M_b|·R_b/I, and τ = |F_s|/A + |M_t|·R_b/J.
+inline double bending_stress(const Bond& b) { return b.bend_moment.norm() * b.radius / b.inertia; }
+inline double shear_stress(const Bond& b) { return b.shear_force.norm() / b.area + std::abs(b.twist_moment) * b.radius / b.polar; }
+}  // namespace
+
+double bond_sigma(const Bond& b) { return b.normal_force / b.area + bending_stress(b); }
+double bond_sigma_compressive(const Bond& b) { return -(b.normal_force / b.area) + bending_stress(b); }
+double bond_tau(const Bond& b) { return shear_stress(b); }
 
 double rate_factor(const BondParams& p, double rate) {
   if (!(p.rate_transition > 0.0)) return 1.0;
@@ -138,11 +142,13 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   //    τ_c = max(0, c − σ·tan φ) with σ = F_n/A, tension positive).
   //    With rate dependence, c and σ_c are scaled by rate_factor (the tensile strength is not). The
   //    factor is evaluated only where the stresses reach the strengths at its smallest value.
-  const double sigma_n = bond.normal_force / bond.area;
-  if (bond_sigma(bond) >= p.tensile_strength) {
+  //    The normal and bending terms are formed once for σ and σ_c (same values as bond_sigma and
+  //    bond_sigma_compressive).
+  const double sigma_n = bond.normal_force / bond.area, bending = bending_stress(bond);
+  if (sigma_n + bending >= p.tensile_strength) {
     r.failure = BondFailure::tension;
   } else {
-    const double tau = bond_tau(bond), sigma_c = bond_sigma_compressive(bond);
+    const double tau = shear_stress(bond), sigma_c = -sigma_n + bending;
     const double f_lo = c.min_rate_factor;
     if (tau >= std::max(0.0, f_lo * p.cohesion - sigma_n * c.tan_friction) || sigma_c >= f_lo * p.compressive_strength) {
       const double f_rate = rate_factor(p, bond.strain_rate);
