@@ -4,9 +4,10 @@
     /usr/bin/python3 scripts/accuracy_tables.py STUDY_DIR [--figures docs/figures]
 
 Reads STUDY_DIR/<sweep>/study.csv (and runs.csv: the settings it adds, or has with more seeds)
-and prints, per sweep, a markdown table: each setting's mean, significant and maximum ice load F_x with the 95 % half-widths over the seeds, its difference from
-the finest setting (marked as a difference only where it exceeds the two intervals combined,
-sqrt(ci_a² + ci_b²)), wall time and particle-steps per second; and writes load-against-cost PNGs.
+and prints, per sweep, a markdown table: each setting's mean, significant and maximum ice load
+F_x with the 95 % half-widths over the seeds, its difference from the finest setting (marked as a
+difference only where it exceeds the two intervals combined, sqrt(ci_a² + ci_b²)), wall time and
+particle-steps per second; and writes load-against-cost PNGs.
 """
 import argparse
 import math
