@@ -118,12 +118,13 @@ def main():
             # stopped before it wrote study.csv, runs merged in, seeds added later), come from
             # runs.csv; the others stay as study.csv gives them.
             taken = []
+            at = {o[key]: i for i, o in enumerate(rows)}
             for r in aggregate(read(runs_path), key):
-                old = [i for i, o in enumerate(rows) if o[key] == r[key]]
-                if not old:
+                i = at.get(r[key])
+                if i is None:
                     rows.append(r)
-                elif int(r["seeds"]) > int(rows[old[0]]["seeds"]):
-                    rows[old[0]] = r
+                elif int(r["seeds"]) > int(rows[i]["seeds"]):
+                    rows[i] = r
                 else:
                     continue
                 taken.append(r[key])

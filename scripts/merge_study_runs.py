@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Merges the runs.csv of several `brash study` directories that varied the same key (for instance
 one-seed studies run in parallel, or a setting added later) into DEST/runs.csv, renumbering the
-settings by first appearance of the varied value. DEST/study.csv, if present, is renamed to
-study_before_merge.csv, so that scripts/accuracy_tables.py aggregates the merged runs.
+settings by first appearance of the varied value. DEST/study.csv, if present, stays:
+scripts/accuracy_tables.py takes from runs.csv every setting that study.csv lacks or has with fewer
+seeds (so a study.csv of rows kept from earlier runs, as in docs/data/accuracy, is not lost).
 
     /usr/bin/python3 scripts/merge_study_runs.py DEST SRC [SRC ...]     # DEST may be one of the SRCs
 """
@@ -32,9 +33,6 @@ def main():
     for row in rows:
         row[0] = str(order.index(row[1]))
     rows.sort(key=lambda row: (int(row[0]), int(row[2])))
-    study = os.path.join(dest, "study.csv")
-    if os.path.exists(study):
-        os.replace(study, os.path.join(dest, "study_before_merge.csv"))
     os.makedirs(dest, exist_ok=True)
     with open(os.path.join(dest, "runs.csv"), "w", newline="") as f:
         w = csv.writer(f)

@@ -65,13 +65,15 @@ double bond_energy(const Bond& b) {
 }
 
 namespace {
-// The terms of the outer-fibre stresses (bond.h): bending |M_b|·R_b/I, and τ = |F_s|/A + |M_t|·R_b/J.
+// The terms of the outer-fibre stresses (bond.h): normal F_n/A, bending |M_b|·R_b/I, and
+// τ = |F_s|/A + |M_t|·R_b/J.
+inline double normal_stress(const Bond& b) { return b.normal_force / b.area; }
 inline double bending_stress(const Bond& b) { return b.bend_moment.norm() * b.radius / b.inertia; }
 inline double shear_stress(const Bond& b) { return b.shear_force.norm() / b.area + std::abs(b.twist_moment) * b.radius / b.polar; }
 }  // namespace
 
-double bond_sigma(const Bond& b) { return b.normal_force / b.area + bending_stress(b); }
-double bond_sigma_compressive(const Bond& b) { return -(b.normal_force / b.area) + bending_stress(b); }
+double bond_sigma(const Bond& b) { return normal_stress(b) + bending_stress(b); }
+double bond_sigma_compressive(const Bond& b) { return -normal_stress(b) + bending_stress(b); }
 double bond_tau(const Bond& b) { return shear_stress(b); }
 
 double rate_factor(const BondParams& p, double rate) {
@@ -144,7 +146,7 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   //    factor is evaluated only where the stresses reach the strengths at its smallest value.
   //    The normal and bending terms are formed once for σ and σ_c (same values as bond_sigma and
   //    bond_sigma_compressive).
-  const double sigma_n = bond.normal_force / bond.area, bending = bending_stress(bond);
+  const double sigma_n = normal_stress(bond), bending = bending_stress(bond);
   if (sigma_n + bending >= p.tensile_strength) {
     r.failure = BondFailure::tension;
   } else {
