@@ -7,6 +7,7 @@
 #include <string>
 
 #include "brash/dem/contact_batch.h"
+#include "brash/dem/drift.h"
 
 namespace brash::dem {
 namespace {
@@ -20,6 +21,11 @@ std::uint64_t pair_key(ParticleId a, ParticleId b) {
   if (a > b) std::swap(a, b);
   return (std::uint64_t(a) << 32) | std::uint64_t(b);
 }
+
+// The doubles of an array of 3-vectors or quaternions (Eigen stores them without padding).
+static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(Quat) == 4 * sizeof(double));
+template <class T>
+double* components(std::vector<T>& a) { return reinterpret_cast<double*>(a.data()); }
 
 double sum_in_order(const std::vector<double>& v) {
   double s = 0.0;
@@ -636,36 +642,13 @@ void DemSystem::step() {
   const double h = 0.5 * dt;
   const double limit2 = 0.25 * skin_ * skin_;
   const double* inv_m = kick_inverse_mass();
+  const DriftArrays arrays{components(P.x), components(P.v), components(P.w), components(P.q), components(v_pred_),
+                           components(w_pred_), components(P.f), components(P.t), inv_m, P.inv_inertia.data(),
+                           components(x_ref_)};
+  const std::int64_t blocks = (n + kBlock - 1) / kBlock;
   int need = 0;
-#pragma omp parallel for schedule(static) reduction(max : need) if (n > kParallelMin)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Vec3 dv = (h * inv_m[i]) * P.f[i];
-    const Vec3 dw = (h * P.inv_inertia[i]) * P.t[i];
-    P.v[i] += dv;
-    P.w[i] += dw;
-    v_pred_[i] = P.v[i] + dv;  // v(t + dt) predicted with the old force, for the contact forces
-    w_pred_[i] = P.w[i] + dw;
-    P.x[i] += dt * P.v[i];
-    const double wn2 = P.w[i].squaredNorm();
-    if (wn2 > 0.0) {
-      // q ← exp(ω dt/2) ⊗ q. For a half angle h < 0.01 the series of cos h and sin(h)/h to h⁴ are
-      // exact to round-off (next terms h⁶/720 < 2e-15) and avoid sin/cos.
-      const double h2 = 0.25 * wn2 * dt * dt;
-      double c, s_over;
-      if (h2 < 1e-4) {
-        c = 1.0 - h2 * (0.5 - h2 / 24.0);
-        s_over = 1.0 - h2 * (1.0 / 6.0 - h2 / 120.0);
-      } else {
-        const double half = std::sqrt(h2);
-        c = std::cos(half);
-        s_over = std::sin(half) / half;
-      }
-      const Vec3 a = (0.5 * dt * s_over) * P.w[i];
-      const Quat dq(c, a.x(), a.y(), a.z());
-      P.q[i] = (dq * P.q[i]).normalized();
-    }
-    if ((P.x[i] - x_ref_[i]).squaredNorm() > limit2) need = 1;
-  }
+#pragma omp parallel for schedule(static) reduction(| : need) if (n > kParallelMin)
+  for (std::int64_t b = 0; b < blocks; ++b) need |= kick_drift(arrays, b * kBlock, std::min(n, (b + 1) * kBlock), dt, limit2);
   if (need) rebuild();
   if (!external_) {
     compute_forces(h, dt);  // forces at t + dt, then the closing half kick
