@@ -201,11 +201,11 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
       edges_seen.clear();
       edges_ok.clear();
       verts_seen.clear();
-      auto contains = [](const auto& v, const auto& x) { return std::find(v.begin(), v.end(), x) != v.end(); };
-      // Adds x unless present; true if it was new (a particle touches a handful of features).
-      auto insert = [&](auto& v, const auto& x) {
-        if (contains(v, x)) return false;
-        v.push_back(x);
+      auto contains = [](const auto& v, const auto& item) { return std::find(v.begin(), v.end(), item) != v.end(); };
+      // Adds item unless present; true if it was new (a particle touches a handful of features).
+      auto insert = [&](auto& v, const auto& item) {
+        if (contains(v, item)) return false;
+        v.push_back(item);
         return true;
       };
       accepted.clear();

@@ -97,7 +97,7 @@ struct StaticProbe {
   StructureSurface surf;
   coupling::StructureContacts sc;
   StaticProbe(const fem::TriangleMesh& mesh, double half_t, double r, StructureSurface::Outward out)
-      : sys({kIce, kRigid}, dem::DemSettings{dem::ContactSettings{}, Vec3::Zero(), 0.0, 0.0}),
+      : sys({kIce, kRigid}, dem::DemSettings{dem::ContactSettings{}, Vec3::Zero(), 0.0, 0.0, dem::WaterSettings{}}),
         surf(mesh, std::vector<double>(mesh.triangles.size(), half_t), false, out),
         sc(surf, sys.pair_table(), dem::ContactSettings{}, 1, Vec3::Zero()) {
     sys.add_sphere(sphere(Vec3(0, 0, 10), r, 910.0));
