@@ -130,7 +130,10 @@ int check_command(const CommonOptions& options) {
   const double pairs = double(sim.system->neighbor_list().n_pairs());
   // Bytes per particle and per neighbour pair of DemSystem's arrays (docs/performance.md).
   const double per_particle = 289.0 + 49.0 * double(scene.walls.size());
-  const double per_pair = 89.0 + (scene.contact.rolling_friction > 0.0 ? 24.0 : 0.0);
+  // Per pair: indices, tangential spring, flag, cross slot, adjacency (41 B), +24 B with rolling
+  // resistance, and 48 B for each pair whose particles lie in different blocks.
+  const double cross = pairs > 0.0 ? double(sim.system->n_cross_pairs()) / pairs : 0.0;
+  const double per_pair = 41.0 + 48.0 * cross + (scene.contact.rolling_friction > 0.0 ? 24.0 : 0.0);
   // Per bond: the bond, its forces and dashpots, two indices, its pair slot, face and failure flags, two
   // adjacency entries.
   const double per_bond = double(sizeof(dem::Bond) + sizeof(dem::BondForces) + sizeof(dem::BondDampers) + 3 * sizeof(int) + 2 +

@@ -44,8 +44,6 @@ void DemSystem::archive_state(StateArchive& ar) {
   ar.array("pairs/xi", pair_xi_);
   ar.array("pairs/roll", pair_roll_);
   ar.array("pairs/touch", pair_touch_);
-  ar.array("pairs/force", pair_force_);
-  ar.array("pairs/torque_j", pair_torque_j_);
   std::int64_t n_walls = std::int64_t(walls_.size());
   ar.value("walls/count", n_walls);
   if (n_walls != std::int64_t(walls_.size())) throw std::runtime_error("checkpoint: the number of walls differs");

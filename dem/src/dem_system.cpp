@@ -124,18 +124,23 @@ void DemSystem::index_list() {
 
 void DemSystem::index_cross_pairs() {
   // Pairs whose second particle lies in a later fixed block than the first: pass 1 leaves their
-  // second share in the pair's slot and pass 2 sums it, grouped by second particle in pair order.
-  // The shares of the pairs within a block are added by pass 1 directly.
+  // second share in the pair's cross slot and pass 2 sums it, grouped by second particle in pair
+  // order. The slots are numbered in that order, so pass 2 reads them in sequence. The shares of
+  // the pairs within a block are added by pass 1 directly.
   const std::size_t n = particles_.size();
   cross_offsets_.assign(n + 1, 0);
-  cross_pairs_.clear();
+  cross_slot_.assign(list_.n_pairs(), -1);
+  int slots = 0;
   for (std::size_t j = 0; j < n; ++j) {
     for (int e = list_.second_offsets[j]; e < list_.second_offsets[j + 1]; ++e) {
       const int p = list_.second_pairs[e];
-      if (list_.first[p] / kBlock != int(j) / kBlock) cross_pairs_.push_back(p);
+      if (list_.first[p] / kBlock != int(j) / kBlock) cross_slot_[p] = slots++;
     }
-    cross_offsets_[j + 1] = int(cross_pairs_.size());
+    cross_offsets_[j + 1] = slots;
   }
+  // Zero while a pair does not touch (pass 1 keeps it so), so pass 2 adds every slot unchecked.
+  cross_force_.assign(std::size_t(slots), Vec3::Zero());
+  cross_torque_j_.assign(std::size_t(slots), Vec3::Zero());
 }
 
 void DemSystem::index_bonds() {
@@ -226,8 +231,6 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
   pair_xi_.assign(n_pairs, Vec3::Zero());
   if (rolling_) pair_roll_.assign(n_pairs, Vec3::Zero());
   pair_touch_.assign(n_pairs, 0);
-  pair_force_.assign(n_pairs, Vec3::Zero());
-  pair_torque_j_.assign(n_pairs, Vec3::Zero());
   if (!old.empty()) {
 #pragma omp parallel for schedule(static) if (std::int64_t(n_pairs) > kParallelMin)
     for (std::int64_t p = 0; p < std::int64_t(n_pairs); ++p) {
@@ -444,8 +447,9 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
             P.f[j] -= res.force_i;
             P.t[j] += res.torque_j;
           } else {
-            pair_force_[p] = res.force_i;
-            pair_torque_j_[p] = res.torque_j;
+            const int e = cross_slot_[p];
+            cross_force_[e] = res.force_i;
+            cross_torque_j_[e] = res.torque_j;
           }
           Fi += res.force_i;
           Ti += res.torque_i;
@@ -460,10 +464,14 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
           const double dist2 = (P.x[j] - P.x[i]).squaredNorm();
           const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
           if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0 || (any_bonded && pair_bonded_[p])) {
-            if (pair_touch_[p]) {  // contact ended: history reset; pass 2 skips the pair
+            if (pair_touch_[p]) {  // contact ended: history reset, no share for pass 2
               pair_touch_[p] = 0;
               pair_xi_[p].setZero();
               if (rolling_) pair_roll_[p].setZero();
+              if (const int e = cross_slot_[p]; e >= 0) {
+                cross_force_[e].setZero();
+                cross_torque_j_[e].setZero();
+              }
             }
             continue;
           }
@@ -572,10 +580,8 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       for (std::int64_t i = b * kBlock; i < i_end; ++i) {
         Vec3 F = P.f[i], T = P.t[i];
         for (int e = cross_offsets_[i]; e < cross_offsets_[i + 1]; ++e) {
-          const int p = cross_pairs_[e];
-          if (!pair_touch_[p]) continue;
-          F -= pair_force_[p];
-          T += pair_torque_j_[p];
+          F -= cross_force_[e];
+          T += cross_torque_j_[e];
         }
         for (int e = bond_offsets_[i]; e < bond_offsets_[i + 1]; ++e) {
           const BondForces& r = bond_forces_[bond_entries_[e] >> 1];

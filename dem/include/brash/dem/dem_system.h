@@ -102,6 +102,8 @@ class DemSystem {
   const PairTable& pair_table() const { return pairs_; }
   const NeighborList& neighbor_list() const { return list_; }
   std::int64_t n_rebuilds() const { return rebuilds_; }
+  // Pairs of the list whose particles lie in different fixed blocks (each keeps a 48 B result slot).
+  std::size_t n_cross_pairs() const { return cross_force_.size(); }
   std::int64_t n_contacts() const;
   const std::vector<Bond>& bonds() const { return bonds_; }
   const std::vector<BondParams>& bond_params() const { return bond_params_; }
@@ -127,7 +129,7 @@ class DemSystem {
   // After the list or the bonds changed: index_bonds, then index_cross_pairs.
   void index_list();
   void index_bonds();        // particle indices, pair slots and per-particle adjacency of the bonds
-  void index_cross_pairs();  // cross_offsets_, cross_pairs_
+  void index_cross_pairs();  // cross_slot_, cross_offsets_ and the zeroed slots
   // Forces and torques at the current positions; then v += kick_h·F/m_eff (0 at start-up). Bonds
   // advance by `increment_dt` (0 at start-up).
   void compute_forces(double kick_h, double increment_dt);
@@ -155,8 +157,9 @@ class DemSystem {
   std::vector<Vec3> pair_xi_;               // per pair of the list: tangential spring ξ
   std::vector<Vec3> pair_roll_;             // per pair: rolling spring moment (only with rolling)
   std::vector<std::uint8_t> pair_touch_;    // 1 while the pair is in contact
-  std::vector<Vec3> pair_force_, pair_torque_j_;  // per pair: force on i, torque on j (pairs across blocks)
-  std::vector<int> cross_offsets_, cross_pairs_;  // per particle: the pairs across blocks where it is second
+  std::vector<int> cross_slot_;             // per pair: its slot if it reaches across blocks, else −1
+  std::vector<Vec3> cross_force_, cross_torque_j_;  // per slot: force on the first particle, torque on the second
+  std::vector<int> cross_offsets_;          // per particle: its slots (as the second particle)
   std::vector<std::vector<ContactHistory>> wall_hist_;   // [wall][particle]
   std::vector<std::vector<std::uint8_t>> wall_touch_;
   std::vector<Vec3> x_ref_;                 // positions at the last rebuild
