@@ -57,6 +57,8 @@ void Bed(benchmark::State& state) {
   brash::bench::measure_steps(state, *sys);
   state.counters["contacts"] = double(sys->n_contacts());
   state.counters["rebuilds"] = double(sys->n_rebuilds());
+  state.counters["pairs"] = double(sys->neighbor_list().n_pairs());
+  state.counters["cross_pairs"] = double(sys->n_cross_pairs());
 }
 
 }  // namespace
