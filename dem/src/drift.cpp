@@ -33,8 +33,8 @@ struct Q4 {
 
 // One particle's kick, drift and turn; returns |x − x_ref|². kTrig: cos and sin above the series
 // limit (one particle at a time); without it the series always (every particle of the range
-// below the limit), so the loop vectorizes. An inline function, not a lambda or an inner loop over
-// the components, because those keep GCC from vectorizing the loop over particles.
+// below the limit), so the loop vectorizes. An inline function: a lambda capturing locals, or the
+// component loop written in the `omp simd` loop itself, kept GCC 12 from vectorizing it.
 template <bool kTrig>
 [[gnu::always_inline]] inline double drift_one(const DriftArrays& a, std::int64_t i, double dt) {
   const double h = 0.5 * dt;
@@ -95,7 +95,7 @@ BRASH_SIMD_CLONES int kick_drift(const DriftArrays& a, std::int64_t begin, std::
       const double d2 = drift_one<false>(a, i, dt);
       d2_max = d2 > d2_max ? d2 : d2_max;
     }
-  } else {  // also when ω is not finite
+  } else {
     for (std::int64_t i = begin; i < end; ++i) {
       const double d2 = drift_one<true>(a, i, dt);
       d2_max = d2 > d2_max ? d2 : d2_max;
