@@ -5,11 +5,7 @@
 
 #include <cmath>
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#define BRASH_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define BRASH_SIMD_CLONES
-#endif
+#include "simd_clones.h"
 
 namespace brash::dem {
 namespace {
