@@ -12,6 +12,9 @@ namespace {
 
 constexpr double kSeriesLimit = 1e-4;  // (half angle)² below which the series is used
 
+// (|ω| dt/2)² from |ω|²: one formula for the range's test and each particle's choice, so they agree.
+inline double half_angle2(double w2, double dt) { return 0.25 * w2 * dt * dt; }
+
 struct Q4 {
   double x, y, z, w;
 };
@@ -53,7 +56,7 @@ template <bool kTrig>
   }
   // q ← normalize(exp(ω dt/2) ⊗ q). Half angle a = |ω|dt/2; below 0.01 the series of cos a and
   // sin(a)/a to a⁴ (next terms below 2e-15).
-  const double h2 = 0.25 * nw2 * dt * dt;
+  const double h2 = half_angle2(nw2, dt);
   double c = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0));
   double s_over = 1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0));
   if (kTrig && !(h2 < kSeriesLimit)) {
@@ -81,7 +84,7 @@ BRASH_SIMD_CLONES int kick_drift(const DriftArrays& a, std::int64_t begin, std::
     const double si = h * a.inv_inertia[i];
     const double wx = a.w[3 * i] + si * a.t[3 * i], wy = a.w[3 * i + 1] + si * a.t[3 * i + 1],
                  wz = a.w[3 * i + 2] + si * a.t[3 * i + 2];
-    const double h2 = 0.25 * (wx * wx + wy * wy + wz * wz) * dt * dt;
+    const double h2 = half_angle2(wx * wx + wy * wy + wz * wz, dt);
     h2_max = h2 > h2_max ? h2 : h2_max;
   }
   double d2_max = 0.0;
