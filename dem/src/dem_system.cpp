@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "brash/dem/bond_batch.h"
 #include "brash/dem/contact_batch.h"
 #include "brash/dem/drift.h"
 
@@ -490,28 +491,59 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       block_sum_[b] = diss;
     }
 
-    // Bonds, each computed once into its slot (PHYSICS.md §1.2).
+    // Bonds, each computed once into its slot (PHYSICS.md §1.2): in SIMD batches (bond_batch.h),
+    // update_bond one by one where the batch leaves a bond to it and at start-up (dt = 0).
+    static thread_local BondBatch BB;
 #pragma omp for schedule(static)
     for (std::int64_t b = 0; b < bond_blocks; ++b) {
       double diss = 0.0;
       int breaks = 0;
       const std::int64_t k_end = std::min(n_bonds, (b + 1) * kBlock);
-      for (std::int64_t k = b * kBlock; k < k_end; ++k) {
-        Bond& bond = bonds_[k];
-        if (bond.broken) continue;  // its forces stay zero from the step it broke (update_bond)
+      auto kinematics = [&](std::int64_t k) {
         const int ia = bond_ia_[k], ib = bond_ib_[k];
-        const BondKinematics kin{P.x[ia], P.x[ib], P.v[ia], P.w[ia], P.v[ib], P.w[ib],
-                                 v_pred_[ia], w_pred_[ia], v_pred_[ib], w_pred_[ib],
-                                 P.inv_mass[ia], P.inv_mass[ib], P.inv_inertia[ia], P.inv_inertia[ib]};
-        const BondResult r = update_bond(bond, bond_params_[bond.params], bond_constants_[bond.params], bond_dampers_[k], kin,
-                                         increment_dt);
+        return BondKinematics{P.x[ia], P.x[ib], P.v[ia], P.w[ia], P.v[ib], P.w[ib],
+                              v_pred_[ia], w_pred_[ia], v_pred_[ib], w_pred_[ib],
+                              P.inv_mass[ia], P.inv_mass[ib], P.inv_inertia[ia], P.inv_inertia[ib]};
+      };
+      auto one_by_one = [&](std::int64_t k) {
+        Bond& bond = bonds_[k];
+        const BondResult r = update_bond(bond, bond_params_[bond.params], bond_constants_[bond.params], bond_dampers_[k],
+                                         kinematics(k), increment_dt);
         bond_forces_[k] = r.forces;
         diss += r.dissipated;
         if (r.failure != BondFailure::none) {
           bond_failure_[k] = r.failure;
           ++breaks;
         }
+      };
+      auto flush = [&] {
+        batch_bond_updates(BB, increment_dt);
+        for (int c = 0; c < BB.size; ++c) {
+          const int k = BB.tag[c];
+          if (BB.scalar[c]) {
+            one_by_one(k);
+            continue;
+          }
+          BB.store(c, bonds_[k]);
+          const BondResult r = BB.result(c);
+          bond_forces_[k] = r.forces;
+          diss += r.dissipated;
+        }
+        BB.size = 0;
+      };
+      BB.size = 0;
+      for (std::int64_t k = b * kBlock; k < k_end; ++k) {
+        const Bond& bond = bonds_[k];
+        if (bond.broken) continue;  // its forces stay zero from the step it broke (update_bond)
+        if (!(increment_dt > 0.0)) {
+          one_by_one(k);
+          continue;
+        }
+        if (BB.full()) flush();
+        BB.push(int(k), bond, bond_params_[bond.params], bond_constants_[bond.params], bond_dampers_[k], kinematics(k),
+                increment_dt);
       }
+      flush();
       bond_block_[b] = diss;
       bond_block_breaks_[b] = breaks;
     }

@@ -1,0 +1,169 @@
+// Batched bond updates (see bond_batch.h). batch_bond_updates is compiled for AVX-512, AVX2 and the
+// baseline instruction set and chosen at load time; with fused multiply-add contraction off every
+// version gives update_bond's bits (each expression below is bond.cpp's, in its order).
+#include "brash/dem/bond_batch.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "brash/dem/contact_kernel.h"
+#include "simd_clones.h"
+
+namespace brash::dem {
+namespace {
+
+using kernel::cross;
+using kernel::dot;
+using kernel::V3;
+
+// FrameCarry of bond.cpp with the series for the spin: the turn from the old normal onto n
+// (axis = old × n, c_turn = old·n; a half turn when flip), then the spin (when spin).
+[[gnu::always_inline]] inline V3 carry(const V3& v, const V3& axis, const V3& n, double c_turn, double c_spin,
+                                      double s_spin, bool flip, bool spin) {
+  const double s = dot(axis, v) / (1.0 + c_turn);
+  const V3 turned = (c_turn * v + cross(axis, v)) + s * axis;
+  const V3 t{flip ? -v.x : turned.x, flip ? -v.y : turned.y, flip ? -v.z : turned.z};
+  const V3 spun = c_spin * t + s_spin * cross(n, t);
+  return V3{spin ? spun.x : t.x, spin ? spun.y : t.y, spin ? spun.z : t.z};
+}
+
+// Relative velocity at the bond centre and relative angular velocity (bond.cpp's `relative`).
+[[gnu::always_inline]] inline void relative(const V3& va, const V3& wa, const V3& vb, const V3& wb, const V3& lever,
+                                           V3& v_rel, V3& w_rel) {
+  v_rel = (vb - cross(wb, lever)) - (va + cross(wa, lever));
+  w_rel = wb - wa;
+}
+
+[[gnu::always_inline]] inline void update_one(BondBatch& B, int c, double dt) {
+  const V3 d{B.dx[c], B.dy[c], B.dz[c]};
+  const double length = std::sqrt(dot(d, d));
+  const V3 n{d.x / length, d.y / length, d.z / length};
+  const V3 lever = 0.5 * d;
+  const V3 va{B.vax[c], B.vay[c], B.vaz[c]}, wa{B.wax[c], B.way[c], B.waz[c]};
+  const V3 vb{B.vbx[c], B.vby[c], B.vbz[c]}, wb{B.wbx[c], B.wby[c], B.wbz[c]};
+
+  // 1. The frame carry.
+  const double phi = 0.5 * dot(wa + wb, n) * dt;
+  const V3 old{B.nx[c], B.ny[c], B.nz[c]};
+  const V3 axis = cross(old, n);
+  const double c_turn = dot(old, n);
+  const bool flip = c_turn <= -1.0 + 1e-12, spin = phi != 0.0;
+  const double p2 = phi * phi;
+  const bool trig = !(p2 < 1e-6);  // cos and sin needed: update_bond does it
+  const double c_spin = 1.0 - 0.5 * p2 * (1.0 - p2 / 12.0);
+  const double s_spin = phi * (1.0 - p2 / 6.0 * (1.0 - p2 / 20.0));
+  V3 sf = carry(V3{B.sx[c], B.sy[c], B.sz[c]}, axis, n, c_turn, c_spin, s_spin, flip, spin);
+  V3 bm = carry(V3{B.bx[c], B.by[c], B.bz[c]}, axis, n, c_turn, c_spin, s_spin, flip, spin);
+  sf = sf - dot(sf, n) * n;
+  bm = bm - dot(bm, n) * n;
+
+  // 2. Increments.
+  V3 v_rel, w_rel;
+  relative(va, wa, vb, wb, lever, v_rel, w_rel);
+  const V3 v_t = v_rel - dot(v_rel, n) * n;
+  const double w_n = dot(w_rel, n);
+  const V3 w_t = w_rel - w_n * n;
+  sf = sf + (B.k_s[c] * dt) * v_t;
+  bm = bm + (B.k_b[c] * dt) * w_t;
+  const double twist = B.twist[c] + B.k_t[c] * dt * w_n;
+  const double nf = B.k_n[c] * (length - B.length0[c]);
+  const double rate_old = B.strain_rate[c];
+  const double rate_new = rate_old + B.rate_weight[c] * (dot(v_rel, n) / B.length0[c] - rate_old);
+  const double rate = B.rate_on[c] ? rate_new : rate_old;
+
+  // 3. Whether it may fail (update_bond's tests at the smallest rate factor).
+  const double sigma_n = nf / B.area[c];
+  const double bending = std::sqrt(dot(bm, bm)) * B.radius[c] / B.inertia[c];
+  const double tau = std::sqrt(dot(sf, sf)) / B.area[c] + std::abs(twist) * B.radius[c] / B.polar[c];
+  const double sigma_c = -sigma_n + bending;
+  const bool may_fail = (sigma_n + bending >= B.tensile[c]) |
+                        (tau >= std::max(0.0, B.cohesion_lo[c] - sigma_n * B.tan_friction[c])) |
+                        (sigma_c >= B.compressive_lo[c]);
+
+  // 4. Dashpots and the forces.
+  V3 v_d, w_d;
+  relative(V3{B.pax[c], B.pay[c], B.paz[c]}, V3{B.qax[c], B.qay[c], B.qaz[c]}, V3{B.pbx[c], B.pby[c], B.pbz[c]},
+           V3{B.qbx[c], B.qby[c], B.qbz[c]}, lever, v_d, w_d);
+  const double cn = B.c_n[c], cs = B.c_s[c], cb = B.c_b[c], ct = B.c_t[c];
+  const double vn = dot(v_d, n);
+  const V3 vt = v_d - vn * n;
+  const double wn = dot(w_d, n);
+  const V3 wt = w_d - wn * n;
+  const V3 f_damp = (cn * vn) * n + cs * vt;
+  const V3 m_damp = cb * wt + (ct * wn) * n;
+  const double diss = dt * (cn * vn * vn + cs * dot(vt, vt) + cb * dot(wt, wt) + ct * wn * wn);
+  const V3 force_a = (nf * n + sf) + f_damp;
+  const V3 moment_a = (bm + twist * n) + m_damp;
+  const V3 lt = cross(lever, force_a);
+  const V3 torque_a = lt + moment_a, torque_b = lt - moment_a;
+
+  B.nx[c] = n.x, B.ny[c] = n.y, B.nz[c] = n.z;
+  B.sx[c] = sf.x, B.sy[c] = sf.y, B.sz[c] = sf.z;
+  B.bx[c] = bm.x, B.by[c] = bm.y, B.bz[c] = bm.z;
+  B.twist[c] = twist;
+  B.strain_rate[c] = rate;
+  B.normal_force[c] = nf;
+  B.fx[c] = force_a.x, B.fy[c] = force_a.y, B.fz[c] = force_a.z;
+  B.tax[c] = torque_a.x, B.tay[c] = torque_a.y, B.taz[c] = torque_a.z;
+  B.tbx[c] = torque_b.x, B.tby[c] = torque_b.y, B.tbz[c] = torque_b.z;
+  B.dissipated[c] = diss;
+  B.scalar[c] = int(trig | may_fail);
+}
+
+}  // namespace
+
+void BondBatch::push(int t, const Bond& bond, const BondParams& p, const BondConstants& k, const BondDampers& d,
+                     const BondKinematics& kin, double dt) {
+  const int c = size++;
+  tag[c] = t;
+  dx[c] = kin.x_b.x() - kin.x_a.x(), dy[c] = kin.x_b.y() - kin.x_a.y(), dz[c] = kin.x_b.z() - kin.x_a.z();
+  vax[c] = kin.v_a.x(), vay[c] = kin.v_a.y(), vaz[c] = kin.v_a.z();
+  wax[c] = kin.w_a.x(), way[c] = kin.w_a.y(), waz[c] = kin.w_a.z();
+  vbx[c] = kin.v_b.x(), vby[c] = kin.v_b.y(), vbz[c] = kin.v_b.z();
+  wbx[c] = kin.w_b.x(), wby[c] = kin.w_b.y(), wbz[c] = kin.w_b.z();
+  pax[c] = kin.v_a_damp.x(), pay[c] = kin.v_a_damp.y(), paz[c] = kin.v_a_damp.z();
+  qax[c] = kin.w_a_damp.x(), qay[c] = kin.w_a_damp.y(), qaz[c] = kin.w_a_damp.z();
+  pbx[c] = kin.v_b_damp.x(), pby[c] = kin.v_b_damp.y(), pbz[c] = kin.v_b_damp.z();
+  qbx[c] = kin.w_b_damp.x(), qby[c] = kin.w_b_damp.y(), qbz[c] = kin.w_b_damp.z();
+  nx[c] = bond.normal.x(), ny[c] = bond.normal.y(), nz[c] = bond.normal.z();
+  sx[c] = bond.shear_force.x(), sy[c] = bond.shear_force.y(), sz[c] = bond.shear_force.z();
+  bx[c] = bond.bend_moment.x(), by[c] = bond.bend_moment.y(), bz[c] = bond.bend_moment.z();
+  twist[c] = bond.twist_moment;
+  strain_rate[c] = bond.strain_rate;
+  length0[c] = bond.length0, area[c] = bond.area, radius[c] = bond.radius;
+  inertia[c] = bond.inertia, polar[c] = bond.polar;
+  k_n[c] = bond.k_n, k_s[c] = bond.k_s, k_b[c] = bond.k_b, k_t[c] = bond.k_t;
+  c_n[c] = d.c_n, c_s[c] = d.c_s, c_b[c] = d.c_b, c_t[c] = d.c_t;
+  tensile[c] = p.tensile_strength;
+  cohesion_lo[c] = k.min_rate_factor * p.cohesion;
+  compressive_lo[c] = k.min_rate_factor * p.compressive_strength;
+  tan_friction[c] = k.tan_friction;
+  rate_on[c] = p.rate_transition > 0.0;
+  rate_weight[c] = rate_on[c] ? std::min(1.0, dt / p.rate_time) : 0.0;
+}
+
+void BondBatch::store(int c, Bond& bond) const {
+  bond.normal = Vec3(nx[c], ny[c], nz[c]);
+  bond.shear_force = Vec3(sx[c], sy[c], sz[c]);
+  bond.bend_moment = Vec3(bx[c], by[c], bz[c]);
+  bond.twist_moment = twist[c];
+  bond.strain_rate = strain_rate[c];
+  bond.normal_force = normal_force[c];
+}
+
+BondResult BondBatch::result(int c) const {
+  BondResult r;
+  r.forces.force_a = Vec3(fx[c], fy[c], fz[c]);
+  r.forces.torque_a = Vec3(tax[c], tay[c], taz[c]);
+  r.forces.torque_b = Vec3(tbx[c], tby[c], tbz[c]);
+  r.dissipated = dissipated[c];
+  return r;
+}
+
+BRASH_SIMD_CLONES void batch_bond_updates(BondBatch& B, double dt) {
+  const int n = B.size;
+#pragma omp simd
+  for (int c = 0; c < n; ++c) update_one(B, c, dt);
+}
+
+}  // namespace brash::dem
