@@ -11,6 +11,8 @@
 // with increment dt > 0 (update_bond's start-up call, dt = 0, is done one by one), calls
 // batch_bond_updates, then, in the order it pushed them, either store(c, bond) and the results,
 // or update_bond.
+#include <algorithm>
+
 #include "brash/dem/bond.h"
 #include "brash/dem/types.h"
 
@@ -57,6 +59,55 @@ struct BondBatch {
   // Contact c's result (only where scalar[c] == 0).
   BondResult result(int c) const;
 };
+
+// Defined here so that a caller's kinematics need not be formed in memory.
+inline void BondBatch::push(int t, const Bond& bond, const BondParams& p, const BondConstants& k, const BondDampers& d,
+                     const BondKinematics& kin, double dt) {
+  const int c = size++;
+  tag[c] = t;
+  dx[c] = kin.x_b.x() - kin.x_a.x(), dy[c] = kin.x_b.y() - kin.x_a.y(), dz[c] = kin.x_b.z() - kin.x_a.z();
+  vax[c] = kin.v_a.x(), vay[c] = kin.v_a.y(), vaz[c] = kin.v_a.z();
+  wax[c] = kin.w_a.x(), way[c] = kin.w_a.y(), waz[c] = kin.w_a.z();
+  vbx[c] = kin.v_b.x(), vby[c] = kin.v_b.y(), vbz[c] = kin.v_b.z();
+  wbx[c] = kin.w_b.x(), wby[c] = kin.w_b.y(), wbz[c] = kin.w_b.z();
+  pax[c] = kin.v_a_damp.x(), pay[c] = kin.v_a_damp.y(), paz[c] = kin.v_a_damp.z();
+  qax[c] = kin.w_a_damp.x(), qay[c] = kin.w_a_damp.y(), qaz[c] = kin.w_a_damp.z();
+  pbx[c] = kin.v_b_damp.x(), pby[c] = kin.v_b_damp.y(), pbz[c] = kin.v_b_damp.z();
+  qbx[c] = kin.w_b_damp.x(), qby[c] = kin.w_b_damp.y(), qbz[c] = kin.w_b_damp.z();
+  nx[c] = bond.normal.x(), ny[c] = bond.normal.y(), nz[c] = bond.normal.z();
+  sx[c] = bond.shear_force.x(), sy[c] = bond.shear_force.y(), sz[c] = bond.shear_force.z();
+  bx[c] = bond.bend_moment.x(), by[c] = bond.bend_moment.y(), bz[c] = bond.bend_moment.z();
+  twist[c] = bond.twist_moment;
+  strain_rate[c] = bond.strain_rate;
+  length0[c] = bond.length0, area[c] = bond.area, radius[c] = bond.radius;
+  inertia[c] = bond.inertia, polar[c] = bond.polar;
+  k_n[c] = bond.k_n, k_s[c] = bond.k_s, k_b[c] = bond.k_b, k_t[c] = bond.k_t;
+  c_n[c] = d.c_n, c_s[c] = d.c_s, c_b[c] = d.c_b, c_t[c] = d.c_t;
+  tensile[c] = p.tensile_strength;
+  cohesion_lo[c] = k.min_rate_factor * p.cohesion;
+  compressive_lo[c] = k.min_rate_factor * p.compressive_strength;
+  tan_friction[c] = k.tan_friction;
+  rate_on[c] = p.rate_transition > 0.0;
+  rate_weight[c] = rate_on[c] ? std::min(1.0, dt / p.rate_time) : 0.0;
+}
+
+inline void BondBatch::store(int c, Bond& bond) const {
+  bond.normal = Vec3(nx[c], ny[c], nz[c]);
+  bond.shear_force = Vec3(sx[c], sy[c], sz[c]);
+  bond.bend_moment = Vec3(bx[c], by[c], bz[c]);
+  bond.twist_moment = twist[c];
+  bond.strain_rate = strain_rate[c];
+  bond.normal_force = normal_force[c];
+}
+
+inline BondResult BondBatch::result(int c) const {
+  BondResult r;
+  r.forces.force_a = Vec3(fx[c], fy[c], fz[c]);
+  r.forces.torque_a = Vec3(tax[c], tay[c], taz[c]);
+  r.forces.torque_b = Vec3(tbx[c], tby[c], tbz[c]);
+  r.dissipated = dissipated[c];
+  return r;
+}
 
 // The update of every bond of the batch (see above).
 void batch_bond_updates(BondBatch& b, double dt);
