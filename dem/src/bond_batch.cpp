@@ -34,13 +34,20 @@ using kernel::V3;
   w_rel = wb - wa;
 }
 
-[[gnu::always_inline]] inline void update_one(BondBatch& B, int c, double dt) {
-  const V3 d{B.dx[c], B.dy[c], B.dz[c]};
+// Component arrays of the particles (three doubles per particle).
+struct Arrays {
+  const double *x, *v, *w, *v_damp, *w_damp;
+};
+[[gnu::always_inline]] inline V3 at(const double* a, int i) { return V3{a[3 * i], a[3 * i + 1], a[3 * i + 2]}; }
+
+[[gnu::always_inline]] inline void update_one(BondBatch& B, const Arrays& P, int c, double dt) {
+  const int ia = B.ia[c], ib = B.ib[c];
+  const V3 xa = at(P.x, ia), xb = at(P.x, ib);
+  const V3 d = xb - xa;
   const double length = std::sqrt(dot(d, d));
   const V3 n{d.x / length, d.y / length, d.z / length};
   const V3 lever = 0.5 * d;
-  const V3 va{B.vax[c], B.vay[c], B.vaz[c]}, wa{B.wax[c], B.way[c], B.waz[c]};
-  const V3 vb{B.vbx[c], B.vby[c], B.vbz[c]}, wb{B.wbx[c], B.wby[c], B.wbz[c]};
+  const V3 va = at(P.v, ia), wa = at(P.w, ia), vb = at(P.v, ib), wb = at(P.w, ib);
 
   // 1. The frame carry.
   const double phi = 0.5 * dot(wa + wb, n) * dt;
@@ -82,8 +89,7 @@ using kernel::V3;
 
   // 4. Dashpots and the forces.
   V3 v_d, w_d;
-  relative(V3{B.pax[c], B.pay[c], B.paz[c]}, V3{B.qax[c], B.qay[c], B.qaz[c]}, V3{B.pbx[c], B.pby[c], B.pbz[c]},
-           V3{B.qbx[c], B.qby[c], B.qbz[c]}, lever, v_d, w_d);
+  relative(at(P.v_damp, ia), at(P.w_damp, ia), at(P.v_damp, ib), at(P.w_damp, ib), lever, v_d, w_d);
   const double cn = B.c_n[c], cs = B.c_s[c], cb = B.c_b[c], ct = B.c_t[c];
   const double vn = dot(v_d, n);
   const V3 vt = v_d - vn * n;
@@ -112,10 +118,12 @@ using kernel::V3;
 
 }  // namespace
 
-BRASH_SIMD_CLONES void batch_bond_updates(BondBatch& B, double dt) {
+BRASH_SIMD_CLONES void batch_bond_updates(BondBatch& B, const BondParticles& particles, double dt) {
+  const Arrays P{particles.x->data(), particles.v->data(), particles.w->data(), particles.v_damp->data(),
+                 particles.w_damp->data()};
   const int n = B.size;
 #pragma omp simd
-  for (int c = 0; c < n; ++c) update_one(B, c, dt);
+  for (int c = 0; c < n; ++c) update_one(B, P, c, dt);
 }
 
 }  // namespace brash::dem

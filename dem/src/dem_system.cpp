@@ -517,7 +517,8 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         }
       };
       auto flush = [&] {
-        batch_bond_updates(BB, increment_dt);
+        batch_bond_updates(BB, BondParticles{P.x.data(), P.v.data(), P.w.data(), v_pred_.data(), w_pred_.data()},
+                           increment_dt);
         for (int c = 0; c < BB.size; ++c) {
           const int k = BB.tag[c];
           if (BB.scalar[c]) {
@@ -540,8 +541,8 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
           continue;
         }
         if (BB.full()) flush();
-        BB.push(int(k), bond, bond_params_[bond.params], bond_constants_[bond.params], bond_dampers_[k], kinematics(k),
-                increment_dt);
+        BB.push(int(k), bond, bond_params_[bond.params], bond_constants_[bond.params], bond_dampers_[k], bond_ia_[k],
+                bond_ib_[k], increment_dt);
       }
       flush();
       bond_block_[b] = diss;

@@ -107,6 +107,16 @@ TEST(BondBatch, EqualsUpdateBondBitForBit) {
   std::vector<Bond> batch_bonds;
   std::vector<BondResult> batch_results(cases.size());
   for (const Case& c : cases) batch_bonds.push_back(c.bond);
+  // The particles' arrays: case i joins particles 2i and 2i + 1.
+  std::vector<Vec3> x, v, w, v_damp, w_damp;
+  for (const Case& c : cases) {
+    x.push_back(c.kin.x_a), x.push_back(c.kin.x_b);
+    v.push_back(c.kin.v_a), v.push_back(c.kin.v_b);
+    w.push_back(c.kin.w_a), w.push_back(c.kin.w_b);
+    v_damp.push_back(c.kin.v_a_damp), v_damp.push_back(c.kin.v_b_damp);
+    w_damp.push_back(c.kin.w_a_damp), w_damp.push_back(c.kin.w_b_damp);
+  }
+  const BondParticles particles{x.data(), v.data(), w.data(), v_damp.data(), w_damp.data()};
   BondBatch B;
   int completed = 0, left = 0, breaks = 0;
   for (std::size_t start = 0; start < cases.size(); start += BondBatch::kCapacity) {
@@ -115,9 +125,9 @@ TEST(BondBatch, EqualsUpdateBondBitForBit) {
       const Case& c = cases[i];
       const BondDampers d = bond_dampers(c.bond, sets[c.params], c.kin.inv_mass_a, c.kin.inv_mass_b,
                                          c.kin.inv_inertia_a, c.kin.inv_inertia_b);
-      B.push(int(i), c.bond, sets[c.params], constants[c.params], d, c.kin, dt);
+      B.push(int(i), c.bond, sets[c.params], constants[c.params], d, int(2 * i), int(2 * i + 1), dt);
     }
-    batch_bond_updates(B, dt);
+    batch_bond_updates(B, particles, dt);
     for (int k = 0; k < B.size; ++k) {
       const int i = B.tag[k];
       const Case& c = cases[i];

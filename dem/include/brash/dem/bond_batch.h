@@ -24,12 +24,8 @@ struct BondBatch {
   bool full() const { return size == kCapacity; }
 
   int tag[kCapacity];
-  // Kinematics: d = x_b − x_a; velocities over the step and at the force time.
-  alignas(64) double dx[kCapacity], dy[kCapacity], dz[kCapacity];
-  alignas(64) double vax[kCapacity], vay[kCapacity], vaz[kCapacity], wax[kCapacity], way[kCapacity], waz[kCapacity];
-  alignas(64) double vbx[kCapacity], vby[kCapacity], vbz[kCapacity], wbx[kCapacity], wby[kCapacity], wbz[kCapacity];
-  alignas(64) double pax[kCapacity], pay[kCapacity], paz[kCapacity], qax[kCapacity], qay[kCapacity], qaz[kCapacity];
-  alignas(64) double pbx[kCapacity], pby[kCapacity], pbz[kCapacity], qbx[kCapacity], qby[kCapacity], qbz[kCapacity];
+  // The particles' indices (their kinematics are read in the loop: BondParticles).
+  alignas(64) int ia[kCapacity], ib[kCapacity];
   // Bond state, read and replaced by its update: normal, shear force, bending and twisting moment,
   // filtered strain rate; and the elastic normal force it forms.
   alignas(64) double nx[kCapacity], ny[kCapacity], nz[kCapacity];
@@ -52,28 +48,19 @@ struct BondBatch {
   alignas(64) int scalar[kCapacity];
 
   // Bond `bond` (intact) with tag t, over a step of dt > 0.
-  void push(int t, const Bond& bond, const BondParams& p, const BondConstants& k, const BondDampers& d,
-            const BondKinematics& kin, double dt);
+  void push(int t, const Bond& bond, const BondParams& p, const BondConstants& k, const BondDampers& d, int a,
+            int b, double dt);
   // Writes contact c's updated state into `bond` (only where scalar[c] == 0).
   void store(int c, Bond& bond) const;
   // Contact c's result (only where scalar[c] == 0).
   BondResult result(int c) const;
 };
 
-// Defined here so that a caller's kinematics need not be formed in memory.
 inline void BondBatch::push(int t, const Bond& bond, const BondParams& p, const BondConstants& k, const BondDampers& d,
-                     const BondKinematics& kin, double dt) {
+                            int a, int b, double dt) {
   const int c = size++;
   tag[c] = t;
-  dx[c] = kin.x_b.x() - kin.x_a.x(), dy[c] = kin.x_b.y() - kin.x_a.y(), dz[c] = kin.x_b.z() - kin.x_a.z();
-  vax[c] = kin.v_a.x(), vay[c] = kin.v_a.y(), vaz[c] = kin.v_a.z();
-  wax[c] = kin.w_a.x(), way[c] = kin.w_a.y(), waz[c] = kin.w_a.z();
-  vbx[c] = kin.v_b.x(), vby[c] = kin.v_b.y(), vbz[c] = kin.v_b.z();
-  wbx[c] = kin.w_b.x(), wby[c] = kin.w_b.y(), wbz[c] = kin.w_b.z();
-  pax[c] = kin.v_a_damp.x(), pay[c] = kin.v_a_damp.y(), paz[c] = kin.v_a_damp.z();
-  qax[c] = kin.w_a_damp.x(), qay[c] = kin.w_a_damp.y(), qaz[c] = kin.w_a_damp.z();
-  pbx[c] = kin.v_b_damp.x(), pby[c] = kin.v_b_damp.y(), pbz[c] = kin.v_b_damp.z();
-  qbx[c] = kin.w_b_damp.x(), qby[c] = kin.w_b_damp.y(), qbz[c] = kin.w_b_damp.z();
+  ia[c] = a, ib[c] = b;
   nx[c] = bond.normal.x(), ny[c] = bond.normal.y(), nz[c] = bond.normal.z();
   sx[c] = bond.shear_force.x(), sy[c] = bond.shear_force.y(), sz[c] = bond.shear_force.z();
   bx[c] = bond.bend_moment.x(), by[c] = bond.bend_moment.y(), bz[c] = bond.bend_moment.z();
@@ -109,7 +96,14 @@ inline BondResult BondBatch::result(int c) const {
   return r;
 }
 
+// The particles' state the bonds read, as arrays indexed by particle: positions, velocities over the
+// step (the half-step velocities of velocity Verlet), and velocities at the force time for the
+// dashpots (BondKinematics).
+struct BondParticles {
+  const Vec3 *x, *v, *w, *v_damp, *w_damp;
+};
+
 // The update of every bond of the batch (see above).
-void batch_bond_updates(BondBatch& b, double dt);
+void batch_bond_updates(BondBatch& b, const BondParticles& particles, double dt);
 
 }  // namespace brash::dem
