@@ -1,7 +1,7 @@
 #pragma once
-// Many bond updates at once: update_bond's inputs gathered into one array per component
-// (structure of arrays), so that the loop over the bonds runs in SIMD lanes, as ContactBatch does
-// for contacts. The numbers are update_bond's (the same operations in the same order; no fused
+// Many bond updates at once: the bonds' state and constants gathered into one array per component
+// (structure of arrays), the particles' kinematics read by index, so that the loop over the bonds
+// runs in SIMD lanes, as ContactBatch does for contacts. The numbers are update_bond's (the same operations in the same order; no fused
 // multiply-add) for every bond the batch completes.
 //
 // The batch does the common case only, without branches: a bond that does not break and whose
@@ -19,7 +19,7 @@
 namespace brash::dem {
 
 struct BondBatch {
-  static constexpr int kCapacity = 64;  // about 36 kB
+  static constexpr int kCapacity = 64;  // about 22 kB
   int size = 0;
   bool full() const { return size == kCapacity; }
 
@@ -47,12 +47,12 @@ struct BondBatch {
   alignas(64) double dissipated[kCapacity];
   alignas(64) int scalar[kCapacity];
 
-  // Bond `bond` (intact) with tag t, over a step of dt > 0.
+  // Bond `bond` (intact) between particles a and b, with tag t, over a step of dt > 0.
   void push(int t, const Bond& bond, const BondParams& p, const BondConstants& k, const BondDampers& d, int a,
             int b, double dt);
-  // Writes contact c's updated state into `bond` (only where scalar[c] == 0).
+  // Writes bond c's updated state into `bond` (only where scalar[c] == 0).
   void store(int c, Bond& bond) const;
-  // Contact c's result (only where scalar[c] == 0).
+  // Bond c's result (only where scalar[c] == 0).
   BondResult result(int c) const;
 };
 
