@@ -119,6 +119,8 @@ TEST(BondBatch, EqualsUpdateBondBitForBit) {
   const BondParticles particles{x.data(), v.data(), w.data(), v_damp.data(), w_damp.data()};
   BondBatch B;
   int completed = 0, left = 0, breaks = 0;
+  std::vector<int> completed_per_set(sets.size(), 0);
+  int completed_half_turns = 0;
   for (std::size_t start = 0; start < cases.size(); start += BondBatch::kCapacity) {
     B.size = 0;
     for (std::size_t i = start; i < std::min(cases.size(), start + BondBatch::kCapacity); ++i) {
@@ -140,6 +142,8 @@ TEST(BondBatch, EqualsUpdateBondBitForBit) {
         B.store(k, batch_bonds[i]);
         batch_results[i] = B.result(k);
         ++completed;
+        ++completed_per_set[c.params];
+        completed_half_turns += i % 17 == 0;
       }
     }
   }
@@ -161,11 +165,14 @@ TEST(BondBatch, EqualsUpdateBondBitForBit) {
     EXPECT_EQ(rs.failure, rb.failure) << i;
     breaks += rs.failure != BondFailure::none;
   }
-  // The cases exercise both paths: most bonds in the batch, the fast spins (1 in 13) and the
-  // failures one by one; a half turn of the frame (1 in 17) stays in the batch.
+  // The cases exercise both paths: most bonds in the batch (of each parameter set, so the
+  // strain-rate filter too), the fast spins (1 in 13) and the failures one by one; a half turn of
+  // the frame (1 in 17) stays in the batch.
   RecordProperty("completed", completed), RecordProperty("left", left), RecordProperty("breaks", breaks);
   std::printf("batch: %d bonds, update_bond: %d (of which %d broke)\n", completed, left, breaks);
   EXPECT_GT(completed, 600);
+  for (std::size_t k = 0; k < sets.size(); ++k) EXPECT_GT(completed_per_set[k], 100) << "parameter set " << k;
+  EXPECT_GT(completed_half_turns, 20);
   EXPECT_GE(left, 1000 / 13);
   EXPECT_GT(breaks, 20);
   EXPECT_LT(breaks, left);
