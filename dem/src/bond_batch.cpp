@@ -34,20 +34,20 @@ using kernel::V3;
   w_rel = wb - wa;
 }
 
-// Component arrays of the particles (three doubles per particle).
+// Component arrays of the particles (three doubles per particle), read by index.
 struct Arrays {
   const double *x, *v, *w, *v_damp, *w_damp;
 };
-[[gnu::always_inline]] inline V3 at(const double* a, int i) { return V3{a[3 * i], a[3 * i + 1], a[3 * i + 2]}; }
+[[gnu::always_inline]] inline V3 load3(const double* a, int i) { return V3{a[3 * i], a[3 * i + 1], a[3 * i + 2]}; }
 
 [[gnu::always_inline]] inline void update_one(BondBatch& B, const Arrays& P, int c, double dt) {
   const int ia = B.ia[c], ib = B.ib[c];
-  const V3 xa = at(P.x, ia), xb = at(P.x, ib);
+  const V3 xa = load3(P.x, ia), xb = load3(P.x, ib);
   const V3 d = xb - xa;
   const double length = std::sqrt(dot(d, d));
   const V3 n{d.x / length, d.y / length, d.z / length};
   const V3 lever = 0.5 * d;
-  const V3 va = at(P.v, ia), wa = at(P.w, ia), vb = at(P.v, ib), wb = at(P.w, ib);
+  const V3 va = load3(P.v, ia), wa = load3(P.w, ia), vb = load3(P.v, ib), wb = load3(P.w, ib);
 
   // 1. The frame carry.
   const double phi = 0.5 * dot(wa + wb, n) * dt;
@@ -89,7 +89,7 @@ struct Arrays {
 
   // 4. Dashpots and the forces.
   V3 v_d, w_d;
-  relative(at(P.v_damp, ia), at(P.w_damp, ia), at(P.v_damp, ib), at(P.w_damp, ib), lever, v_d, w_d);
+  relative(load3(P.v_damp, ia), load3(P.w_damp, ia), load3(P.v_damp, ib), load3(P.w_damp, ib), lever, v_d, w_d);
   const double cn = B.c_n[c], cs = B.c_s[c], cb = B.c_b[c], ct = B.c_t[c];
   const double vn = dot(v_d, n);
   const V3 vt = v_d - vn * n;
@@ -119,6 +119,7 @@ struct Arrays {
 }  // namespace
 
 BRASH_SIMD_CLONES void batch_bond_updates(BondBatch& B, const BondParticles& particles, double dt) {
+  if (B.size == 0) return;
   const Arrays P{particles.x->data(), particles.v->data(), particles.w->data(), particles.v_damp->data(),
                  particles.w_damp->data()};
   const int n = B.size;

@@ -53,7 +53,9 @@ TEST(Waterline, SectorsPressureExcursionAndAbrasion) {
   const std::vector<double> p = m.take_pressure();
   EXPECT_NEAR(p[18], 0.5 * 100.0 / area, 1e-9 * 100.0 / area);
   for (std::size_t k = 0; k < p.size(); ++k)
-    if (k != 18) EXPECT_EQ(p[k], 0.0) << k;
+    if (k != 18) {
+      EXPECT_EQ(p[k], 0.0) << k;
+    }
   EXPECT_NEAR(m.excursion()[18], 10 * 0.3 * dt, 1e-15);
   const double p_step = 100.0 / area;
   EXPECT_NEAR(m.abrasion()[18], 1e-6 * (2.0 + 0.5 * p_step / 1e6 + 1.0) * 10 * 0.3 * dt, 1e-18);

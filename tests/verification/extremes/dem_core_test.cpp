@@ -49,7 +49,9 @@ std::string pair_scene(double vel, double pos) {
   std::ostringstream v, x;
   v << vel;
   x << pos;
-  rep("-VEL", "-" + v.str());
+  std::string neg = "-";
+  neg += v.str();  // not "-" + v.str(): GCC 12 warns falsely on that form (-Wrestrict, GCC bug 105329)
+  rep("-VEL", neg);
   rep("VEL", v.str());
   rep("POS", x.str());
   return s;
