@@ -87,7 +87,9 @@ TEST(CoupledRun, HistoryHasTheCoupledDatasets) {
       const test::Dataset d = test::read_dataset(h5, name);
       if (name.front() == '/') name.erase(0, 1);
       EXPECT_FALSE(d.units.empty()) << name;
-      if (std::find(fixed.begin(), fixed.end(), name) == fixed.end()) EXPECT_EQ(d.dims.at(0), n) << name;
+      if (std::find(fixed.begin(), fixed.end(), name) == fixed.end()) {
+        EXPECT_EQ(d.dims.at(0), n) << name;
+      }
     }
     for (const char* name : {"/waterline/pressure", "/waterline/excursion", "/waterline/abrasion"})
       EXPECT_EQ(test::read_dataset(h5, name).dims, (std::vector<std::uint64_t>{n, 36})) << name;
@@ -147,7 +149,7 @@ TEST(CoupledRun, OneAndTwoThreadsGiveIdenticalHistories) {
   const auto file = test::write_file(dir / "s.toml", scene("shell", -0.34));
   for (int threads : {1, 2}) {
     const test::CommandResult r = test::run_brash("run " + file.string() + " --set run.duration=0.08 -o " +
-                                                  (dir / ("t" + std::to_string(threads))).string() + " --threads " +
+                                                  (dir / std::string("t").append(std::to_string(threads))).string() + " --threads " +
                                                   std::to_string(threads));
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }

@@ -54,8 +54,9 @@ TEST(ModalCommand, WritesModesAndVtkThatReadBack) {
   const std::size_t nn = nodes.dims[0];
   ASSERT_EQ(s.dims, (std::vector<std::uint64_t>{6, nn, 6}));
   for (std::size_t a = 0; a < nn; ++a)
-    if (std::abs(nodes.values[3 * a + 2]) < 1e-12)
+    if (std::abs(nodes.values[3 * a + 2]) < 1e-12) {
       for (int d = 0; d < 6; ++d) EXPECT_EQ(s.values[6 * a + d], 0.0) << "clamped base node moves";
+    }
   // VTK: the first mode's file.
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   reader->SetFileName((dir / "out" / "vtk" / "modes_0001.vtu").string().c_str());

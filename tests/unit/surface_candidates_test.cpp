@@ -37,8 +37,9 @@ TEST(SurfaceCandidates, ListWithinItsSkinEqualsAFreshQuery) {
         const auto& tri = mesh.triangles[t];
         const coupling::ClosestPoint cp =
             coupling::closest_point_on_triangle(x, mesh.nodes[tri[0]], mesh.nodes[tri[1]], mesh.nodes[tri[2]]);
-        if ((x - cp.point).norm() < R + surf.half_thickness(t))
+        if ((x - cp.point).norm() < R + surf.half_thickness(t)) {
           EXPECT_TRUE(std::binary_search(fresh.begin(), fresh.end(), t)) << "triangle " << t;
+        }
       }
     }
   }

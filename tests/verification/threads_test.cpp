@@ -30,7 +30,7 @@ TEST(Threads, OneAndTwoThreadsGiveIdenticalHistories) {
   }
   const auto file = test::write_file(dir / "scene.toml", scene.str());
   for (int threads : {1, 2}) {
-    const auto out = dir / ("t" + std::to_string(threads));
+    const auto out = dir / std::string("t").append(std::to_string(threads));
     const test::CommandResult r =
         test::run_brash("run " + file.string() + " -o " + out.string() + " --threads " + std::to_string(threads));
     ASSERT_EQ(r.exit_code, 0) << r.output;
