@@ -34,8 +34,11 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// `steps`: the run's step count; `first_step`: the step it started from in this process (the
+// checkpoint's on a restart, else 0); `wall`: this process's wall time, so the throughput counts
+// the steps made in it.
 void write_summary(const std::filesystem::path& file, const Scene& scene, const Simulation& sim,
-                   std::int64_t steps, double wall, const std::vector<std::string>& statistics,
+                   std::int64_t steps, std::int64_t first_step, double wall, const std::vector<std::string>& statistics,
                    const CalibrationResult* calib) {
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write the summary");
@@ -54,9 +57,10 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
       << "  \"n_steps\": " << steps << ",\n"
       << "  \"simulated_time\": " << sim.system->time() << ",\n"
       << "  \"n_neighbor_rebuilds\": " << sim.system->n_rebuilds() << ",\n"
-      << "  \"wall_time\": " << wall << ",\n"
-      << "  \"threads\": " << omp_get_max_threads() << ",\n"
-      << "  \"particle_steps_per_second\": " << (wall > 0.0 ? n * double(steps) / wall : 0.0);
+      << "  \"wall_time\": " << wall << ",\n";
+  if (first_step > 0) out << "  \"restarted_at_step\": " << first_step << ",\n";
+  out << "  \"threads\": " << omp_get_max_threads() << ",\n"
+      << "  \"particle_steps_per_second\": " << (wall > 0.0 ? n * double(steps - first_step) / wall : 0.0);
   if (sim.structure) {
     // Where the stepping time went (wall clock, this process: a restarted run counts from the restart).
     const coupling::CoupledStepper::Timing t = sim.structure->stepper->timing();
@@ -138,6 +142,7 @@ int run_command(const CommonOptions& given, RunReport* report) {
     std::cerr << "brash: restarting from " << options.restart->string() << " at t = " << sys.time() << " s, step "
               << sys.step_count() << "\n";
   }
+  const std::int64_t first_step = sys.step_count();  // 0, or the checkpoint's step
 
   // 3. Output.
   std::error_code ec;
@@ -289,14 +294,15 @@ int run_command(const CommonOptions& given, RunReport* report) {
               << " MPa at strain " << calib->strain_at_peak << (calib->failed ? "" : " (no failure: the peak so far)")
               << "\n  bonds broken         " << calib->bonds_broken << "\n";
   }
-  write_summary(scene.output.dir / "summary.json", scene, sim, steps_done, wall, stats, calib ? &*calib : nullptr);
+  write_summary(scene.output.dir / "summary.json", scene, sim, steps_done, first_step, wall, stats,
+                calib ? &*calib : nullptr);
   if (report) {
     rep.wall_time = wall;
     rep.simulated_time = sys.time();
     rep.steps = steps_done;
     rep.particles = std::int64_t(sys.particles().size());
     rep.bonds_broken = sys.n_bonds_broken();
-    rep.particle_steps_per_second = wall > 0.0 ? double(rep.particles) * double(steps_done) / wall : 0.0;
+    rep.particle_steps_per_second = wall > 0.0 ? double(rep.particles) * double(steps_done - first_step) / wall : 0.0;
     if (calib) {
       rep.has_calibration = true;
       rep.calibration_modulus = calib->youngs_modulus;

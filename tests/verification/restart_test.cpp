@@ -8,6 +8,8 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -34,6 +36,23 @@ void expect_same_history(const std::filesystem::path& a, const std::filesystem::
   }
 }
 
+// A number of DIR/summary.json, or NaN where the key is missing.
+double summary_number(const std::filesystem::path& dir, const std::string& key) {
+  std::ifstream in(dir / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t k = text.find("\"" + key + "\": ");
+  return k == std::string::npos ? std::nan("") : std::strtod(text.c_str() + k + key.size() + 4, nullptr);
+}
+
+// summary.json's throughput counts the steps this process made in its wall time (a restarted run's
+// from its checkpoint's step, which it names).
+void expect_throughput_of_this_process(const std::filesystem::path& dir, double first_step) {
+  const double steps = summary_number(dir, "n_steps"), n = summary_number(dir, "n_particles");
+  const double wall = summary_number(dir, "wall_time"), rate = summary_number(dir, "particle_steps_per_second");
+  ASSERT_GT(wall, 0.0);
+  EXPECT_NEAR(rate, n * (steps - first_step) / wall, 1e-8 * rate) << dir;
+}
+
 // Runs `scene` (with `sets`) once straight through and once interrupted after step `at` and restarted.
 void check_restart(const std::string& name, const std::filesystem::path& scene, const std::string& sets, int at) {
   const std::filesystem::path full = test::fresh_dir(name + "_full"), cut = test::fresh_dir(name + "_cut");
@@ -47,6 +66,10 @@ void check_restart(const std::string& name, const std::filesystem::path& scene, 
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("restarting from"), std::string::npos);
   expect_same_history(full, cut);
+  EXPECT_TRUE(std::isnan(summary_number(full, "restarted_at_step")));
+  expect_throughput_of_this_process(full, 0.0);
+  EXPECT_EQ(summary_number(cut, "restarted_at_step"), double(at));
+  expect_throughput_of_this_process(cut, double(at));
 }
 
 }  // namespace
