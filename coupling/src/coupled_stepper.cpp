@@ -35,7 +35,8 @@ void CoupledStepper::step() {
   Clock::time_point t2 = Clock::now();
   if (++count_ == substeps_) {
     const double dts = double(substeps_) * dem_.dt();
-    last_loads_ = contacts_.take_nodal_impulse() / dts;
+    contacts_.take_nodal_impulse(last_loads_);
+    last_loads_ /= dts;
     structure_.advance(last_loads_);
     count_ = 0;
     ++structure_steps_;

@@ -30,10 +30,9 @@ StructureContacts::StructureContacts(const StructureSurface& surface, const dem:
   nodal_impulse_ = Eigen::VectorXd::Zero(6 * n_nodes);
 }
 
-Eigen::VectorXd StructureContacts::take_nodal_impulse() {
-  Eigen::VectorXd out = nodal_impulse_;
-  nodal_impulse_.setZero();
-  return out;
+void StructureContacts::take_nodal_impulse(Eigen::VectorXd& out) {
+  out.swap(nodal_impulse_);
+  nodal_impulse_.setZero(out.size());
 }
 
 StructureContacts::IceLoad StructureContacts::take_ice_load() {

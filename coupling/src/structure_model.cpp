@@ -30,7 +30,8 @@ class ModalStructure final : public StructureModel {
   }
   void advance(const Eigen::VectorXd& loads) override {
     qd_old_ = ms_.modal_velocities();
-    ms_.step_constant(m_.restrict_to_free(loads));
+    m_.restrict_to_free(loads, free_loads_);
+    ms_.step_constant(free_loads_);
     // u = Φq (+ the static correction) and v = Φq̇ now (the surface needs them); the acceleration
     // Φ(q̇ − q̇_old)/Δt (the mean over the step) only when asked (output).
     if (static_correction_) {
@@ -65,6 +66,7 @@ class ModalStructure final : public StructureModel {
   bool static_correction_;
   Eigen::MatrixXd phi_full_;  // Φ on all DOF
   Eigen::VectorXd u_, v_, qd_old_;
+  Eigen::VectorXd free_loads_;  // the loads on the free DOF (kept: no allocation per step)
   mutable Eigen::VectorXd a_;
   mutable bool a_current_ = true;
 };

@@ -102,10 +102,15 @@ Eigen::VectorXd ShellModel::support_reactions(const Eigen::VectorXd& u, const Ei
 }
 
 Eigen::VectorXd ShellModel::restrict_to_free(const Eigen::VectorXd& full) const {
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(n_free_);
-  for (int d = 0; d < n_dof(); ++d)
-    if (free_of_[d] >= 0) out(free_of_[d]) = full(d);
+  Eigen::VectorXd out;
+  restrict_to_free(full, out);
   return out;
+}
+
+void ShellModel::restrict_to_free(const Eigen::VectorXd& full, Eigen::VectorXd& free) const {
+  free.resize(n_free_);  // every entry is written: free_of_ numbers the free DOF 0 … n_free − 1
+  for (int d = 0; d < n_dof(); ++d)
+    if (free_of_[d] >= 0) free(free_of_[d]) = full(d);
 }
 
 Eigen::VectorXd ShellModel::expand_to_full(const Eigen::VectorXd& free) const {

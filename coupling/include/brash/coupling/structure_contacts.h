@@ -43,8 +43,9 @@ class StructureContacts : public dem::ExternalContacts {
   double dissipated() const override { return dissipated_; }
   double omega2_bound(const dem::ParticleStore& particles, double impact_speed) const override;
 
-  // Nodal impulse since the last take (6 per node: force·dt and moment·dt), for the structure step.
-  Eigen::VectorXd take_nodal_impulse();
+  // Nodal impulse since the last take (6 per node: force·dt and moment·dt), for the structure step,
+  // into `out` (of 6 per node; swapped, so that no vector is allocated or copied).
+  void take_nodal_impulse(Eigen::VectorXd& out);
   // Ice load since the last take: impulse of force and moment on the structure, the time covered,
   // and per component the largest-magnitude per-step force (signed).
   struct IceLoad {

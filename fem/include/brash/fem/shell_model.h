@@ -50,6 +50,7 @@ class ShellModel {
 
   // Global vector (n_dof) ↔ free vector (n_free).
   Eigen::VectorXd restrict_to_free(const Eigen::VectorXd& full) const;
+  void restrict_to_free(const Eigen::VectorXd& full, Eigen::VectorXd& free) const;  // into `free` (resized)
   Eigen::VectorXd expand_to_full(const Eigen::VectorXd& free) const;
 
  private:
