@@ -6,8 +6,8 @@
 
 namespace brash::app {
 
-Progress::Progress(double t_end, std::int64_t n_steps)
-    : t_end_(t_end), n_steps_(n_steps), tty_(isatty(STDERR_FILENO) != 0),
+Progress::Progress(double t_end, std::int64_t n_steps, std::int64_t first_step)
+    : t_end_(t_end), n_steps_(n_steps), first_step_(first_step), tty_(isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 void Progress::update(double t, std::int64_t step, bool force) {
@@ -17,7 +17,7 @@ void Progress::update(double t, std::int64_t step, bool force) {
   last_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double frac = n_steps_ > 0 ? double(step) / double(n_steps_) : 1.0;
-  const double rate = elapsed > 0.0 ? double(step) / elapsed : 0.0;
+  const double rate = elapsed > 0.0 ? double(step - first_step_) / elapsed : 0.0;
   const double left = rate > 0.0 ? double(n_steps_ - step) / rate : 0.0;
   if (tty_) {
     char bar[31];

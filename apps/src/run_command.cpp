@@ -198,7 +198,7 @@ int run_command(const CommonOptions& given, RunReport* report) {
   };
 
   // 4. Step.
-  Progress progress(sim.n_steps * sim.dt, sim.n_steps);
+  Progress progress(sim.n_steps * sim.dt, sim.n_steps, first_step);
   std::int64_t rebuilds = sys.n_rebuilds();
   const double v_imp0 = sim.impact_speed;
   for (std::int64_t s = sys.step_count() + 1; s <= sim.n_steps; ++s) {
