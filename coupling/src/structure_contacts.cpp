@@ -8,6 +8,7 @@
 
 #include "brash/coupling/load_transfer.h"
 #include "brash/coupling/sphere_triangle.h"
+#include "brash/dem/parallel.h"
 
 namespace brash::coupling {
 namespace {
@@ -20,6 +21,17 @@ struct Touch {
 };
 
 }  // namespace
+
+// A thread's scratch for the narrow phase, kept for the process (add_forces does not nest): no
+// allocation per particle or per step once warm.
+struct StructureContacts::Scratch {
+  std::vector<int> cand, faces, verts_seen;
+  std::vector<std::pair<int, int>> edges_seen, edges_ok;
+  std::vector<Touch> touches;
+  std::vector<const Touch*> accepted;
+  std::vector<History> new_hist;
+  std::vector<char> used;
+};
 
 StructureContacts::StructureContacts(const StructureSurface& surface, const dem::PairTable& pairs,
                                      const dem::ContactSettings& contact, int material, const Vec3& moment_origin)
@@ -132,15 +144,14 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
   elastic_part_.assign(std::size_t(m), 0.0);
   behind_part_.assign(std::size_t(m), -1);
   const bool two_sided = surface_.two_sided();
-#pragma omp parallel if (m >= 32)
-  {
-    // Per-thread scratch, reused for every particle: no allocation per particle once warm.
-    std::vector<int> cand, faces, verts_seen;
-    std::vector<std::pair<int, int>> edges_seen, edges_ok;
-    std::vector<Touch> touches;
-    std::vector<const Touch*> accepted;
-    std::vector<History> new_hist;
-    std::vector<char> used;
+  dem::parallel_region(m >= 32, [&] {
+    static thread_local Scratch scratch;
+    std::vector<int>&cand = scratch.cand, &faces = scratch.faces, &verts_seen = scratch.verts_seen;
+    std::vector<std::pair<int, int>>&edges_seen = scratch.edges_seen, &edges_ok = scratch.edges_ok;
+    std::vector<Touch>& touches = scratch.touches;
+    std::vector<const Touch*>& accepted = scratch.accepted;
+    std::vector<History>& new_hist = scratch.new_hist;
+    std::vector<char>& used = scratch.used;
 #pragma omp for schedule(dynamic, 8)
     for (int k = 0; k < m; ++k) {
       const int i = near_[k];
@@ -355,7 +366,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
       }
       hist.swap(new_hist);  // the old entries become the next particle's (cleared) scratch
     }
-  }
+  });
 }
 
 }  // namespace brash::coupling

@@ -9,6 +9,7 @@
 #include "brash/dem/bond_batch.h"
 #include "brash/dem/contact_batch.h"
 #include "brash/dem/drift.h"
+#include "brash/dem/parallel.h"
 
 namespace brash::dem {
 namespace {
@@ -233,16 +234,18 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
   if (rolling_) pair_roll_.assign(n_pairs, Vec3::Zero());
   pair_touch_.assign(n_pairs, 0);
   if (!old.empty()) {
-#pragma omp parallel for schedule(static) if (std::int64_t(n_pairs) > kParallelMin)
-    for (std::int64_t p = 0; p < std::int64_t(n_pairs); ++p) {
-      const std::uint64_t key = pair_key(particles_.id[list_.first[p]], particles_.id[list_.second[p]]);
-      auto it = std::lower_bound(old.begin(), old.end(), std::make_pair(key, -1));
-      if (it != old.end() && it->first == key) {
-        pair_xi_[p] = old_xi[it->second];
-        if (rolling_) pair_roll_[p] = old_roll[it->second];
-        pair_touch_[p] = 1;
+    parallel_region(std::int64_t(n_pairs) > kParallelMin, [&] {
+#pragma omp for schedule(static)
+      for (std::int64_t p = 0; p < std::int64_t(n_pairs); ++p) {
+        const std::uint64_t key = pair_key(particles_.id[list_.first[p]], particles_.id[list_.second[p]]);
+        auto it = std::lower_bound(old.begin(), old.end(), std::make_pair(key, -1));
+        if (it != old.end() && it->first == key) {
+          pair_xi_[p] = old_xi[it->second];
+          if (rolling_) pair_roll_[p] = old_roll[it->second];
+          pair_touch_[p] = 1;
+        }
       }
-    }
+    });
   }
   x_ref_ = particles_.x;
   // Walls a particle can reach before the next rebuild: distance < R + skin now (it moves less
@@ -394,8 +397,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
   auto predicted_v = [&](std::int64_t i) -> const Vec3& { return v_pred_[i]; };
   auto predicted_w = [&](std::int64_t i) -> const Vec3& { return w_pred_[i]; };
 
-#pragma omp parallel if (n + n_pairs + n_bonds > kParallelMin)
-  {
+  parallel_region(n + n_pairs + n_bonds > kParallelMin, [&] {
     // The thread's contacts gathered for the SIMD kernel (contact_batch.h); one per thread for the
     // process, not allocated per step (compute_forces does not nest).
     static thread_local ContactBatch B;
@@ -665,7 +667,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       block_water_[b] = water_w;
       block_ext_[b] = ext_w;
     }
-  }
+  });
   dissipated_ += sum_in_order(block_sum_) + sum_in_order(bond_block_);
   water_work_ += sum_in_order(block_water_);
   external_work_ += sum_in_order(block_ext_) + applied_work;
@@ -686,8 +688,10 @@ void DemSystem::step() {
                            components(x_ref_)};
   const std::int64_t blocks = (n + kBlock - 1) / kBlock;
   int need = 0;
-#pragma omp parallel for schedule(static) reduction(| : need) if (n > kParallelMin)
-  for (std::int64_t b = 0; b < blocks; ++b) need |= kick_drift(arrays, b * kBlock, std::min(n, (b + 1) * kBlock), dt, limit2);
+  parallel_region(n > kParallelMin, [&] {
+#pragma omp for schedule(static) reduction(| : need)
+    for (std::int64_t b = 0; b < blocks; ++b) need |= kick_drift(arrays, b * kBlock, std::min(n, (b + 1) * kBlock), dt, limit2);
+  });
   if (need) rebuild();
   if (!external_) {
     compute_forces(h, dt);  // forces at t + dt, then the closing half kick
@@ -695,11 +699,13 @@ void DemSystem::step() {
     compute_forces(0.0, dt);
     external_->add_forces(P, v_pred_, w_pred_, P.f, P.t, dt);
     const double* inv_mk = kick_inverse_mass();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::int64_t i = 0; i < n; ++i) {
-      P.v[i] += (h * inv_mk[i]) * P.f[i];
-      P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
-    }
+    parallel_region(n > kParallelMin, [&] {
+#pragma omp for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) {
+        P.v[i] += (h * inv_mk[i]) * P.f[i];
+        P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
+      }
+    });
   }
   ++step_;
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "brash/dem/parallel.h"
+
 namespace brash::dem {
 
 CellGrid CellGrid::fit(const std::vector<Vec3>& x, double min_cell) {
@@ -106,26 +108,30 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     }
   };
   std::vector<int> row(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256) if (n > 2048)
-  for (int i = 0; i < n; ++i) {
-    int c = 0;
-    visit(i, [&](int) { ++c; });
-    row[i + 1] = c;
-  }
+  parallel_region(n > 2048, [&] {
+#pragma omp for schedule(dynamic, 256)
+    for (int i = 0; i < n; ++i) {
+      int c = 0;
+      visit(i, [&](int) { ++c; });
+      row[i + 1] = c;
+    }
+  });
   for (int i = 0; i < n; ++i) row[i + 1] += row[i];
   first.assign(row[n], 0);
   second.assign(row[n], 0);
-#pragma omp parallel for schedule(dynamic, 256) if (n > 2048)
-  for (int i = 0; i < n; ++i) {
-    int k = row[i];
-    visit(i, [&](int j) {
-      first[k] = i;
-      second[k] = j;
-      ++k;
-    });
-    // Sort each row by j so the order is independent of the cell scan order as well.
-    std::sort(second.begin() + row[i], second.begin() + row[i + 1]);
-  }
+  parallel_region(n > 2048, [&] {
+#pragma omp for schedule(dynamic, 256)
+    for (int i = 0; i < n; ++i) {
+      int k = row[i];
+      visit(i, [&](int j) {
+        first[k] = i;
+        second[k] = j;
+        ++k;
+      });
+      // Sort each row by j so the order is independent of the cell scan order as well.
+      std::sort(second.begin() + row[i], second.begin() + row[i + 1]);
+    }
+  });
 
   // Rows: the pairs whose first particle is i are row_start[i] … row_start[i+1]−1 (built row by row).
   row_start = std::move(row);

@@ -67,6 +67,7 @@ class StructureContacts : public dem::ExternalContacts {
   struct History {
     Vec3 point, xi, rolling;
   };
+  struct Scratch;  // a thread's narrow-phase scratch (structure_contacts.cpp)
   template <class Law>
   void evaluate(const Law& law, const dem::ParticleStore& P, const std::vector<Vec3>& v_pred,
                 const std::vector<Vec3>& w_pred, double dt);
