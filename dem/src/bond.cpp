@@ -4,28 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bond_frame.h"
+
 namespace brash::dem {
 namespace {
-
-// Carries the tangent-plane vectors of a bond from its old normal a to the new normal b: the
-// smallest rotation taking a onto b (Rodrigues' formula with (1 − cos θ)/sin²θ = 1/(1 + cos θ), exact
-// and stable unless b = −a), then a spin by phi about b.
-struct FrameCarry {
-  Vec3 axis, n;
-  double c_turn, c_spin, s_spin;
-  bool flip, spin;
-  FrameCarry(const Vec3& a, const Vec3& b, double phi)
-      : axis(a.cross(b)), n(b), c_turn(a.dot(b)), flip(c_turn <= -1.0 + 1e-12), spin(phi != 0.0) {
-    const double p2 = phi * phi;
-    // Below |φ| = 1e-3 the series to φ⁴ equal cos and sin to round-off (next terms < 1e-18).
-    c_spin = p2 < 1e-6 ? 1.0 - 0.5 * p2 * (1.0 - p2 / 12.0) : std::cos(phi);
-    s_spin = p2 < 1e-6 ? phi * (1.0 - p2 / 6.0 * (1.0 - p2 / 20.0)) : std::sin(phi);
-  }
-  Vec3 operator()(const Vec3& v) const {
-    const Vec3 t = flip ? Vec3(-v) : Vec3(c_turn * v + axis.cross(v) + axis * (axis.dot(v) / (1.0 + c_turn)));
-    return spin ? Vec3(c_spin * t + s_spin * n.cross(t)) : t;
-  }
-};
 
 double damper(double zeta, double k, double inv_sum) {
   if (zeta <= 0.0 || inv_sum <= 0.0) return 0.0;
@@ -101,6 +83,8 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
                        const BondKinematics& k, double dt) {
   BondResult r;
   if (bond.broken) return r;
+  using kernel::v3;
+  using kernel::vec;
   const Vec3 d = k.x_b - k.x_a;
   const double length = d.norm();
   const Vec3 n = d / length;
@@ -109,8 +93,16 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   // 1. Carry the stored tangential force and bending moment with the bond's frame: the turn of n,
   //    then the mean spin of the two spheres about n (Potyondy & Cundall 2004, eq. 8 and after).
   if (dt > 0.0) {
-    const double spin = 0.5 * (k.w_a + k.w_b).dot(n) * dt;
-    const FrameCarry carry(bond.normal, n, spin);
+    const double phi = 0.5 * (k.w_a + k.w_b).dot(n) * dt;
+    const bool series = bond_frame::spin_series_holds(phi);
+    const double c_spin = series ? bond_frame::cos_series(phi) : std::cos(phi);
+    const double s_spin = series ? bond_frame::sin_series(phi) : std::sin(phi);
+    const Vec3 axis = bond.normal.cross(n);
+    const double c_turn = bond.normal.dot(n);
+    const bool flip = bond_frame::half_turn(c_turn);
+    auto carry = [&](const Vec3& v) {
+      return vec(bond_frame::carry(v3(v), v3(axis), v3(n), c_turn, c_spin, s_spin, flip, phi != 0.0));
+    };
     bond.shear_force = carry(bond.shear_force);
     bond.bend_moment = carry(bond.bend_moment);
     bond.shear_force -= bond.shear_force.dot(n) * n;  // round-off
@@ -120,8 +112,10 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
 
   // 2. Increments from the relative motion over the step (at the bond centre).
   auto relative = [&](const Vec3& va, const Vec3& wa, const Vec3& vb, const Vec3& wb, Vec3& v_rel, Vec3& w_rel) {
-    v_rel = (vb - wb.cross(lever_a)) - (va + wa.cross(lever_a));
-    w_rel = wb - wa;
+    kernel::V3 vr, wr;
+    bond_frame::relative(v3(va), v3(wa), v3(vb), v3(wb), v3(lever_a), vr, wr);
+    v_rel = vec(vr);
+    w_rel = vec(wr);
   };
   Vec3 v_rel, w_rel;
   relative(k.v_a, k.w_a, k.v_b, k.w_b, v_rel, w_rel);

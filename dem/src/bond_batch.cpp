@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "brash/dem/contact_kernel.h"
+#include "bond_frame.h"
 #include "simd_clones.h"
 
 namespace brash::dem {
@@ -15,24 +15,8 @@ namespace {
 using kernel::cross;
 using kernel::dot;
 using kernel::V3;
-
-// FrameCarry of bond.cpp with the series for the spin: the turn from the old normal onto n
-// (axis = old × n, c_turn = old·n; a half turn when flip), then the spin (when spin).
-[[gnu::always_inline]] inline V3 carry(const V3& v, const V3& axis, const V3& n, double c_turn, double c_spin,
-                                      double s_spin, bool flip, bool spin) {
-  const double s = dot(axis, v) / (1.0 + c_turn);
-  const V3 turned = (c_turn * v + cross(axis, v)) + s * axis;
-  const V3 t{flip ? -v.x : turned.x, flip ? -v.y : turned.y, flip ? -v.z : turned.z};
-  const V3 spun = c_spin * t + s_spin * cross(n, t);
-  return V3{spin ? spun.x : t.x, spin ? spun.y : t.y, spin ? spun.z : t.z};
-}
-
-// Relative velocity at the bond centre and relative angular velocity (bond.cpp's `relative`).
-[[gnu::always_inline]] inline void relative(const V3& va, const V3& wa, const V3& vb, const V3& wb, const V3& lever,
-                                           V3& v_rel, V3& w_rel) {
-  v_rel = (vb - cross(wb, lever)) - (va + cross(wa, lever));
-  w_rel = wb - wa;
-}
+using bond_frame::carry;
+using bond_frame::relative;
 
 // Component arrays of the particles (three doubles per particle), read by index.
 struct Arrays {
@@ -54,11 +38,9 @@ struct Arrays {
   const V3 old{B.nx[c], B.ny[c], B.nz[c]};
   const V3 axis = cross(old, n);
   const double c_turn = dot(old, n);
-  const bool flip = c_turn <= -1.0 + 1e-12, spin = phi != 0.0;
-  const double p2 = phi * phi;
-  const bool trig = !(p2 < 1e-6);  // cos and sin needed: update_bond does it
-  const double c_spin = 1.0 - 0.5 * p2 * (1.0 - p2 / 12.0);
-  const double s_spin = phi * (1.0 - p2 / 6.0 * (1.0 - p2 / 20.0));
+  const bool flip = bond_frame::half_turn(c_turn), spin = phi != 0.0;
+  const bool trig = !bond_frame::spin_series_holds(phi);  // cos and sin needed: update_bond does it
+  const double c_spin = bond_frame::cos_series(phi), s_spin = bond_frame::sin_series(phi);
   V3 sf = carry(V3{B.sx[c], B.sy[c], B.sz[c]}, axis, n, c_turn, c_spin, s_spin, flip, spin);
   V3 bm = carry(V3{B.bx[c], B.by[c], B.bz[c]}, axis, n, c_turn, c_spin, s_spin, flip, spin);
   sf = sf - dot(sf, n) * n;
