@@ -69,6 +69,8 @@ BondConstants bond_constants(const BondParams& p) {
   BondConstants c;
   c.tan_friction = std::tan(p.friction_angle);
   if (p.rate_transition > 0.0) c.min_rate_factor = std::min(p.brittle_ratio, std::pow(1e-3, p.rate_exponent));
+  c.cohesion_lo = c.min_rate_factor * p.cohesion;
+  c.compressive_lo = c.min_rate_factor * p.compressive_strength;
   return c;
 }
 
@@ -145,8 +147,7 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
     r.failure = BondFailure::tension;
   } else {
     const double tau = shear_stress(bond), sigma_c = -sigma_n + bending;
-    const double f_lo = c.min_rate_factor;
-    if (tau >= std::max(0.0, f_lo * p.cohesion - sigma_n * c.tan_friction) || sigma_c >= f_lo * p.compressive_strength) {
+    if (tau >= std::max(0.0, c.cohesion_lo - sigma_n * c.tan_friction) || sigma_c >= c.compressive_lo) {
       const double f_rate = rate_factor(p, bond.strain_rate);
       if (tau >= std::max(0.0, f_rate * p.cohesion - sigma_n * c.tan_friction)) {
         r.failure = BondFailure::shear;

@@ -88,6 +88,8 @@ struct BondResult {
 struct BondConstants {
   double tan_friction = 0.0;
   double min_rate_factor = 1.0;
+  // The cohesion and compressive strength at the smallest rate factor (the failure pre-check).
+  double cohesion_lo = 0.0, compressive_lo = 0.0;
 };
 BondConstants bond_constants(const BondParams& p);
 

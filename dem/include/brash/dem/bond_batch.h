@@ -71,8 +71,8 @@ inline void BondBatch::push(int t, const Bond& bond, const BondParams& p, const 
   k_n[c] = bond.k_n, k_s[c] = bond.k_s, k_b[c] = bond.k_b, k_t[c] = bond.k_t;
   c_n[c] = d.c_n, c_s[c] = d.c_s, c_b[c] = d.c_b, c_t[c] = d.c_t;
   tensile[c] = p.tensile_strength;
-  cohesion_lo[c] = k.min_rate_factor * p.cohesion;
-  compressive_lo[c] = k.min_rate_factor * p.compressive_strength;
+  cohesion_lo[c] = k.cohesion_lo;
+  compressive_lo[c] = k.compressive_lo;
   tan_friction[c] = k.tan_friction;
   rate_on[c] = p.rate_transition > 0.0;
   rate_weight[c] = rate_on[c] ? std::min(1.0, dt / p.rate_time) : 0.0;
