@@ -1,13 +1,15 @@
 #!/usr/bin/python3
 """Tables and figures of the speed–accuracy study (scripts/accuracy_study.sh).
 
-    /usr/bin/python3 scripts/accuracy_tables.py STUDY_DIR [--figures docs/figures]
+    /usr/bin/python3 scripts/accuracy_tables.py STUDY_DIR [--figures docs/figures] [--update docs/accuracy-vs-speed.md]
 
 Reads STUDY_DIR/<sweep>/study.csv (and runs.csv: the settings it adds, or has with more seeds)
 and prints, per sweep, a markdown table: each setting's mean, significant and maximum ice load
 F_x with the 95 % half-widths over the seeds, its difference from the finest setting (marked as a
 difference only where it exceeds the two intervals combined, sqrt(ci_a² + ci_b²)), wall time and
-particle-steps per second; and writes load-against-cost PNGs.
+particle-steps per second; and writes load-against-cost PNGs. With --update, each table also
+replaces the table under the same `### ` heading between the page's `<!-- tables -->` markers
+(the text between the tables is kept; a sweep whose heading is not there is reported, not added).
 """
 import argparse
 import math
@@ -102,11 +104,36 @@ def table(name, rows, key, rule, label):
     return "\n".join(out) + "\n"
 
 
+def splice(doc, tables):
+    """Replaces, inside doc's <!-- tables --> ... <!-- /tables -->, the table lines under each heading
+    of `tables` (heading -> table lines) and returns the new text and the headings not found."""
+    lines = doc.split("\n")
+    begin, end = lines.index("<!-- tables -->"), lines.index("<!-- /tables -->")
+    missing = []
+    for heading, rows in tables.items():
+        try:
+            h = lines.index(heading, begin, end)
+        except ValueError:
+            missing.append(heading)
+            continue
+        i = h + 1
+        while i < end and not lines[i].startswith("|"):
+            i += 1
+        j = i
+        while j < end and lines[j].startswith("|"):
+            j += 1
+        lines[i:j] = rows
+        end += len(rows) - (j - i)
+    return "\n".join(lines), missing
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("study_dir")
     ap.add_argument("--figures", default=None)
+    ap.add_argument("--update", default=None, help="markdown page whose tables to replace")
     a = ap.parse_args()
+    tables = {}
     figs = a.figures or os.path.join(a.study_dir, "figures")
     os.makedirs(figs, exist_ok=True)
     for name, (key, rule, label) in SWEEPS.items():
@@ -132,7 +159,10 @@ def main():
                 print("(%s: %s aggregated from runs.csv)\n" % (name, ", ".join(taken)))
         if not rows:
             continue
-        print(table(name, rows, key, rule, label))
+        text = table(name, rows, key, rule, label)
+        print(text)
+        lines = text.rstrip("\n").split("\n")
+        tables[lines[0]] = [ln for ln in lines if ln.startswith("|")]
         fig, ax = plt.subplots(figsize=(6, 4))
         ref = finest_row(rows, key, rule) if rule else rows[0]
         for col, stat in STATS:
@@ -154,6 +184,12 @@ def main():
         fig.savefig(os.path.join(figs, "accuracy_%s.png" % name), dpi=120)
         plt.close(fig)
     print("figures in", figs)
+    if a.update:
+        with open(a.update) as f:
+            new, missing = splice(f.read(), tables)
+        with open(a.update, "w") as f:
+            f.write(new)
+        print("updated the tables of", a.update, "".join("; not found there: " + m for m in missing))
 
 
 if __name__ == "__main__":
