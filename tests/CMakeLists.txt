@@ -55,7 +55,8 @@ brash_test(unit_app unit
   unit/statistics_test.cpp
   unit/exit_codes_test.cpp
   unit/error_classes_test.cpp
-  unit/fuzz_regression_test.cpp)
+  unit/fuzz_regression_test.cpp
+  unit/progress_test.cpp)
 brash_test(verification_dem verification
   verification/chung_ooi_test.cpp
   verification/restitution_test.cpp
