@@ -402,8 +402,10 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
     // process, not allocated per step (compute_forces does not nest).
     static thread_local ContactBatch B;
     // Pass 1, over the rows of the list: each pair's force is computed once; the first particle
-    // sums its row in order at once, the second particle's share goes to the pair's slot.
-#pragma omp for schedule(static)
+    // sums its row in order at once, the second particle's share goes to the pair's slot. No
+    // barrier after it: the bond pass neither reads what it writes (f, t, the pairs' slots and
+    // histories) nor writes what it reads; the bond pass's barrier ends both.
+#pragma omp for schedule(static) nowait
     for (std::int64_t b = 0; b < blocks; ++b) {
       double diss = 0.0;
       const std::int64_t i_end = std::min(n, (b + 1) * kBlock);
@@ -550,17 +552,20 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       bond_block_[b] = diss;
       bond_block_breaks_[b] = breaks;
     }
+    if (!applied_.empty()) {  // the same for every thread: all or none meet the single's barrier
 #pragma omp single
-    for (const auto& [id, force] : applied_) {
-      const int i = index_of(id);
-      if (i < 0) continue;
-      P.f[i] += force;
-      applied_work += force.dot(predicted_v(i)) * increment_dt;
+      for (const auto& [id, force] : applied_) {
+        const int i = index_of(id);
+        if (i < 0) continue;
+        P.f[i] += force;
+        applied_work += force.dot(predicted_v(i)) * increment_dt;
+      }
     }
 
     // Pass 2: each particle adds, in pair order, the pairs where it is second, then walls and
     // gravity; then the closing half kick. Every sum has a fixed order: same bits at any thread count.
-#pragma omp for schedule(static)
+    // The region's end is its barrier.
+#pragma omp for schedule(static) nowait
     for (std::int64_t b = 0; b < blocks; ++b) {
       double diss = 0.0, water_w = 0.0, ext_w = 0.0;
       const std::int64_t i_end = std::min(n, (b + 1) * kBlock);
@@ -689,8 +694,15 @@ void DemSystem::step() {
   const std::int64_t blocks = (n + kBlock - 1) / kBlock;
   int need = 0;
   parallel_region(n > kParallelMin, [&] {
-#pragma omp for schedule(static) reduction(| : need)
-    for (std::int64_t b = 0; b < blocks; ++b) need |= kick_drift(arrays, b * kBlock, std::min(n, (b + 1) * kBlock), dt, limit2);
+    // Each thread's flag, then one atomic OR (an orphaned `omp for` cannot reduce into `need`:
+    // clang requires a reduction variable it can see to be shared).
+    int mine = 0;
+#pragma omp for schedule(static) nowait
+    for (std::int64_t b = 0; b < blocks; ++b) mine |= kick_drift(arrays, b * kBlock, std::min(n, (b + 1) * kBlock), dt, limit2);
+    if (mine) {
+#pragma omp atomic
+      need |= mine;
+    }
   });
   if (need) rebuild();
   if (!external_) {
