@@ -146,8 +146,11 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
   const bool two_sided = surface_.two_sided();
   dem::parallel_region(m >= 32, [&] {
     static thread_local Scratch scratch;
-    std::vector<int>&cand = scratch.cand, &faces = scratch.faces, &verts_seen = scratch.verts_seen;
-    std::vector<std::pair<int, int>>&edges_seen = scratch.edges_seen, &edges_ok = scratch.edges_ok;
+    std::vector<int>& cand = scratch.cand;
+    std::vector<int>& faces = scratch.faces;
+    std::vector<int>& verts_seen = scratch.verts_seen;
+    std::vector<std::pair<int, int>>& edges_seen = scratch.edges_seen;
+    std::vector<std::pair<int, int>>& edges_ok = scratch.edges_ok;
     std::vector<Touch>& touches = scratch.touches;
     std::vector<const Touch*>& accepted = scratch.accepted;
     std::vector<History>& new_hist = scratch.new_hist;
