@@ -147,6 +147,30 @@ void DemSystem::index_cross_pairs() {
 
 void DemSystem::index_bonds() {
   const std::size_t n = particles_.size(), nb = bonds_.size();
+  // Bonds in the order of the lower index of their particles (stable: ties keep their order), so
+  // that the pass's blocks follow the particles' blocks. Bonds are made floe by floe while the
+  // particles are sorted by space; in creation order a thread's bonds join particles of every
+  // block, which the other thread writes (the drift, pass 2) and reads (pass 2's gather of the
+  // bond forces). docs/performance.md, "Bonds in particle order".
+  {
+    std::vector<std::pair<int, int>> key(nb);
+    bool sorted = true;
+    for (std::size_t k = 0; k < nb; ++k) {
+      key[k] = {std::min(index_of(bonds_[k].a), index_of(bonds_[k].b)), int(k)};
+      sorted = sorted && (k == 0 || key[k - 1].first <= key[k].first);
+    }
+    if (!sorted) {
+      std::sort(key.begin(), key.end());
+      std::vector<Bond> bonds(nb);
+      std::vector<std::uint8_t> faces(nb);
+      for (std::size_t k = 0; k < nb; ++k) {
+        bonds[k] = bonds_[std::size_t(key[k].second)];
+        faces[k] = bond_face_a_[std::size_t(key[k].second)];
+      }
+      bonds_.swap(bonds);
+      bond_face_a_.swap(faces);
+    }
+  }
   bond_ia_.resize(nb);
   bond_ib_.resize(nb);
   bond_slot_.assign(nb, -1);
