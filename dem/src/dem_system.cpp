@@ -15,9 +15,6 @@ namespace brash::dem {
 namespace {
 
 constexpr int kBlock = 1024;  // fixed reduction block: sums do not depend on the thread count
-// Below this many items a loop runs on one thread: a parallel region costs more than it saves, and
-// oversubscribed cores make its barriers slow. Results do not depend on it.
-constexpr std::int64_t kParallelMin = 2048;
 
 std::uint64_t pair_key(ParticleId a, ParticleId b) {
   if (a > b) std::swap(a, b);

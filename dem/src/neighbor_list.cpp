@@ -108,7 +108,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     }
   };
   std::vector<int> row(n + 1, 0);
-  parallel_region(n > 2048, [&] {
+  parallel_region(n > kParallelMin, [&] {
 #pragma omp for schedule(dynamic, 256)
     for (int i = 0; i < n; ++i) {
       int c = 0;
@@ -119,7 +119,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   for (int i = 0; i < n; ++i) row[i + 1] += row[i];
   first.assign(row[n], 0);
   second.assign(row[n], 0);
-  parallel_region(n > 2048, [&] {
+  parallel_region(n > kParallelMin, [&] {
 #pragma omp for schedule(dynamic, 256)
     for (int i = 0; i < n; ++i) {
       int k = row[i];

@@ -5,7 +5,13 @@
 #include <omp.h>
 #endif
 
+#include <cstdint>
+
 namespace brash::dem {
+
+// Below this many items a loop runs on one thread: a parallel region costs more than it saves, and
+// oversubscribed cores make its barriers slow. Results do not depend on it.
+constexpr std::int64_t kParallelMin = 2048;
 
 // Runs body() inside `#pragma omp parallel` when `worth` holds and more than one thread is
 // available, else calls it directly. Work-sharing constructs in body (`omp for`, `omp single`) are
@@ -15,7 +21,7 @@ namespace brash::dem {
 // Why not `#pragma omp parallel if (worth)`: libgomp still starts a team of one for it and makes a
 // futex system call at its end and at each barrier inside. On the 2-core VM here a one-thread
 // region with two loops and a single costs 4.3 µs against 0.03 µs for the direct call
-// (docs/performance.md, "One-thread regions"); a step of the 358-sphere example has about a dozen
+// (docs/performance.md, "One-thread parallel regions"); a step of the 358-sphere example has about a dozen
 // such barriers.
 template <class Body>
 void parallel_region(bool worth, Body&& body) {
