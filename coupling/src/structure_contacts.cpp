@@ -69,15 +69,33 @@ void StructureContacts::add_forces(const dem::ParticleStore& P, const std::vecto
                                    const std::vector<Vec3>& w_pred, std::vector<Vec3>& f, std::vector<Vec3>& t,
                                    double dt) {
   const auto t0 = std::chrono::steady_clock::now();
-  // 1. Particles whose reach overlaps the surface's box.
-  near_.clear();
+  // 1. Particles whose reach overlaps the surface's box: each thread scans the contiguous share of
+  // the particles that the DEM's static schedule gives it (it has just drifted them), and the shares
+  // are joined in thread order, which is particle order. One thread scanning them all read every
+  // particle's position into its cache each step, and the other thread's next drift had to take
+  // those lines back (docs/performance.md, "The broad phase in the threads' shares").
   const Vec3 lo = surface_.box_lo(), hi = surface_.box_hi();
+  const std::int64_t n = std::int64_t(P.size());
+  near_parts_.resize(std::size_t(omp_get_max_threads()));
+  for (NearPart& part : near_parts_) {  // all of them: a team may be smaller, or the body run directly
+    part.near.clear();
+    part.id_max = -1;
+  }
+  dem::parallel_region(n > dem::kParallelMin, [&] {
+    NearPart& part = near_parts_[std::size_t(omp_get_thread_num())];
+#pragma omp for schedule(static) nowait
+    for (std::int64_t i = 0; i < n; ++i) {
+      part.id_max = std::max(part.id_max, P.id[i]);
+      const double r = P.radius[i];
+      if ((P.x[i].array() + r < lo.array()).any() || (P.x[i].array() - r > hi.array()).any()) continue;
+      part.near.push_back(int(i));
+    }
+  });
+  near_.clear();
   dem::ParticleId id_max = -1;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    id_max = std::max(id_max, P.id[i]);
-    const double r = P.radius[i];
-    if ((P.x[i].array() + r < lo.array()).any() || (P.x[i].array() - r > hi.array()).any()) continue;
-    near_.push_back(int(i));
+  for (const NearPart& part : near_parts_) {
+    near_.insert(near_.end(), part.near.begin(), part.near.end());
+    id_max = std::max(id_max, part.id_max);
   }
   if (history_.size() < std::size_t(id_max + 1)) history_.resize(std::size_t(id_max + 1));
   if (candidate_lists_.size() < history_.size()) candidate_lists_.resize(history_.size());

@@ -14,7 +14,16 @@
 namespace brash::dem {
 namespace {
 
-constexpr int kBlock = 1024;  // fixed reduction block: sums do not depend on the thread count
+// Fixed reduction blocks: sums run over blocks of this many particles (or bonds) in a fixed order,
+// so results do not depend on the thread count. The size depends on the count alone: 1024 for large
+// systems, halved down to 128 until there are at least 16 blocks to share among the threads. With
+// one size of 1024, the 6,237 spheres of the 3-layer study scene made 7 blocks, of which two threads
+// got 4 and 3 (docs/performance.md, "Blocks for small systems").
+std::int64_t block_size(std::size_t count) {
+  std::int64_t b = 1024;
+  while (b > 128 && std::int64_t(count) < 16 * b) b /= 2;
+  return b;
+}
 
 std::uint64_t pair_key(ParticleId a, ParticleId b) {
   if (a > b) std::swap(a, b);
@@ -127,13 +136,14 @@ void DemSystem::index_cross_pairs() {
   // order. The slots are numbered in that order, so pass 2 reads them in sequence. The shares of
   // the pairs within a block are added by pass 1 directly.
   const std::size_t n = particles_.size();
+  block_ = block_size(n);
   cross_offsets_.assign(n + 1, 0);
   cross_slot_.assign(list_.n_pairs(), -1);
   int slots = 0;
   for (std::size_t j = 0; j < n; ++j) {
     for (int e = list_.second_offsets[j]; e < list_.second_offsets[j + 1]; ++e) {
       const int p = list_.second_pairs[e];
-      if (list_.first[p] / kBlock != int(j) / kBlock) cross_slot_[p] = slots++;
+      if (list_.first[p] / block_ != std::int64_t(j) / block_) cross_slot_[p] = slots++;
     }
     cross_offsets_[j + 1] = slots;
   }
@@ -144,6 +154,7 @@ void DemSystem::index_cross_pairs() {
 
 void DemSystem::index_bonds() {
   const std::size_t n = particles_.size(), nb = bonds_.size();
+  bond_block_size_ = block_size(nb);
   // Bonds in the order of the lower index of their particles (stable: ties keep their order), so
   // that the pass's blocks follow the particles' blocks. Bonds are made floe by floe while the
   // particles are sorted by space; in creation order a thread's bonds join particles of every
@@ -376,8 +387,8 @@ void DemSystem::record_breaks(double time) {
   // and the faces do not depend on threads.
   for (std::size_t b = 0; b < bond_block_breaks_.size(); ++b) {
     if (bond_block_breaks_[b] == 0) continue;
-    const std::size_t k_end = std::min(bonds_.size(), (b + 1) * std::size_t(kBlock));
-    for (std::size_t k = b * kBlock; k < k_end; ++k) {
+    const std::size_t k_end = std::min(bonds_.size(), (b + 1) * std::size_t(bond_block_size_));
+    for (std::size_t k = b * bond_block_size_; k < k_end; ++k) {
       if (bond_failure_[k] == BondFailure::none) continue;
       const int ia = bond_ia_[k], ib = bond_ib_[k];
       bond_events_.push_back(
@@ -396,12 +407,14 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
   ParticleStore& P = particles_;
   const std::int64_t n = std::int64_t(P.size());
   const std::int64_t n_pairs = std::int64_t(list_.n_pairs());
-  const std::int64_t blocks = (n + kBlock - 1) / kBlock;  // blocks of particles (rows)
+  const std::int64_t block = block_;  // rows per fixed block (index_cross_pairs)
+  const std::int64_t blocks = (n + block - 1) / block;
   block_sum_.assign(std::size_t(2 * blocks), 0.0);
   block_water_.assign(std::size_t(blocks), 0.0);
   block_ext_.assign(std::size_t(blocks), 0.0);
   const std::int64_t n_bonds = std::int64_t(bonds_.size());
-  const std::int64_t bond_blocks = (n_bonds + kBlock - 1) / kBlock;
+  const std::int64_t bond_block = bond_block_size_;  // bonds per fixed block (index_bonds)
+  const std::int64_t bond_blocks = (n_bonds + bond_block - 1) / bond_block;
   bond_block_.assign(std::size_t(bond_blocks), 0.0);
   bond_block_breaks_.assign(std::size_t(bond_blocks), 0);
   const bool any_bonded = !pair_bonded_.empty() && n_bonds > broken_;
@@ -429,10 +442,10 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
 #pragma omp for schedule(static) nowait
     for (std::int64_t b = 0; b < blocks; ++b) {
       double diss = 0.0;
-      const std::int64_t i_end = std::min(n, (b + 1) * kBlock);
+      const std::int64_t i_end = std::min(n, (b + 1) * block);
       // The block's second shares of its own pairs accumulate in f and t as the rows go (in pair
       // order); those of pairs reaching into later blocks wait in the pair's slot for pass 2.
-      for (std::int64_t i = b * kBlock; i < i_end; ++i) {
+      for (std::int64_t i = b * block; i < i_end; ++i) {
         P.f[i].setZero();
         P.t[i].setZero();
       }
@@ -483,7 +496,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         }
         B.size = 0;
       };
-      for (std::int64_t i = b * kBlock; i < i_end; ++i) {
+      for (std::int64_t i = b * block; i < i_end; ++i) {
         for (int p = list_.row_start[i]; p < list_.row_start[i + 1]; ++p) {
           const int j = list_.second[p];
           const double r_sum = P.radius[i] + P.radius[j];
@@ -523,7 +536,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
     for (std::int64_t b = 0; b < bond_blocks; ++b) {
       double diss = 0.0;
       int breaks = 0;
-      const std::int64_t k_end = std::min(n_bonds, (b + 1) * kBlock);
+      const std::int64_t k_end = std::min(n_bonds, (b + 1) * bond_block);
       auto kinematics = [&](std::int64_t k) {
         const int ia = bond_ia_[k], ib = bond_ib_[k];
         return BondKinematics{P.x[ia], P.x[ib], P.v[ia], P.w[ia], P.v[ib], P.w[ib],
@@ -558,7 +571,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         BB.size = 0;
       };
       BB.size = 0;
-      for (std::int64_t k = b * kBlock; k < k_end; ++k) {
+      for (std::int64_t k = b * bond_block; k < k_end; ++k) {
         const Bond& bond = bonds_[k];
         if (bond.broken) continue;  // its forces stay zero from the step it broke (update_bond)
         if (!(increment_dt > 0.0)) {
@@ -589,7 +602,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
 #pragma omp for schedule(static) nowait
     for (std::int64_t b = 0; b < blocks; ++b) {
       double diss = 0.0, water_w = 0.0, ext_w = 0.0;
-      const std::int64_t i_end = std::min(n, (b + 1) * kBlock);
+      const std::int64_t i_end = std::min(n, (b + 1) * block);
       // Wall contacts go through the batch like pairs; their results are added to f and t after the
       // cross-block pairs and bonds, in particle and wall order.
       B.size = 0;
@@ -638,7 +651,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         B.push_contact(wi, int(i), -1, g, body, predicted_v(i), predicted_w(i), Vec3::Zero(), Vec3::Zero(),
                        wall_hist_[wi][i].xi, pairs_(P.material[i], wall.material));
       };
-      for (std::int64_t i = b * kBlock; i < i_end; ++i) {
+      for (std::int64_t i = b * block; i < i_end; ++i) {
         Vec3 F = P.f[i], T = P.t[i];
         for (int e = cross_offsets_[i]; e < cross_offsets_[i + 1]; ++e) {
           F -= cross_force_[e];
@@ -661,7 +674,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         for (int wi = 64; wi < n_walls; ++wi) wall_contact(i, wi);
       }
       flush_walls();
-      for (std::int64_t i = b * kBlock; i < i_end; ++i) {
+      for (std::int64_t i = b * block; i < i_end; ++i) {
         Vec3 F = P.f[i], T = P.t[i];
         double inv_m = P.inv_mass[i];
         if (inv_m > 0.0) {
@@ -712,14 +725,15 @@ void DemSystem::step() {
   const DriftArrays arrays{components(P.x), components(P.v), components(P.w), components(P.q), components(v_pred_),
                            components(w_pred_), components(P.f), components(P.t), inv_m, P.inv_inertia.data(),
                            components(x_ref_)};
-  const std::int64_t blocks = (n + kBlock - 1) / kBlock;
+  const std::int64_t block = block_;  // the force passes' blocks: each thread drifts the rows it computes
+  const std::int64_t blocks = (n + block - 1) / block;
   int need = 0;
   parallel_region(n > kParallelMin, [&] {
     // Each thread's flag, then one atomic OR (an orphaned `omp for` cannot reduce into `need`:
     // clang requires a reduction variable it can see to be shared).
     int mine = 0;
 #pragma omp for schedule(static) nowait
-    for (std::int64_t b = 0; b < blocks; ++b) mine |= kick_drift(arrays, b * kBlock, std::min(n, (b + 1) * kBlock), dt, limit2);
+    for (std::int64_t b = 0; b < blocks; ++b) mine |= kick_drift(arrays, b * block, std::min(n, (b + 1) * block), dt, limit2);
     if (mine) {
 #pragma omp atomic
       need |= mine;
@@ -734,10 +748,11 @@ void DemSystem::step() {
     const double* inv_mk = kick_inverse_mass();
     parallel_region(n > kParallelMin, [&] {
 #pragma omp for schedule(static)
-      for (std::int64_t i = 0; i < n; ++i) {
-        P.v[i] += (h * inv_mk[i]) * P.f[i];
-        P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
-      }
+      for (std::int64_t b = 0; b < blocks; ++b)  // by blocks: each thread kicks the rows it computed
+        for (std::int64_t i = b * block; i < std::min(n, (b + 1) * block); ++i) {
+          P.v[i] += (h * inv_mk[i]) * P.f[i];
+          P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
+        }
     });
   }
   ++step_;

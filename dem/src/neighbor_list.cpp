@@ -42,12 +42,25 @@ void CellGrid::coords(const Vec3& p, int& ix, int& iy, int& iz) const {
 
 std::vector<int> spatial_order(const std::vector<Vec3>& x, const CellGrid& grid) {
   const std::size_t n = x.size();
+  // Cells in the order of an index whose fastest axis has the fewest cells and whose slowest has
+  // the most (ties: z, y, x from fastest). For ice, a sheet a few spheres thick, the spheres of a
+  // column then lie together and the blocks the threads share are slabs across the sheet's longest
+  // side; with x fastest and z slowest each layer of the sheet came whole, one after the other, and
+  // every bond or contact between two layers joined particles n/layers apart, most of them in two
+  // threads' blocks (docs/performance.md, "Particles in column order").
+  const int counts[3] = {grid.nx, grid.ny, grid.nz};
+  int axes[3] = {2, 1, 0};  // fastest first
+  std::stable_sort(axes, axes + 3, [&](int a, int b) { return counts[a] < counts[b]; });
+  std::int64_t stride[3];
+  stride[axes[0]] = 1;
+  stride[axes[1]] = counts[axes[0]];
+  stride[axes[2]] = std::int64_t(counts[axes[0]]) * counts[axes[1]];
   std::vector<std::int64_t> cell(n);
   std::vector<int> count(grid.n_cells() + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     int ix, iy, iz;
     grid.coords(x[i], ix, iy, iz);
-    cell[i] = grid.index(ix, iy, iz);
+    cell[i] = ix * stride[0] + iy * stride[1] + iz * stride[2];
     ++count[cell[i] + 1];
   }
   for (std::int64_t c = 0; c < grid.n_cells(); ++c) count[c + 1] += count[c];

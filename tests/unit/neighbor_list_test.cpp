@@ -60,6 +60,29 @@ TEST(NeighborList, SpatialOrderIsAPermutation) {
   for (int i = 0; i < 500; ++i) EXPECT_EQ(order[i], i);
 }
 
+// The order's contract (neighbor_list.h): the axis with the fewest cells runs fastest, the one with
+// the most slowest. A sheet 20 × 10 × 3 cells with one point per cell, given in x-fastest order: the
+// three points of each column (z) come together, the columns run along y (10 cells) within a slab
+// of constant x (20 cells), and the slabs in x order.
+TEST(NeighborList, SpatialOrderRunsAlongTheAxisOfFewestCellsFastest) {
+  std::vector<Vec3> x;
+  for (int iz = 0; iz < 3; ++iz)
+    for (int iy = 0; iy < 10; ++iy)
+      for (int ix = 0; ix < 20; ++ix) x.emplace_back(0.1 * ix + 0.05, 0.1 * iy + 0.05, 0.1 * iz + 0.05);
+  const CellGrid g = CellGrid::fit(x, 0.1);
+  ASSERT_EQ(g.nx, 20);
+  ASSERT_EQ(g.ny, 10);
+  ASSERT_EQ(g.nz, 3);
+  const std::vector<int> order = spatial_order(x, g);
+  for (int k = 0; k < int(order.size()); ++k) {
+    int ix, iy, iz;
+    g.coords(x[order[k]], ix, iy, iz);
+    EXPECT_EQ(iz, k % 3) << k;
+    EXPECT_EQ(iy, (k / 3) % 10) << k;
+    EXPECT_EQ(ix, k / 30) << k;
+  }
+}
+
 // A moving gas: at every rebuild the list equals brute force on the new positions, and between
 // rebuilds every touching pair is in the list (the half-skin criterion holds).
 TEST(NeighborList, CorrectAcrossRebuildsOfAMovingSystem) {

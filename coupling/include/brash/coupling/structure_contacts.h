@@ -88,6 +88,11 @@ class StructureContacts : public dem::ExternalContacts {
   };
   std::vector<CandidateList> candidate_lists_;
   std::vector<int> near_;                       // particle indices near the surface this step
+  struct alignas(64) NearPart {                 // a thread's share of near_ (own cache lines)
+    std::vector<int> near;
+    dem::ParticleId id_max = -1;
+  };
+  std::vector<NearPart> near_parts_;
   std::vector<dem::ParticleId> with_history_;   // ids whose history is not empty
   std::vector<char> near_mark_;                 // by id, scratch of add_forces (all zero between calls)
   std::vector<std::vector<ContactRecord>> per_particle_;

@@ -165,6 +165,8 @@ class DemSystem {
   std::vector<Vec3> x_ref_;                 // positions at the last rebuild
   std::vector<std::uint64_t> near_walls_;   // bit w: wall w within reach (first 64 walls)
   std::vector<Vec3> v_pred_, w_pred_;       // velocities at the force time (see compute_forces_with)
+  std::int64_t block_ = 1024;               // particles per fixed block (block_size, index_cross_pairs)
+  std::int64_t bond_block_size_ = 1024;     // bonds per fixed block (block_size, index_bonds)
   std::vector<double> block_sum_;           // fixed-block partial sums (determinism)
   std::vector<double> block_water_, block_ext_, bond_block_;
 

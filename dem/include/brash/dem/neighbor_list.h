@@ -23,7 +23,8 @@ struct CellGrid {
   std::int64_t index(int ix, int iy, int iz) const { return ix + std::int64_t(nx) * (iy + std::int64_t(ny) * iz); }
 };
 
-// Stable counting sort of the particles by cell: order[k] is the old index of new index k.
+// Stable counting sort of the particles by cell, the cells ordered with the axis of fewest cells
+// fastest and that of most cells slowest: order[k] is the old index of new index k.
 std::vector<int> spatial_order(const std::vector<Vec3>& x, const CellGrid& grid);
 
 class NeighborList {
