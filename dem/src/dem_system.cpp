@@ -431,6 +431,8 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
   auto predicted_v = [&](std::int64_t i) -> const Vec3& { return v_pred_[i]; };
   auto predicted_w = [&](std::int64_t i) -> const Vec3& { return w_pred_[i]; };
 
+  const int n_pairs_i = int(n_pairs);
+  constexpr int kAhead = 16;  // pairs ahead that the pair pass prefetches
   parallel_region(n + n_pairs + n_bonds > kParallelMin, [&] {
     // The thread's contacts gathered for the SIMD kernel (contact_batch.h); one per thread for the
     // process, not allocated per step (compute_forces does not nest).
@@ -499,6 +501,16 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       for (std::int64_t i = b * block; i < i_end; ++i) {
         for (int p = list_.row_start[i]; p < list_.row_start[i + 1]; ++p) {
           const int j = list_.second[p];
+          // The second particle of the pair kAhead on: with the column order it is often a slab
+          // (hundreds of particles) ahead, a stream the hardware prefetchers do not all follow
+          // (docs/performance.md, "Prefetching the pair pass").
+          if (p + kAhead < n_pairs_i) {
+            const int jf = list_.second[p + kAhead];
+            __builtin_prefetch(&P.x[jf]);
+            __builtin_prefetch(&v_pred_[jf]);
+            __builtin_prefetch(&w_pred_[jf]);
+            __builtin_prefetch(&P.radius[jf]);
+          }
           const double r_sum = P.radius[i] + P.radius[j];
           const double dist2 = (P.x[j] - P.x[i]).squaredNorm();
           const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
