@@ -69,11 +69,11 @@ void StructureContacts::add_forces(const dem::ParticleStore& P, const std::vecto
                                    const std::vector<Vec3>& w_pred, std::vector<Vec3>& f, std::vector<Vec3>& t,
                                    double dt) {
   const auto t0 = std::chrono::steady_clock::now();
-  // 1. Particles whose reach overlaps the surface's box: each thread scans the contiguous share of
-  // the particles that the DEM's static schedule gives it (it has just drifted them), and the shares
-  // are joined in thread order, which is particle order. One thread scanning them all read every
-  // particle's position into its cache each step, and the other thread's next drift had to take
-  // those lines back (docs/performance.md, "The broad phase in the threads' shares").
+  // 1. Particles whose reach overlaps the surface's box: each thread scans a contiguous share of
+  // the particles (about the share of the DEM's blocks it has just drifted), and the shares are
+  // joined in thread order, which is particle order. One thread scanning them all read every
+  // particle's position into its cache each step, lines that the other thread's next drift then
+  // had to take back (docs/performance.md, "Particles in column order").
   const Vec3 lo = surface_.box_lo(), hi = surface_.box_hi();
   const std::int64_t n = std::int64_t(P.size());
   near_parts_.resize(std::size_t(omp_get_max_threads()));

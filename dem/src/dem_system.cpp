@@ -18,7 +18,7 @@ namespace {
 // so results do not depend on the thread count. The size depends on the count alone: 1024 for large
 // systems, halved down to 128 until there are at least 16 blocks to share among the threads. With
 // one size of 1024, the 6,237 spheres of the 3-layer study scene made 7 blocks, of which two threads
-// got 4 and 3 (docs/performance.md, "Blocks for small systems").
+// got 4 and 3 (docs/performance.md, "Particles in column order").
 std::int64_t block_size(std::size_t count) {
   std::int64_t b = 1024;
   while (b > 128 && std::int64_t(count) < 16 * b) b /= 2;
