@@ -431,7 +431,6 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
   auto predicted_v = [&](std::int64_t i) -> const Vec3& { return v_pred_[i]; };
   auto predicted_w = [&](std::int64_t i) -> const Vec3& { return w_pred_[i]; };
 
-  const int n_pairs_i = int(n_pairs);
   constexpr int kAhead = 16;  // pairs ahead that the pair pass prefetches
   parallel_region(n + n_pairs + n_bonds > kParallelMin, [&] {
     // The thread's contacts gathered for the SIMD kernel (contact_batch.h); one per thread for the
@@ -504,7 +503,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
           // The second particle of the pair kAhead on: with the column order it is often a slab
           // (hundreds of particles) ahead, a stream the hardware prefetchers do not all follow
           // (docs/performance.md, "Prefetching the pair pass").
-          if (p + kAhead < n_pairs_i) {
+          if (p + kAhead < n_pairs) {
             const int jf = list_.second[p + kAhead];
             __builtin_prefetch(&P.x[jf]);
             __builtin_prefetch(&v_pred_[jf]);
@@ -760,11 +759,13 @@ void DemSystem::step() {
     const double* inv_mk = kick_inverse_mass();
     parallel_region(n > kParallelMin, [&] {
 #pragma omp for schedule(static)
-      for (std::int64_t b = 0; b < blocks; ++b)  // by blocks: each thread kicks the rows it computed
-        for (std::int64_t i = b * block; i < std::min(n, (b + 1) * block); ++i) {
+      for (std::int64_t b = 0; b < blocks; ++b) {  // by blocks: each thread kicks the rows it computed
+        const std::int64_t i_end = std::min(n, (b + 1) * block);
+        for (std::int64_t i = b * block; i < i_end; ++i) {
           P.v[i] += (h * inv_mk[i]) * P.f[i];
           P.w[i] += (h * P.inv_inertia[i]) * P.t[i];
         }
+      }
     });
   }
   ++step_;
