@@ -117,7 +117,7 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, std::vector<Seri
   H5Pclose(fapl);
   if (file_ < 0) {
     throw InputError(file.string() + ": cannot reopen the history file to continue it (missing, or left open by a "
-                     "killed run: `h5clear -s " + file.string() + "` clears that)");
+                     "killed run: `h5clear -s -i " + file.string() + "` clears the mark and restores the end of the file)");
   }
   for (std::size_t k = 0; k < series.size(); ++k) {
     Dataset d;
@@ -134,7 +134,11 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, std::vector<Seri
                        "history does not belong to this checkpoint");
     }
     dims[0] = hsize_t(rows[k]);  // cut back to the checkpoint
-    check(H5Dset_extent(d.id, dims.data()), "cutting a dataset back to the checkpoint");
+    if (H5Dset_extent(d.id, dims.data()) < 0) {
+      throw InputError(file.string() + ": " + series[k].path + ": cutting it back to the checkpoint failed; a run "
+                       "killed while writing leaves the file's recorded end short of its data, and `h5clear -s -i " +
+                       file.string() + "` restores it");
+    }
     d.rows_written = hsize_t(rows[k]);
     sets_.push_back(std::move(d));
   }

@@ -8,6 +8,8 @@
 
 #include <sys/wait.h>
 
+#include <csignal>
+
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -172,4 +174,34 @@ TEST(Restart, EditedSceneOrMissingCheckpointIsRefused) {
   r = test::run_brash("run --restart " + (dir / "nowhere.h5").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("no such checkpoint file"), std::string::npos) << r.output;
+}
+
+TEST(Restart, SigkilledRunRecoversWithTheDocumentedH5clear) {
+  // SIGKILL gives the run no chance to close history.h5: the file stays marked open and its recorded
+  // end of file is the one written when SWMR writing began. The restart must refuse it with the fix
+  // (docs/scenes.md), and after `h5clear -s -i` continue to the uninterrupted run's history, bit for bit.
+  if (std::system("command -v h5clear > /dev/null 2>&1") != 0) GTEST_SKIP() << "h5clear (hdf5-tools) is not installed";
+  const std::filesystem::path scene = test::scenes_dir() / "level_ice_pile.toml";
+  const std::filesystem::path full = test::fresh_dir("sigkill_full"), cut = test::fresh_dir("sigkill_cut");
+  const std::string sets = " --set output.checkpoint_interval=0.3 -o ";
+  test::CommandResult r = test::run_brash("run " + scene.string() + sets + full.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Kill the run 1 s after its first checkpoint appeared (written to a temporary file, then renamed).
+  const std::string checkpoint = (cut / "checkpoint.h5").string();
+  const std::string script = std::string(BRASH_EXECUTABLE) + " run " + scene.string() + sets + cut.string() + " > " +
+                             (cut / "log.txt").string() + " 2>&1 & pid=$!; for i in $(seq 600); do [ -f " + checkpoint +
+                             " ] && break; sleep 0.05; done; sleep 1; kill -KILL $pid 2> /dev/null; wait $pid; echo $? > " +
+                             (cut / "rc.txt").string();
+  ASSERT_EQ(std::system(("bash -c '" + script + "'").c_str()), 0);
+  std::ifstream rc_file(cut / "rc.txt");
+  int rc = 0;
+  rc_file >> rc;
+  ASSERT_EQ(rc, 128 + SIGKILL) << "the run finished before it was killed";
+  r = test::run_brash("run --restart " + checkpoint);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("h5clear -s -i " + (cut / "history.h5").string()), std::string::npos) << r.output;
+  ASSERT_EQ(std::system(("h5clear -s -i " + (cut / "history.h5").string()).c_str()), 0);
+  r = test::run_brash("run --restart " + checkpoint);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_history(full, cut);
 }
