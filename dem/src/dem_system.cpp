@@ -450,6 +450,26 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         P.f[i].setZero();
         P.t[i].setZero();
       }
+      // The arrays' addresses in locals: a one-byte store (pair_touch_) may alias anything, and the
+      // compiler would reload every vector's address from the system after each.
+      const int* const row_start = list_.row_start.data();
+      const int* const second = list_.second.data();
+      const Vec3* const x = P.x.data();
+      const double* const radius = P.radius.data();
+      const double* const inv_mass = P.inv_mass.data();
+      const int* const material = P.material.data();
+      const Vec3* const vp = v_pred_.data();
+      const Vec3* const wp = w_pred_.data();
+      std::uint8_t* const touch = pair_touch_.data();
+      const std::uint8_t* const bonded = pair_bonded_.data();
+      Vec3* const xi = pair_xi_.data();
+      Vec3* const roll = pair_roll_.data();
+      const int* const cross_slot = cross_slot_.data();
+      Vec3* const cross_force = cross_force_.data();
+      Vec3* const cross_torque = cross_torque_j_.data();
+      Vec3* const f = P.f.data();
+      Vec3* const t = P.t.data();
+      const bool rolling = rolling_;
       // Contacts are gathered into the thread's batch in pair order, computed together, and their
       // results added in that order: the first particle's row sum, then its own f and t.
       B.size = 0;
@@ -461,8 +481,8 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         for (int c = 0; c < B.size; ++c) {
           const int p = B.tag[c], i = B.tag_i[c], j = B.tag_j[c];
           ContactResult res = B.result(c);
-          pair_xi_[p] = B.history(c);
-          if (rolling_) {
+          xi[p] = B.history(c);
+          if (rolling) {
             const PairParams& pp = pairs_(P.material[i], P.material[j]);
             ContactBody body;
             body.r_star = B.r_star[c];
@@ -471,25 +491,25 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
               const double ri = P.inv_inertia[i] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[i] + li * li / P.inv_mass[i]) : 0.0;
               const double rj = P.inv_inertia[j] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[j] + lj * lj / P.inv_mass[j]) : 0.0;
               body.rolling_inertia = (ri + rj) > 0.0 ? 1.0 / (ri + rj) : 0.0;
-              add_rolling_resistance(pp, B.normal(c), B.w_i(c), B.w_j(c), body, B.sn[c], dt, pair_roll_[p], res);
+              add_rolling_resistance(pp, B.normal(c), B.w_i(c), B.w_j(c), body, B.sn[c], dt, roll[p], res);
             }
           }
           if (i != row) {
             if (row >= 0) {
-              P.f[row] += Fi;
-              P.t[row] += Ti;
+              f[row] += Fi;
+              t[row] += Ti;
             }
             row = i;
             Fi.setZero();
             Ti.setZero();
           }
           if (j < i_end) {
-            P.f[j] -= res.force_i;
-            P.t[j] += res.torque_j;
+            f[j] -= res.force_i;
+            t[j] += res.torque_j;
           } else {
-            const int e = cross_slot_[p];
-            cross_force_[e] = res.force_i;
-            cross_torque_j_[e] = res.torque_j;
+            const int e = cross_slot[p];
+            cross_force[e] = res.force_i;
+            cross_torque[e] = res.torque_j;
           }
           Fi += res.force_i;
           Ti += res.torque_i;
@@ -498,38 +518,39 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         B.size = 0;
       };
       for (std::int64_t i = b * block; i < i_end; ++i) {
-        for (int p = list_.row_start[i]; p < list_.row_start[i + 1]; ++p) {
-          const int j = list_.second[p];
+        const Vec3 x_i = x[i];
+        const double r_i = radius[i], inv_m_i = inv_mass[i];
+        for (int p = row_start[i]; p < row_start[i + 1]; ++p) {
+          const int j = second[p];
           // The second particle of the pair kAhead on: with the column order it is often a slab
           // (hundreds of particles) ahead, a stream the hardware prefetchers do not all follow
           // (docs/performance.md, "Prefetching the pair pass").
           if (p + kAhead < n_pairs) {
-            const int jf = list_.second[p + kAhead];
-            __builtin_prefetch(&P.x[jf]);
-            __builtin_prefetch(&v_pred_[jf]);
-            __builtin_prefetch(&w_pred_[jf]);
-            __builtin_prefetch(&P.radius[jf]);
+            const int jf = second[p + kAhead];
+            __builtin_prefetch(&x[jf]);
+            __builtin_prefetch(&vp[jf]);
+            __builtin_prefetch(&wp[jf]);
+            __builtin_prefetch(&radius[jf]);
           }
-          const double r_sum = P.radius[i] + P.radius[j];
-          const double dist2 = (P.x[j] - P.x[i]).squaredNorm();
-          const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
-          if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0 || (any_bonded && pair_bonded_[p])) {
-            if (pair_touch_[p]) {  // contact ended: history reset, no share for pass 2
-              pair_touch_[p] = 0;
-              pair_xi_[p].setZero();
-              if (rolling_) pair_roll_[p].setZero();
-              if (const int e = cross_slot_[p]; e >= 0) {
-                cross_force_[e].setZero();
-                cross_torque_j_[e].setZero();
+          const double r_sum = r_i + radius[j];
+          const double dist2 = (x[j] - x_i).squaredNorm();
+          const double inv_sum = inv_m_i + inv_mass[j];
+          if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0 || (any_bonded && bonded[p])) {
+            if (touch[p]) {  // contact ended: history reset, no share for pass 2
+              touch[p] = 0;
+              xi[p].setZero();
+              if (rolling) roll[p].setZero();
+              if (const int e = cross_slot[p]; e >= 0) {
+                cross_force[e].setZero();
+                cross_torque[e].setZero();
               }
             }
             continue;
           }
-          pair_touch_[p] = 1;
+          touch[p] = 1;
           if (B.full()) flush();
-          B.push_pair(p, int(i), j, P.x[i], P.x[j], P.radius[i], P.radius[j], P.inv_mass[i], P.inv_mass[j],
-                      predicted_v(i), predicted_w(i), predicted_v(j), predicted_w(j), pair_xi_[p],
-                      pairs_(P.material[i], P.material[j]));
+          B.push_pair(p, int(i), j, x_i, x[j], r_i, radius[j], inv_m_i, inv_mass[j], vp[i], wp[i], vp[j], wp[j], xi[p],
+                      pairs_(material[i], material[j]));
         }
       }
       flush();
@@ -662,15 +683,25 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         B.push_contact(wi, int(i), -1, g, body, predicted_v(i), predicted_w(i), Vec3::Zero(), Vec3::Zero(),
                        wall_hist_[wi][i].xi, pairs_(P.material[i], wall.material));
       };
+      // The arrays' addresses in locals (see pass 1).
+      Vec3* const f = P.f.data();
+      Vec3* const t = P.t.data();
+      const int* const cross_offsets = cross_offsets_.data();
+      const Vec3* const cross_force = cross_force_.data();
+      const Vec3* const cross_torque = cross_torque_j_.data();
+      const int* const bond_offsets = bond_offsets_.data();
+      const int* const bond_entries = bond_entries_.data();
+      const BondForces* const bond_forces = bond_forces_.data();
+      const std::uint64_t* const near_walls = near_walls_.data();
       for (std::int64_t i = b * block; i < i_end; ++i) {
-        Vec3 F = P.f[i], T = P.t[i];
-        for (int e = cross_offsets_[i]; e < cross_offsets_[i + 1]; ++e) {
-          F -= cross_force_[e];
-          T += cross_torque_j_[e];
+        Vec3 F = f[i], T = t[i];
+        for (int e = cross_offsets[i]; e < cross_offsets[i + 1]; ++e) {
+          F -= cross_force[e];
+          T += cross_torque[e];
         }
-        for (int e = bond_offsets_[i]; e < bond_offsets_[i + 1]; ++e) {
-          const BondForces& r = bond_forces_[bond_entries_[e] >> 1];
-          if (bond_entries_[e] & 1) {
+        for (int e = bond_offsets[i]; e < bond_offsets[i + 1]; ++e) {
+          const BondForces& r = bond_forces[bond_entries[e] >> 1];
+          if (bond_entries[e] & 1) {
             F -= r.force_a;
             T += r.torque_b;
           } else {
@@ -678,16 +709,20 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
             T += r.torque_a;
           }
         }
-        P.f[i] = F;
-        P.t[i] = T;
+        f[i] = F;
+        t[i] = T;
         // Walls within reach at the last rebuild, in wall order; walls past the 64th always.
-        for (std::uint64_t mask = near_walls_[i]; mask != 0; mask &= mask - 1) wall_contact(i, __builtin_ctzll(mask));
+        for (std::uint64_t mask = near_walls[i]; mask != 0; mask &= mask - 1) wall_contact(i, __builtin_ctzll(mask));
         for (int wi = 64; wi < n_walls; ++wi) wall_contact(i, wi);
       }
       flush_walls();
+      Vec3* const v = P.v.data();
+      Vec3* const w = P.w.data();
+      const double* const inv_mass = P.inv_mass.data();
+      const double* const inv_inertia = P.inv_inertia.data();
       for (std::int64_t i = b * block; i < i_end; ++i) {
-        Vec3 F = P.f[i], T = P.t[i];
-        double inv_m = P.inv_mass[i];
+        Vec3 F = f[i], T = t[i];
+        double inv_m = inv_mass[i];
         if (inv_m > 0.0) {
           F += gravity / inv_m;
           if (water.enabled) {
@@ -704,14 +739,14 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
             }
             water_w += power * increment_dt;
           }
-        } else if (increment_dt > 0.0 && P.v[i].squaredNorm() > 0.0) {
-          ext_w -= F.dot(P.v[i]) * increment_dt;  // a particle moved at a prescribed velocity (pusher)
+        } else if (increment_dt > 0.0 && v[i].squaredNorm() > 0.0) {
+          ext_w -= F.dot(v[i]) * increment_dt;  // a particle moved at a prescribed velocity (pusher)
         }
-        P.f[i] = F;
-        P.t[i] = T;
+        f[i] = F;
+        t[i] = T;
         // The closing half kick of velocity Verlet, fused into the gather.
-        P.v[i] += (kick_h * inv_m) * F;
-        P.w[i] += (kick_h * P.inv_inertia[i]) * T;
+        v[i] += (kick_h * inv_m) * F;
+        w[i] += (kick_h * inv_inertia[i]) * T;
       }
       block_sum_[blocks + b] = diss;
       block_water_[b] = water_w;
