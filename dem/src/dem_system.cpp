@@ -432,6 +432,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
   auto predicted_w = [&](std::int64_t i) -> const Vec3& { return w_pred_[i]; };
 
   constexpr int kAhead = 16;  // pairs ahead that the pair pass prefetches
+  constexpr int kBondAhead = 8;  // bonds ahead that the bond pass prefetches
   parallel_region(n + n_pairs + n_bonds > kParallelMin, [&] {
     // The thread's contacts gathered for the SIMD kernel (contact_batch.h); one per thread for the
     // process, not allocated per step (compute_forces does not nest).
@@ -604,6 +605,13 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       };
       BB.size = 0;
       for (std::int64_t k = b * bond_block; k < k_end; ++k) {
+        // The bond kBondAhead on (200 B, four or five cache lines): the loop reads a bond's
+        // lines for the first time at its `broken` flag, which took a fifth of the pass's samples.
+        if (k + kBondAhead < n_bonds) {
+          const char* ahead = reinterpret_cast<const char*>(&bonds_[k + kBondAhead]);
+          for (std::size_t o = 0; o < sizeof(Bond); o += 64) __builtin_prefetch(ahead + o);
+          __builtin_prefetch(ahead + sizeof(Bond) - 1);
+        }
         const Bond& bond = bonds_[k];
         if (bond.broken) continue;  // its forces stay zero from the step it broke (update_bond)
         if (!(increment_dt > 0.0)) {

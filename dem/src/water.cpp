@@ -55,11 +55,14 @@ WaterLoad water_load(const WaterSettings& w, bool lattice, double radius, const 
     // drag on an exposed bottom face (ours; docs/physics-choices.md).
     const double face = 4.0 * R * R;
     const double side_fraction = h / (2.0 * R);
+    // The cell's axes in the world frame, each rotated once: the normal q·(−e_a) of face 2a+1 is
+    // exactly −(q·e_a) (negation commutes with every rounding), so the bits are those of six rotations.
+    Vec3 axes[3];
+    for (int a = 0; a < 3; ++a)
+      if ((bonded_faces >> (2 * a) & 3u) != 3u) axes[a] = q * Vec3::Unit(a);
     for (int k = 0; k < 6; ++k) {
       if (bonded_faces & (1u << k)) continue;
-      Vec3 e = Vec3::Zero();
-      e[k / 2] = (k & 1) ? -1.0 : 1.0;
-      const Vec3 nf = q * e;
+      const Vec3 nf = (k & 1) ? Vec3(-axes[k / 2]) : axes[k / 2];
       double area;
       if (nf.z() > 0.5) {
         area = h >= 2.0 * R ? face : 0.0;  // top face: wet only when the cell is under water
