@@ -119,7 +119,17 @@ int run_command(const CommonOptions& given, RunReport* report) {
   apply_threads(options.threads, scene.run.threads);
 
   // 2. System and time step.
-  Simulation sim = prepare_simulation(scene, options.force_dt);
+  std::optional<double> checkpoint_dt;
+  if (restart) {
+    double dt = 0.0;
+    try {
+      restart->value("clock/dt", dt);
+    } catch (const std::exception& e) {
+      throw InputError(options.restart->string() + ": " + e.what());
+    }
+    checkpoint_dt = dt;
+  }
+  Simulation sim = prepare_simulation(scene, options.force_dt, checkpoint_dt);
   dem::DemSystem& sys = *sim.system;
   std::cerr << "brash: " << sys.particles().size() << " particles, " << sys.bonds().size() << " bonds, dt = " << sim.dt
             << " s (dt_crit = " << sim.estimate.dt_crit << " s, t_c = " << sim.estimate.contact_time << " s), "
@@ -136,8 +146,20 @@ int run_command(const CommonOptions& given, RunReport* report) {
     } catch (const std::exception& e) {
       throw InputError(options.restart->string() + ": " + e.what());
     }
-    if (sys.dt() != sim.dt) {
-      throw InputError(options.restart->string() + ": the checkpoint's dt differs from the scene's; it belongs to another build or scene");
+    if (sys.dt() != sim.dt) {  // not adopted by prepare_simulation: too far from this build's
+      std::ostringstream os;
+      os.precision(17);
+      os << options.restart->string() << ": the checkpoint's dt = " << sys.dt() << " s differs from this build's "
+         << sim.dt << " s by " << 100.0 * std::abs(sys.dt() - sim.dt) / sim.dt << " % (more than "
+         << 100.0 * kRestartDtTolerance << " %); it belongs to another scene or time-step rule";
+      throw InputError(os.str());
+    }
+    if (sim.dt != sim.dt_own) {
+      std::cerr.precision(17);
+      std::cerr << "brash: warning: the checkpoint's dt = " << sim.dt << " s differs from this build's " << sim.dt_own
+                << " s (a checkpoint of another build); continuing with the checkpoint's, and its step counts. The "
+                   "run will not repeat an uninterrupted run of either build bit for bit\n";
+      std::cerr.precision(6);
     }
     std::cerr << "brash: restarting from " << options.restart->string() << " at t = " << sys.time() << " s, step "
               << sys.step_count() << "\n";

@@ -11,7 +11,7 @@ namespace brash::app {
 
 double default_impact_speed(double max_speed) { return std::max(0.1, 2.0 * max_speed); }
 
-Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
+Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optional<double> checkpoint_dt) {
   Simulation sim;
   const std::string file = scene.file.string();
   if (!(scene.run.duration > 0.0)) throw InputError(file + ": run.duration: missing; expected a number > 0 (s)");
@@ -214,6 +214,10 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
       sim.dt_auto = sim.dt;
     }
   }
+  sim.dt_own = sim.dt;
+  const bool adopted = checkpoint_dt && *checkpoint_dt != sim.dt &&
+                       std::abs(*checkpoint_dt - sim.dt) <= kRestartDtTolerance * sim.dt;
+  if (adopted) sim.dt = *checkpoint_dt;
   sim.system->set_dt(sim.dt);
   sim.n_steps = std::max<std::int64_t>(1, std::llround(scene.run.duration / sim.dt));
   // 4. The structure model and the coupling step (PHYSICS.md §3): substeps lowered to the coupling
@@ -225,7 +229,8 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag) {
     cs.substeps_requested = st.substeps;
     cs.substeps = st.substeps;
     if (st.model != "rigid") {
-      if (sim.dt > cs.coupling_limit) {
+      // An adopted step may exceed this build's estimate of the limit by the tolerance.
+      if (sim.dt > cs.coupling_limit * (adopted ? 1.0 + kRestartDtTolerance : 1.0)) {
         std::ostringstream os;
         os << st.where << ": structure.substeps: even one DEM step (" << sim.dt << " s) exceeds the coupling limit "
            << cs.coupling_limit << " s = √(m_node/k_c); lower run.dt or use model = \"rigid\"";

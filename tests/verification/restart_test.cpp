@@ -6,6 +6,7 @@
 // accumulators. Identity, not a tolerance: the restarted run must do exactly the same arithmetic.
 #include <gtest/gtest.h>
 
+#include <hdf5.h>
 #include <sys/wait.h>
 
 #include <csignal>
@@ -204,4 +205,78 @@ TEST(Restart, SigkilledRunRecoversWithTheDocumentedH5clear) {
   r = test::run_brash("run --restart " + checkpoint);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_same_history(full, cut);
+}
+
+namespace {
+
+// Multiplies the checkpoint's dt (/state/clock/dt) by `factor`: a checkpoint as another build,
+// whose time-step estimate converged elsewhere, would have written it.
+void scale_checkpoint_dt(const std::filesystem::path& file, double factor) {
+  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0) << file;
+  const hid_t d = H5Dopen2(f, "/state/clock/dt", H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  double dt = 0.0;
+  ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &dt), 0);
+  dt *= factor;
+  ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &dt), 0);
+  H5Dclose(d);
+  H5Fclose(f);
+}
+
+}  // namespace
+
+TEST(Restart, CheckpointOfAnotherBuildContinuesWithItsStep) {
+  // A build whose dt estimate differs (within kRestartDtTolerance = 1 %) continues a checkpoint with
+  // the checkpoint's dt and the step counts that dt gives, and says so; a dt 2 % away is refused.
+  const std::filesystem::path scene = test::scenes_dir() / "level_ice_pile.toml";
+  const std::string sets = " --set run.duration=0.3 --set output.history_interval=2e-3 -o ";
+  const std::filesystem::path full = test::fresh_dir("other_build_full"), near = test::fresh_dir("other_build_near"),
+                              far = test::fresh_dir("other_build_far");
+  test::CommandResult r = test::run_brash("run " + scene.string() + sets + full.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const double dt_own = summary_number(full, "dt");
+  for (const auto& dir : {near, far}) {
+    r = test::run_brash("run " + scene.string() + sets + dir.string() + " --interrupt-at-step 1000");
+    ASSERT_EQ(r.exit_code, 130) << r.output;
+  }
+  const double factor = 1.0 + 5e-4;  // what two builds' estimates of the 3-layer study scene differed by
+  scale_checkpoint_dt(near / "checkpoint.h5", factor);
+  scale_checkpoint_dt(far / "checkpoint.h5", 1.02);
+  r = test::run_brash("run --restart " + (far / "checkpoint.h5").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("more than 1 %"), std::string::npos) << r.output;
+
+  r = test::run_brash("run --restart " + (near / "checkpoint.h5").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("a checkpoint of another build"), std::string::npos) << r.output;
+  const double dt = dt_own * factor;
+  EXPECT_NEAR(summary_number(near, "dt"), dt, 1e-9 * dt);  // summary.json has 10 digits
+  EXPECT_EQ(summary_number(near, "n_steps"), double(std::llround(0.3 / dt)));
+  // After the checkpoint, samples every llround(2e-3 / dt) steps of the checkpoint's dt, as the
+  // build that wrote it sampled before (here, the samples before it have this build's dt).
+  const test::Dataset t = test::read_dataset(near / "history.h5", "/time");
+  ASSERT_GT(t.values.size(), 100u);
+  const double spacing = double(std::llround(2e-3 / dt)) * dt;
+  int after = 0;
+  for (std::size_t k = 1; k < t.values.size(); ++k) {
+    if (t.values[k - 1] < 1000.5 * dt) continue;
+    ASSERT_NEAR(t.values[k] - t.values[k - 1], spacing, 1e-9 * spacing) << k;
+    ++after;
+  }
+  EXPECT_GT(after, 50);
+  // The run itself goes on as the uninterrupted one would, to the change of step: the ice load
+  // over the last 0.1 s agrees within 5 % on the mean (the same scene, a step 0.05 % longer).
+  const test::Dataset fa = test::read_dataset(full / "history.h5", "/ice_load/force"),
+                      fb = test::read_dataset(near / "history.h5", "/ice_load/force");
+  auto mean_fx = [](const test::Dataset& d, const test::Dataset& time) {
+    double s = 0.0;
+    int n = 0;
+    for (std::size_t k = 0; k < time.values.size(); ++k)
+      if (time.values[k] > 0.2) s += d.values[3 * k], ++n;
+    return s / n;
+  };
+  const double a = mean_fx(fa, test::read_dataset(full / "history.h5", "/time")), b = mean_fx(fb, t);
+  EXPECT_GT(std::abs(a), 0.0);
+  EXPECT_NEAR(b, a, 0.05 * std::abs(a));
 }
