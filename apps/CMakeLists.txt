@@ -7,6 +7,7 @@ add_library(brash_app STATIC
   src/checkpoint.cpp
   src/run_output.cpp
   src/study_command.cpp
+  src/study_runs.cpp
   src/study_statistics.cpp
   src/ice_builder.cpp
   src/ice_recycler.cpp

@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <cmath>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
@@ -134,6 +135,7 @@ void write_checkpoint(const std::filesystem::path& file, const RunIdentity& id, 
     scalar_attribute(f, "force_dt", H5T_NATIVE_INT64, std::int64_t(id.force_dt ? 1 : 0));
     scalar_attribute(f, "time", H5T_NATIVE_DOUBLE, id.time);
     scalar_attribute(f, "step", H5T_NATIVE_INT64, id.step);
+    scalar_attribute(f, "wall_time", H5T_NATIVE_DOUBLE, id.wall_time);
     const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
     H5Pset_create_intermediate_group(lcpl, 1);
     const hid_t g = H5Gcreate2(f, "state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -168,6 +170,9 @@ MemoryArchive read_checkpoint(const std::filesystem::path& file, RunIdentity& id
     id.force_dt = read_scalar_attribute<std::int64_t>(f, "force_dt", H5T_NATIVE_INT64) != 0;
     id.time = read_scalar_attribute<double>(f, "time", H5T_NATIVE_DOUBLE);
     id.step = read_scalar_attribute<std::int64_t>(f, "step", H5T_NATIVE_INT64);
+    // Checkpoints written before the attribute existed: the earlier parts' wall time is unknown.
+    id.wall_time = H5Aexists(f, "wall_time") > 0 ? read_scalar_attribute<double>(f, "wall_time", H5T_NATIVE_DOUBLE)
+                                                 : std::nan("");
     const hid_t g = H5Gopen2(f, "state", H5P_DEFAULT);
     if (g < 0) throw std::runtime_error("group /state missing");
     Collected c{&a};

@@ -36,6 +36,7 @@ struct RunIdentity {
   bool force_dt = false;
   double time = 0.0;                    // simulated time of the state
   std::int64_t step = 0;
+  double wall_time = 0.0;               // s, the run's wall time up to the state, all parts (NaN: unknown)
 };
 
 // Writes `state` to `file` (through `file`.tmp and a rename). Throws InputError when it cannot.

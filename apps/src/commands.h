@@ -35,7 +35,8 @@ struct StatsOptions {
 
 // What a finished run reports (for `study`).
 struct RunReport {
-  double wall_time = 0.0, simulated_time = 0.0, particle_steps_per_second = 0.0;
+  double wall_time = 0.0, simulated_time = 0.0, particle_steps_per_second = 0.0;  // this process's
+  double wall_time_total = 0.0;  // all parts of a restarted run (NaN: an old checkpoint did not record it)
   std::int64_t steps = 0, particles = 0, bonds_broken = 0;
   bool has_loads = false;
   std::array<std::array<double, 3>, 3> loads{};  // [x, y, z][mean, significant, maximum], N
@@ -48,6 +49,7 @@ struct StudyOptions {
   std::vector<std::string> vary;       // KEY=V1,V2,...
   int seeds = 1;
   bool keep_vtk = false;
+  bool resume = false;                 // --resume: keep DIR/runs.csv's runs, continue checkpointed ones
 };
 
 int run_command(const CommonOptions& options, RunReport* report = nullptr);

@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   study->add_option("--seeds", study_opts.seeds, "runs per setting, run.seed = the scene's + 0 … N−1")->check(CLI::PositiveNumber);
   study->add_flag("--keep-vtk", study_opts.keep_vtk, "keep the scene's VTK output in each run (default: none)");
+  study->add_flag("--resume", study_opts.resume,
+                  "continue the study in DIR: keep the runs DIR/runs.csv holds, continue a run from its checkpoint, "
+                  "run the rest (also: more --seeds for a finished study)");
   StatsOptions stats_opts;
   CLI::App* stats = app.add_subcommand("stats", "ice-load statistics of a finished run (mean, significant, maximum)");
   stats->add_option("history", stats_opts.history, "DIR/history.h5")->required();

@@ -38,7 +38,8 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 // checkpoint's on a restart, else 0); `wall`: this process's wall time, so the throughput counts
 // the steps made in it.
 void write_summary(const std::filesystem::path& file, const Scene& scene, const Simulation& sim,
-                   std::int64_t steps, std::int64_t first_step, double wall, const std::vector<std::string>& statistics,
+                   std::int64_t steps, std::int64_t first_step, double wall, double wall_total,
+                   const std::vector<std::string>& statistics,
                    const CalibrationResult* calib) {
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write the summary");
@@ -58,7 +59,13 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
       << "  \"simulated_time\": " << sim.system->time() << ",\n"
       << "  \"n_neighbor_rebuilds\": " << sim.system->n_rebuilds() << ",\n"
       << "  \"wall_time\": " << wall << ",\n";
-  if (first_step > 0) out << "  \"restarted_at_step\": " << first_step << ",\n";
+  if (first_step > 0) {
+    out << "  \"restarted_at_step\": " << first_step << ",\n";
+    out << "  \"wall_time_total\": ";  // all parts of the run; null where an old checkpoint did not record it
+    if (std::isfinite(wall_total)) out << wall_total;
+    else out << "null";
+    out << ",\n";
+  }
   out << "  \"threads\": " << omp_get_max_threads() << ",\n"
       << "  \"particle_steps_per_second\": " << (wall > 0.0 ? n * double(steps - first_step) / wall : 0.0);
   if (sim.structure) {
@@ -165,6 +172,8 @@ int run_command(const CommonOptions& given, RunReport* report) {
               << sys.step_count() << "\n";
   }
   const std::int64_t first_step = sys.step_count();  // 0, or the checkpoint's step
+  // Wall time of the earlier parts of a restarted run (NaN: a checkpoint that did not record it).
+  const double wall_before = restart ? saved.wall_time : 0.0;
 
   // 3. Output.
   std::error_code ec;
@@ -193,6 +202,7 @@ int run_command(const CommonOptions& given, RunReport* report) {
     at = id;
     at.time = sys.time();
     at.step = sys.step_count();
+    at.wall_time = wall_before + seconds_since(t0);
   };
   snapshot(last_good, last_good_id);
   auto last_snapshot = std::chrono::steady_clock::now(), last_checkpoint = last_snapshot;
@@ -316,10 +326,12 @@ int run_command(const CommonOptions& given, RunReport* report) {
               << " MPa at strain " << calib->strain_at_peak << (calib->failed ? "" : " (no failure: the peak so far)")
               << "\n  bonds broken         " << calib->bonds_broken << "\n";
   }
-  write_summary(scene.output.dir / "summary.json", scene, sim, steps_done, first_step, wall, stats,
+  const double wall_total = wall_before + wall;
+  write_summary(scene.output.dir / "summary.json", scene, sim, steps_done, first_step, wall, wall_total, stats,
                 calib ? &*calib : nullptr);
   if (report) {
     rep.wall_time = wall;
+    rep.wall_time_total = wall_total;
     rep.simulated_time = sys.time();
     rep.steps = steps_done;
     rep.particles = std::int64_t(sys.particles().size());

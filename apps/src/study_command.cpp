@@ -3,6 +3,7 @@
 // writes DIR/study.csv (one row per setting: each statistic's mean over the seeds with its 95 %
 // confidence interval, beside wall time, steps, particles and particle-steps per second) and
 // DIR/runs.csv (one row per run). Each run's own output is in DIR/runs/<setting>_seed<seed>/.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -12,6 +13,8 @@
 #include "commands.h"
 #include "errors.h"
 #include "scene.h"
+#include "checkpoint.h"
+#include "study_runs.h"
 #include "study_statistics.h"
 
 namespace brash::app {
@@ -32,14 +35,6 @@ Vary parse_vary(const std::string& text) {
   for (const std::string& s : v.values)
     if (s.empty()) throw InputError("study: --vary " + text + ": an empty value");
   return v;
-}
-
-// CSV field: quoted when it holds a comma or a quote.
-std::string csv(const std::string& s) {
-  if (s.find_first_of(",\"") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 std::string num(double v) {
@@ -65,8 +60,12 @@ std::vector<std::pair<std::string, double>> quantities(const RunReport& r) {
   q.emplace_back("bonds_broken", double(r.bonds_broken));
   q.emplace_back("steps", double(r.steps));
   q.emplace_back("particles", double(r.particles));
-  q.emplace_back("wall_time", r.wall_time);
-  q.emplace_back("particle_steps_per_second", r.particle_steps_per_second);
+  // A run continued from a checkpoint (--resume) costs all its parts; an old checkpoint that did not
+  // record the earlier parts' time leaves this process's.
+  const bool total = std::isfinite(r.wall_time_total) && r.wall_time_total > 0.0;
+  q.emplace_back("wall_time", total ? r.wall_time_total : r.wall_time);
+  q.emplace_back("particle_steps_per_second",
+                 total ? double(r.particles) * double(r.steps) / r.wall_time_total : r.particle_steps_per_second);
   return q;
 }
 
@@ -102,9 +101,31 @@ int study_command(const StudyOptions& o) {
   };
   for (std::size_t g = 0; g < grid.size(); ++g) (void)read_scene(o.common.scene, overrides_of(g, 0));
 
+  // --resume: the runs runs.csv already holds are kept (written back first, unchanged).
+  FinishedRuns finished;
+  if (o.resume && std::filesystem::exists(dir / "runs.csv")) {
+    std::vector<std::string> keys;
+    for (const Vary& v : vary) keys.push_back(v.key);
+    finished = read_runs_csv(dir / "runs.csv", keys);
+    for (const FinishedRun& f : finished.runs) {
+      if (f.setting >= grid.size() || f.values != grid[f.setting]) {
+        throw InputError((dir / "runs.csv").string() + ": a run of setting " + std::to_string(f.setting) +
+                         " whose values are not this study's; resume with the same --vary values, in the same order");
+      }
+    }
+  }
   std::ofstream runs_csv(dir / "runs.csv");
   if (!runs_csv) throw InputError((dir / "runs.csv").string() + ": cannot write");
-  std::vector<std::string> columns;  // quantity names, from the first run
+  std::vector<std::string> columns = finished.columns;  // quantity names, from the first run
+  if (!columns.empty()) {
+    runs_csv << "setting";
+    for (const Vary& v : vary) runs_csv << "," << csv_field(v.key);
+    runs_csv << ",seed";
+    for (const std::string& n : columns) runs_csv << "," << n;
+    runs_csv << "\n";
+    for (const FinishedRun& f : finished.runs) runs_csv << f.line << "\n";
+    runs_csv.flush();
+  }
   std::vector<std::vector<std::vector<double>>> values(grid.size());  // [setting][quantity][seed]
   std::vector<int> failed(grid.size(), 0);
   const std::size_t n_runs = grid.size() * std::size_t(o.seeds);
@@ -116,11 +137,36 @@ int study_command(const StudyOptions& o) {
       for (std::size_t k = 0; k < vary.size(); ++k) label << (k ? ", " : "") << vary[k].key << " = " << grid[g][k];
       std::cerr << "study: run " << run_no << " of " << n_runs << ": " << label.str() << ", seed "
                 << base.run.seed + seed << "\n";
+      const std::int64_t run_seed = base.run.seed + seed;
+      const auto kept = std::find_if(finished.runs.begin(), finished.runs.end(),
+                                     [&](const FinishedRun& f) { return f.setting == g && f.seed == run_seed; });
+      if (kept != finished.runs.end()) {
+        std::cerr << "study: run " << run_no << " kept from " << (dir / "runs.csv").string() << "\n";
+        values[g].resize(columns.size());
+        for (std::size_t k = 0; k < columns.size(); ++k) values[g][k].push_back(kept->quantities[k]);
+        continue;
+      }
       CommonOptions c = o.common;
       c.overrides = overrides_of(g, seed);
       char name[64];
-      std::snprintf(name, sizeof name, "%03zu_seed%lld", g, static_cast<long long>(base.run.seed + seed));
+      std::snprintf(name, sizeof name, "%03zu_seed%lld", g, static_cast<long long>(run_seed));
       c.output_dir = dir / "runs" / name;
+      const std::filesystem::path checkpoint = *c.output_dir / "checkpoint.h5";
+      if (o.resume && std::filesystem::exists(checkpoint)) {
+        // An interrupted run continues from its checkpoint, which must be this run's.
+        RunIdentity id;
+        (void)read_checkpoint(checkpoint, id);
+        if (id.scene != std::filesystem::absolute(o.common.scene) || id.overrides != c.overrides) {
+          throw InputError(checkpoint.string() + ": the checkpoint is of another scene or other --set values than "
+                           "this study's run " + std::to_string(run_no) + "; remove it to run the run afresh");
+        }
+        std::cerr << "study: run " << run_no << " continues from " << checkpoint.string() << "\n";
+        CommonOptions cont;
+        cont.restart = checkpoint;
+        cont.threads = o.common.threads;
+        cont.force_dt = o.common.force_dt;
+        c = cont;
+      }
       RunReport r;
       int code = 0;
       try {
@@ -135,10 +181,18 @@ int study_command(const StudyOptions& o) {
         continue;
       }
       const auto q = quantities(r);
+      if (!columns.empty()) {
+        for (std::size_t k = 0; k < q.size(); ++k) {
+          if (k >= columns.size() || q[k].first != columns[k]) {
+            throw InputError((dir / "runs.csv").string() + ": its columns are not those of this study's runs (" +
+                             q[k].first + "); resume into a study directory of the same scene");
+          }
+        }
+      }
       if (columns.empty()) {
         for (const auto& [n, v] : q) columns.push_back(n);
         runs_csv << "setting";
-        for (const Vary& v : vary) runs_csv << "," << csv(v.key);
+        for (const Vary& v : vary) runs_csv << "," << csv_field(v.key);
         runs_csv << ",seed";
         for (const std::string& n : columns) runs_csv << "," << n;
         runs_csv << "\n";
@@ -146,8 +200,8 @@ int study_command(const StudyOptions& o) {
       values[g].resize(columns.size());
       for (std::size_t k = 0; k < columns.size() && k < q.size(); ++k) values[g][k].push_back(q[k].second);
       runs_csv << g;
-      for (const std::string& v : grid[g]) runs_csv << "," << csv(v);
-      runs_csv << "," << base.run.seed + seed;
+      for (const std::string& v : grid[g]) runs_csv << "," << csv_field(v);
+      runs_csv << "," << run_seed;
       for (const auto& [n, v] : q) runs_csv << "," << num(v);
       runs_csv << "\n";
       runs_csv.flush();
@@ -158,14 +212,14 @@ int study_command(const StudyOptions& o) {
   std::ofstream out(dir / "study.csv");
   if (!out) throw InputError((dir / "study.csv").string() + ": cannot write");
   std::ostringstream head;
-  for (std::size_t k = 0; k < vary.size(); ++k) head << (k ? "," : "") << csv(vary[k].key);
+  for (std::size_t k = 0; k < vary.size(); ++k) head << (k ? "," : "") << csv_field(vary[k].key);
   head << ",seeds,failed";
   for (const std::string& n : columns) head << "," << n << "," << n << "_ci95";
   out << head.str() << "\n";
   std::printf("%s\n", head.str().c_str());
   for (std::size_t g = 0; g < grid.size(); ++g) {
     std::ostringstream row;
-    for (std::size_t k = 0; k < vary.size(); ++k) row << (k ? "," : "") << csv(grid[g][k]);
+    for (std::size_t k = 0; k < vary.size(); ++k) row << (k ? "," : "") << csv_field(grid[g][k]);
     row << "," << o.seeds << "," << failed[g];
     for (std::size_t k = 0; k < columns.size(); ++k) {
       const MeanInterval m = values[g].size() > k ? mean_interval(values[g][k]) : MeanInterval{NAN, NAN, 0};

@@ -40,11 +40,8 @@ int column(const std::vector<std::string>& head, const std::string& name) {
   return 0;
 }
 
-}  // namespace
-
-TEST(Study, GridOfTwoByTwoWithTwoSeeds) {
-  const std::filesystem::path dir = test::fresh_dir("study_grid");
-  const std::filesystem::path scene = test::write_file(dir / "scene.toml", R"(
+// Broken ice drifting onto a rigid pile, 0.4 s.
+const char* const kScene = R"(
 [run]
 duration = 0.4
 [output]
@@ -78,7 +75,13 @@ cylinder = { diameter = 0.55, height = 1.0, base_z = -0.5, elements = 300 }
 material = "steel"
 thickness = 0.01
 clamp = ["base"]
-)");
+)";
+
+}  // namespace
+
+TEST(Study, GridOfTwoByTwoWithTwoSeeds) {
+  const std::filesystem::path dir = test::fresh_dir("study_grid");
+  const std::filesystem::path scene = test::write_file(dir / "scene.toml", kScene);
   const test::CommandResult r = test::run_brash("study " + scene.string() +
                                                 " --vary materials.ice.friction=0.1,0.4 --vary 'water.current=[0.4, 0.0, 0.0],[0.6, 0.0, 0.0]'"
                                                 " --seeds 2 -o " + (dir / "out").string());
@@ -132,4 +135,61 @@ TEST(Study, BadVaryIsAnInputError) {
       test::run_brash("study " + (test::scenes_dir() / "example.toml").string() + " --vary run.nonsense=1,2");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("nonsense"), std::string::npos) << r.output;
+}
+
+TEST(Study, ResumeKeepsFinishedRunsAndContinuesACheckpointedOne) {
+  // A study stopped during its second run (its checkpoint written, its row not) and resumed: the
+  // first run comes from runs.csv, the second continues from its checkpoint, and study.csv equals
+  // that of the study run in one go (the restart is bit for bit; one seed per setting, so each
+  // statistic is the run's own). The continued run's wall time is that of both its parts.
+  const std::filesystem::path dir = test::fresh_dir("study_resume");
+  const std::filesystem::path scene = test::write_file(dir / "scene.toml", kScene);
+  const std::string study = "study " + scene.string() + " --vary materials.ice.friction=0.1,0.4 -o ";
+  test::CommandResult r = test::run_brash(study + (dir / "whole").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = test::run_brash(study + (dir / "parts").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Undo the second run's end: drop its row and stop it again, as the study ran it, after 150 steps.
+  {
+    const auto rows = read_csv(dir / "parts" / "runs.csv");
+    ASSERT_EQ(rows.size(), 3u);
+    std::ifstream in(dir / "parts" / "runs.csv");
+    std::string head, first;
+    std::getline(in, head);
+    std::getline(in, first);
+    in.close();
+    std::ofstream(dir / "parts" / "runs.csv") << head << "\n" << first << "\n";
+  }
+  const std::filesystem::path second = dir / "parts" / "runs" / "001_seed1";
+  r = test::run_brash("run " + scene.string() + " --set materials.ice.friction=0.4 --set run.seed=1 --set "
+                      "output.vtk_interval=0.0 -o " + second.string() + " --interrupt-at-step 150");
+  ASSERT_EQ(r.exit_code, 130) << r.output;
+  r = test::run_brash(study + (dir / "parts").string() + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("run 1 kept from"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("run 2 continues from"), std::string::npos) << r.output;
+  const auto whole = read_csv(dir / "whole" / "study.csv"), parts = read_csv(dir / "parts" / "study.csv");
+  ASSERT_EQ(whole.size(), 3u);
+  ASSERT_EQ(parts.size(), whole.size());
+  for (const char* c : {"Fx_mean", "Fx_significant", "Fx_max", "Fy_mean", "steps", "particles", "bonds_broken"})
+    for (std::size_t g = 1; g < whole.size(); ++g)
+      EXPECT_EQ(parts[g][column(parts[0], c)], whole[g][column(whole[0], c)]) << c << ", setting " << g - 1;
+  // The continued run's row: both parts' wall time, which its summary gives as wall_time_total.
+  const auto runs = read_csv(dir / "parts" / "runs.csv");
+  ASSERT_EQ(runs.size(), 3u);
+  std::ifstream in(second / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto number = [&](const std::string& key) {
+    const std::size_t k = text.find("\"" + key + "\": ");
+    return k == std::string::npos ? std::nan("") : std::stod(text.substr(k + key.size() + 4));
+  };
+  const double part = number("wall_time"), total = number("wall_time_total");
+  ASSERT_GT(total, part) << text;
+  EXPECT_NEAR(std::stod(runs[2][column(runs[0], "wall_time")]), total, 1e-5 * total);
+
+  // Resuming with other --vary values is refused before anything runs.
+  r = test::run_brash("study " + scene.string() + " --vary materials.ice.friction=0.1,0.5 -o " + (dir / "parts").string() +
+                      " --resume");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("resume with the same --vary values"), std::string::npos) << r.output;
 }
