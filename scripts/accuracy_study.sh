@@ -6,6 +6,8 @@
 #   scripts/accuracy_study.sh                         # DURATION=80 SEEDS=3: about 100 impacts per run
 #   LAYERS=1,2 SWEEPS="layers dt_safety substeps model" scripts/accuracy_study.sh   # what docs/accuracy-vs-speed.md ran
 #   DURATION=10 SEEDS=2 LAYERS=1,2 scripts/accuracy_study.sh   # the earlier pilot
+#   RESUME=1 scripts/accuracy_study.sh                # continue a stopped study (brash study --resume):
+#                                                     # finished runs kept, a stopped run from its checkpoint
 # SWEEPS selects among: layers dt_safety substeps model domain (all by default). The modal rows use
 # no static correction (the main example's model; its coupling limit allows up to 8 substeps here,
 # while the shell's lumped-mass limit is below one DEM step of this scene, so the shell always runs
@@ -22,6 +24,7 @@ base_layers="${BASE_LAYERS:-1}"
 threads="${THREADS:-0}"
 [ -x "$brash" ] || bash "$root/scripts/build.sh"
 common=(--set "run.duration=$duration" --seeds "$seeds" --threads "$threads")
+[ -n "${RESUME:-}" ] && common+=(--resume)
 run() { name=$1; shift; echo "== $name"; "$brash" study "$scene" "${common[@]}" -o "$out/$name" "$@" 2>"$out/$name.log" | tail -n +1; }
 mkdir -p "$out"
 sweeps=" ${SWEEPS:-layers dt_safety substeps model domain} "
