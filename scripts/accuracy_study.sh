@@ -23,7 +23,9 @@ layers="${LAYERS:-1,2,3,4}"
 base_layers="${BASE_LAYERS:-1}"
 threads="${THREADS:-0}"
 [ -x "$brash" ] || bash "$root/scripts/build.sh"
-common=(--set "run.duration=$duration" --seeds "$seeds" --threads "$threads")
+# A checkpoint every 10 min of wall time, so that even a killed study loses at most that (RESUME=1).
+common=(--set "run.duration=$duration" --set "output.checkpoint_interval=${CHECKPOINT_INTERVAL:-600}" --seeds "$seeds"
+  --threads "$threads")
 [ -n "${RESUME:-}" ] && common+=(--resume)
 run() { name=$1; shift; echo "== $name"; "$brash" study "$scene" "${common[@]}" -o "$out/$name" "$@" 2>"$out/$name.log" | tail -n +1; }
 mkdir -p "$out"
