@@ -280,3 +280,22 @@ TEST(Restart, CheckpointOfAnotherBuildContinuesWithItsStep) {
   EXPECT_GT(std::abs(a), 0.0);
   EXPECT_NEAR(b, a, 0.05 * std::abs(a));
 }
+
+TEST(Restart, CheckpointOfAnotherBuildAtTheCouplingLimit) {
+  // A thin shell whose coupling limit caps the automatic step: another build's step, 5e-4 above
+  // this build's, lies above this build's estimate of the limit. It is continued (the limit is an
+  // estimate to the same tolerance), with one DEM step per structure step as before.
+  const std::filesystem::path scene = test::scenes_dir() / "study_broken_ice.toml";
+  const std::filesystem::path dir = test::fresh_dir("other_build_limit");
+  const std::string sets = " --set 'structure.model=\"shell\"' --set structure.thickness=0.002 --set run.duration=0.003 -o ";
+  test::CommandResult r = test::run_brash("run " + scene.string() + sets + dir.string() + " --interrupt-at-step 50");
+  ASSERT_EQ(r.exit_code, 130) << r.output;
+  ASSERT_NE(r.output.find("1 DEM steps per structure step (coupling limit"), std::string::npos)
+      << "the scene no longer caps dt at the coupling limit: " << r.output;
+  scale_checkpoint_dt(dir / "checkpoint.h5", 1.0 + 5e-4);
+  r = test::run_brash("run --restart " + (dir / "checkpoint.h5").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("a checkpoint of another build"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 DEM steps per structure step"), std::string::npos) << r.output;
+  EXPECT_EQ(test::first_non_finite(dir / "history.h5"), "") << "NaN or Inf in the history";
+}
