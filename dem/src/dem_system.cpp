@@ -471,6 +471,8 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       Vec3* const f = P.f.data();
       Vec3* const t = P.t.data();
       const bool rolling = rolling_;
+      const PairParams* const pair_table = &pairs_(0, 0);  // row-major, n_materials × n_materials
+      const int n_materials = pairs_.n_materials();
       // Contacts are gathered into the thread's batch in pair order, computed together, and their
       // results added in that order: the first particle's row sum, then its own f and t.
       B.size = 0;
@@ -551,7 +553,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
           touch[p] = 1;
           if (B.full()) flush();
           B.push_pair(p, int(i), j, x_i, x[j], r_i, radius[j], inv_m_i, inv_mass[j], vp[i], wp[i], vp[j], wp[j], xi[p],
-                      pairs_(material[i], material[j]));
+                      pair_table[material[i] * n_materials + material[j]]);
         }
       }
       flush();
