@@ -107,6 +107,16 @@ int study_command(const StudyOptions& o) {
     std::vector<std::string> keys;
     for (const Vary& v : vary) keys.push_back(v.key);
     finished = read_runs_csv(dir / "runs.csv", keys);
+    // The columns a run of this scene reports (loads with a structure, the calibration's results).
+    RunReport probe;
+    probe.has_loads = base.structure.present;
+    probe.has_calibration = base.calibration.present;
+    std::vector<std::string> expected;
+    for (const auto& [n, v] : quantities(probe)) expected.push_back(n);
+    if (!finished.columns.empty() && finished.columns != expected) {
+      throw InputError((dir / "runs.csv").string() + ": its columns are not those of this scene's runs; resume into "
+                       "the directory of a study of the same scene");
+    }
     for (const FinishedRun& f : finished.runs) {
       if (f.setting >= grid.size() || f.values != grid[f.setting]) {
         throw InputError((dir / "runs.csv").string() + ": a run of setting " + std::to_string(f.setting) +

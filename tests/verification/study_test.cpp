@@ -192,4 +192,18 @@ TEST(Study, ResumeKeepsFinishedRunsAndContinuesACheckpointedOne) {
                       " --resume");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("resume with the same --vary values"), std::string::npos) << r.output;
+  // So is a runs.csv whose columns are not those of this scene's runs.
+  {
+    std::ifstream csv_in(dir / "parts" / "runs.csv");
+    std::string csv((std::istreambuf_iterator<char>(csv_in)), std::istreambuf_iterator<char>());
+    csv_in.close();
+    const std::size_t at = csv.find("Fx_mean");
+    ASSERT_NE(at, std::string::npos);
+    csv.replace(at, 7, "Fx_average");
+    std::ofstream(dir / "parts" / "runs.csv") << csv;
+  }
+  r = test::run_brash(study + (dir / "parts").string() + " --resume");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("its columns are not those of this scene's runs"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("study: run 1 kept"), std::string::npos) << "refused before anything ran: " << r.output;
 }
