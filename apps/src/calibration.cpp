@@ -29,7 +29,7 @@ double nearest(const std::vector<double>& values, double x) {
 
 CalibrationProbe::CalibrationProbe(const CalibrationSpec& spec, double radius, dem::LatticeBody& sample,
                                    dem::ParticleId& next_id)
-    : spec_(spec), radius_(radius) {
+    : spec_(spec) {
   const double tol = 0.1 * radius;
   std::vector<double> xs, ys, zs;
   for (const dem::SphereInit& s : sample.spheres) {

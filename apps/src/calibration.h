@@ -53,7 +53,6 @@ class CalibrationProbe {
  private:
   double mean_z(const dem::DemSystem& s, const std::vector<dem::ParticleId>& ids) const;
   CalibrationSpec spec_;
-  double radius_ = 0.0;
   double span_ = 0.0, width_ = 0.0, depth_ = 0.0, height_ = 0.0, gauge_ = 0.0;
   std::vector<dem::ParticleId> loader_;           // moving kinematic spheres (force measured on them)
   std::vector<dem::ParticleId> mid_, support_;    // bending: bottom spheres at mid-span / over supports
