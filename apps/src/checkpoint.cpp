@@ -153,26 +153,53 @@ void write_checkpoint(const std::filesystem::path& file, const RunIdentity& id, 
   if (ec) throw InputError(file.string() + ": cannot rename the checkpoint into place (" + ec.message() + ")");
 }
 
-MemoryArchive read_checkpoint(const std::filesystem::path& file, RunIdentity& id) {
+namespace {
+
+// The run's identity: the file's attributes (throws std::runtime_error where one is missing).
+void read_identity(hid_t f, RunIdentity& id) {
+  if (read_string_attribute(f, "format") != "brash checkpoint 1") throw std::runtime_error("unknown format");
+  id.scene = read_string_attribute(f, "scene_file");
+  std::istringstream ov(read_string_attribute(f, "overrides"));
+  id.overrides.clear();
+  for (std::string line; std::getline(ov, line);)
+    if (!line.empty()) id.overrides.push_back(line);
+  id.output_dir = read_string_attribute(f, "output_dir");
+  id.resolved_scene = read_string_attribute(f, "resolved_scene");
+  id.force_dt = read_scalar_attribute<std::int64_t>(f, "force_dt", H5T_NATIVE_INT64) != 0;
+  id.time = read_scalar_attribute<double>(f, "time", H5T_NATIVE_DOUBLE);
+  id.step = read_scalar_attribute<std::int64_t>(f, "step", H5T_NATIVE_INT64);
+  // Checkpoints written before the attribute existed: the earlier parts' wall time is unknown.
+  id.wall_time = H5Aexists(f, "wall_time") > 0 ? read_scalar_attribute<double>(f, "wall_time", H5T_NATIVE_DOUBLE)
+                                               : std::nan("");
+}
+
+hid_t open_checkpoint(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) throw InputError(file.string() + ": no such checkpoint file");
   const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) throw InputError(file.string() + ": not a readable HDF5 checkpoint");
+  return f;
+}
+
+}  // namespace
+
+RunIdentity read_checkpoint_identity(const std::filesystem::path& file) {
+  const hid_t f = open_checkpoint(file);
+  RunIdentity id;
+  try {
+    read_identity(f, id);
+  } catch (const std::exception& e) {
+    H5Fclose(f);
+    throw InputError(file.string() + ": not a brash checkpoint (" + e.what() + ")");
+  }
+  H5Fclose(f);
+  return id;
+}
+
+MemoryArchive read_checkpoint(const std::filesystem::path& file, RunIdentity& id) {
+  const hid_t f = open_checkpoint(file);
   MemoryArchive a;
   try {
-    if (read_string_attribute(f, "format") != "brash checkpoint 1") throw std::runtime_error("unknown format");
-    id.scene = read_string_attribute(f, "scene_file");
-    std::istringstream ov(read_string_attribute(f, "overrides"));
-    id.overrides.clear();
-    for (std::string line; std::getline(ov, line);)
-      if (!line.empty()) id.overrides.push_back(line);
-    id.output_dir = read_string_attribute(f, "output_dir");
-    id.resolved_scene = read_string_attribute(f, "resolved_scene");
-    id.force_dt = read_scalar_attribute<std::int64_t>(f, "force_dt", H5T_NATIVE_INT64) != 0;
-    id.time = read_scalar_attribute<double>(f, "time", H5T_NATIVE_DOUBLE);
-    id.step = read_scalar_attribute<std::int64_t>(f, "step", H5T_NATIVE_INT64);
-    // Checkpoints written before the attribute existed: the earlier parts' wall time is unknown.
-    id.wall_time = H5Aexists(f, "wall_time") > 0 ? read_scalar_attribute<double>(f, "wall_time", H5T_NATIVE_DOUBLE)
-                                                 : std::nan("");
+    read_identity(f, id);
     const hid_t g = H5Gopen2(f, "state", H5P_DEFAULT);
     if (g < 0) throw std::runtime_error("group /state missing");
     Collected c{&a};

@@ -43,5 +43,7 @@ struct RunIdentity {
 void write_checkpoint(const std::filesystem::path& file, const RunIdentity& id, const MemoryArchive& state);
 // Reads a checkpoint; the archive comes back in loading mode. Throws InputError naming the file.
 MemoryArchive read_checkpoint(const std::filesystem::path& file, RunIdentity& id);
+// The identity alone (not the state). Throws InputError naming the file.
+RunIdentity read_checkpoint_identity(const std::filesystem::path& file);
 
 }  // namespace brash::app

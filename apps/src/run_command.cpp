@@ -153,20 +153,20 @@ int run_command(const CommonOptions& given, RunReport* report) {
     } catch (const std::exception& e) {
       throw InputError(options.restart->string() + ": " + e.what());
     }
-    if (sys.dt() != sim.dt) {  // not adopted by prepare_simulation: too far from this build's
-      std::ostringstream os;
-      os.precision(17);
-      os << options.restart->string() << ": the checkpoint's dt = " << sys.dt() << " s differs from this build's "
-         << sim.dt << " s by " << 100.0 * std::abs(sys.dt() - sim.dt) / sim.dt << " % (more than "
+    // prepare_simulation adopted the checkpoint's dt if it lay within the tolerance of this build's.
+    std::ostringstream os;
+    os.precision(17);
+    os << "the checkpoint's dt = " << sys.dt() << " s differs from this build's " << sim.dt_own << " s";
+    if (sys.dt() != sim.dt) {
+      os.precision(6);
+      os << " by " << 100.0 * std::abs(sys.dt() - sim.dt_own) / sim.dt_own << " % (more than "
          << 100.0 * kRestartDtTolerance << " %); it belongs to another scene or time-step rule";
-      throw InputError(os.str());
+      throw InputError(options.restart->string() + ": " + os.str());
     }
     if (sim.dt != sim.dt_own) {
-      std::cerr.precision(17);
-      std::cerr << "brash: warning: the checkpoint's dt = " << sim.dt << " s differs from this build's " << sim.dt_own
-                << " s (a checkpoint of another build); continuing with the checkpoint's, and its step counts. The "
-                   "run will not repeat an uninterrupted run of either build bit for bit\n";
-      std::cerr.precision(6);
+      std::cerr << "brash: warning: " << os.str() << " (a checkpoint of another build); continuing with the "
+                << "checkpoint's, and its step counts. The run will not repeat an uninterrupted run of either build "
+                   "bit for bit\n";
     }
     std::cerr << "brash: restarting from " << options.restart->string() << " at t = " << sys.time() << " s, step "
               << sys.step_count() << "\n";

@@ -127,12 +127,15 @@ int study_command(const StudyOptions& o) {
   std::ofstream runs_csv(dir / "runs.csv");
   if (!runs_csv) throw InputError((dir / "runs.csv").string() + ": cannot write");
   std::vector<std::string> columns = finished.columns;  // quantity names, from the first run
-  if (!columns.empty()) {
+  auto write_header = [&] {
     runs_csv << "setting";
     for (const Vary& v : vary) runs_csv << "," << csv_field(v.key);
     runs_csv << ",seed";
     for (const std::string& n : columns) runs_csv << "," << n;
     runs_csv << "\n";
+  };
+  if (!columns.empty()) {
+    write_header();
     for (const FinishedRun& f : finished.runs) runs_csv << f.line << "\n";
     runs_csv.flush();
   }
@@ -164,8 +167,7 @@ int study_command(const StudyOptions& o) {
       const std::filesystem::path checkpoint = *c.output_dir / "checkpoint.h5";
       if (o.resume && std::filesystem::exists(checkpoint)) {
         // An interrupted run continues from its checkpoint, which must be this run's.
-        RunIdentity id;
-        (void)read_checkpoint(checkpoint, id);
+        const RunIdentity id = read_checkpoint_identity(checkpoint);
         if (id.scene != std::filesystem::absolute(o.common.scene) || id.overrides != c.overrides) {
           throw InputError(checkpoint.string() + ": the checkpoint is of another scene or other --set values than "
                            "this study's run " + std::to_string(run_no) + "; remove it to run the run afresh");
@@ -190,22 +192,10 @@ int study_command(const StudyOptions& o) {
         ++failed[g];
         continue;
       }
-      const auto q = quantities(r);
-      if (!columns.empty()) {
-        for (std::size_t k = 0; k < q.size(); ++k) {
-          if (k >= columns.size() || q[k].first != columns[k]) {
-            throw InputError((dir / "runs.csv").string() + ": its columns are not those of this study's runs (" +
-                             q[k].first + "); resume into a study directory of the same scene");
-          }
-        }
-      }
+      const auto q = quantities(r);  // the columns of a resumed runs.csv were checked to be these
       if (columns.empty()) {
         for (const auto& [n, v] : q) columns.push_back(n);
-        runs_csv << "setting";
-        for (const Vary& v : vary) runs_csv << "," << csv_field(v.key);
-        runs_csv << ",seed";
-        for (const std::string& n : columns) runs_csv << "," << n;
-        runs_csv << "\n";
+        write_header();
       }
       values[g].resize(columns.size());
       for (std::size_t k = 0; k < columns.size() && k < q.size(); ++k) values[g][k].push_back(q[k].second);
