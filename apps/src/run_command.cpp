@@ -112,7 +112,16 @@ int run_command(const CommonOptions& given, RunReport* report) {
     }
     options.scene = saved.scene;
     options.overrides = saved.overrides;
-    options.output_dir = saved.output_dir;
+    // The run continues where its checkpoint lies: the history and frames beside it are the ones it
+    // matches. A run directory copied (to branch a run) or moved continues there, not in the
+    // directory the run started in (which may be another process's).
+    const std::filesystem::path here = options.restart->parent_path().empty() ? "." : options.restart->parent_path();
+    std::error_code ec;
+    if (!std::filesystem::equivalent(here, saved.output_dir, ec)) {
+      std::cerr << "brash: note: continuing in " << here.string() << ", the checkpoint's directory (the run started in "
+                << saved.output_dir.string() << ")\n";
+    }
+    options.output_dir = here;
     options.force_dt = options.force_dt || saved.force_dt;
   }
   if (options.scene.empty()) throw InputError("run: expected a scene file (or --restart DIR/checkpoint.h5)");

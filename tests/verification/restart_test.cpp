@@ -299,3 +299,27 @@ TEST(Restart, CheckpointOfAnotherBuildAtTheCouplingLimit) {
   EXPECT_NE(r.output.find("1 DEM steps per structure step"), std::string::npos) << r.output;
   EXPECT_EQ(test::first_non_finite(dir / "history.h5"), "") << "NaN or Inf in the history";
 }
+
+TEST(Restart, CopiedRunDirectoryContinuesInTheCopy) {
+  // A run directory copied to branch a run (or moved): the restart continues beside the checkpoint
+  // it is given, and the directory the run started in is not touched (it may be another run's).
+  const std::filesystem::path scene = test::scenes_dir() / "level_ice_pile.toml";
+  const std::string sets = " --set run.duration=0.3";
+  const std::filesystem::path full = test::fresh_dir("copied_full"), cut = test::fresh_dir("copied_cut"),
+                              copy = test::fresh_dir("copied_copy");
+  test::CommandResult r = test::run_brash("run " + scene.string() + sets + " -o " + full.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = test::run_brash("run " + scene.string() + sets + " -o " + cut.string() + " --interrupt-at-step 1201");
+  ASSERT_EQ(r.exit_code, 130) << r.output;
+  std::filesystem::remove_all(copy);
+  std::filesystem::copy(cut, copy, std::filesystem::copy_options::recursive);
+  const auto size_before = std::filesystem::file_size(cut / "history.h5");
+  const auto time_before = std::filesystem::last_write_time(cut / "history.h5");
+  r = test::run_brash("run --restart " + (copy / "checkpoint.h5").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("continuing in " + copy.string()), std::string::npos) << r.output;
+  expect_same_history(full, copy);
+  EXPECT_EQ(std::filesystem::file_size(cut / "history.h5"), size_before);
+  EXPECT_EQ(std::filesystem::last_write_time(cut / "history.h5"), time_before);
+  EXPECT_FALSE(std::filesystem::exists(cut / "summary.json"));  // the interrupted original did not finish
+}
