@@ -3,6 +3,7 @@ add_library(brash_dem
   src/contact_law_registry.cpp
   src/contact_params.cpp
   src/bond.cpp
+  src/block_schedule.cpp
   src/bond_batch.cpp
   src/dem_system.cpp
   src/dem_state.cpp

@@ -33,7 +33,8 @@ brash_test(unit_dem unit
   unit/bond_rate_test.cpp
   unit/bond_frame_test.cpp
   unit/drift_test.cpp
-  unit/bond_batch_test.cpp)
+  unit/bond_batch_test.cpp
+  unit/block_schedule_test.cpp)
 brash_test(unit_fem unit
   unit/shell_element_test.cpp
   unit/gmsh_mesh_test.cpp)

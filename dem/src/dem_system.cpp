@@ -433,7 +433,13 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
 
   constexpr int kAhead = 16;  // pairs ahead that the pair pass prefetches
   constexpr int kBondAhead = 8;  // bonds ahead that the bond pass prefetches
-  parallel_region(n + n_pairs + n_bonds > kParallelMin, [&] {
+  // Each pass's blocks shared by their measured times (block_schedule.h): no result depends on it.
+  const bool worth = n + n_pairs + n_bonds > kParallelMin;
+  const int team = region_threads(worth);
+  pair_schedule_.plan(blocks, team);
+  bond_schedule_.plan(bond_blocks, team);
+  gather_schedule_.plan(blocks, team);
+  parallel_region(worth, [&] {
     // The thread's contacts gathered for the SIMD kernel (contact_batch.h); one per thread for the
     // process, not allocated per step (compute_forces does not nest).
     static thread_local ContactBatch B;
@@ -441,8 +447,9 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
     // sums its row in order at once, the second particle's share goes to the pair's slot. No
     // barrier after it: the bond pass neither reads what it writes (f, t, the pairs' slots and
     // histories) nor writes what it reads; the bond pass's barrier ends both.
-#pragma omp for schedule(static) nowait
-    for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::pair<std::int64_t, std::int64_t> pair_blocks = pair_schedule_.range();
+    for (std::int64_t b = pair_blocks.first; b < pair_blocks.second; ++b) {
+      const double started = BlockSchedule::clock();
       double diss = 0.0;
       const std::int64_t i_end = std::min(n, (b + 1) * block);
       // The block's second shares of its own pairs accumulate in f and t as the rows go (in pair
@@ -562,13 +569,15 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         P.t[row] += Ti;
       }
       block_sum_[b] = diss;
+      pair_schedule_.record(b, BlockSchedule::clock() - started);
     }
 
     // Bonds, each computed once into its slot (PHYSICS.md §1.2): in SIMD batches (bond_batch.h),
     // update_bond one by one where the batch leaves a bond to it and at start-up (dt = 0).
     static thread_local BondBatch BB;
-#pragma omp for schedule(static)
-    for (std::int64_t b = 0; b < bond_blocks; ++b) {
+    const std::pair<std::int64_t, std::int64_t> own_bond_blocks = bond_schedule_.range();
+    for (std::int64_t b = own_bond_blocks.first; b < own_bond_blocks.second; ++b) {
+      const double started = BlockSchedule::clock();
       double diss = 0.0;
       int breaks = 0;
       const std::int64_t k_end = std::min(n_bonds, (b + 1) * bond_block);
@@ -627,7 +636,9 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       flush();
       bond_block_[b] = diss;
       bond_block_breaks_[b] = breaks;
+      bond_schedule_.record(b, BlockSchedule::clock() - started);
     }
+#pragma omp barrier
     if (!applied_.empty()) {  // the same for every thread: all or none meet the single's barrier
 #pragma omp single
       for (const auto& [id, force] : applied_) {
@@ -641,8 +652,9 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
     // Pass 2: each particle adds, in pair order, the pairs where it is second, then walls and
     // gravity; then the closing half kick. Every sum has a fixed order: same bits at any thread count.
     // The region's end is its barrier.
-#pragma omp for schedule(static) nowait
-    for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::pair<std::int64_t, std::int64_t> gather_blocks = gather_schedule_.range();
+    for (std::int64_t b = gather_blocks.first; b < gather_blocks.second; ++b) {
+      const double started = BlockSchedule::clock();
       double diss = 0.0, water_w = 0.0, ext_w = 0.0;
       const std::int64_t i_end = std::min(n, (b + 1) * block);
       // Wall contacts go through the batch like pairs; their results are added to f and t after the
@@ -761,6 +773,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       block_sum_[blocks + b] = diss;
       block_water_[b] = water_w;
       block_ext_[b] = ext_w;
+      gather_schedule_.record(b, BlockSchedule::clock() - started);
     }
   });
   dissipated_ += sum_in_order(block_sum_) + sum_in_order(bond_block_);

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "brash/dem/block_schedule.h"
 #include "brash/dem/bond.h"
 #include "brash/dem/contact_kernel.h"
 #include "brash/dem/contact_law_registry.h"
@@ -169,6 +170,8 @@ class DemSystem {
   std::int64_t bond_block_size_ = 1024;     // bonds per fixed block (block_size, index_bonds)
   std::vector<double> block_sum_;           // fixed-block partial sums (determinism)
   std::vector<double> block_water_, block_ext_, bond_block_;
+  // The threads' blocks in pass 1, the bond pass and pass 2, by measured time (speed only).
+  BlockSchedule pair_schedule_, bond_schedule_, gather_schedule_;
 
   // Bonds (PHYSICS.md §1.2).
   std::vector<BondParams> bond_params_;

@@ -23,6 +23,15 @@ constexpr std::int64_t kParallelMin = 2048;
 // region with two loops and a single costs 4.3 µs against 0.03 µs for the direct call
 // (docs/performance.md, "One-thread parallel regions"); a step of the 358-sphere example has about a dozen
 // such barriers.
+// The size of the team parallel_region(worth, ...) runs its body with.
+inline int region_threads(bool worth) {
+#ifdef _OPENMP
+  if (worth && omp_get_max_threads() > 1) return omp_get_max_threads();
+#endif
+  (void)worth;
+  return 1;
+}
+
 template <class Body>
 void parallel_region(bool worth, Body&& body) {
 #ifdef _OPENMP
