@@ -63,7 +63,14 @@ def aggregate(runs, key):
     return rows
 
 
-def finest_row(rows, key, rule):
+def finest_row(rows, key, rule, seeded=True):
+    """The finest setting of `rows` by `rule`; with `seeded`, the finest among those with two or
+    more seeds (a difference needs the reference's interval; a finer setting with one seed is
+    compared with it, marked as having no interval)."""
+    if seeded:
+        pool = [r for r in rows if num(r.get("seeds", "1")) >= 2]
+        if pool:
+            rows = pool
     if rule in ("max", "min"):
         vals = [num(r[key]) for r in rows]
         pick = max(vals) if rule == "max" else min(vals)
@@ -96,7 +103,7 @@ def table(name, rows, key, rule, label):
                 else:
                     text += " (≈)"
             elif r is ref:
-                text += " (finest)"
+                text += " (finest)" if r is finest_row(rows, key, rule, seeded=False) else " (reference)"
             cells.append(text)
         out.append("| %s | %s | %s | %.3g | %.0f | %.3g | %.3g |" % (
             r[key], r["seeds"], " | ".join(cells), num(r["steps"]), num(r["particles"]), num(r["wall_time"]),
