@@ -9,7 +9,7 @@ n=${1:-100000}; ranks=${2:-1}; steps=${3:-2000}
 here=$(cd "$(dirname "$0")" && pwd)
 if ! command -v lmp > /dev/null || ! command -v mpirun > /dev/null; then
   [ "$(id -u)" = 0 ] || { echo "lammps_bed.sh: needs lmp and mpirun (apt-get install lammps)" >&2; exit 1; }
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -q lammps > /dev/null
+  apt-get update -q > /dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q lammps > /dev/null
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
