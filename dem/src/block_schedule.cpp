@@ -31,12 +31,13 @@ std::vector<std::int64_t> balanced_starts(const std::vector<double>& cost, int p
     for (int k = 0; k < parts; ++k) starts[std::size_t(k)] = even_range(n, k, parts).first;
     return starts;
   }
-  // sum = Σ cost[< b]; each boundary where |sum − k·total/parts| is least, at or after the last one.
+  // sum = Σ cost[< b]; each boundary where |sum − k·total/parts| is least, at or after the last one
+  // (on a tie the earlier: blocks that cost nothing go to the later part).
   std::int64_t b = 0;
   double sum = 0.0;
   for (int k = 1; k < parts; ++k) {
     const double target = total * double(k) / double(parts);
-    while (b < n && std::abs(sum + cost[std::size_t(b)] - target) <= std::abs(sum - target)) sum += cost[std::size_t(b++)];
+    while (b < n && std::abs(sum + cost[std::size_t(b)] - target) < std::abs(sum - target)) sum += cost[std::size_t(b++)];
     starts[std::size_t(k)] = b;
   }
   return starts;

@@ -449,7 +449,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
     // histories) nor writes what it reads; the bond pass's barrier ends both.
     const std::pair<std::int64_t, std::int64_t> pair_blocks = pair_schedule_.range();
     for (std::int64_t b = pair_blocks.first; b < pair_blocks.second; ++b) {
-      const double started = BlockSchedule::clock();
+      const double started = pair_schedule_.start();
       double diss = 0.0;
       const std::int64_t i_end = std::min(n, (b + 1) * block);
       // The block's second shares of its own pairs accumulate in f and t as the rows go (in pair
@@ -569,7 +569,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
         P.t[row] += Ti;
       }
       block_sum_[b] = diss;
-      pair_schedule_.record(b, BlockSchedule::clock() - started);
+      pair_schedule_.finish(b, started);
     }
 
     // Bonds, each computed once into its slot (PHYSICS.md §1.2): in SIMD batches (bond_batch.h),
@@ -577,7 +577,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
     static thread_local BondBatch BB;
     const std::pair<std::int64_t, std::int64_t> own_bond_blocks = bond_schedule_.range();
     for (std::int64_t b = own_bond_blocks.first; b < own_bond_blocks.second; ++b) {
-      const double started = BlockSchedule::clock();
+      const double started = bond_schedule_.start();
       double diss = 0.0;
       int breaks = 0;
       const std::int64_t k_end = std::min(n_bonds, (b + 1) * bond_block);
@@ -636,7 +636,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       flush();
       bond_block_[b] = diss;
       bond_block_breaks_[b] = breaks;
-      bond_schedule_.record(b, BlockSchedule::clock() - started);
+      bond_schedule_.finish(b, started);
     }
 #pragma omp barrier
     if (!applied_.empty()) {  // the same for every thread: all or none meet the single's barrier
@@ -654,7 +654,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
     // The region's end is its barrier.
     const std::pair<std::int64_t, std::int64_t> gather_blocks = gather_schedule_.range();
     for (std::int64_t b = gather_blocks.first; b < gather_blocks.second; ++b) {
-      const double started = BlockSchedule::clock();
+      const double started = gather_schedule_.start();
       double diss = 0.0, water_w = 0.0, ext_w = 0.0;
       const std::int64_t i_end = std::min(n, (b + 1) * block);
       // Wall contacts go through the batch like pairs; their results are added to f and t after the
@@ -773,7 +773,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
       block_sum_[blocks + b] = diss;
       block_water_[b] = water_w;
       block_ext_[b] = ext_w;
-      gather_schedule_.record(b, BlockSchedule::clock() - started);
+      gather_schedule_.finish(b, started);
     }
   });
   dissipated_ += sum_in_order(block_sum_) + sum_in_order(bond_block_);

@@ -71,3 +71,25 @@ TEST(BlockSchedule, RecordedTimesMoveTheBoundaryAndANewBlockCountResets) {
   s.plan(6, 2);  // the list was rebuilt into another block count: even again
   EXPECT_EQ(s.starts(), (std::vector<std::int64_t>{0, 3, 6}));
 }
+
+TEST(BlockSchedule, StartAndFinishTimeBlocksOnlyWhenThereIsATeamToBalance) {
+  auto busy = [] {  // about a millisecond of work the compiler keeps
+    volatile double x = 0.0;
+    for (int k = 0; k < 200000; ++k) x = x + 1e-9 * k;
+  };
+  BlockSchedule s;
+  s.plan(4, 2);
+  for (int b = 0; b < 2; ++b) {  // blocks 0 and 1 took about equal times, 2 and 3 none
+    const double t = s.start();
+    busy();
+    s.finish(b, t);
+  }
+  s.plan(4, 2);
+  EXPECT_EQ(s.starts(), (std::vector<std::int64_t>{0, 1, 4}));
+  BlockSchedule one;
+  one.plan(4, 1);
+  EXPECT_EQ(one.start(), 0.0);  // no clock read for one thread
+  one.finish(0, one.start());
+  one.plan(4, 2);  // nothing was recorded: still the even split
+  EXPECT_EQ(one.starts(), (std::vector<std::int64_t>{0, 2, 4}));
+}

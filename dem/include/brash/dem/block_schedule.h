@@ -22,7 +22,13 @@ class BlockSchedule {
   // Inside the region: the calling thread's blocks [first, last). A team of another size than
   // planned (or none) gets an even split.
   std::pair<std::int64_t, std::int64_t> range() const;
-  // Inside the region, by the thread computing block b: its time in this pass, in seconds.
+  // Inside the region, around block b's work: `double t = s.start(); ...; s.finish(b, t);` records
+  // the block's time. A plan for one thread has nothing to balance and reads no clock.
+  double start() const { return threads_ > 1 ? clock() : 0.0; }
+  void finish(std::int64_t b, double started) {
+    if (threads_ > 1) record(b, clock() - started);
+  }
+  // The time of block b in this pass, in seconds (what finish() records).
   void record(std::int64_t b, double seconds) { now_[std::size_t(b)] += seconds; }
   // The planned first block of each thread, and the end (threads + 1 entries).
   const std::vector<std::int64_t>& starts() const { return start_; }
