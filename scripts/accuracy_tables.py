@@ -84,6 +84,7 @@ def finest_row(rows, key, rule, seeded=True):
 
 def table(name, rows, key, rule, label):
     ref = finest_row(rows, key, rule) if rule else None
+    ref_note = " (finest)" if ref is not None and ref is finest_row(rows, key, rule, seeded=False) else " (reference)"
     out = ["### %s (%s)" % (label, name), ""]
     head = "| %s | seeds | " % key + " | ".join("F_x %s (N)" % s for _, s in STATS)
     head += " | DEM steps | particles (end) | wall (s) | particle-steps/s |"
@@ -103,7 +104,7 @@ def table(name, rows, key, rule, label):
                 else:
                     text += " (≈)"
             elif r is ref:
-                text += " (finest)" if r is finest_row(rows, key, rule, seeded=False) else " (reference)"
+                text += ref_note
             cells.append(text)
         out.append("| %s | %s | %s | %.3g | %.0f | %.3g | %.3g |" % (
             r[key], r["seeds"], " | ".join(cells), num(r["steps"]), num(r["particles"]), num(r["wall_time"]),

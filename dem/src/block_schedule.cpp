@@ -21,18 +21,18 @@ std::pair<std::int64_t, std::int64_t> even_range(std::int64_t blocks, int part, 
 
 }  // namespace
 
-std::vector<std::int64_t> balanced_starts(const std::vector<double>& cost, int parts) {
+void balanced_starts(const std::vector<double>& cost, int parts, std::vector<std::int64_t>& starts) {
   const std::int64_t n = std::int64_t(cost.size());
-  std::vector<std::int64_t> starts(std::size_t(parts) + 1, n);
-  starts[0] = 0;
+  starts.assign(std::size_t(parts) + 1, n);
   double total = 0.0;
   for (double c : cost) total += c;
   if (!(total > 0.0) || !std::isfinite(total)) {
     for (int k = 0; k < parts; ++k) starts[std::size_t(k)] = even_range(n, k, parts).first;
-    return starts;
+    return;
   }
   // sum = Σ cost[< b]; each boundary where |sum − k·total/parts| is least, at or after the last one
   // (on a tie the earlier: blocks that cost nothing go to the later part).
+  starts[0] = 0;
   std::int64_t b = 0;
   double sum = 0.0;
   for (int k = 1; k < parts; ++k) {
@@ -40,26 +40,30 @@ std::vector<std::int64_t> balanced_starts(const std::vector<double>& cost, int p
     while (b < n && std::abs(sum + cost[std::size_t(b)] - target) < std::abs(sum - target)) sum += cost[std::size_t(b++)];
     starts[std::size_t(k)] = b;
   }
+}
+
+std::vector<std::int64_t> balanced_starts(const std::vector<double>& cost, int parts) {
+  std::vector<std::int64_t> starts;
+  balanced_starts(cost, parts, starts);
   return starts;
 }
 
 void BlockSchedule::plan(std::int64_t blocks, int threads) {
   const std::size_t n = std::size_t(blocks);
   if (cost_.size() != n) {
-    cost_.assign(n, 1.0);
-    measured_ = false;
+    cost_.assign(n, 0.0);  // nothing measured: the split by count
   } else {
-    double recorded = 0.0;
-    for (double t : now_) recorded += t;
+    double recorded = 0.0, known = 0.0;
+    for (std::size_t b = 0; b < n; ++b) recorded += now_[b], known += cost_[b];
     if (recorded > 0.0 && std::isfinite(recorded)) {
-      for (std::size_t b = 0; b < n; ++b)
-        cost_[b] = measured_ ? (1.0 - kNewWeight) * cost_[b] + kNewWeight * now_[b] : now_[b];
-      measured_ = true;
+      // The first measurement as it is, later ones smoothed into the cost.
+      const double w = known > 0.0 ? kNewWeight : 1.0;
+      for (std::size_t b = 0; b < n; ++b) cost_[b] = (1.0 - w) * cost_[b] + w * now_[b];
     }
   }
   now_.assign(n, 0.0);
   threads_ = threads < 1 ? 1 : threads;
-  start_ = balanced_starts(cost_, threads_);
+  balanced_starts(cost_, threads_, start_);
 }
 
 std::pair<std::int64_t, std::int64_t> BlockSchedule::range() const {

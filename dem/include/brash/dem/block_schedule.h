@@ -37,16 +37,17 @@ class BlockSchedule {
   static double clock();
 
  private:
-  std::vector<double> cost_;   // smoothed time per block; empty before the first plan
+  std::vector<double> cost_;   // smoothed time per block; all zero until a step was measured
   std::vector<double> now_;    // recorded since the last plan
-  bool measured_ = false;      // cost_ holds measured times (not the even split's ones)
   std::vector<std::int64_t> start_;
   int threads_ = 1;
 };
 
 // The contiguous split of `cost` (one entry per block, not negative) into `parts` ranges of about
 // equal sums: starts[k] is the first block of part k, starts[parts] = cost.size(). Each boundary is
-// placed where the running sum comes nearest to k/parts of the total. Exposed for the tests.
+// placed where the running sum comes nearest to k/parts of the total; no cost at all gives the
+// split by count. The first form fills `starts` in place (no allocation per step).
+void balanced_starts(const std::vector<double>& cost, int parts, std::vector<std::int64_t>& starts);
 std::vector<std::int64_t> balanced_starts(const std::vector<double>& cost, int parts);
 
 }  // namespace brash::dem
