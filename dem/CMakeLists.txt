@@ -7,6 +7,7 @@ add_library(brash_dem
   src/bond_batch.cpp
   src/dem_system.cpp
   src/dem_state.cpp
+  src/force_passes.cpp
   src/drift.cpp
   src/state_archive.cpp
   src/ice_field.cpp

@@ -28,6 +28,9 @@
 
 namespace brash::dem {
 
+struct ContactBatch;  // contact_batch.h
+struct BondBatch;     // bond_batch.h
+
 struct DemSettings {
   ContactSettings contact;
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);
@@ -133,8 +136,13 @@ class DemSystem {
   void index_cross_pairs();  // cross_slot_, cross_offsets_ and the zeroed slots
   // Forces and torques at the current positions; then v += kick_h·F/m_eff (0 at start-up). Bonds
   // advance by `increment_dt` (0 at start-up).
+  // The passes are in force_passes.cpp.
   void compute_forces(double kick_h, double increment_dt);
   template <class Law> void compute_forces_with(const Law& law, double kick_h, double increment_dt);
+  struct ForceStep;  // one call's sizes and settings
+  template <class Law> void pair_block(const Law& law, const ForceStep& s, std::int64_t b, ContactBatch& B);
+  void bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB);
+  template <class Law> void gather_block(const Law& law, const ForceStep& s, std::int64_t b, ContactBatch& B);
   void record_breaks(double time);
   // Clears the face bits bond k covers, on end a and/or end b.
   void clear_bond_faces(std::size_t k, bool on_a, bool on_b);
@@ -165,7 +173,7 @@ class DemSystem {
   std::vector<std::vector<std::uint8_t>> wall_touch_;
   std::vector<Vec3> x_ref_;                 // positions at the last rebuild
   std::vector<std::uint64_t> near_walls_;   // bit w: wall w within reach (first 64 walls)
-  std::vector<Vec3> v_pred_, w_pred_;       // velocities at the force time (see compute_forces_with)
+  std::vector<Vec3> v_pred_, w_pred_;       // velocities at the force time (see gather_block)
   std::int64_t block_ = 1024;               // particles per fixed block (block_size, index_cross_pairs)
   std::int64_t bond_block_size_ = 1024;     // bonds per fixed block (block_size, index_bonds)
   std::vector<double> block_sum_;           // fixed-block partial sums (determinism)
