@@ -377,7 +377,9 @@ void DemSystem::step() {
   const DriftArrays arrays{components(P.x), components(P.v), components(P.w), components(P.q), components(v_pred_),
                            components(w_pred_), components(P.f), components(P.t), inv_m, P.inv_inertia.data(),
                            components(x_ref_)};
-  const std::int64_t block = block_;  // the force passes' blocks: each thread drifts the rows it computes
+  // The force passes' blocks, split evenly: drifting each thread's blocks of the last pass 2 (whose
+  // v, w, f and t it wrote) measured no faster on the 4-layer study scene (docs/performance.md).
+  const std::int64_t block = block_;
   const std::int64_t blocks = (n + block - 1) / block;
   int need = 0;
   parallel_region(n > kParallelMin, [&] {
