@@ -1,7 +1,7 @@
 // Which thread computes which fixed blocks of a pass: contiguous ranges, balanced by each block's
 // measured time in the previous steps.
 //
-// The fixed blocks, not the threads, set the order of every sum (dem_system.cpp), so the schedule
+// The fixed blocks, not the threads, set the order of every sum (force_passes.cpp), so the schedule
 // changes speed only, never a result. An even split by block count left the threads of the study
 // scene unequal: 27 blocks of 512 spheres give one thread 14 and the other 13 (the last one partial),
 // and the ice piled at the pile has more contacts per sphere than the open field; the lighter thread
