@@ -11,7 +11,7 @@ for r in $(seq "$rounds"); do
     for t in 1 2; do
       "$bench" --benchmark_filter="Bed/$n/$t\$" --benchmark_min_time=1 2>&1 |
         grep -o "Bed/[0-9/]* .*particle_steps_per_second=[0-9.]*[kMG]" | awk '{print "brash", $1, $NF}'
-      "$here/lammps_bed.sh" "$n" "$t" "$s" | head -1
+      "$here/lammps_bed.sh" "$n" "$t" "$s" | sed -n 1p  # sed reads all: head would end the pipe early (SIGPIPE, pipefail)
     done
   done
 done
