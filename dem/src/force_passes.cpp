@@ -397,7 +397,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     B.push_contact(wi, int(i), -1, g, body, predicted_v(i), predicted_w(i), Vec3::Zero(), Vec3::Zero(),
                    wall_hist_[wi][i].xi, pairs_(P.material[i], wall.material));
   };
-  // The arrays' addresses in locals (see pass 1).
+  // The arrays' addresses in locals (see pair_block).
   Vec3* const f = P.f.data();
   Vec3* const t = P.t.data();
   const int* const cross_offsets = cross_offsets_.data();
