@@ -345,8 +345,6 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
   const WaterSettings& water = settings_.water;
   const Vec3 gravity = settings_.gravity;
   const int n_walls = int(walls_.size());
-  auto predicted_v = [&](std::int64_t i) -> const Vec3& { return v_pred_[i]; };
-  auto predicted_w = [&](std::int64_t i) -> const Vec3& { return w_pred_[i]; };
   double diss = 0.0, water_w = 0.0, ext_w = 0.0;
   const std::int64_t i_end = std::min(n, (b + 1) * block);
   // Wall contacts go through the batch like pairs; their results are added to f and t after the
@@ -394,7 +392,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     body.r_star = P.radius[i];
     wall_touch_[wi][i] = 1;
     if (B.full()) flush_walls();
-    B.push_contact(wi, int(i), -1, g, body, predicted_v(i), predicted_w(i), Vec3::Zero(), Vec3::Zero(),
+    B.push_contact(wi, int(i), -1, g, body, v_pred_[i], w_pred_[i], Vec3::Zero(), Vec3::Zero(),
                    wall_hist_[wi][i].xi, pairs_(P.material[i], wall.material));
   };
   // The arrays' addresses in locals (see pair_block).
@@ -440,16 +438,16 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     if (inv_m > 0.0) {
       F += gravity / inv_m;
       if (water.enabled) {
-        const WaterLoad wl = water_load(water, P.lattice[i] != 0, P.radius[i], P.x[i], predicted_v(i),
-                                        predicted_w(i), P.q[i], P.faces[i]);
+        const WaterLoad wl = water_load(water, P.lattice[i] != 0, P.radius[i], P.x[i], v_pred_[i],
+                                        w_pred_[i], P.q[i], P.faces[i]);
         F += wl.force;
         T += wl.torque;
-        double power = wl.drag.dot(predicted_v(i)) + wl.torque.dot(predicted_w(i));
+        double power = wl.drag.dot(v_pred_[i]) + wl.torque.dot(w_pred_[i]);
         if (added_mass) {
           // Added mass m_a: the particle responds as m + m_a; the water's force −m_a·a works on it.
           inv_m = 1.0 / (1.0 / P.inv_mass[i] + wl.added_mass);
           kick_inv_mass_[i] = inv_m;
-          power -= wl.added_mass * inv_m * F.dot(predicted_v(i));
+          power -= wl.added_mass * inv_m * F.dot(v_pred_[i]);
         }
         water_w += power * increment_dt;
       }
