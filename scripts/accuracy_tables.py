@@ -7,7 +7,8 @@ Reads STUDY_DIR/<sweep>/study.csv (and runs.csv: the settings it adds, or has wi
 and prints, per sweep, a markdown table: each setting's mean, significant and maximum ice load
 F_x with the 95 % half-widths over the seeds, its difference from the finest setting (marked as a
 difference only where it exceeds the two intervals combined, sqrt(ci_a² + ci_b²)), wall time and
-particle-steps per second; and writes load-against-cost PNGs. With --update, each table also
+particle-steps per second (means over the runs that recorded them, the count marked where some did
+not); and writes load-against-cost PNGs. With --update, each table also
 replaces the table under the same `### ` heading between the page's `<!-- tables -->` markers
 (the text between the tables is kept; a sweep whose heading is not there is reported, not added).
 """
@@ -31,6 +32,7 @@ SWEEPS = {
     "domain": ("ice.0.region.x", None, "domain"),
 }
 STATS = [("Fx_mean", "mean"), ("Fx_significant", "significant"), ("Fx_max", "maximum")]
+COST = ("wall_time", "particle_steps_per_second")  # averaged over the runs that recorded them
 
 
 def num(s):
@@ -57,6 +59,9 @@ def aggregate(runs, key):
                 x = [float(r[col]) for r in rs]
             except ValueError:
                 continue
+            if col in COST:  # a run whose cost was not recorded (nan) leaves the mean to the others
+                x = [v for v in x if not math.isnan(v)] or [float("nan")]
+                row[col + "_n"] = str(len([v for v in x if not math.isnan(v)]))
             m, ci = mean_ci(x)
             row[col], row[col + "_ci95"] = str(m), str(ci)
         rows.append(row)
@@ -106,9 +111,15 @@ def table(name, rows, key, rule, label):
             elif r is ref:
                 text += ref_note
             cells.append(text)
-        out.append("| %s | %s | %s | %.3g | %.0f | %.3g | %.3g |" % (
-            r[key], r["seeds"], " | ".join(cells), num(r["steps"]), num(r["particles"]), num(r["wall_time"]),
-            num(r["particle_steps_per_second"])))
+        cost = []
+        for col in COST:
+            text = "%.3g" % num(r[col])
+            n = r.get(col + "_n")
+            if n is not None and n != r["seeds"] and not math.isnan(num(r[col])):
+                text += " (%s of %s seeds)" % (n, r["seeds"])
+            cost.append(text)
+        out.append("| %s | %s | %s | %.3g | %.0f | %s |" % (
+            r[key], r["seeds"], " | ".join(cells), num(r["steps"]), num(r["particles"]), " | ".join(cost)))
     return "\n".join(out) + "\n"
 
 
@@ -182,6 +193,12 @@ def main():
             ax.errorbar(x, y, yerr=e, marker="o", capsize=3, label=stat)
             for xi, yi, r in zip(x, y, rows):
                 ax.annotate(r[key], (xi, yi), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        # A two-seed interval (t(0.975, 1) = 12.7) can span several times the values: the axis is
+        # kept to 0–2.5 of the finest setting's value and a note says the bars are cut.
+        lo, hi = ax.get_ylim()
+        if lo < 0.0 or hi > 2.5:
+            ax.set_ylim(max(lo, 0.0), min(hi, 2.5))
+            ax.text(0.99, 0.02, "error bars cut at the axis", transform=ax.transAxes, ha="right", fontsize=7)
         ax.set_xscale("log")
         ax.set_xlabel("wall time per run (s)")
         ax.set_ylabel("F_x statistic / the finest setting's" if rule else "F_x statistic / the first row's")
