@@ -77,3 +77,8 @@ brash_test(verification_ice verification
   verification/restart_test.cpp
   verification/study_test.cpp
   verification/vtk_bonds_test.cpp)
+
+# The study scripts' statistics (scripts/accuracy_tables.py), with the Debian interpreter that has
+# matplotlib (scripts/setup.sh installs it).
+add_test(NAME scripts.accuracy_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/accuracy_tables_test.py)
+set_tests_properties(scripts.accuracy_tables PROPERTIES LABELS scripts)
