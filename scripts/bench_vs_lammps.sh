@@ -7,7 +7,9 @@ rounds=${1:-2}; bench=${2:-build/tests/benchmarks/bench_dem}
 here=$(cd "$(dirname "$0")" && pwd)
 for r in $(seq "$rounds"); do
   for n in 10000 100000 1000000; do
-    case $n in 10000) s=5000 ;; 100000) s=1000 ;; 1000000) s=150 ;; esac
+    # The same window as bench_dem's Bed (tests/benchmarks/bench_dem.cpp, kWindow): 20 warm-up
+    # steps, then 150 timed, at every size; the bed's contacts change as it moves.
+    s=150
     for t in 1 2; do
       "$bench" --benchmark_filter="Bed/$n/$t\$" --benchmark_min_time=1 2>&1 |
         grep -o "Bed/[0-9/]* .*particle_steps_per_second=[0-9.]*[kMG]" | awk '{print "brash", $1, $NF}'

@@ -1,7 +1,8 @@
 // DEM throughput on a bed of touching spheres (issue "Foundation", Speed): two layers on a square
 // lattice, d = 0.1 m, ρ = 910, Hertz E = 1 GPa, ν = 0.3, e = 0.3, μ = 0.3, dt = 1e-5 s, random
 // velocities up to 0.05 m/s per component, rigid walls under and around the bed, no gravity; stepped
-// through DemSystem::step, the code path of `brash run`. Benchmarks Bed/<particles>/<threads>.
+// through DemSystem::step, the code path of `brash run`. Benchmarks Bed/<particles>/<threads>, each
+// timing steps 21–170 of fresh beds (bench_support.h, measure_windows).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -50,11 +51,23 @@ std::unique_ptr<DemSystem> make_bed(int n_particles) {
   return sys;
 }
 
+// Steps timed per bed after the warm-up, the same at every size: the bed's contacts form and break
+// as it moves (on the 10⁴ bed 15.8 k contacts after 26 steps, 18.8 k after 132, 15.3 k after
+// 1,407), so a cost per particle-step compared across sizes needs the same interval.
+constexpr int kWindow = 150;
+
 void Bed(benchmark::State& state) {
   const int n = int(state.range(0));
   omp_set_num_threads(int(state.range(1)));
-  auto sys = make_bed(n);
-  brash::bench::measure_steps(state, *sys);
+  std::unique_ptr<DemSystem> sys;
+  brash::bench::measure_windows(
+      state,
+      [&]() -> DemSystem& {
+        sys.reset();  // one bed in memory at a time (10⁶: about 0.7 GB)
+        sys = make_bed(n);
+        return *sys;
+      },
+      kWindow);
   state.counters["contacts"] = double(sys->n_contacts());
   state.counters["rebuilds"] = double(sys->n_rebuilds());
   state.counters["pairs"] = double(sys->neighbor_list().n_pairs());
