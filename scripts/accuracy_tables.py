@@ -68,14 +68,20 @@ def aggregate(runs, key):
     return rows
 
 
+REFERENCE_SEEDS = (3, 2)  # the seeds a reference needs, the most first (finest_row)
+
+
 def finest_row(rows, key, rule, seeded=True):
-    """The finest setting of `rows` by `rule`; with `seeded`, the finest among those with two or
-    more seeds (a difference needs the reference's interval; a finer setting with one seed is
-    compared with it, marked as having no interval)."""
+    """The finest setting of `rows` by `rule`; with `seeded`, the finest among those with three or
+    more seeds, else two or more (a difference needs the reference's interval, and two seeds' is
+    3.6× wider than three's at the same scatter, 12.706/√2 against 4.303/√3; a finer setting with fewer seeds is compared
+    with it, marked as having no interval where it has one seed)."""
     if seeded:
-        pool = [r for r in rows if num(r.get("seeds", "1")) >= 2]
-        if pool:
-            rows = pool
+        for least in REFERENCE_SEEDS:
+            pool = [r for r in rows if num(r.get("seeds", "1")) >= least]
+            if pool:
+                rows = pool
+                break
     if rule in ("max", "min"):
         vals = [num(r[key]) for r in rows]
         pick = max(vals) if rule == "max" else min(vals)

@@ -56,12 +56,19 @@ class AccuracyTables(unittest.TestCase):
         self.assertTrue(math.isnan(float(rows[0]["wall_time"])))
 
     def test_difference_only_beyond_the_combined_intervals(self):
+        # The reference is the 3-seed row (layers = 1): the finer 2-layer row has two seeds only.
         text = at.table("layers", self.rows, "ice.0.layers", "max", "layers")
         line1 = [ln for ln in text.split("\n") if ln.startswith("| 1 |")][0]
-        # Significant load: 1,510 ± 25 against 3,005 ± 64 (two seeds): a difference, −50 %.
-        self.assertIn("(**-50 %**)", line1)
-        # Mean: 75 ± 12 against 95 ± 64: inside the combined interval.
-        self.assertIn("75 ± 12 (≈)", line1)
+        self.assertIn("(reference)", line1)
+        line2 = [ln for ln in text.split("\n") if ln.startswith("| 2 |")][0]
+        # Significant load: 3,005 ± 64 (two seeds) against 1,510 ± 25: a difference, +99 %.
+        self.assertIn("(**+99 %**)", line2)
+        # Mean: 95 ± 64 against 75 ± 12: inside the combined interval.
+        self.assertIn("95 ± 64 (≈)", line2)
+
+    def test_two_seeds_are_the_reference_where_no_setting_has_three(self):
+        rows = at.aggregate(self.runs[1:], "ice.0.layers")  # layers = 1 now has two seeds
+        text = at.table("layers", rows, "ice.0.layers", "max", "layers")
         line2 = [ln for ln in text.split("\n") if ln.startswith("| 2 |")][0]
         self.assertIn("(finest)", line2)
 
