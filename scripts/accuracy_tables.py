@@ -191,7 +191,7 @@ def main():
         fig, ax = plt.subplots(figsize=(6, 4))
         ref = finest_row(rows, key, rule) if rule else rows[0]
         for col, stat in STATS:
-            # Each statistic relative to the finest setting's, so that the three share one axis.
+            # Each statistic relative to the reference setting's (the table's), so that the three share one axis.
             scale = num(ref[col]) if num(ref[col]) else 1.0
             x = [num(r["wall_time"]) for r in rows]
             y = [num(r[col]) / scale for r in rows]
@@ -200,14 +200,14 @@ def main():
             for xi, yi, r in zip(x, y, rows):
                 ax.annotate(r[key], (xi, yi), fontsize=7, xytext=(3, 3), textcoords="offset points")
         # A two-seed interval (t(0.975, 1) = 12.7) can span several times the values: the axis is
-        # kept to 0–2.5 of the finest setting's value and a note says the bars are cut.
+        # kept to 0–2.5 of the reference setting's value and a note says the bars are cut.
         lo, hi = ax.get_ylim()
         if lo < 0.0 or hi > 2.5:
             ax.set_ylim(max(lo, 0.0), min(hi, 2.5))
             ax.text(0.99, 0.02, "error bars cut at the axis", transform=ax.transAxes, ha="right", fontsize=7)
         ax.set_xscale("log")
         ax.set_xlabel("wall time per run (s)")
-        ax.set_ylabel("F_x statistic / the finest setting's" if rule else "F_x statistic / the first row's")
+        ax.set_ylabel("F_x statistic / the reference setting's" if rule else "F_x statistic / the first row's")
         ax.axhline(1.0, color="0.7", lw=0.8)
         ax.set_title("%s: load against cost" % label, fontsize=9)
         ax.legend(fontsize=8)
