@@ -42,30 +42,38 @@ void CellGrid::coords(const Vec3& p, int& ix, int& iy, int& iz) const {
 
 std::vector<int> spatial_order(const std::vector<Vec3>& x, const CellGrid& grid) {
   const std::size_t n = x.size();
-  // Cells in the order of an index whose fastest axis has the fewest cells and whose slowest has
-  // the most (ties: z, y, x from fastest). For ice, a sheet a few spheres thick, the spheres of a
-  // column then lie together and the blocks the threads share are slabs across the sheet's longest
-  // side; with x fastest and z slowest each layer of the sheet came whole, one after the other, and
-  // every bond or contact between two layers joined particles n/layers apart, most of them in two
-  // threads' blocks (docs/performance.md, "Particles in column order").
+  // Cells by an index whose fastest axis has the fewest cells and whose slowest has the most (ties:
+  // z, y, x from fastest), with the two slower axes cut into tiles of kTile × kTile cells: tile after
+  // tile (the slowest axis's tiles slowest), and within a tile the same order. For ice, a sheet a
+  // few spheres thick, the spheres of a column lie together (with x fastest and z slowest each
+  // layer came whole, and every bond or contact between layers joined particles n/layers apart:
+  // docs/performance.md, "Particles in column order"); the threads' shares are runs of tiles
+  // across the sheet's longest side. The tiles keep a fixed block's share of pairs reaching into
+  // other blocks at any size (docs/performance.md, "Particles in tiles"); without them a block was
+  // part of one line of columns, and every pair across lines left it.
   const int counts[3] = {grid.nx, grid.ny, grid.nz};
   int axes[3] = {2, 1, 0};  // fastest first
   std::stable_sort(axes, axes + 3, [&](int a, int b) { return counts[a] < counts[b]; });
-  std::int64_t stride[3];
-  stride[axes[0]] = 1;
-  stride[axes[1]] = counts[axes[0]];
-  stride[axes[2]] = std::int64_t(counts[axes[0]]) * counts[axes[1]];
-  std::vector<std::int64_t> cell(n);
-  std::vector<int> count(grid.n_cells() + 1, 0);
+  // Tiles no wider than the grid (a sheet one cell wide keeps its exact cell count), so the keys
+  // number less than 4× the cells (CellGrid::fit keeps those below 2n + 64).
+  const std::int64_t c0 = counts[axes[0]];
+  const std::int64_t w1 = std::min(kTile, counts[axes[1]]), w2 = std::min(kTile, counts[axes[2]]);
+  const std::int64_t tiles1 = (counts[axes[1]] + w1 - 1) / w1;
+  const std::int64_t tiles2 = (counts[axes[2]] + w2 - 1) / w2;
+  const std::int64_t keys = tiles2 * tiles1 * w1 * w2 * c0;
+  std::vector<std::int64_t> key(n);
+  std::vector<int> count(std::size_t(keys) + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    int ix, iy, iz;
-    grid.coords(x[i], ix, iy, iz);
-    cell[i] = ix * stride[0] + iy * stride[1] + iz * stride[2];
-    ++count[cell[i] + 1];
+    int c[3];
+    grid.coords(x[i], c[0], c[1], c[2]);
+    const std::int64_t a1 = c[axes[1]], a2 = c[axes[2]];
+    const std::int64_t tile = (a2 / w2) * tiles1 + a1 / w1;
+    key[i] = ((tile * w2 + a2 % w2) * w1 + a1 % w1) * c0 + c[axes[0]];
+    ++count[std::size_t(key[i]) + 1];
   }
-  for (std::int64_t c = 0; c < grid.n_cells(); ++c) count[c + 1] += count[c];
+  for (std::int64_t k = 0; k < keys; ++k) count[std::size_t(k) + 1] += count[std::size_t(k)];
   std::vector<int> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[count[cell[i]]++] = int(i);
+  for (std::size_t i = 0; i < n; ++i) order[count[std::size_t(key[i])]++] = int(i);
   return order;
 }
 

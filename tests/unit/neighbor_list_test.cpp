@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <random>
 #include <set>
 
@@ -81,6 +82,33 @@ TEST(NeighborList, SpatialOrderRunsAlongTheAxisOfFewestCellsFastest) {
     EXPECT_EQ(iy, (k / 3) % 10) << k;
     EXPECT_EQ(ix, k / 30) << k;
   }
+}
+
+// The tiles (neighbor_list.h, kTile): a sheet of about (2 kTile + 3) × (kTile + 5) × 2 cells
+// (x, y, z), points on a 0.1 m lattice given in x-fastest order. Expected, from the contract's words
+// by a stable sort (not the counting sort under test): z fastest (fewest cells), then y, then x
+// (most cells), in tiles of kTile × kTile cells over y and x; tile after tile, in y within a row of
+// tiles across y and the rows in x order; cut at the grid's edge; ties in input order.
+TEST(NeighborList, SpatialOrderRunsTileAfterTile) {
+  const int nx = 2 * kTile + 3, ny = kTile + 5, nz = 2;
+  std::vector<Vec3> x;
+  for (int iz = 0; iz < nz; ++iz)
+    for (int iy = 0; iy < ny; ++iy)
+      for (int ix = 0; ix < nx; ++ix) x.emplace_back(0.1 * ix + 0.05, 0.1 * iy + 0.05, 0.1 * iz + 0.05);
+  const CellGrid g = CellGrid::fit(x, 0.1);
+  ASSERT_GT(g.nx, 2 * kTile);  // three tiles across x
+  ASSERT_GT(g.ny, kTile);      // two across y
+  ASSERT_LT(g.nz, g.ny);
+  std::vector<std::array<int, 5>> key(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    int ix, iy, iz;
+    g.coords(x[i], ix, iy, iz);
+    key[i] = {ix / kTile, iy / kTile, ix, iy, iz};
+  }
+  std::vector<int> expected(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) expected[i] = int(i);
+  std::stable_sort(expected.begin(), expected.end(), [&](int a, int b) { return key[a] < key[b]; });
+  EXPECT_EQ(spatial_order(x, g), expected);
 }
 
 // A moving gas: at every rebuild the list equals brute force on the new positions, and between

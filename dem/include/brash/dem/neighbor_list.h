@@ -23,8 +23,11 @@ struct CellGrid {
   std::int64_t index(int ix, int iy, int iz) const { return ix + std::int64_t(nx) * (iy + std::int64_t(ny) * iz); }
 };
 
-// Stable counting sort of the particles by cell, the cells ordered with the axis of fewest cells
-// fastest and that of most cells slowest: order[k] is the old index of new index k.
+// Stable counting sort of the particles by cell: order[k] is the old index of new index k. The
+// cells are ordered with the axis of fewest cells fastest and that of most cells slowest, the two
+// slower axes in tiles of kTile × kTile cells (tile after tile, the slowest axis's tiles slowest;
+// the same order within a tile).
+constexpr int kTile = 32;
 std::vector<int> spatial_order(const std::vector<Vec3>& x, const CellGrid& grid);
 
 class NeighborList {
