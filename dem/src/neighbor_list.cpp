@@ -55,7 +55,7 @@ std::vector<int> spatial_order(const std::vector<Vec3>& x, const CellGrid& grid)
   int axes[3] = {2, 1, 0};  // fastest first
   std::stable_sort(axes, axes + 3, [&](int a, int b) { return counts[a] < counts[b]; });
   // Tiles no wider than the grid (a sheet one cell wide keeps its exact cell count), so the keys
-  // number less than 4× the cells (CellGrid::fit keeps those below 2n + 64).
+  // number less than 4× the cells (CellGrid::fit keeps those at most max(64, 2n)).
   const std::int64_t c0 = counts[axes[0]];
   const std::int64_t w1 = std::min(kTile, counts[axes[1]]), w2 = std::min(kTile, counts[axes[2]]);
   const std::int64_t tiles1 = (counts[axes[1]] + w1 - 1) / w1;
