@@ -60,8 +60,9 @@ def aggregate(runs, key):
             except ValueError:
                 continue
             if col in COST:  # a run whose cost was not recorded (nan) leaves the mean to the others
-                x = [v for v in x if not math.isnan(v)] or [float("nan")]
-                row[col + "_n"] = str(len([v for v in x if not math.isnan(v)]))
+                recorded = [v for v in x if not math.isnan(v)]
+                row[col + "_n"] = str(len(recorded))
+                x = recorded or [float("nan")]
             m, ci = mean_ci(x)
             row[col], row[col + "_ci95"] = str(m), str(ci)
         rows.append(row)
@@ -74,8 +75,8 @@ REFERENCE_SEEDS = (3, 2)  # the seeds a reference needs, the most first (finest_
 def finest_row(rows, key, rule, seeded=True):
     """The finest setting of `rows` by `rule`; with `seeded`, the finest among those with three or
     more seeds, else two or more (a difference needs the reference's interval, and two seeds' is
-    3.6× wider than three's at the same scatter, 12.706/√2 against 4.303/√3; a finer setting with fewer seeds is compared
-    with it, marked as having no interval where it has one seed)."""
+    3.6× wider than three's at the same scatter, 12.706/√2 against 4.303/√3). A finer setting with
+    fewer seeds is compared with it, marked as having no interval where it has one seed."""
     if seeded:
         for least in REFERENCE_SEEDS:
             pool = [r for r in rows if num(r.get("seeds", "1")) >= least]
@@ -191,7 +192,7 @@ def main():
         fig, ax = plt.subplots(figsize=(6, 4))
         ref = finest_row(rows, key, rule) if rule else rows[0]
         for col, stat in STATS:
-            # Each statistic relative to the reference setting's (the table's), so that the three share one axis.
+            # Each statistic relative to the reference setting's (the table's): the three share one axis.
             scale = num(ref[col]) if num(ref[col]) else 1.0
             x = [num(r["wall_time"]) for r in rows]
             y = [num(r[col]) / scale for r in rows]

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -62,7 +63,7 @@ TEST(NeighborList, SpatialOrderIsAPermutation) {
 }
 
 // The order's contract (neighbor_list.h): the axis with the fewest cells runs fastest, the one with
-// the most slowest. A sheet 20 × 10 × 3 cells with one point per cell, given in x-fastest order: the
+// the most slowest. A sheet 20 × 10 × 3 cells (narrower than a tile: one tile holds it) with one point per cell, given in x-fastest order: the
 // three points of each column (z) come together, the columns run along y (10 cells) within a slab
 // of constant x (20 cells), and the slabs in x order.
 TEST(NeighborList, SpatialOrderRunsAlongTheAxisOfFewestCellsFastest) {
@@ -106,7 +107,7 @@ TEST(NeighborList, SpatialOrderRunsTileAfterTile) {
     key[i] = {ix / kTile, iy / kTile, ix, iy, iz};
   }
   std::vector<int> expected(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) expected[i] = int(i);
+  std::iota(expected.begin(), expected.end(), 0);
   std::stable_sort(expected.begin(), expected.end(), [&](int a, int b) { return key[a] < key[b]; });
   EXPECT_EQ(spatial_order(x, g), expected);
 }
