@@ -1,7 +1,8 @@
 // DEM throughput on a bed of touching spheres (issue "Foundation", Speed): two layers on a square
 // lattice, d = 0.1 m, ρ = 910, Hertz E = 1 GPa, ν = 0.3, e = 0.3, μ = 0.3, dt = 1e-5 s, random
 // velocities up to 0.05 m/s per component, rigid walls under and around the bed, no gravity; stepped
-// through DemSystem::step, the code path of `brash run`. Benchmarks Bed/<particles>/<threads>, each
+// through DemSystem::step, the code path of `brash run`. Benchmarks Bed/<particles>/<threads> (and
+// BedSize/<particles>/1, more sizes on one thread), each
 // timing steps 21–170 of fresh beds (bench_support.h, measure_windows).
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -74,10 +75,16 @@ void Bed(benchmark::State& state) {
   state.counters["cross_pairs"] = double(sys->n_cross_pairs());
 }
 
+// The same bed at sizes between 10⁴ and 2·10⁵ on one thread: where the cost per particle-step
+// rises as the bed (about 400 B per particle) outgrows the caches (docs/performance.md, "The cost
+// per particle-step against the bed's size").
+void BedSize(benchmark::State& state) { Bed(state); }
+
 }  // namespace
 
 // Named exactly Bed/<particles>/<threads>.
 BENCHMARK(Bed)->Args({10000, 1})->Args({10000, 2})->Args({100000, 1})->Args({100000, 2})->Args({1000000, 1})->Args({1000000, 2})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BedSize)->ArgsProduct({{10000, 20000, 30000, 50000, 100000, 200000}, {1}})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
