@@ -1,9 +1,9 @@
 // DEM throughput on a bed of touching spheres (issue "Foundation", Speed): two layers on a square
 // lattice, d = 0.1 m, ρ = 910, Hertz E = 1 GPa, ν = 0.3, e = 0.3, μ = 0.3, dt = 1e-5 s, random
 // velocities up to 0.05 m/s per component, rigid walls under and around the bed, no gravity; stepped
-// through DemSystem::step, the code path of `brash run`. Benchmarks Bed/<particles>/<threads> (and
-// BedSize/<particles>/1, more sizes on one thread), each
-// timing steps 21–170 of fresh beds (bench_support.h, measure_windows).
+// through DemSystem::step, the code path of `brash run`. Benchmarks Bed/<particles>/<threads> and
+// BedSize/<particles>/1 (more sizes, one thread), each timing steps 21–170 of fresh beds
+// (bench_support.h, measure_windows).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
