@@ -63,9 +63,9 @@ TEST(NeighborList, SpatialOrderIsAPermutation) {
 }
 
 // The order's contract (neighbor_list.h): the axis with the fewest cells runs fastest, the one with
-// the most slowest. A sheet 20 × 10 × 3 cells (narrower than a tile: one tile holds it) with one point per cell, given in x-fastest order: the
-// three points of each column (z) come together, the columns run along y (10 cells) within a slab
-// of constant x (20 cells), and the slabs in x order.
+// the most slowest. A sheet 20 × 10 × 3 cells (narrower than a tile: one tile holds it) with one
+// point per cell, given in x-fastest order: the three points of each column (z) come together, the
+// columns run along y (10 cells) within a slab of constant x (20 cells), and the slabs in x order.
 TEST(NeighborList, SpatialOrderRunsAlongTheAxisOfFewestCellsFastest) {
   std::vector<Vec3> x;
   for (int iz = 0; iz < 3; ++iz)
