@@ -3,7 +3,8 @@
 
     /usr/bin/python3 scripts/accuracy_tables.py STUDY_DIR [--figures docs/figures] [--update docs/accuracy-vs-speed.md]
 
-Reads STUDY_DIR/<sweep>/study.csv (and runs.csv: the settings it adds, or has with more seeds)
+Reads STUDY_DIR/<sweep>/study.csv (and runs.csv: the settings it adds, seeds it adds to a
+setting, or a setting with more seeds: merge)
 and prints, per sweep, a markdown table: each setting's mean, significant and maximum ice load
 F_x with the 95 % half-widths over the seeds, its difference from the finest setting (marked as a
 difference only where it exceeds the two intervals combined, sqrt(ci_a² + ci_b²)), wall time and
@@ -18,7 +19,7 @@ import os
 
 import matplotlib
 
-from study_common import mean_ci, read_csv as read
+from study_common import mean_ci, read_csv as read, t975
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -67,6 +68,67 @@ def aggregate(runs, key):
             row[col], row[col + "_ci95"] = str(m), str(ci)
         rows.append(row)
     return rows
+
+
+def pool(row, runs, key):
+    """A study.csv row (n seeds: a mean and a 95 % half-width per column) pooled with the per-run
+    rows of other seeds: the row's seeds enter with Σx = n·m and Σx² = (n−1)·s² + n·m², where
+    s = h·√n / t(0.975, n−1), so the result equals aggregating all the runs, up to the precision the
+    row carries. A column without the row's half-width (nan: the cost and particle columns of the
+    transcribed rows) is averaged over the runs that recorded it, the row counting n times."""
+    n0 = int(row["seeds"])
+    out = {key: row[key], "seeds": str(n0 + len(runs)), "failed": row.get("failed", "0")}
+    for col in row:
+        if col in (key, "seeds", "failed", "setting", "seed") or col.endswith("_ci95") or col.endswith("_n"):
+            continue
+        try:
+            x = [float(r[col]) for r in runs]
+        except (KeyError, ValueError):
+            continue
+        m0, h0 = num(row[col]), num(row.get(col + "_ci95", "nan"))
+        if col in COST or math.isnan(h0):
+            w0 = n0 if not math.isnan(m0) else 0
+            if col in COST and col + "_n" in row:
+                w0 = int(row[col + "_n"])
+            rec = [v for v in x if not math.isnan(v)]
+            w = w0 + len(rec)
+            m = (w0 * m0 if w0 else 0.0) + sum(rec)
+            m = m / w if w else float("nan")
+            out[col], out[col + "_ci95"] = str(m), "nan"
+            if col in COST:
+                out[col + "_n"] = str(w)
+            continue
+        s0 = h0 * math.sqrt(n0) / t975(n0) if n0 > 1 else 0.0
+        n = n0 + len(x)
+        total = n0 * m0 + sum(x)
+        squares = (n0 - 1) * s0 * s0 + n0 * m0 * m0 + sum(v * v for v in x)
+        m = total / n
+        sd = math.sqrt(max(0.0, (squares - n * m * m) / (n - 1)))
+        out[col], out[col + "_ci95"] = str(m), str(t975(n) * sd / math.sqrt(n))
+    return out
+
+
+def merge(rows, runs, key):
+    """study.csv's rows with runs.csv's: a setting that runs.csv has and study.csv lacks comes from
+    runs.csv (a study stopped before it wrote study.csv, runs merged in); one whose runs all have
+    seeds above the study.csv row's count (its seeds are 1 … n: brash study's default run.seed is 1)
+    is pooled with that row (seeds added later); one that shares seeds with it comes from runs.csv
+    where it has more seeds. Returns the rows and what was taken, for the log."""
+    rows, taken = list(rows), []
+    at = {o[key]: i for i, o in enumerate(rows)}
+    for r in aggregate(runs, key):
+        i = at.get(r[key])
+        mine = [x for x in runs if x[key] == r[key]]
+        if i is None:
+            rows.append(r)
+            taken.append("%s from runs.csv" % r[key])
+        elif min(int(x["seed"]) for x in mine) > int(rows[i]["seeds"]):
+            taken.append("%s: study.csv's %s seeds pooled with %d from runs.csv" % (r[key], rows[i]["seeds"], len(mine)))
+            rows[i] = pool(rows[i], mine, key)
+        elif int(r["seeds"]) > int(rows[i]["seeds"]):
+            rows[i] = r
+            taken.append("%s from runs.csv (more seeds)" % r[key])
+    return rows, taken
 
 
 REFERENCE_SEEDS = (3, 2)  # the seeds a reference needs, the most first (finest_row)
@@ -167,22 +229,9 @@ def main():
         runs_path = os.path.join(a.study_dir, name, "runs.csv")
         rows = read(path) if os.path.exists(path) else []
         if os.path.exists(runs_path):
-            # Settings that runs.csv has and study.csv lacks, or has with more seeds (a study
-            # stopped before it wrote study.csv, runs merged in, seeds added later), come from
-            # runs.csv; the others stay as study.csv gives them.
-            taken = []
-            at = {o[key]: i for i, o in enumerate(rows)}
-            for r in aggregate(read(runs_path), key):
-                i = at.get(r[key])
-                if i is None:
-                    rows.append(r)
-                elif int(r["seeds"]) > int(rows[i]["seeds"]):
-                    rows[i] = r
-                else:
-                    continue
-                taken.append(r[key])
+            rows, taken = merge(rows, read(runs_path), key)
             if taken:
-                print("(%s: %s aggregated from runs.csv)\n" % (name, ", ".join(taken)))
+                print("(%s: %s)\n" % (name, "; ".join(taken)))
         if not rows:
             continue
         text = table(name, rows, key, rule, label)

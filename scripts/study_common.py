@@ -2,8 +2,20 @@
 import csv
 import math
 
-# Student t(0.975, n − 1) for n = 2 … 11 seeds; more seeds use the last value (slightly wide).
-T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228]
+# Student t(0.975, ν) for ν = 1 … 30 (Abramowitz & Stegun, Table 26.10), as
+# apps/src/study_statistics.cpp has it; beyond 30 the same Cornish–Fisher series.
+T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+        2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+        2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
+
+
+def t975(n):
+    """t(0.975, n − 1) for n ≥ 2 values, as brash study computes it."""
+    v = n - 1
+    if v <= len(T975):
+        return T975[v - 1]
+    z = 1.959964
+    return z + (z ** 3 + z) / (4 * v) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * v * v)
 
 
 def read_csv(path):
@@ -19,7 +31,7 @@ def mean_ci(values):
     if len(x) < 2:
         return m, float("nan")
     sd = math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
-    return m, T975[min(len(x) - 2, len(T975) - 1)] * sd / math.sqrt(len(x))
+    return m, t975(len(x)) * sd / math.sqrt(len(x))
 
 
 def save_log_x(fig, ax, xlabel, ylabel, path, legend_size=8):

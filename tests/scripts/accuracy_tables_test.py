@@ -72,6 +72,42 @@ class AccuracyTables(unittest.TestCase):
         line2 = [ln for ln in text.split("\n") if ln.startswith("| 2 |")][0]
         self.assertIn("(finest)", line2)
 
+    def test_t_quantiles_are_the_table_and_its_series(self):
+        # Student's t(0.975, ν): 2.179 at ν = 12 (table), 2.0227 at ν = 39 and 1.9840 at ν = 100
+        # (the series beyond the table; the exact values to 4 decimals, Abramowitz & Stegun 26.7.5).
+        self.assertEqual(at.t975(13), 2.179)
+        self.assertAlmostEqual(at.t975(40), 2.0227, delta=1e-4)
+        self.assertAlmostEqual(at.t975(101), 1.9840, delta=1e-4)
+
+    def test_pooling_a_study_row_equals_aggregating_all_its_runs(self):
+        # Identity: a row aggregated from seeds 1-3, pooled with seeds 4 and 5, gives the mean and
+        # half-width of the five runs aggregated at once (Σx and Σx² recovered from m and h).
+        runs = [run(1, k + 1, 70.0 + 3 * k * k, 1500.0 - 7 * k, 4000.0 + 50 * k, 100.0 + k, 2e6) for k in range(5)]
+        runs[4]["wall_time"] = "nan"  # cost not recorded by one run
+        row = at.aggregate(runs[:3], "ice.0.layers")[0]
+        pooled = at.pool(row, runs[3:], "ice.0.layers")
+        every = at.aggregate(runs, "ice.0.layers")[0]
+        self.assertEqual(pooled["seeds"], "5")
+        for col in ("Fx_mean", "Fx_significant", "Fx_max"):
+            self.assertAlmostEqual(float(pooled[col]), float(every[col]), places=9)
+            self.assertAlmostEqual(float(pooled[col + "_ci95"]), float(every[col + "_ci95"]), places=9)
+        self.assertAlmostEqual(float(pooled["wall_time"]), (100 + 101 + 102 + 103) / 4.0, places=12)
+        self.assertEqual(pooled["wall_time_n"], "4")
+
+    def test_merge_pools_new_seeds_and_replaces_shared_ones(self):
+        study = at.aggregate(self.runs[:3], "ice.0.layers")  # layers = 1, seeds 1-3
+        later = [run(1, 4, 90.0, 1530.0, 4300.0, 100.0, 2e6), run(3, 1, 60.0, 1400.0, 3900.0, 500.0, 1e6)]
+        rows, taken = at.merge(study, later, "ice.0.layers")
+        self.assertEqual([r["seeds"] for r in rows], ["4", "1"])  # pooled; the new setting appended
+        self.assertAlmostEqual(float(rows[0]["Fx_mean"]), (70 + 80 + 75 + 90) / 4.0, places=9)
+        # Runs that repeat the row's seeds are not pooled (they would count twice): with more
+        # seeds they replace the row, with as many or fewer the row stays.
+        again = [run(1, k, 50.0, 1500.0, 4000.0, 100.0, 2e6) for k in (1, 2, 3, 4)]
+        rows, _ = at.merge(study, again, "ice.0.layers")
+        self.assertEqual((rows[0]["seeds"], float(rows[0]["Fx_mean"])), ("4", 50.0))
+        rows, _ = at.merge(study, again[:2], "ice.0.layers")
+        self.assertEqual((rows[0]["seeds"], float(rows[0]["Fx_mean"])), ("3", 75.0))
+
 
 if __name__ == "__main__":
     unittest.main()
