@@ -43,15 +43,20 @@ def num(s):
         return float("nan")
 
 
+def group(runs, key):
+    """runs.csv rows by the value of the varied key, in order of first appearance."""
+    groups = {}
+    for r in runs:
+        groups.setdefault(r[key], []).append(r)
+    return groups
+
+
 def aggregate(runs, key):
     """study.csv rows from runs.csv (a study stopped before it wrote study.csv, runs appended from
     several studies): one per value of the varied key, in order of first appearance; mean and 95 %
     half-width t(0.975, n-1)·s/√n per setting, as brash study computes them."""
-    groups = {}  # by the varied value, in order of first appearance
-    for r in runs:
-        groups.setdefault(r[key], []).append(r)
     rows = []
-    for rs in groups.values():
+    for rs in group(runs, key).values():
         row = {key: rs[0][key], "seeds": str(len(rs)), "failed": "0"}
         for col in rs[0]:
             if col in ("setting", "seed", key) or col.endswith("_ci95"):
@@ -87,13 +92,10 @@ def pool(row, runs, key):
             continue
         m0, h0 = num(row[col]), num(row.get(col + "_ci95", "nan"))
         if col in COST or math.isnan(h0):
-            w0 = n0 if not math.isnan(m0) else 0
-            if col in COST and col + "_n" in row:
-                w0 = int(row[col + "_n"])
+            w0 = 0 if math.isnan(m0) else int(row.get(col + "_n", n0))
             rec = [v for v in x if not math.isnan(v)]
             w = w0 + len(rec)
-            m = (w0 * m0 if w0 else 0.0) + sum(rec)
-            m = m / w if w else float("nan")
+            m = ((w0 * m0 if w0 else 0.0) + sum(rec)) / w if w else float("nan")
             out[col], out[col + "_ci95"] = str(m), "nan"
             if col in COST:
                 out[col + "_n"] = str(w)
@@ -116,18 +118,17 @@ def merge(rows, runs, key):
     where it has more seeds. Returns the rows and what was taken, for the log."""
     rows, taken = list(rows), []
     at = {o[key]: i for i, o in enumerate(rows)}
-    for r in aggregate(runs, key):
-        i = at.get(r[key])
-        mine = [x for x in runs if x[key] == r[key]]
+    for value, mine in group(runs, key).items():
+        i = at.get(value)
         if i is None:
-            rows.append(r)
-            taken.append("%s from runs.csv" % r[key])
+            rows.append(aggregate(mine, key)[0])
+            taken.append("%s from runs.csv" % value)
         elif min(int(x["seed"]) for x in mine) > int(rows[i]["seeds"]):
-            taken.append("%s: study.csv's %s seeds pooled with %d from runs.csv" % (r[key], rows[i]["seeds"], len(mine)))
+            taken.append("%s: study.csv's %s seeds pooled with %d from runs.csv" % (value, rows[i]["seeds"], len(mine)))
             rows[i] = pool(rows[i], mine, key)
-        elif int(r["seeds"]) > int(rows[i]["seeds"]):
-            rows[i] = r
-            taken.append("%s from runs.csv (more seeds)" % r[key])
+        elif len(mine) > int(rows[i]["seeds"]):
+            rows[i] = aggregate(mine, key)[0]
+            taken.append("%s from runs.csv (more seeds)" % value)
     return rows, taken
 
 
