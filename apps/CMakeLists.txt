@@ -1,34 +1,40 @@
-# The brash program: scene reading, the run driver and output; a library so tests can reach it.
+# The brash program, in the folders that show it (ARCHITECTURE.md "The program"):
+#   cli/       the command line: one file per command, progress
+#   scene/     the scene file: schema, reader, --set overrides
+#   setup/     from a scene to a ready simulation: ice, structure, coupling, time step
+#   output/    what a run writes: history.h5, checkpoints, VTK, summary.json
+#   analysis/  statistics of histories and studies
+# Headers are include/brash/app/<folder>/; a library so tests can reach it.
 add_library(brash_app STATIC
-  src/check_command.cpp
-  src/history_statistics.cpp
-  src/history_writer.cpp
-  src/calibration.cpp
-  src/checkpoint.cpp
-  src/run_output.cpp
-  src/study_command.cpp
-  src/study_runs.cpp
-  src/study_statistics.cpp
-  src/ice_builder.cpp
-  src/ice_recycler.cpp
-  src/mesh_command.cpp
-  src/modal_command.cpp
-  src/progress.cpp
-  src/run_command.cpp
-  src/scene_overrides.cpp
-  src/scene_reader.cpp
-  src/simulation.cpp
-  src/statistics.cpp
-  src/stats_command.cpp
-  src/structure_builder.cpp
-  src/table_reader.cpp
-  src/vtk_writer.cpp
+  src/analysis/history_statistics.cpp
+  src/analysis/statistics.cpp
+  src/analysis/study_runs.cpp
+  src/analysis/study_statistics.cpp
+  src/cli/check_command.cpp
+  src/cli/mesh_command.cpp
+  src/cli/modal_command.cpp
+  src/cli/progress.cpp
+  src/cli/run_command.cpp
+  src/cli/stats_command.cpp
+  src/cli/study_command.cpp
+  src/output/checkpoint.cpp
+  src/output/history_writer.cpp
+  src/output/run_output.cpp
+  src/output/vtk_writer.cpp
+  src/scene/scene_overrides.cpp
+  src/scene/scene_reader.cpp
+  src/scene/table_reader.cpp
+  src/setup/calibration.cpp
+  src/setup/ice_builder.cpp
+  src/setup/ice_recycler.cpp
+  src/setup/simulation.cpp
+  src/setup/structure_builder.cpp
 )
-target_include_directories(brash_app PUBLIC src ${HDF5_INCLUDE_DIRS})
+target_include_directories(brash_app PUBLIC include ${HDF5_INCLUDE_DIRS})
 target_link_libraries(brash_app PUBLIC brash_dem brash_fem brash_coupling PkgConfig::TOMLPP ${HDF5_C_LIBRARIES} ${VTK_LIBRARIES})
 target_compile_definitions(brash_app PUBLIC ${HDF5_DEFINITIONS})
 brash_target_defaults(brash_app)
 
-add_executable(brash src/main.cpp)
+add_executable(brash src/cli/main.cpp)
 target_link_libraries(brash PRIVATE brash_app CLI11::CLI11)
 brash_target_defaults(brash)

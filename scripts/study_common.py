@@ -3,7 +3,7 @@ import csv
 import math
 
 # Student t(0.975, ν) for ν = 1 … 30 (Abramowitz & Stegun, Table 26.10), as
-# apps/src/study_statistics.cpp has it; beyond 30 the same Cornish–Fisher series.
+# apps/src/analysis/study_statistics.cpp has it; beyond 30 the same Cornish–Fisher series.
 T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
         2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
         2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042]

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "errors.h"
-#include "scene.h"
+#include "brash/app/errors.h"
+#include "brash/app/scene/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

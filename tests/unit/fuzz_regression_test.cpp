@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "brash/fem/mesh.h"
-#include "errors.h"
-#include "scene.h"
+#include "brash/app/errors.h"
+#include "brash/app/scene/scene.h"
 
 namespace {
 

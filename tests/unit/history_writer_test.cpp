@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "brash_test_support.h"
-#include "history_writer.h"
+#include "brash/app/output/history_writer.h"
 
 using namespace brash;
 

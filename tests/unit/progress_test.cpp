@@ -8,7 +8,7 @@
 #include <string>
 #include <thread>
 
-#include "progress.h"
+#include "brash/app/cli/progress.h"
 
 using namespace brash;
 

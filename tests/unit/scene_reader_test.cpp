@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "brash_test_support.h"
-#include "errors.h"
-#include "scene.h"
+#include "brash/app/errors.h"
+#include "brash/app/scene/scene.h"
 
 using namespace brash;
 using brash::app::InputError;

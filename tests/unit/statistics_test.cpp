@@ -6,7 +6,7 @@
 #include <random>
 
 #include "brash_test_support.h"
-#include "statistics.h"
+#include "brash/app/analysis/statistics.h"
 
 using namespace brash;
 
@@ -129,7 +129,7 @@ velocity = [1.0, 0.0, 0.0]
 
 // Study statistics (issue 6): Student's t quantiles (Abramowitz & Stegun Table 26.10) and the 95 %
 // interval of a mean; --vary values split at top-level commas.
-#include "study_statistics.h"
+#include "brash/app/analysis/study_statistics.h"
 
 TEST(StudyStatistics, StudentQuantilesAndInterval) {
   EXPECT_NEAR(brash::app::student_t975(1), 12.706, 1e-3);

@@ -9,8 +9,8 @@
 #include <cstdlib>
 
 #include "brash_test_support.h"
-#include "scene.h"
-#include "simulation.h"
+#include "brash/app/scene/scene.h"
+#include "brash/app/setup/simulation.h"
 
 using namespace brash;
 

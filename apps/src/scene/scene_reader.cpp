@@ -1,0 +1,637 @@
+// Scene file reading and validation (INTERFACE.md "Scene files").
+#include <algorithm>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "brash/dem/contact_law_registry.h"
+#include "brash/app/errors.h"
+#include "brash/app/scene/scene.h"
+#include "brash/app/scene/scene_overrides.h"
+#include "brash/app/scene/table_reader.h"
+
+namespace brash::app {
+namespace {
+
+toml::table& child_table(toml::table& parent, const std::string& key) {
+  parent.insert_or_assign(key, toml::table{});
+  return *parent.get(key)->as_table();
+}
+
+toml::table& push_table(toml::array& arr) {
+  arr.push_back(toml::table{});
+  return *arr.back().as_table();
+}
+
+const toml::table* table_at(const toml::table& root, const std::string& key, const std::string& file) {
+  const toml::node* n = root.get(key);
+  if (!n) return nullptr;
+  if (!n->is_table()) {
+    throw InputError(file + ":" + std::to_string(n->source().begin.line) + ": " + key + ": expected a table");
+  }
+  return n->as_table();
+}
+
+const toml::array* array_of_tables(const toml::node* n, const std::string& file, const std::string& path) {
+  if (!n) return nullptr;
+  const toml::array* a = n->as_array();
+  if (!a || !(a->empty() || a->is_array_of_tables())) {
+    throw InputError(file + ":" + std::to_string(n->source().begin.line) + ": " + path +
+                     ": expected an array of tables ([[" + path + "]])");
+  }
+  return a;
+}
+
+int material_index(const Scene& scene, TableReader& r, const std::string& key) {
+  std::vector<std::string> names;
+  for (const dem::Material& m : scene.materials) names.push_back(m.name);
+  const std::string name = r.string(key, std::nullopt);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return int(i);
+  std::string msg = "no material named \"" + name + "\" in [materials]";
+  const std::string near = nearest_key(name, names);
+  if (!near.empty()) msg += " (did you mean \"" + near + "\"?)";
+  r.fail(key, msg);
+}
+
+void read_materials(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  const toml::table* mats = table_at(root, "materials", file);
+  if (!mats || mats->empty()) throw InputError(file + ": [materials]: at least one material is needed");
+  toml::table& out = child_table(resolved, "materials");
+  for (auto&& [k, v] : *mats) {
+    const std::string name(k.str());
+    if (!v.is_table()) throw InputError(file + ": materials." + name + ": expected a table");
+    TableReader r(*v.as_table(), file, "materials." + name, child_table(out, name),
+                  {"density", "youngs_modulus", "poisson_ratio", "restitution", "friction", "temperature", "rigid"});
+    dem::Material m;
+    m.name = name;
+    m.rigid = r.boolean("rigid", false);
+    m.density = r.number("density", std::nullopt, positive());
+    if (m.rigid && !r.has("youngs_modulus")) {
+      m.youngs_modulus = 0.0;
+    } else {
+      m.youngs_modulus = r.number("youngs_modulus", std::nullopt, positive());
+    }
+    m.poisson_ratio = r.number("poisson_ratio", m.rigid ? std::optional<double>(0.0) : std::nullopt, {-1.0, 0.5, true, true});
+    m.restitution = r.number("restitution", std::nullopt, {0.0, 1.0, true, false});
+    m.friction = r.number("friction", std::nullopt, non_negative());
+    m.temperature = r.number("temperature", -5.0, {-273.15, 0.0, false, false});
+    r.finish(scene.unused_keys);
+    scene.materials.push_back(m);
+  }
+}
+
+void read_contact(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  static const toml::table empty;
+  const toml::table* t = table_at(root, "contact", file);
+  TableReader r(t ? *t : empty, file, "contact", child_table(resolved, "contact"),
+                {"law", "linear_stiffness", "tangential_ratio", "rolling_friction", "rolling_damping", "pair"});
+  const std::string law = r.string("law", "hertz", dem::law_keywords());
+  scene.contact.law = *dem::law_from_keyword(law);
+  if (scene.contact.law == dem::LawKind::linear) {
+    scene.contact.linear_stiffness = r.number("linear_stiffness", 0.0, non_negative());
+    scene.contact.tangential_ratio = r.number("tangential_ratio", 2.0 / 7.0, positive());
+  } else {
+    r.unused({"linear_stiffness", "tangential_ratio"});
+  }
+  scene.contact.rolling_friction = r.number("rolling_friction", 0.0, non_negative());
+  scene.contact.rolling_damping = r.number("rolling_damping", 0.3, non_negative());
+  toml::array pairs_out;
+  if (const toml::array* pairs = array_of_tables(r.node("pair"), file, "contact.pair")) {
+    for (std::size_t p = 0; p < pairs->size(); ++p) {
+      const std::string path = "contact.pair." + std::to_string(p);
+      TableReader pr(*pairs->get(p)->as_table(), file, path, push_table(pairs_out),
+                     {"materials", "friction", "restitution"});
+      const toml::node* mats = pr.node("materials");
+      const toml::array* ma = mats ? mats->as_array() : nullptr;
+      if (!ma || ma->size() != 2 || !ma->get(0)->is_string() || !ma->get(1)->is_string()) {
+        pr.fail("materials", "expected two material names, as materials = [\"ice\", \"steel\"]");
+      }
+      dem::PairOverride o;
+      for (int s = 0; s < 2; ++s) {
+        const std::string name = ma->get(s)->as_string()->get();
+        int idx = -1;
+        for (std::size_t m = 0; m < scene.materials.size(); ++m)
+          if (scene.materials[m].name == name) idx = int(m);
+        if (idx < 0) pr.fail("materials", "no material named \"" + name + "\" in [materials]");
+        (s == 0 ? o.material_a : o.material_b) = idx;
+      }
+      pr.resolved().insert_or_assign("materials", toml::array{ma->get(0)->as_string()->get(), ma->get(1)->as_string()->get()});
+      o.friction = pr.optional_number("friction", non_negative());
+      o.restitution = pr.optional_number("restitution", {0.0, 1.0, true, false});
+      pr.finish(scene.unused_keys);
+      scene.pairs.push_back(o);
+    }
+  }
+  r.resolved().insert_or_assign("pair", pairs_out);
+  r.finish(scene.unused_keys);
+}
+
+void read_run(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  static const toml::table empty;
+  const toml::table* t = table_at(root, "run", file);
+  TableReader r(t ? *t : empty, file, "run", child_table(resolved, "run"),
+                {"duration", "dt", "dt_safety", "impact_speed", "force_dt", "seed", "gravity", "threads", "neighbor_skin"});
+  RunSpec& run = scene.run;
+  // Required by `brash run` (checked there); a modal-analysis scene needs none.
+  run.duration = r.optional_number("duration", positive()).value_or(0.0);
+  const toml::node* dt = r.node("dt");
+  if (!dt || (dt->is_string() && dt->as_string()->get() == "auto")) {
+    r.resolved().insert_or_assign("dt", "auto");
+  } else {
+    run.dt = r.number("dt", std::nullopt, positive());
+  }
+  run.dt_safety = r.number("dt_safety", 0.2, {0.0, 1.0, true, false});
+  run.impact_speed = r.optional_number("impact_speed", positive());
+  if (!run.impact_speed) r.resolved().insert_or_assign("impact_speed", "auto");
+  run.force_dt = r.boolean("force_dt", false);
+  run.seed = r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max());
+  run.gravity = r.number("gravity", 9.81, any_number());
+  run.threads = int(r.integer("threads", 0, 0, 4096));
+  run.neighbor_skin = r.optional_number("neighbor_skin", positive());
+  if (!run.neighbor_skin) r.resolved().insert_or_assign("neighbor_skin", "auto");
+  r.finish(scene.unused_keys);
+}
+
+void read_output(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  static const toml::table empty;
+  const toml::table* t = table_at(root, "output", file);
+  TableReader r(t ? *t : empty, file, "output", child_table(resolved, "output"),
+                {"dir", "history_interval", "vtk_interval", "checkpoint_interval", "spin_up", "monitor_particles"});
+  OutputSpec& out = scene.output;
+  const std::string dir = r.string("dir", "runs/" + scene.file.stem().string());
+  out.dir = std::filesystem::path(dir).is_absolute() ? std::filesystem::path(dir) : scene.file.parent_path() / dir;
+  out.history_interval = r.number("history_interval", 1e-3, positive());
+  out.vtk_interval = r.number("vtk_interval", 0.0, non_negative());
+  out.checkpoint_interval = r.number("checkpoint_interval", 0.0, non_negative());
+  out.spin_up = r.number("spin_up", 0.0, non_negative());
+  out.monitor_particles = r.integer_list("monitor_particles");
+  r.finish(scene.unused_keys);
+}
+
+// The keys of a generated body (`kind` = "broken" | "level"; INTERFACE.md [[ice]], PHYSICS.md §1.2).
+void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
+  const dem::Material& mat = scene.materials[body.material];
+  static const toml::table empty;
+  {
+    const toml::node* n = r.node("region");
+    if (!n || !n->is_table()) r.fail("region", "expected a table { x = [x0, x1], y = [y0, y1] } (m)");
+    TableReader rr(*n->as_table(), r.file(), r.key_path("region"), child_table(r.resolved(), "region"), {"x", "y"});
+    for (const char* axis : {"x", "y"}) {
+      const std::array<double, 2> v = rr.number_pair(axis, "two numbers [low, high] (m)");
+      if (!(v[1] > v[0])) rr.fail(axis, "expected [low, high] with high > low");
+      double* out = axis[0] == 'x' ? body.region_x : body.region_y;
+      out[0] = v[0];
+      out[1] = v[1];
+    }
+    std::vector<std::string> unused;
+    rr.finish(unused);
+  }
+  body.thickness = r.number("thickness", std::nullopt, positive());
+  body.layers = int(r.integer("layers", 2, 1, 1000));
+  if (body.kind == "broken") {
+    body.concentration = r.number("concentration", std::nullopt, Range{0.0, 1.0, true, true});
+    const std::array<double, 2> d = r.number_pair("floe_size", "[d_min, d_max], floe equivalent-area diameters in m");
+    body.floe_min = d[0];
+    body.floe_max = d[1];
+    if (!(body.floe_min > 0.0 && body.floe_max >= body.floe_min)) r.fail("floe_size", "expected 0 < d_min ≤ d_max");
+    const double cell = body.thickness / body.layers;
+    if (body.floe_min < 2.0 * cell)
+      r.fail("floe_size", "d_min = " + std::to_string(body.floe_min) + " m is below two lattice cells (2 × thickness/layers = " +
+                              std::to_string(2.0 * cell) + " m); raise it or use more layers");
+    body.floe_exponent = r.number("floe_size_exponent", 0.0, non_negative());
+  } else {
+    r.unused({"concentration", "floe_size", "floe_size_exponent"});
+  }
+  if (const toml::node* n = r.node("velocity"); n && n->is_string()) {
+    if (n->value<std::string>().value() != "current") r.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
+    r.resolved().insert_or_assign("velocity", "current");
+  } else if (n) {
+    body.velocity = r.vec3("velocity", std::nullopt);
+  } else {
+    r.resolved().insert_or_assign("velocity", "current");
+  }
+  body.recycle = r.boolean("recycle", false);
+  if (const toml::node* n = r.node("pusher")) {
+    if (!n->is_table()) r.fail("pusher", "expected a table { velocity = [vx, vy, vz] } or { velocity = \"current\" }");
+    TableReader pr(*n->as_table(), r.file(), r.key_path("pusher"), child_table(r.resolved(), "pusher"), {"velocity"});
+    if (const toml::node* pv = pr.node("velocity"); pv && pv->is_string()) {
+      if (pv->value<std::string>().value() != "current") pr.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
+      body.pusher = dem::Vec3::Zero();  // the current, once [water] is read (read_scene)
+      body.pusher_follows_current = true;
+      pr.resolved().insert_or_assign("velocity", "current");
+    } else {
+      body.pusher = pr.vec3("velocity", std::nullopt);
+    }
+    std::vector<std::string> unused;
+    pr.finish(unused);
+  }
+  BondSpec& b = body.bonds;
+  const toml::node* bn = r.node("bonds");
+  if (bn && bn->is_boolean()) {
+    b.enabled = bn->value<bool>().value();
+    if (b.enabled) bn = nullptr;  // `bonds = true`: the defaults
+    r.resolved().insert_or_assign("bonds", b.enabled);
+  } else if (bn && !bn->is_table()) {
+    r.fail("bonds", "expected a table [ice.bonds] or bonds = false");
+  }
+  if (b.enabled) {
+    TableReader br(bn ? *bn->as_table() : empty, r.file(), r.key_path("bonds"), child_table(r.resolved(), "bonds"),
+                   {"tensile_strength", "cohesion", "compressive_strength", "friction_angle", "youngs_modulus", "poisson_ratio", "radius_ratio",
+                    "damping_ratio", "strain_rate_transition", "strain_rate_exponent", "brittle_ratio",
+                    "strain_rate_time"});
+    const double inf = std::numeric_limits<double>::infinity();
+    b.youngs_modulus = br.number("youngs_modulus", mat.youngs_modulus, positive());
+    b.poisson_ratio = br.number("poisson_ratio", mat.poisson_ratio, Range{-1.0, 0.5, true, true});
+    b.tensile_strength = br.number("tensile_strength", inf, positive());  // inf: unlimited
+    b.cohesion = br.number("cohesion", inf, positive());
+    b.compressive_strength = br.number("compressive_strength", inf, positive());
+    b.friction_angle = br.number("friction_angle", 0.0, Range{0.0, 90.0, false, true});
+    b.radius_ratio = br.number("radius_ratio", 1.0, Range{0.0, 1.0, true, false});
+    b.damping_ratio = br.number("damping_ratio", 0.1, non_negative());
+    b.strain_rate_transition = br.number("strain_rate_transition", 0.0, non_negative());
+    if (b.strain_rate_transition > 0.0) {
+      b.strain_rate_exponent = br.number("strain_rate_exponent", 0.22, Range{0.0, 1.0, true, true});
+      b.brittle_ratio = br.number("brittle_ratio", 0.5, Range{0.0, 1.0, false, true});
+      b.strain_rate_time = br.number("strain_rate_time", 0.01, positive());
+      if (!std::isfinite(b.cohesion) && !std::isfinite(b.compressive_strength))
+        br.fail("strain_rate_transition", "scales cohesion and compressive_strength, and both are unlimited");
+    } else {
+      br.unused({"strain_rate_exponent", "brittle_ratio", "strain_rate_time"});
+    }
+    br.finish(scene.unused_keys);
+  }
+}
+
+void read_ice(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  toml::array ice_out;
+  const toml::array* bodies = array_of_tables(root.get("ice"), file, "ice");
+  if (bodies) {
+    for (std::size_t b = 0; b < bodies->size(); ++b) {
+      const std::string path = "ice." + std::to_string(b);
+      TableReader r(*bodies->get(b)->as_table(), file, path, push_table(ice_out),
+                    {"kind", "material", "region", "thickness", "layers", "concentration", "floe_size",
+                     "floe_size_exponent", "velocity", "recycle", "pusher", "bonds", "spheres"});
+      IceSpec body;
+      body.where = r.where("kind");
+      body.kind = r.string("kind", std::nullopt, {"broken", "level", "spheres"});
+      body.material = material_index(scene, r, "material");
+      if (body.generated()) {
+        read_generated_ice(scene, r, body);
+        r.unused({"spheres"});
+        r.finish(scene.unused_keys);
+        scene.ice.push_back(body);
+        continue;
+      }
+      r.unused({"region", "thickness", "layers", "concentration", "floe_size", "floe_size_exponent", "velocity",
+                "recycle", "pusher", "bonds"});
+      toml::array spheres_out;
+      const toml::array* spheres = array_of_tables(r.node("spheres"), file, path + ".spheres");
+      if (!spheres || spheres->empty()) r.fail("spheres", "expected at least one [[ice.spheres]] for kind = \"spheres\"");
+      for (std::size_t s = 0; s < spheres->size(); ++s) {
+        const std::string spath = path + ".spheres." + std::to_string(s);
+        TableReader sr(*spheres->get(s)->as_table(), file, spath, push_table(spheres_out),
+                       {"position", "radius", "velocity", "angular_velocity", "fixed"});
+        SphereSpec sp;
+        sp.where = sr.where("position");
+        sp.position = sr.vec3("position", std::nullopt);
+        sp.radius = sr.number("radius", std::nullopt, positive());
+        sp.velocity = sr.vec3("velocity", dem::Vec3::Zero());
+        sp.angular_velocity = sr.vec3("angular_velocity", dem::Vec3::Zero());
+        sp.fixed = sr.boolean("fixed", false);
+        sr.finish(scene.unused_keys);
+        body.spheres.push_back(sp);
+      }
+      r.resolved().insert_or_assign("spheres", spheres_out);
+      r.finish(scene.unused_keys);
+      scene.ice.push_back(body);
+    }
+  }
+  resolved.insert_or_assign("ice", ice_out);
+}
+
+void read_walls(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  toml::array walls_out;
+  if (const toml::array* walls = array_of_tables(root.get("wall"), file, "wall")) {
+    for (std::size_t w = 0; w < walls->size(); ++w) {
+      const std::string path = "wall." + std::to_string(w);
+      TableReader r(*walls->get(w)->as_table(), file, path, push_table(walls_out), {"point", "normal", "material"});
+      WallSpec spec;
+      spec.point = r.vec3("point", std::nullopt);
+      const dem::Vec3 n = r.vec3("normal", std::nullopt);
+      if (!(n.norm() > 0.0)) r.fail("normal", "expected a non-zero vector");
+      spec.normal = n.normalized();
+      spec.material = material_index(scene, r, "material");
+      r.finish(scene.unused_keys);
+      scene.walls.push_back(spec);
+    }
+  }
+  resolved.insert_or_assign("wall", walls_out);
+}
+
+void read_water(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  const toml::table* t = table_at(root, "water", file);
+  if (!t) return;
+  TableReader r(*t, file, "water", child_table(resolved, "water"),
+                {"density", "level", "current", "drag_coefficient", "rotational_drag_coefficient",
+                 "form_drag_coefficient", "skin_drag_coefficient", "added_mass_coefficient"});
+  WaterSpec& w = scene.water;
+  w.present = true;
+  w.density = r.number("density", 1025.0, positive());
+  w.level = r.number("level", 0.0, any_number());
+  w.current = r.vec3("current", dem::Vec3::Zero());
+  w.drag_coefficient = r.number("drag_coefficient", 0.5, non_negative());
+  w.rotational_drag_coefficient = r.number("rotational_drag_coefficient", 0.0, non_negative());
+  w.form_drag_coefficient = r.number("form_drag_coefficient", 1.0, non_negative());
+  w.skin_drag_coefficient = r.number("skin_drag_coefficient", 0.005, non_negative());
+  w.added_mass_coefficient = r.number("added_mass_coefficient", 0.0, non_negative());
+  r.finish(scene.unused_keys);
+}
+
+std::vector<std::string> string_list(TableReader& r, const std::string& key) {
+  std::vector<std::string> out;
+  const toml::node* n = r.node(key);
+  toml::array resolved;
+  if (n) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail(key, "expected an array of group names");
+    for (const toml::node& e : *a) {
+      if (!e.is_string()) r.fail(key, "expected an array of group names");
+      out.push_back(e.as_string()->get());
+      resolved.push_back(out.back());
+    }
+  }
+  r.resolved().insert_or_assign(key, resolved);
+  return out;
+}
+
+void read_structure(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  const toml::table* t = table_at(root, "structure", file);
+  if (!t) return;
+  StructureSpec& st = scene.structure;
+  st.present = true;
+  TableReader r(*t, file, "structure", child_table(resolved, "structure"),
+                {"model", "cylinder", "mesh", "material", "thickness", "regions", "clamp", "springs", "point_masses",
+                 "added_mass", "mass", "base_z", "damping_ratio", "damping_frequencies", "modes", "static_correction",
+                 "substeps", "integrator", "hht_alpha", "two_sided", "monitor", "waterline"});
+  st.where = r.where("model");
+  st.model = r.string("model", "rigid", {"rigid", "modal", "shell"});
+  const toml::node* cyl = t->get("cylinder");
+  const toml::node* mesh = t->get("mesh");
+  if (cyl && mesh) r.fail("mesh", "`cylinder` and `mesh` exclude each other; give one");
+  if (!cyl && !mesh) r.fail("cylinder", "missing; give `cylinder = { diameter, height, base_z, elements }` or `mesh`");
+  st.material = material_index(scene, r, "material");
+  st.thickness = r.number("thickness", std::nullopt, positive());
+  if (cyl) {
+    r.node("cylinder");
+    if (!cyl->is_table()) r.fail("cylinder", "expected a table { diameter, height, base_z, elements }");
+    TableReader cr(*cyl->as_table(), file, "structure.cylinder", child_table(r.resolved(), "cylinder"),
+                   {"diameter", "height", "base_z", "elements"});
+    st.cylinder = true;
+    st.cylinder_diameter = cr.number("diameter", std::nullopt, positive());
+    st.cylinder_height = cr.number("height", std::nullopt, positive());
+    st.cylinder_base_z = cr.number("base_z", std::nullopt, any_number());
+    st.cylinder_elements = int(cr.integer("elements", std::nullopt, 16, 50000000));
+    if (!(st.thickness < st.cylinder_diameter)) cr.fail("diameter", "expected more than structure.thickness");
+    cr.finish(scene.unused_keys);
+  } else {
+    const std::string m = r.string("mesh", std::nullopt);
+    st.mesh = std::filesystem::path(m).is_absolute() ? std::filesystem::path(m) : scene.file.parent_path() / m;
+  }
+  toml::array regions_out;
+  if (const toml::node* n = r.node("regions")) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail("regions", "expected an array of { group, thickness, material }");
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      if (!a->get(k)->is_table()) r.fail("regions", "expected an array of { group, thickness, material }");
+      TableReader rr(*a->get(k)->as_table(), file, "structure.regions." + std::to_string(k), push_table(regions_out),
+                     {"group", "thickness", "material"});
+      StructureSpec::Region reg;
+      reg.group = rr.string("group", std::nullopt);
+      reg.thickness = rr.number("thickness", st.thickness, positive());
+      reg.material = rr.has("material") ? material_index(scene, rr, "material") : st.material;
+      rr.finish(scene.unused_keys);
+      st.regions.push_back(reg);
+    }
+  }
+  r.resolved().insert_or_assign("regions", regions_out);
+  st.clamp = string_list(r, "clamp");
+  toml::array springs_out;
+  if (const toml::node* n = r.node("springs")) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail("springs", "expected an array of { group, stiffness = [6 values] }");
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      if (!a->get(k)->is_table()) r.fail("springs", "expected an array of { group, stiffness }");
+      TableReader sr(*a->get(k)->as_table(), file, "structure.springs." + std::to_string(k), push_table(springs_out),
+                     {"group", "stiffness"});
+      StructureSpec::Spring sp;
+      sp.group = sr.string("group", std::nullopt);
+      const toml::node* kn = sr.node("stiffness");
+      const toml::array* ka = kn ? kn->as_array() : nullptr;
+      if (!ka || ka->size() != 6) sr.fail("stiffness", "expected six stiffnesses [kx, ky, kz, krx, kry, krz] (N/m, N·m/rad)");
+      toml::array kout;
+      for (int d = 0; d < 6; ++d) {
+        const toml::node* e = ka->get(std::size_t(d));
+        const double v = e->is_floating_point() ? e->as_floating_point()->get()
+                         : e->is_integer()      ? double(e->as_integer()->get())
+                                                : -1.0;
+        if (!(v >= 0.0)) sr.fail("stiffness", "expected six numbers ≥ 0");
+        sp.stiffness[d] = v;
+        kout.push_back(v);
+      }
+      sr.resolved().insert_or_assign("stiffness", kout);
+      sr.finish(scene.unused_keys);
+      st.springs.push_back(sp);
+    }
+  }
+  r.resolved().insert_or_assign("springs", springs_out);
+  toml::array masses_out;
+  if (const toml::node* n = r.node("point_masses")) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail("point_masses", "expected an array of { group, mass }");
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      if (!a->get(k)->is_table()) r.fail("point_masses", "expected an array of { group, mass }");
+      TableReader pr(*a->get(k)->as_table(), file, "structure.point_masses." + std::to_string(k), push_table(masses_out),
+                     {"group", "mass"});
+      StructureSpec::PointMass pm;
+      pm.group = pr.string("group", std::nullopt);
+      pm.mass = pr.number("mass", std::nullopt, non_negative());
+      pr.finish(scene.unused_keys);
+      st.point_masses.push_back(pm);
+    }
+  }
+  r.resolved().insert_or_assign("point_masses", masses_out);
+  st.added_mass = r.boolean("added_mass", false);
+  if (st.added_mass && !scene.water.present) r.fail("added_mass", "needs a [water] table (its density and level)");
+  st.mass = r.string("mass", "consistent", {"consistent", "lumped"});
+  st.base_z = r.optional_number("base_z", any_number());
+  st.damping_ratio = r.number("damping_ratio", 0.0, {0.0, 1.0, false, true});
+  if (const toml::node* n = r.node("damping_frequencies"); n && !(n->is_string() && n->as_string()->get() == "auto")) {
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 2) r.fail("damping_frequencies", "expected \"auto\" or two frequencies [f_a, f_b] in Hz");
+    std::array<double, 2> f{};
+    for (int k = 0; k < 2; ++k) {
+      const toml::node* e = a->get(std::size_t(k));
+      f[k] = e->is_floating_point() ? e->as_floating_point()->get() : e->is_integer() ? double(e->as_integer()->get()) : -1.0;
+      if (!(f[k] > 0.0)) r.fail("damping_frequencies", "expected two frequencies > 0 Hz");
+    }
+    st.damping_frequencies = f;
+    r.resolved().insert_or_assign("damping_frequencies", toml::array{f[0], f[1]});
+  } else {
+    r.resolved().insert_or_assign("damping_frequencies", "auto");
+  }
+  st.modes = int(r.integer("modes", 12, 1, 10000));
+  st.static_correction = r.boolean("static_correction", true);
+  st.substeps = int(r.integer("substeps", 10, 1, 1000000));
+  st.integrator = r.string("integrator", "newmark", {"newmark", "hht", "central"});
+  st.hht_alpha = r.number("hht_alpha", -0.05, {-1.0 / 3.0, 0.0, false, false});
+  st.two_sided = r.boolean("two_sided", false);
+  toml::table mon_out;
+  if (const toml::node* n = r.node("monitor")) {
+    if (!n->is_table()) r.fail("monitor", "expected a table of name = [x, y, z]");
+    TableReader mr(*n->as_table(), file, "structure.monitor", mon_out, {});
+    for (auto&& [k, v] : *n->as_table()) {
+      const std::string name(k.str());
+      st.monitor.emplace_back(name, mr.vec3(name, std::nullopt));
+    }
+  }
+  r.resolved().insert_or_assign("monitor", mon_out);
+  {
+    static const toml::table empty;
+    const toml::node* n = r.node("waterline");
+    if (n && !n->is_table()) r.fail("waterline", "expected a table { z, band, sectors, abrasion_law }");
+    TableReader wr(n ? *n->as_table() : empty, file, "structure.waterline", child_table(r.resolved(), "waterline"),
+                   {"z", "band", "sectors", "abrasion_law", "abrasion_coefficients"});
+    st.waterline_z = wr.number("z", scene.water.present ? scene.water.level : 0.0, any_number());
+    st.waterline_band = wr.number("band", 0.2, positive());
+    st.waterline_sectors = int(wr.integer("sectors", 36, 1, 100000));
+    st.abrasion_law = wr.string("abrasion_law", "none", {"none", "linear"});
+    if (st.abrasion_law == "linear") {
+      const toml::node* c = wr.node("abrasion_coefficients");
+      const toml::array* a = c ? c->as_array() : nullptr;
+      if (!a || a->size() != 3) {
+        wr.fail("abrasion_coefficients", "expected [a, b, c]: rate = a + b·p + c·T in mm of abrasion per km of ice "
+                                         "sliding, p in MPa, T in °C (abrasion_law = \"linear\")");
+      }
+      toml::array out;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::optional<double> v = a->get(k)->value<double>();
+        if (!v || !std::isfinite(*v)) wr.fail("abrasion_coefficients", "expected three finite numbers [a, b, c]");
+        st.abrasion_coefficients[k] = *v;
+        out.push_back(*v);
+      }
+      wr.resolved().insert_or_assign("abrasion_coefficients", out);
+    } else {
+      wr.unused({"abrasion_coefficients"});
+    }
+    wr.finish(scene.unused_keys);
+  }
+  // Keys that do not apply to the chosen model (listed as unused, not errors).
+  if (st.model == "rigid") {
+    for (const char* k : {"regions", "clamp", "springs", "point_masses", "added_mass", "mass", "damping_ratio",
+                          "damping_frequencies", "static_correction", "substeps", "integrator", "hht_alpha"})
+      if (t->contains(k)) scene.unused_keys.push_back(std::string("structure.") + k + " (model = \"rigid\")");
+  } else if (st.model == "modal") {
+    for (const char* k : {"integrator", "hht_alpha"})
+      if (t->contains(k)) scene.unused_keys.push_back(std::string("structure.") + k + " (model = \"modal\")");
+  } else {
+    if (t->contains("static_correction")) scene.unused_keys.push_back("structure.static_correction (model = \"shell\")");
+  }
+  r.finish(scene.unused_keys);
+}
+
+void read_calibration(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  const toml::table* t = table_at(root, "calibration", file);
+  if (!t) return;
+  TableReader r(*t, file, "calibration", child_table(resolved, "calibration"), {"test", "rate", "ramp_time", "span"});
+  CalibrationSpec& c = scene.calibration;
+  c.present = true;
+  c.where = r.where("test");
+  c.test = r.string("test", std::nullopt, {"bending", "compression"});
+  c.rate = r.number("rate", std::nullopt, positive());
+  c.ramp_time = r.number("ramp_time", 0.1, non_negative());
+  if (c.test == "bending") {
+    c.span = r.number("span", std::nullopt, positive());
+  } else {
+    r.unused({"span"});
+  }
+  r.finish(scene.unused_keys);
+  if (scene.ice.size() != 1 || scene.ice[0].kind != "level") {
+    throw InputError(c.where + ": [calibration] needs exactly one [[ice]] body of kind = \"level\" (the specimen)");
+  }
+  if (scene.water.present || scene.structure.present) {
+    throw InputError(c.where + ": [calibration] runs a specimen on its own; remove [water] and [structure]");
+  }
+  if (scene.ice[0].pusher) throw InputError(c.where + ": [calibration]: the specimen may not have a pusher");
+}
+
+}  // namespace
+
+Scene read_scene(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  const std::string file = path.string();
+  if (!std::filesystem::exists(path)) throw InputError(file + ": no such scene file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file + ": cannot read the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return read_scene_text(text.str(), path, overrides);
+}
+
+Scene read_scene_text(const std::string& text, const std::filesystem::path& path,
+                      const std::vector<std::string>& overrides) {
+  Scene scene;
+  scene.file = path;
+  const std::string file = path.string();
+  toml::table root;
+  try {
+    root = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << file << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+    throw InputError(os.str());
+  }
+  for (const std::string& o : overrides) apply_override(root, o);
+
+  static const std::vector<std::string> top = {"run", "output", "water", "materials", "contact", "ice", "wall", "structure",
+                                                "calibration"};
+  for (auto&& [k, v] : root) {
+    const std::string key(k.str());
+    if (std::find(top.begin(), top.end(), key) == top.end()) {
+      std::string msg = file + ":" + std::to_string(k.source().begin.line) + ": " + key + ": unknown key";
+      const std::string near = nearest_key(key, top);
+      if (!near.empty()) msg += " (did you mean " + near + "?)";
+      throw InputError(msg);
+    }
+  }
+  toml::table resolved;
+  read_run(scene, root, resolved, file);
+  read_output(scene, root, resolved, file);
+  read_materials(scene, root, resolved, file);
+  read_contact(scene, root, resolved, file);
+  read_ice(scene, root, resolved, file);
+  read_walls(scene, root, resolved, file);
+  read_water(scene, root, resolved, file);
+  for (IceSpec& body : scene.ice) {
+    if (!body.pusher_follows_current) continue;
+    if (!scene.water.present)
+      throw InputError(body.where + ": pusher velocity = \"current\" needs a [water] table with a current");
+    body.pusher = scene.water.current;
+  }
+  read_structure(scene, root, resolved, file);
+  read_calibration(scene, root, resolved, file);
+  // With listed spheres only the ids are known now (generated ice: checked once it is built).
+  const bool listed_only = std::all_of(scene.ice.begin(), scene.ice.end(), [](const IceSpec& b) { return !b.generated(); });
+  const std::int64_t n = std::int64_t(scene.n_listed_particles());
+  for (std::int64_t id : scene.output.monitor_particles) {
+    if (listed_only && (id < 0 || id >= n)) {
+      throw InputError(file + ": output.monitor_particles: no particle with id " + std::to_string(id) +
+                       " (ids run from 0 to " + std::to_string(n - 1) + ")");
+    }
+  }
+  std::ostringstream os;
+  os << resolved;
+  scene.resolved_toml = os.str();
+  return scene;
+}
+
+}  // namespace brash::app

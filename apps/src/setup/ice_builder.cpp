@@ -1,0 +1,114 @@
+#include "brash/app/setup/ice_builder.h"
+
+#include <cmath>
+#include <limits>
+
+#include "brash/app/errors.h"
+
+namespace brash::app {
+
+bool Obstacles::near_axis(const dem::Vec3& c, double r, double reach) const {
+  return cylinder && c.z() + r > z_lo && c.z() - r < z_hi && std::hypot(c.x(), c.y()) < reach + r;
+}
+
+bool Obstacles::blocks(const dem::Vec3& c, double r) const {
+  if (near_axis(c, r, radius)) return true;
+  for (const WallSpec& w : walls)
+    if ((c - w.point).dot(w.normal) < r) return true;
+  return false;
+}
+
+bool Obstacles::overlaps_shell(const dem::Vec3& c, double r) const {
+  const double r_mid = radius - half_thickness;
+  return near_axis(c, r, radius) && std::abs(std::hypot(c.x(), c.y()) - r_mid) < half_thickness + r * (1.0 - 1e-9);
+}
+
+dem::BondParams bond_params(const BondSpec& b) {
+  dem::BondParams p;
+  p.youngs_modulus = b.youngs_modulus;
+  p.shear_modulus = b.youngs_modulus / (2.0 * (1.0 + b.poisson_ratio));
+  p.radius_ratio = b.radius_ratio;
+  p.damping_ratio = b.damping_ratio;
+  p.tensile_strength = b.tensile_strength;
+  p.cohesion = b.cohesion;
+  p.compressive_strength = b.compressive_strength;
+  p.friction_angle = b.friction_angle * M_PI / 180.0;
+  p.rate_transition = b.strain_rate_transition;
+  p.rate_exponent = b.strain_rate_exponent;
+  p.brittle_ratio = b.brittle_ratio;
+  p.rate_time = b.strain_rate_time;
+  return p;
+}
+
+dem::Vec3 body_velocity(const Scene& scene, const IceSpec& body) {
+  if (body.velocity) return *body.velocity;
+  return scene.water.present ? scene.water.current : dem::Vec3::Zero();
+}
+
+double body_z_bottom(const Scene& scene, const IceSpec& body) {
+  if (!scene.water.present) return -0.5 * body.thickness;
+  const double rho_i = scene.materials[std::size_t(body.material)].density;
+  return scene.water.level - rho_i / scene.water.density * body.thickness;
+}
+
+GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::Region2& region, std::uint64_t seed,
+                            const Obstacles& obstacles, dem::ParticleId first_id, int first_floe, int bond_params_index) {
+  GeneratedBody out;
+  const double R = body.thickness / (2.0 * body.layers), cell = 2.0 * R;
+  out.z_bottom = body_z_bottom(scene, body);
+  const double z_bottom = out.z_bottom;
+  const int layers = body.layers;
+  // A column is blocked when any of its spheres would overlap or lie inside the structure or a wall.
+  dem::ColumnBlocked blocked = [&, R, z_bottom, layers](double x, double y) {
+    for (int k = 0; k < layers; ++k)
+      if (obstacles.blocks(dem::Vec3(x, y, z_bottom + R + cell * k), R)) return true;
+    return false;
+  };
+  try {
+    if (body.kind == "level") {
+      out.field = dem::generate_level_sheet(region, cell, blocked);
+    } else {
+      dem::FloeFieldSpec fs;
+      fs.region = region;
+      fs.cell = cell;
+      fs.concentration = body.concentration;
+      fs.d_min = body.floe_min;
+      fs.d_max = body.floe_max;
+      fs.exponent = body.floe_exponent;
+      fs.seed = seed;
+      fs.blocked = blocked;
+      out.field = dem::generate_broken_field(fs);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw InputError(body.where + ": " + e.what());
+  }
+  dem::LatticeBodySpec ls;
+  ls.radius = R;
+  ls.layers = body.layers;
+  ls.z_bottom = z_bottom;
+  ls.density = scene.materials[std::size_t(body.material)].density;
+  ls.material = body.material;
+  ls.velocity = body_velocity(scene, body);
+  ls.bonded = body.bonds.enabled;
+  ls.bond_params = bond_params_index;
+  ls.first_id = first_id;
+  ls.first_floe = first_floe;
+  out.lattice = dem::build_lattice_body(out.field, region, ls);
+  if (body.pusher) {
+    // The spheres within one cell of the upstream edge move at the pusher's velocity (PHYSICS.md §1.3).
+    const dem::Vec3 v = *body.pusher;
+    const int axis = std::abs(v.y()) > std::abs(v.x()) ? 1 : 0;
+    double front = v[axis] >= 0.0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    for (const dem::SphereInit& s : out.lattice.spheres)
+      front = v[axis] >= 0.0 ? std::min(front, s.position[axis]) : std::max(front, s.position[axis]);
+    for (dem::SphereInit& s : out.lattice.spheres) {
+      if (std::abs(s.position[axis] - front) < 0.5 * cell) {  // the first column of cells
+        s.fixed = true;
+        s.velocity = v;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace brash::app
