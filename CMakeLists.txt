@@ -28,7 +28,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Release: -O3; no fused multiply-add contraction, so results do not depend on how the compiler
-# schedules arithmetic (bit-identical histories for any thread count, ARCHITECTURE.md "Threads").
+# schedules arithmetic (bit-identical histories for any thread count, docs/design/ARCHITECTURE.md "Threads").
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG")
 set(CMAKE_CXX_FLAGS_DEBUG "-O1 -g")

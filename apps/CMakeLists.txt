@@ -1,4 +1,4 @@
-# The brash program, in the folders that show it (ARCHITECTURE.md "The program"):
+# The brash program, in the folders that show it (docs/design/ARCHITECTURE.md "The program"):
 #   cli/       the command line: one file per command, progress
 #   scene/     the scene file: schema, reader, --set overrides
 #   setup/     from a scene to a ready simulation: ice, structure, coupling, time step

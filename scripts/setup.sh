@@ -10,7 +10,8 @@ PACKAGES=(
   libvtk9-dev
   libtomlplusplus-dev libcli11-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang libclang-rt-14-dev libomp-14-dev
+  clang clang-format libclang-rt-14-dev libomp-14-dev
+  nlohmann-json3-dev
   python3-numpy python3-h5py python3-matplotlib
 )
 missing=()

@@ -5,7 +5,7 @@
 
 Reads STUDY_DIR/{rigid,flexible,friction_*}/runs.csv and the runs' history.h5; prints markdown
 tables (per velocity: mean, significant and maximum F_x as the mean over seeds ± the 95 % Student-t
-half-width; the measured model-test loads of VERIFICATION.md beside them; the load–velocity
+half-width; the measured model-test loads of docs/design/VERIFICATION.md beside them; the load–velocity
 exponent from a least-squares fit of ln F on ln v over all runs) and writes PNG figures.
 """
 import argparse
@@ -22,7 +22,7 @@ from study_common import mean_ci, read_csv as read, save_log_x
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-# VERIFICATION.md: measured mean / significant / maximum ice load of the model test, N.
+# docs/design/VERIFICATION.md: measured mean / significant / maximum ice load of the model test, N.
 MEASURED = {0.05: (160.0, 360.0, 640.0), 0.125: (1290.0, 2170.0, 3950.0)}
 STATS = [("Fx_mean", "mean"), ("Fx_significant", "significant"), ("Fx_max", "maximum")]
 def speed(row):

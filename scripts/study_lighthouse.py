@@ -4,7 +4,7 @@
     /usr/bin/python3 scripts/study_lighthouse.py STUDY_DIR [--figures docs/studies/figures]
 
 Per velocity run STUDY_DIR/v<v>/: the ice load statistics (summary.json) against ISO 19906's global
-crushing load for the 7.2 m lighthouse and 0.5 m ice (VERIFICATION.md: F = p_G·w·h, plausibility
+crushing load for the 7.2 m lighthouse and 0.5 m ice (docs/design/VERIFICATION.md: F = p_G·w·h, plausibility
 band 0.3–1.5 × F), and the waterline datasets: the time-mean contact pressure per sector (after the
 spin-up), its largest interval mean, the sliding excursion and the abrasion depth per sector at the
 end. Prints markdown tables and writes PNG figures.
@@ -25,13 +25,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def iso19906(w, h, c_r=1.8e6):
-    """ISO 19906 (2010) global crushing, VERIFICATION.md: p_G = C_R (h/h1)^n (w/h)^m, h1 = 1 m."""
+    """ISO 19906 (2010) global crushing, docs/design/VERIFICATION.md: p_G = C_R (h/h1)^n (w/h)^m, h1 = 1 m."""
     n = -0.5 + h / 5.0 if h < 1.0 else -0.3
     return c_r * h ** n * (w / h) ** -0.16 * w * h
 
 
 def stats_from(run, t_from, t_to=None):
-    """F_x mean, significant, maximum (N) of `brash stats --from t_from [--to t_to]` (PHYSICS.md §4)."""
+    """F_x mean, significant, maximum (N) of `brash stats --from t_from [--to t_to]` (docs/design/PHYSICS.md §4)."""
     brash = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "apps", "brash")
     cmd = [brash, "stats", os.path.join(run, "history.h5"), "--from", str(t_from)]
     if t_to is not None:

@@ -2,11 +2,12 @@
 # Builds brash and runs the whole test suite (ctest): the Release build runs every test; a Debug
 # build with AddressSanitizer + UndefinedBehaviorSanitizer runs the unit tests (label "unit"); a
 # clang build fuzzes the scene and mesh readers (scripts/fuzz.sh ci: a fixed seed and input count;
-# a crash fails).
+# a crash fails). The C++ format is checked first (scripts/format.sh --check).
 # Usage: scripts/test.sh [--no-sanitize] [--no-fuzz]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/scripts/build.sh"
+bash "$root/scripts/format.sh" --check
 (cd "$root/build" && ctest --output-on-failure -j 2)
 sanitize=1
 fuzz=1

@@ -8,13 +8,19 @@ namespace brash::coupling {
 
 CoupledStepper::CoupledStepper(dem::DemSystem& dem, StructureSurface& surface, StructureContacts& contacts,
                                StructureModel& structure, int substeps)
-    : dem_(dem), surface_(surface), contacts_(contacts), structure_(structure), substeps_(std::max(1, substeps)) {
+    : dem_(dem),
+      surface_(surface),
+      contacts_(contacts),
+      structure_(structure),
+      substeps_(std::max(1, substeps)) {
   last_loads_ = Eigen::VectorXd::Zero(structure.displacement().size());
 }
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 }  // namespace
 
 CoupledStepper::Timing CoupledStepper::timing() const {
@@ -63,13 +69,14 @@ Eigen::VectorXd modal_nodal_mass(const fem::ShellModel& model, const fem::Modes&
   return mass;
 }
 
-double coupling_step_limit(const Eigen::VectorXd& nodal_mass, const dem::ParticleStore& P, const dem::PairTable& pairs,
-                           const dem::ContactSettings& contact, int material, double v, int min_steps_per_contact) {
+double coupling_step_limit(const Eigen::VectorXd& nodal_mass, const dem::ParticleStore& P,
+                           const dem::PairTable& pairs, const dem::ContactSettings& contact, int material,
+                           double v, int min_steps_per_contact) {
   double m_node = std::numeric_limits<double>::infinity();
   for (int k = 0; k < nodal_mass.size(); ++k)
     if (nodal_mass(k) > 0.0) m_node = std::min(m_node, nodal_mass(k));
   // Per particle, the contact spring k_c and dashpot c = 2γ√(k_c·m_p) acting on the lightest node:
-  // the node oscillator is stable (explicit, lowered for damping as PHYSICS.md §1.4 does) for
+  // the node oscillator is stable (explicit, lowered for damping as docs/design/PHYSICS.md §1.4 does) for
   // Δt ≤ (1/ω)(√(1 + ζ²) − ζ) with ω = √(k_c/m_node), ζ = γ·√(m_p/m_node) (docs/physics-choices.md §30).
   double limit = std::numeric_limits<double>::infinity();
   const dem::ContactLaw law = dem::make_contact_law(contact);
@@ -82,7 +89,8 @@ double coupling_step_limit(const Eigen::VectorXd& nodal_mass, const dem::Particl
     const double zeta = pp.gamma * std::sqrt(m_p / m_node);
     limit = std::min(limit, std::sqrt(m_node / k_c) * (std::sqrt(1.0 + zeta * zeta) - zeta));
     // Accuracy: the structure step resolves the contact (half period π√(m_p/k_c) on a fixed wall).
-    if (min_steps_per_contact > 0) limit = std::min(limit, M_PI * std::sqrt(m_p / k_c) / double(min_steps_per_contact));
+    if (min_steps_per_contact > 0)
+      limit = std::min(limit, M_PI * std::sqrt(m_p / k_c) / double(min_steps_per_contact));
   }
   return limit;
 }

@@ -34,8 +34,13 @@ struct StructureContacts::Scratch {
 };
 
 StructureContacts::StructureContacts(const StructureSurface& surface, const dem::PairTable& pairs,
-                                     const dem::ContactSettings& contact, int material, const Vec3& moment_origin)
-    : surface_(surface), pairs_(pairs), law_(dem::make_contact_law(contact)), material_(material), origin_(moment_origin) {
+                                     const dem::ContactSettings& contact, int material,
+                                     const Vec3& moment_origin)
+    : surface_(surface),
+      pairs_(pairs),
+      law_(dem::make_contact_law(contact)),
+      material_(material),
+      origin_(moment_origin) {
   int n_nodes = 0;
   for (int t = 0; t < surface.n_triangles(); ++t)
     for (int a : surface.triangle(t)) n_nodes = std::max(n_nodes, a + 1);
@@ -58,7 +63,8 @@ double StructureContacts::omega2_bound(const dem::ParticleStore& P, double v) co
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.inv_mass[i] == 0.0) continue;
     const double r = P.radius[i];
-    const dem::NormalElastic el = dem::spring_at_impact(law_, pairs_(P.material[i], material_), 1.0 / P.inv_mass[i], r, v);
+    const dem::NormalElastic el =
+        dem::spring_at_impact(law_, pairs_(P.material[i], material_), 1.0 / P.inv_mass[i], r, v);
     best = std::max(best, std::max(el.normal_stiffness * P.inv_mass[i],
                                    el.tangential_stiffness * (P.inv_mass[i] + r * r * P.inv_inertia[i])));
   }
@@ -66,8 +72,8 @@ double StructureContacts::omega2_bound(const dem::ParticleStore& P, double v) co
 }
 
 void StructureContacts::add_forces(const dem::ParticleStore& P, const std::vector<Vec3>& v_pred,
-                                   const std::vector<Vec3>& w_pred, std::vector<Vec3>& f, std::vector<Vec3>& t,
-                                   double dt) {
+                                   const std::vector<Vec3>& w_pred, std::vector<Vec3>& f,
+                                   std::vector<Vec3>& t, double dt) {
   const auto t0 = std::chrono::steady_clock::now();
   // 1. Particles whose reach overlaps the surface's box: each thread scans a contiguous share of
   // the particles (about the share of the DEM's blocks it has just drifted), and the shares are
@@ -199,15 +205,18 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
       touches.clear();
       for (int tr : cand) {
         const auto& n = surface_.triangle(tr);
-        ClosestPoint cp = closest_point_on_triangle(x, surface_.node(n[0]), surface_.node(n[1]), surface_.node(n[2]));
+        ClosestPoint cp =
+            closest_point_on_triangle(x, surface_.node(n[0]), surface_.node(n[1]), surface_.node(n[2]));
         // Canonical feature from the barycentric weights, so that round-off cannot make one point a
         // face of one triangle and an edge (or vertex) of its neighbour.
         {
           constexpr double eps = 1e-9;
           int zeros = 0, nonzero = -1;
           for (int a = 0; a < 3; ++a) {
-            if (cp.bary[a] < eps) ++zeros;
-            else nonzero = a;
+            if (cp.bary[a] < eps)
+              ++zeros;
+            else
+              nonzero = a;
           }
           if (zeros >= 2) {
             cp.feature = Feature::vertex;
@@ -232,7 +241,9 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
       edges_seen.clear();
       edges_ok.clear();
       verts_seen.clear();
-      auto contains = [](const auto& v, const auto& item) { return std::find(v.begin(), v.end(), item) != v.end(); };
+      auto contains = [](const auto& v, const auto& item) {
+        return std::find(v.begin(), v.end(), item) != v.end();
+      };
       // Adds item unless present; true if it was new (a particle touches a handful of features).
       auto insert = [&](auto& v, const auto& item) {
         if (contains(v, item)) return false;
@@ -241,7 +252,8 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
       };
       accepted.clear();
       auto nc_of = [&](const Touch& tc) -> Vec3 {
-        return tc.dist > 1e-12 * R ? Vec3((x - tc.cp.point) / tc.dist) : Vec3(surface_.outward_normal(tc.tri));
+        return tc.dist > 1e-12 * R ? Vec3((x - tc.cp.point) / tc.dist)
+                                   : Vec3(surface_.outward_normal(tc.tri));
       };
       for (const Touch& tc : touches) {
         if (tc.cp.feature != Feature::face) continue;
@@ -299,7 +311,8 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
           const auto& n = surface_.triangle(fa);
           for (int e = 0; e < 3; ++e) {
             const int a = n[e], b = n[(e + 1) % 3];
-            if ((a == v || b == v) && contains(edges_ok, std::pair<int, int>{std::min(a, b), std::max(a, b)})) blocked = true;
+            if ((a == v || b == v) && contains(edges_ok, std::pair<int, int>{std::min(a, b), std::max(a, b)}))
+              blocked = true;
           }
         }
         if (blocked) continue;
@@ -359,7 +372,8 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         dem::ContactBody body;
         body.m_star = 1.0 / P.inv_mass[i];
         body.r_star = R;
-        if (P.inv_inertia[i] > 0.0) body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;
+        if (P.inv_inertia[i] > 0.0)
+          body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;
         const dem::ContactKinematics kin{v_pred[i], w_pred[i], vs, Vec3::Zero()};
         dem::ContactResult res;
         contact_force(law, pairs_(P.material[i], material_), g, kin, body, dt, ch, res);

@@ -19,14 +19,16 @@ class RigidStructure final : public StructureModel {
 
 class ModalStructure final : public StructureModel {
  public:
-  ModalStructure(const fem::ShellModel& m, const fem::Modes& modes, const Eigen::VectorXd& zeta, double dt, bool sc)
+  ModalStructure(const fem::ShellModel& m, const fem::Modes& modes, const Eigen::VectorXd& zeta, double dt,
+                 bool sc)
       : m_(m), ms_(modes, zeta, dt, sc ? &m.stiffness() : nullptr), dt_(dt), static_correction_(sc) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.n_free());
     ms_.initialize(zero, zero, m.mass(), zero);
     u_ = v_ = a_ = Eigen::VectorXd::Zero(m.n_dof());
     // The shapes on every DOF (zero rows on the supports): the fields come from one product each.
     phi_full_.resize(m.n_dof(), modes.shapes.cols());
-    for (Eigen::Index k = 0; k < modes.shapes.cols(); ++k) phi_full_.col(k) = m.expand_to_full(modes.shapes.col(k));
+    for (Eigen::Index k = 0; k < modes.shapes.cols(); ++k)
+      phi_full_.col(k) = m.expand_to_full(modes.shapes.col(k));
   }
   void advance(const Eigen::VectorXd& loads) override {
     qd_old_ = ms_.modal_velocities();
@@ -73,13 +75,15 @@ class ModalStructure final : public StructureModel {
 
 class ShellStructure final : public StructureModel {
  public:
-  ShellStructure(const fem::ShellModel& m, fem::Rayleigh d, double dt, Integrator kind, double alpha) : m_(m) {
+  ShellStructure(const fem::ShellModel& m, fem::Rayleigh d, double dt, Integrator kind, double alpha)
+      : m_(m) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.n_free());
     if (kind == Integrator::central) {
       cd_ = std::make_unique<fem::CentralDifference>(m.stiffness(), m.mass(), d, dt);
       cd_->initialize(zero, zero, zero);
     } else {
-      nm_ = std::make_unique<fem::NewmarkIntegrator>(m.stiffness(), m.mass(), d, dt, kind == Integrator::hht ? alpha : 0.0);
+      nm_ = std::make_unique<fem::NewmarkIntegrator>(m.stiffness(), m.mass(), d, dt,
+                                                     kind == Integrator::hht ? alpha : 0.0);
       nm_->initialize(zero, zero, zero);
     }
     u_ = v_ = a_ = Eigen::VectorXd::Zero(m.n_dof());
@@ -120,15 +124,18 @@ class ShellStructure final : public StructureModel {
 
 }  // namespace
 
-std::unique_ptr<StructureModel> make_rigid_structure(int n_nodes) { return std::make_unique<RigidStructure>(n_nodes); }
+std::unique_ptr<StructureModel> make_rigid_structure(int n_nodes) {
+  return std::make_unique<RigidStructure>(n_nodes);
+}
 
 std::unique_ptr<StructureModel> make_modal_structure(const fem::ShellModel& model, const fem::Modes& modes,
-                                                     const Eigen::VectorXd& zeta, double dt, bool static_correction) {
+                                                     const Eigen::VectorXd& zeta, double dt,
+                                                     bool static_correction) {
   return std::make_unique<ModalStructure>(model, modes, zeta, dt, static_correction);
 }
 
-std::unique_ptr<StructureModel> make_shell_structure(const fem::ShellModel& model, fem::Rayleigh damping, double dt,
-                                                     Integrator integrator, double hht_alpha) {
+std::unique_ptr<StructureModel> make_shell_structure(const fem::ShellModel& model, fem::Rayleigh damping,
+                                                     double dt, Integrator integrator, double hht_alpha) {
   return std::make_unique<ShellStructure>(model, damping, dt, integrator, hht_alpha);
 }
 

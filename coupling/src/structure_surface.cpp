@@ -6,10 +6,14 @@
 
 namespace brash::coupling {
 
-StructureSurface::StructureSurface(const fem::TriangleMesh& mesh, std::vector<double> half_thickness, bool two_sided,
-                                   Outward outward)
-    : tris_(mesh.triangles), x0_(mesh.nodes), half_t_(std::move(half_thickness)), two_sided_(two_sided),
-      outward_(outward), node_faces_(mesh.nodes.size()) {
+StructureSurface::StructureSurface(const fem::TriangleMesh& mesh, std::vector<double> half_thickness,
+                                   bool two_sided, Outward outward)
+    : tris_(mesh.triangles),
+      x0_(mesh.nodes),
+      half_t_(std::move(half_thickness)),
+      two_sided_(two_sided),
+      outward_(outward),
+      node_faces_(mesh.nodes.size()) {
   for (double h : half_t_) max_half_t_ = std::max(max_half_t_, h);
   for (int t = 0; t < int(tris_.size()); ++t) {
     for (int k = 0; k < 3; ++k) {
@@ -18,7 +22,8 @@ StructureSurface::StructureSurface(const fem::TriangleMesh& mesh, std::vector<do
       node_faces_[a].push_back(t);
     }
   }
-  update(Eigen::VectorXd::Zero(6 * Eigen::Index(x0_.size())), Eigen::VectorXd::Zero(6 * Eigen::Index(x0_.size())));
+  update(Eigen::VectorXd::Zero(6 * Eigen::Index(x0_.size())),
+         Eigen::VectorXd::Zero(6 * Eigen::Index(x0_.size())));
 }
 
 const std::vector<int>& StructureSurface::edge_faces(int a, int b) const {
@@ -45,7 +50,8 @@ void StructureSurface::advance_to(double s) {
 
 void StructureSurface::check_grid() {
   double moved2 = x_grid_.empty() ? 1e300 : 0.0;
-  for (std::size_t n = 0; n < x_grid_.size(); ++n) moved2 = std::max(moved2, (node(int(n)) - x_grid_[n]).squaredNorm());
+  for (std::size_t n = 0; n < x_grid_.size(); ++n)
+    moved2 = std::max(moved2, (node(int(n)) - x_grid_[n]).squaredNorm());
   if (moved2 > margin_ * margin_) {
     rebuild_grid();
     // After a rebuild at the current s, the rest of the interval is checked step by step.
@@ -123,13 +129,17 @@ void StructureSurface::candidates_near(const Vec3& x, double reach, std::vector<
   const Vec3 lo = x - Vec3::Constant(w), hi = x + Vec3::Constant(w);
   if ((lo.array() > hi_.array()).any() || (hi.array() < lo_.array()).any()) return;
   auto clampi = [](int v, int n) { return std::min(std::max(v, 0), n - 1); };
-  const int i0 = clampi(int(std::floor((lo.x() - lo_.x()) / cell_)), nx_), i1 = clampi(int(std::floor((hi.x() - lo_.x()) / cell_)), nx_);
-  const int j0 = clampi(int(std::floor((lo.y() - lo_.y()) / cell_)), ny_), j1 = clampi(int(std::floor((hi.y() - lo_.y()) / cell_)), ny_);
-  const int k0 = clampi(int(std::floor((lo.z() - lo_.z()) / cell_)), nz_), k1 = clampi(int(std::floor((hi.z() - lo_.z()) / cell_)), nz_);
+  const int i0 = clampi(int(std::floor((lo.x() - lo_.x()) / cell_)), nx_),
+            i1 = clampi(int(std::floor((hi.x() - lo_.x()) / cell_)), nx_);
+  const int j0 = clampi(int(std::floor((lo.y() - lo_.y()) / cell_)), ny_),
+            j1 = clampi(int(std::floor((hi.y() - lo_.y()) / cell_)), ny_);
+  const int k0 = clampi(int(std::floor((lo.z() - lo_.z()) / cell_)), nz_),
+            k1 = clampi(int(std::floor((hi.z() - lo_.z()) / cell_)), nz_);
   for (int k = k0; k <= k1; ++k)
     for (int j = j0; j <= j1; ++j) {
       const std::size_t row = std::size_t(nx_) * (std::size_t(j) + std::size_t(ny_) * k);
-      for (int e = cell_start_[row + i0]; e < cell_start_[row + i1 + 1]; ++e) {  // cells i0..i1 are contiguous
+      for (int e = cell_start_[row + i0]; e < cell_start_[row + i1 + 1];
+           ++e) {  // cells i0..i1 are contiguous
         const int t = cell_tris_[std::size_t(e)];
         if (within_reach(x, reach, t)) out.push_back(t);
       }

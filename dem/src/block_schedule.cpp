@@ -37,7 +37,8 @@ void balanced_starts(const std::vector<double>& cost, int parts, std::vector<std
   double sum = 0.0;
   for (int k = 1; k < parts; ++k) {
     const double target = total * double(k) / double(parts);
-    while (b < n && std::abs(sum + cost[std::size_t(b)] - target) < std::abs(sum - target)) sum += cost[std::size_t(b++)];
+    while (b < n && std::abs(sum + cost[std::size_t(b)] - target) < std::abs(sum - target))
+      sum += cost[std::size_t(b++)];
     starts[std::size_t(k)] = b;
   }
 }

@@ -1,4 +1,4 @@
-// Parallel bonds (see bond.h; PHYSICS.md §1.2; Potyondy & Cundall 2004).
+// Parallel bonds (see bond.h; docs/design/PHYSICS.md §1.2; Potyondy & Cundall 2004).
 #include "brash/dem/bond.h"
 
 #include <algorithm>
@@ -51,7 +51,9 @@ namespace {
 // τ = |F_s|/A + |M_t|·R_b/J.
 inline double normal_stress(const Bond& b) { return b.normal_force / b.area; }
 inline double bending_stress(const Bond& b) { return b.bend_moment.norm() * b.radius / b.inertia; }
-inline double shear_stress(const Bond& b) { return b.shear_force.norm() / b.area + std::abs(b.twist_moment) * b.radius / b.polar; }
+inline double shear_stress(const Bond& b) {
+  return b.shear_force.norm() / b.area + std::abs(b.twist_moment) * b.radius / b.polar;
+}
 }  // namespace
 
 double bond_sigma(const Bond& b) { return normal_stress(b) + bending_stress(b); }
@@ -113,7 +115,8 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   bond.normal = n;
 
   // 2. Increments from the relative motion over the step (at the bond centre).
-  auto relative = [&](const Vec3& va, const Vec3& wa, const Vec3& vb, const Vec3& wb, Vec3& v_rel, Vec3& w_rel) {
+  auto relative = [&](const Vec3& va, const Vec3& wa, const Vec3& vb, const Vec3& wb, Vec3& v_rel,
+                      Vec3& w_rel) {
     kernel::V3 vr, wr;
     bond_frame::relative(v3(va), v3(wa), v3(vb), v3(wb), v3(lever_a), vr, wr);
     v_rel = vec(vr);

@@ -12,17 +12,19 @@
 namespace brash::dem {
 namespace {
 
+using bond_frame::carry;
+using bond_frame::relative;
 using kernel::cross;
 using kernel::dot;
 using kernel::V3;
-using bond_frame::carry;
-using bond_frame::relative;
 
 // Component arrays of the particles (three doubles per particle), read by index.
 struct Arrays {
   const double *x, *v, *w, *v_damp, *w_damp;
 };
-[[gnu::always_inline]] inline V3 load3(const double* a, int i) { return V3{a[3 * i], a[3 * i + 1], a[3 * i + 2]}; }
+[[gnu::always_inline]] inline V3 load3(const double* a, int i) {
+  return V3{a[3 * i], a[3 * i + 1], a[3 * i + 2]};
+}
 
 [[gnu::always_inline]] inline void update_one(BondBatch& B, const Arrays& P, int c, double dt) {
   const int ia = B.ia[c], ib = B.ib[c];
@@ -71,7 +73,8 @@ struct Arrays {
 
   // 4. Dashpots and the forces.
   V3 v_d, w_d;
-  relative(load3(P.v_damp, ia), load3(P.w_damp, ia), load3(P.v_damp, ib), load3(P.w_damp, ib), lever, v_d, w_d);
+  relative(load3(P.v_damp, ia), load3(P.w_damp, ia), load3(P.v_damp, ib), load3(P.w_damp, ib), lever, v_d,
+           w_d);
   const double cn = B.c_n[c], cs = B.c_s[c], cb = B.c_b[c], ct = B.c_t[c];
   const double vn = dot(v_d, n);
   const V3 vt = v_d - vn * n;

@@ -15,7 +15,7 @@ using kernel::V3;
 // 1/(1 + cos θ), exact and stable unless n = −old; axis = old × n, c_turn = old·n; a half turn when
 // flip), then a spin about n by the angle whose cosine and sine are c_spin and s_spin (when spin).
 [[gnu::always_inline]] inline V3 carry(const V3& v, const V3& axis, const V3& n, double c_turn, double c_spin,
-                                      double s_spin, bool flip, bool spin) {
+                                       double s_spin, bool flip, bool spin) {
   const double s = dot(axis, v) / (1.0 + c_turn);
   const V3 turned = (c_turn * v + cross(axis, v)) + s * axis;
   const V3 t{flip ? -v.x : turned.x, flip ? -v.y : turned.y, flip ? -v.z : turned.z};
@@ -39,8 +39,8 @@ using kernel::V3;
 
 // Relative velocity at the bond centre (lever = centre − x_a = x_b − centre) and relative angular
 // velocity of b against a.
-[[gnu::always_inline]] inline void relative(const V3& va, const V3& wa, const V3& vb, const V3& wb, const V3& lever,
-                                           V3& v_rel, V3& w_rel) {
+[[gnu::always_inline]] inline void relative(const V3& va, const V3& wa, const V3& vb, const V3& wb,
+                                            const V3& lever, V3& v_rel, V3& w_rel) {
   v_rel = (vb - cross(wb, lever)) - (va + cross(wa, lever));
   w_rel = wb - wa;
 }

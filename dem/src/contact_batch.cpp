@@ -17,10 +17,21 @@ template <class Law>
   const int n = B.size;
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
-    const CoreContact in{V3{B.nx[c], B.ny[c], B.nz[c]}, B.overlap[c], B.lever_i[c], B.lever_j[c], B.m_star[c],
-                         B.r_star[c], V3{B.vix[c], B.viy[c], B.viz[c]}, V3{B.wix[c], B.wiy[c], B.wiz[c]},
-                         V3{B.vjx[c], B.vjy[c], B.vjz[c]}, V3{B.wjx[c], B.wjy[c], B.wjz[c]},
-                         B.e_star[c], B.g_star[c], B.gamma[c], B.friction[c], B.tds[c]};
+    const CoreContact in{V3{B.nx[c], B.ny[c], B.nz[c]},
+                         B.overlap[c],
+                         B.lever_i[c],
+                         B.lever_j[c],
+                         B.m_star[c],
+                         B.r_star[c],
+                         V3{B.vix[c], B.viy[c], B.viz[c]},
+                         V3{B.wix[c], B.wiy[c], B.wiz[c]},
+                         V3{B.vjx[c], B.vjy[c], B.vjz[c]},
+                         V3{B.wjx[c], B.wjy[c], B.wjz[c]},
+                         B.e_star[c],
+                         B.g_star[c],
+                         B.gamma[c],
+                         B.friction[c],
+                         B.tds[c]};
     V3 xi{B.xix[c], B.xiy[c], B.xiz[c]};
     const CoreResult r = contact_core(law, in, dt, xi);
     B.xix[c] = xi.x, B.xiy[c] = xi.y, B.xiz[c] = xi.z;

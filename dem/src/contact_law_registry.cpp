@@ -12,9 +12,12 @@ struct LawEntry {
 };
 
 const std::array<LawEntry, 2> kLaws{{
-    {HertzMindlinLaw::keyword, LawKind::hertz, [](const ContactSettings&) -> ContactLaw { return HertzMindlinLaw{}; }},
+    {HertzMindlinLaw::keyword, LawKind::hertz,
+     [](const ContactSettings&) -> ContactLaw { return HertzMindlinLaw{}; }},
     {LinearSpringLaw::keyword, LawKind::linear,
-     [](const ContactSettings& s) -> ContactLaw { return LinearSpringLaw{s.linear_stiffness, s.tangential_ratio}; }},
+     [](const ContactSettings& s) -> ContactLaw {
+       return LinearSpringLaw{s.linear_stiffness, s.tangential_ratio};
+     }},
 }};
 
 }  // namespace

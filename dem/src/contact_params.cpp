@@ -1,4 +1,4 @@
-// Effective pair parameters (PHYSICS.md §1.1): 1/E* = Σ(1−ν²)/E, 1/G* = Σ 2(2−ν)(1+ν)/E.
+// Effective pair parameters (docs/design/PHYSICS.md §1.1): 1/E* = Σ(1−ν²)/E, 1/G* = Σ 2(2−ν)(1+ν)/E.
 #include "brash/dem/contact_params.h"
 
 #include <cmath>

@@ -46,13 +46,15 @@ void DemSystem::archive_state(StateArchive& ar) {
   ar.array("pairs/touch", pair_touch_);
   std::int64_t n_walls = std::int64_t(walls_.size());
   ar.value("walls/count", n_walls);
-  if (n_walls != std::int64_t(walls_.size())) throw std::runtime_error("checkpoint: the number of walls differs");
+  if (n_walls != std::int64_t(walls_.size()))
+    throw std::runtime_error("checkpoint: the number of walls differs");
   wall_hist_.resize(walls_.size());
   wall_touch_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const std::string g = "walls/" + std::to_string(w) + "/";
     std::vector<Vec3> xi(wall_hist_[w].size()), roll(wall_hist_[w].size());
-    for (std::size_t i = 0; i < xi.size(); ++i) xi[i] = wall_hist_[w][i].xi, roll[i] = wall_hist_[w][i].rolling;
+    for (std::size_t i = 0; i < xi.size(); ++i)
+      xi[i] = wall_hist_[w][i].xi, roll[i] = wall_hist_[w][i].rolling;
     ar.array(g + "xi", xi);
     ar.array(g + "rolling", roll);
     ar.array(g + "touch", wall_touch_[w]);
@@ -68,10 +70,27 @@ void DemSystem::archive_state(StateArchive& ar) {
     for (const Bond& b : bonds_) {
       ends.insert(ends.end(), {b.a, b.b, b.params});
       flags.push_back(b.broken ? 1 : 0);
-      rec.insert(rec.end(), {b.length0, b.radius, b.area, b.inertia, b.polar, b.k_n, b.k_s, b.k_b, b.k_t,
-                             b.normal.x(), b.normal.y(), b.normal.z(), b.normal_force, b.shear_force.x(),
-                             b.shear_force.y(), b.shear_force.z(), b.bend_moment.x(), b.bend_moment.y(),
-                             b.bend_moment.z(), b.twist_moment, b.strain_rate});
+      rec.insert(rec.end(), {b.length0,
+                             b.radius,
+                             b.area,
+                             b.inertia,
+                             b.polar,
+                             b.k_n,
+                             b.k_s,
+                             b.k_b,
+                             b.k_t,
+                             b.normal.x(),
+                             b.normal.y(),
+                             b.normal.z(),
+                             b.normal_force,
+                             b.shear_force.x(),
+                             b.shear_force.y(),
+                             b.shear_force.z(),
+                             b.bend_moment.x(),
+                             b.bend_moment.y(),
+                             b.bend_moment.z(),
+                             b.twist_moment,
+                             b.strain_rate});
     }
   }
   ar.integers("bonds/ends", ends);
@@ -108,7 +127,8 @@ void DemSystem::archive_state(StateArchive& ar) {
     bond_events_.resize(ev.size() / 5);
     for (std::size_t k = 0; k < bond_events_.size(); ++k) {
       const double* r = &ev[5 * k];
-      bond_events_[k] = BondEvent{r[0], Vec3(r[1], r[2], r[3]), BondFailure(int(r[4])), ev_ids[2 * k], ev_ids[2 * k + 1]};
+      bond_events_[k] =
+          BondEvent{r[0], Vec3(r[1], r[2], r[3]), BondFailure(int(r[4])), ev_ids[2 * k], ev_ids[2 * k + 1]};
     }
   }
   ar.value("bonds/n_broken", broken_);
@@ -128,7 +148,8 @@ void DemSystem::archive_state(StateArchive& ar) {
   if (ar.loading()) {
     const std::size_t n = P.size();
     if (P.x.size() != n || v_pred_.size() != n || x_ref_.size() != n || list_.row_start.size() != n + 1 ||
-        pair_touch_.size() != list_.n_pairs() || ends.size() != 3 * bonds_.size() || rec.size() != kWidth * bonds_.size())
+        pair_touch_.size() != list_.n_pairs() || ends.size() != 3 * bonds_.size() ||
+        rec.size() != kWidth * bonds_.size())
       throw std::runtime_error("checkpoint: inconsistent DEM state (array sizes differ)");
     ParticleId id_max = -1;
     for (ParticleId id : P.id) id_max = std::max(id_max, id);

@@ -31,7 +31,9 @@ std::uint64_t pair_key(ParticleId a, ParticleId b) {
 // The doubles of an array of 3-vectors or quaternions (Eigen stores them without padding).
 static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(Quat) == 4 * sizeof(double));
 template <class T>
-double* components(std::vector<T>& a) { return reinterpret_cast<double*>(a.data()); }
+double* components(std::vector<T>& a) {
+  return reinterpret_cast<double*>(a.data());
+}
 
 }  // namespace
 
@@ -105,9 +107,12 @@ void DemSystem::make_pending_bonds() {
   const ParticleStore& P = particles_;
   for (const BondRequest& r : pending_bonds_) {
     const int ia = index_of(r.a), ib = index_of(r.b);
-    if (ia < 0 || ib < 0 || ia == ib) throw std::invalid_argument("bond between unknown or identical particles");
-    if (r.params < 0 || r.params >= int(bond_params_.size())) throw std::invalid_argument("bond with unknown parameters");
-    bonds_.push_back(make_bond(r.a, r.b, r.params, bond_params_[r.params], P.radius[ia], P.radius[ib], P.x[ia], P.x[ib]));
+    if (ia < 0 || ib < 0 || ia == ib)
+      throw std::invalid_argument("bond between unknown or identical particles");
+    if (r.params < 0 || r.params >= int(bond_params_.size()))
+      throw std::invalid_argument("bond with unknown parameters");
+    bonds_.push_back(
+        make_bond(r.a, r.b, r.params, bond_params_[r.params], P.radius[ia], P.radius[ib], P.x[ia], P.x[ib]));
     const int face = face_of_direction(P.q[ia].conjugate() * (P.x[ib] - P.x[ia]));
     bond_face_a_.push_back(std::uint8_t(face));
     particles_.faces[ia] |= std::uint8_t(1u << face);
@@ -184,8 +189,9 @@ void DemSystem::index_bonds() {
     bond_ib_[k] = index_of(bonds_[k].b);
     const ParticleStore& P = particles_;
     if (bond_ia_[k] >= 0 && bond_ib_[k] >= 0)
-      bond_dampers_[k] = bond_dampers(bonds_[k], bond_params_[bonds_[k].params], P.inv_mass[bond_ia_[k]],
-                                    P.inv_mass[bond_ib_[k]], P.inv_inertia[bond_ia_[k]], P.inv_inertia[bond_ib_[k]]);
+      bond_dampers_[k] =
+          bond_dampers(bonds_[k], bond_params_[bonds_[k].params], P.inv_mass[bond_ia_[k]],
+                       P.inv_mass[bond_ib_[k]], P.inv_inertia[bond_ia_[k]], P.inv_inertia[bond_ib_[k]]);
     if (bonds_[k].broken) continue;
     ++bond_offsets_[bond_ia_[k] + 1];
     ++bond_offsets_[bond_ib_[k] + 1];
@@ -278,7 +284,8 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
   const int n_masked = int(std::min<std::size_t>(walls_.size(), 64));
   for (std::size_t i = 0; i < n; ++i)
     for (int w = 0; w < n_masked; ++w)
-      if (walls_[w].distance(particles_.x[i]) < particles_.radius[i] + skin_) near_walls_[i] |= std::uint64_t(1) << w;
+      if (walls_[w].distance(particles_.x[i]) < particles_.radius[i] + skin_)
+        near_walls_[i] |= std::uint64_t(1) << w;
 
   ParticleId id_max = -1;
   for (ParticleId id : particles_.id) id_max = std::max(id_max, id);
@@ -310,7 +317,8 @@ void DemSystem::remove_particles(const std::vector<std::uint8_t>& remove) {
   for (std::size_t k = 0; k < bonds_.size(); ++k) {
     if (remove[bond_ia_[k]] || remove[bond_ib_[k]]) {
       external_work_ -= bond_energy(bonds_[k]);
-      if (!bonds_[k].broken) clear_bond_faces(k, !remove[bond_ia_[k]], !remove[bond_ib_[k]]);  // the survivor's face
+      if (!bonds_[k].broken)
+        clear_bond_faces(k, !remove[bond_ia_[k]], !remove[bond_ib_[k]]);  // the survivor's face
       continue;
     }
     bonds.push_back(bonds_[k]);
@@ -374,9 +382,10 @@ void DemSystem::step() {
   const double h = 0.5 * dt;
   const double limit2 = 0.25 * skin_ * skin_;
   const double* inv_m = kick_inverse_mass();
-  const DriftArrays arrays{components(P.x), components(P.v), components(P.w), components(P.q), components(v_pred_),
-                           components(w_pred_), components(P.f), components(P.t), inv_m, P.inv_inertia.data(),
-                           components(x_ref_)};
+  const DriftArrays arrays{components(P.x),      components(P.v),     components(P.w),
+                           components(P.q),      components(v_pred_), components(w_pred_),
+                           components(P.f),      components(P.t),     inv_m,
+                           P.inv_inertia.data(), components(x_ref_)};
   // The force passes' blocks, split evenly: drifting each thread's blocks of the last pass 2 (whose
   // v, w, f and t it wrote) measured no faster on the 4-layer study scene (docs/performance.md).
   const std::int64_t block = block_;
@@ -387,7 +396,8 @@ void DemSystem::step() {
     // clang requires a reduction variable it can see to be shared).
     int mine = 0;
 #pragma omp for schedule(static) nowait
-    for (std::int64_t b = 0; b < blocks; ++b) mine |= kick_drift(arrays, b * block, std::min(n, (b + 1) * block), dt, limit2);
+    for (std::int64_t b = 0; b < blocks; ++b)
+      mine |= kick_drift(arrays, b * block, std::min(n, (b + 1) * block), dt, limit2);
     if (mine) {
 #pragma omp atomic
       need |= mine;
@@ -438,7 +448,8 @@ double DemSystem::elastic_energy_with(const Law& law) const {
     const NormalElastic el = law.normal(pp.e_star, pp.g_star, r_star, overlap);
     double s = el.energy + 0.5 * el.tangential_stiffness * h.xi.squaredNorm();
     if (pp.rolling_friction > 0.0) {
-      const double kr = 2.25 * el.normal_stiffness * pp.rolling_friction * pp.rolling_friction * r_star * r_star;
+      const double kr =
+          2.25 * el.normal_stiffness * pp.rolling_friction * pp.rolling_friction * r_star * r_star;
       if (kr > 0.0) s += 0.5 * h.rolling.squaredNorm() / kr;
     }
     return s;
@@ -450,7 +461,8 @@ double DemSystem::elastic_energy_with(const Law& law) const {
     const double overlap = r_sum - (P.x[j] - P.x[i]).norm();
     if (overlap <= 0.0) continue;
     const ContactHistory hist{pair_xi_[p], rolling_ ? pair_roll_[p] : Vec3::Zero()};
-    e += spring_energy(pairs_(P.material[i], P.material[j]), overlap, P.radius[i] * P.radius[j] / r_sum, hist);
+    e +=
+        spring_energy(pairs_(P.material[i], P.material[j]), overlap, P.radius[i] * P.radius[j] / r_sum, hist);
   }
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     for (std::size_t i = 0; i < P.size(); ++i) {

@@ -20,7 +20,8 @@ struct Q4 {
 };
 
 // normalize(dq ⊗ b) with dq = (c, s·ω); `unit`: scale by 1 instead of 1/norm.
-[[gnu::always_inline]] inline Q4 turned(double c, double s, double wx, double wy, double wz, const Q4& b, bool unit) {
+[[gnu::always_inline]] inline Q4 turned(double c, double s, double wx, double wy, double wz, const Q4& b,
+                                        bool unit) {
   const double ax = s * wx, ay = s * wy, az = s * wz;
   const double rw = c * b.w - ax * b.x - ay * b.y - az * b.z;
   const double rx = c * b.x + ax * b.w + ay * b.z - az * b.y;

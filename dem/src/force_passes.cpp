@@ -35,7 +35,9 @@ struct DemSystem::ForceStep {
 };
 
 void DemSystem::compute_forces(double kick_h, double increment_dt) {
-  std::visit([this, kick_h, increment_dt](const auto& law) { compute_forces_with(law, kick_h, increment_dt); }, law_);
+  std::visit(
+      [this, kick_h, increment_dt](const auto& law) { compute_forces_with(law, kick_h, increment_dt); },
+      law_);
   record_breaks(time() + increment_dt);
 }
 
@@ -53,8 +55,8 @@ void DemSystem::record_breaks(double time) {
     for (std::size_t k = b * bond_block_size_; k < k_end; ++k) {
       if (bond_failure_[k] == BondFailure::none) continue;
       const int ia = bond_ia_[k], ib = bond_ib_[k];
-      bond_events_.push_back(
-          BondEvent{time, 0.5 * (particles_.x[ia] + particles_.x[ib]), bond_failure_[k], bonds_[k].a, bonds_[k].b});
+      bond_events_.push_back(BondEvent{time, 0.5 * (particles_.x[ia] + particles_.x[ib]), bond_failure_[k],
+                                       bonds_[k].a, bonds_[k].b});
       if (bond_slot_[k] >= 0) pair_bonded_[bond_slot_[k]] = 0;
       clear_bond_faces(k, true, true);
       bond_failure_[k] = BondFailure::none;
@@ -191,8 +193,10 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
         body.r_star = B.r_star[c];
         if (pp.rolling_friction > 0.0) {
           const double li = B.lever_i[c], lj = B.lever_j[c];
-          const double ri = P.inv_inertia[i] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[i] + li * li / P.inv_mass[i]) : 0.0;
-          const double rj = P.inv_inertia[j] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[j] + lj * lj / P.inv_mass[j]) : 0.0;
+          const double ri =
+              P.inv_inertia[i] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[i] + li * li / P.inv_mass[i]) : 0.0;
+          const double rj =
+              P.inv_inertia[j] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[j] + lj * lj / P.inv_mass[j]) : 0.0;
           body.rolling_inertia = (ri + rj) > 0.0 ? 1.0 / (ri + rj) : 0.0;
           add_rolling_resistance(pp, B.normal(c), B.w_i(c), B.w_j(c), body, B.sn[c], dt, roll[p], res);
         }
@@ -252,8 +256,8 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
       }
       touch[p] = 1;
       if (B.full()) flush();
-      B.push_pair(p, int(i), j, x_i, x[j], r_i, radius[j], inv_m_i, inv_mass[j], vp[i], wp[i], vp[j], wp[j], xi[p],
-                  pair_table[material[i] * n_materials + material[j]]);
+      B.push_pair(p, int(i), j, x_i, x[j], r_i, radius[j], inv_m_i, inv_mass[j], vp[i], wp[i], vp[j], wp[j],
+                  xi[p], pair_table[material[i] * n_materials + material[j]]);
     }
   }
   flush();
@@ -264,7 +268,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
   block_sum_[b] = diss;
 }
 
-// The bonds of block b, each computed once into its slot (PHYSICS.md §1.2): in SIMD batches
+// The bonds of block b, each computed once into its slot (docs/design/PHYSICS.md §1.2): in SIMD batches
 // (bond_batch.h), update_bond one by one where the batch leaves a bond to it and at start-up (dt = 0).
 void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
   ParticleStore& P = particles_;
@@ -275,14 +279,14 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
   const std::int64_t k_end = std::min(n_bonds, (b + 1) * bond_block);
   auto kinematics = [&](std::int64_t k) {
     const int ia = bond_ia_[k], ib = bond_ib_[k];
-    return BondKinematics{P.x[ia], P.x[ib], P.v[ia], P.w[ia], P.v[ib], P.w[ib],
-                          v_pred_[ia], w_pred_[ia], v_pred_[ib], w_pred_[ib],
+    return BondKinematics{P.x[ia],        P.x[ib],        P.v[ia],           P.w[ia],          P.v[ib],
+                          P.w[ib],        v_pred_[ia],    w_pred_[ia],       v_pred_[ib],      w_pred_[ib],
                           P.inv_mass[ia], P.inv_mass[ib], P.inv_inertia[ia], P.inv_inertia[ib]};
   };
   auto one_by_one = [&](std::int64_t k) {
     Bond& bond = bonds_[k];
-    const BondResult r = update_bond(bond, bond_params_[bond.params], bond_constants_[bond.params], bond_dampers_[k],
-                                     kinematics(k), increment_dt);
+    const BondResult r = update_bond(bond, bond_params_[bond.params], bond_constants_[bond.params],
+                                     bond_dampers_[k], kinematics(k), increment_dt);
     bond_forces_[k] = r.forces;
     diss += r.dissipated;
     if (r.failure != BondFailure::none) {
@@ -322,8 +326,8 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
       continue;
     }
     if (BB.full()) flush();
-    BB.push(int(k), bond, bond_params_[bond.params], bond_constants_[bond.params], bond_dampers_[k], bond_ia_[k],
-            bond_ib_[k], increment_dt);
+    BB.push(int(k), bond, bond_params_[bond.params], bond_constants_[bond.params], bond_dampers_[k],
+            bond_ia_[k], bond_ib_[k], increment_dt);
   }
   flush();
   bond_block_[b] = diss;
@@ -362,8 +366,10 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
         ContactBody body;
         body.r_star = B.r_star[c];
         if (pp.rolling_friction > 0.0) {
-          if (P.inv_inertia[i] > 0.0) body.rolling_inertia = 1.0 / P.inv_inertia[i] + B.lever_i[c] * B.lever_i[c] * B.m_star[c];
-          add_rolling_resistance(pp, B.normal(c), B.w_i(c), Vec3::Zero(), body, B.sn[c], dt, hist.rolling, res);
+          if (P.inv_inertia[i] > 0.0)
+            body.rolling_inertia = 1.0 / P.inv_inertia[i] + B.lever_i[c] * B.lever_i[c] * B.m_star[c];
+          add_rolling_resistance(pp, B.normal(c), B.w_i(c), Vec3::Zero(), body, B.sn[c], dt, hist.rolling,
+                                 res);
         }
       }
       P.f[i] += res.force_i;
@@ -424,7 +430,8 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     f[i] = F;
     t[i] = T;
     // Walls within reach at the last rebuild, in wall order; walls past the 64th always.
-    for (std::uint64_t mask = near_walls[i]; mask != 0; mask &= mask - 1) wall_contact(i, __builtin_ctzll(mask));
+    for (std::uint64_t mask = near_walls[i]; mask != 0; mask &= mask - 1)
+      wall_contact(i, __builtin_ctzll(mask));
     for (int wi = 64; wi < n_walls; ++wi) wall_contact(i, wi);
   }
   flush_walls();
@@ -438,8 +445,8 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     if (inv_m > 0.0) {
       F += gravity / inv_m;
       if (water.enabled) {
-        const WaterLoad wl = water_load(water, P.lattice[i] != 0, P.radius[i], P.x[i], v_pred_[i],
-                                        w_pred_[i], P.q[i], P.faces[i]);
+        const WaterLoad wl = water_load(water, P.lattice[i] != 0, P.radius[i], P.x[i], v_pred_[i], w_pred_[i],
+                                        P.q[i], P.faces[i]);
         F += wl.force;
         T += wl.torque;
         double power = wl.drag.dot(v_pred_[i]) + wl.torque.dot(w_pred_[i]);

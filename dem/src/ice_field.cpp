@@ -59,7 +59,11 @@ struct Lattice {
 };
 
 Lattice make_lattice(const Region2& r, double cell, const ColumnBlocked& blocked) {
-  Lattice L{r, cell, int(std::floor((r.x1 - r.x0) / cell + 1e-9)), int(std::floor((r.y1 - r.y0) / cell + 1e-9)), {}};
+  Lattice L{r,
+            cell,
+            int(std::floor((r.x1 - r.x0) / cell + 1e-9)),
+            int(std::floor((r.y1 - r.y0) / cell + 1e-9)),
+            {}};
   L.nx = std::max(L.nx, 0);
   L.ny = std::max(L.ny, 0);
   L.blocked.assign(std::size_t(L.nx) * L.ny, 0);
@@ -73,8 +77,8 @@ Lattice make_lattice(const Region2& r, double cell, const ColumnBlocked& blocked
 }
 
 // The free lattice cells whose centres lie in convex polygon `poly`; marks them in `taken`.
-std::vector<std::array<int, 2>> fill_polygon(const Lattice& L, const std::vector<Vec2>& poly, std::vector<std::uint8_t>& taken,
-                                             bool mark) {
+std::vector<std::array<int, 2>> fill_polygon(const Lattice& L, const std::vector<Vec2>& poly,
+                                             std::vector<std::uint8_t>& taken, bool mark) {
   std::vector<std::array<int, 2>> cells;
   if (poly.size() < 3) return cells;
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
@@ -84,8 +88,10 @@ std::vector<std::array<int, 2>> fill_polygon(const Lattice& L, const std::vector
     ymin = std::min(ymin, p.y());
     ymax = std::max(ymax, p.y());
   }
-  const int i0 = std::max(0, int(std::floor((xmin - L.region.x0) / L.cell - 0.5))), i1 = std::min(L.nx - 1, int(std::ceil((xmax - L.region.x0) / L.cell)));
-  const int j0 = std::max(0, int(std::floor((ymin - L.region.y0) / L.cell - 0.5))), j1 = std::min(L.ny - 1, int(std::ceil((ymax - L.region.y0) / L.cell)));
+  const int i0 = std::max(0, int(std::floor((xmin - L.region.x0) / L.cell - 0.5))),
+            i1 = std::min(L.nx - 1, int(std::ceil((xmax - L.region.x0) / L.cell)));
+  const int j0 = std::max(0, int(std::floor((ymin - L.region.y0) / L.cell - 0.5))),
+            j1 = std::min(L.ny - 1, int(std::ceil((ymax - L.region.y0) / L.cell)));
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
       const int k = L.index(i, j);
@@ -105,10 +111,10 @@ std::vector<Vec2> scaled(const std::vector<Vec2>& poly, const Vec2& c, double s)
 }
 
 struct Candidate {
-  std::vector<Vec2> cell;   // Voronoi cell
+  std::vector<Vec2> cell;  // Voronoi cell
   Vec2 centroid;
-  double d_cell;            // equivalent diameter of the cell
-  double target;            // rank-matched target diameter
+  double d_cell;  // equivalent diameter of the cell
+  double target;  // rank-matched target diameter
 };
 
 }  // namespace
@@ -122,7 +128,8 @@ FloeField generate_level_sheet(const Region2& region, double cell, const ColumnB
   for (int j = 0; j < L.ny; ++j)
     for (int i = 0; i < L.nx; ++i)
       if (!L.blocked[L.index(i, j)]) floe.cells.push_back({i, j});
-  floe.polygon = {Vec2(region.x0, region.y0), Vec2(region.x1, region.y0), Vec2(region.x1, region.y1), Vec2(region.x0, region.y1)};
+  floe.polygon = {Vec2(region.x0, region.y0), Vec2(region.x1, region.y0), Vec2(region.x1, region.y1),
+                  Vec2(region.x0, region.y1)};
   floe.polygon_area = region.area();
   field.n_cells = std::int64_t(floe.cells.size());
   field.ice_fraction = double(field.n_cells) * cell * cell / region.area();
@@ -135,7 +142,8 @@ FloeField generate_broken_field(const FloeFieldSpec& spec) {
   const Region2& R = spec.region;
   const double c = spec.concentration, cell = spec.cell;
   if (!(c > 0.0 && c < 1.0)) throw std::invalid_argument("concentration must lie in (0, 1)");
-  if (!(spec.d_min > 0.0 && spec.d_max >= spec.d_min)) throw std::invalid_argument("floe_size must be [d_min, d_max] with 0 < d_min ≤ d_max");
+  if (!(spec.d_min > 0.0 && spec.d_max >= spec.d_min))
+    throw std::invalid_argument("floe_size must be [d_min, d_max] with 0 < d_min ≤ d_max");
   if (!(cell > 0.0) || R.area() <= 0.0) throw std::invalid_argument("empty region or lattice");
   const Lattice L = make_lattice(R, cell, spec.blocked);
   SplitMix rng(spec.seed * 0x2545F4914F6CDD1Dull + 0x1234567ull);
@@ -154,14 +162,16 @@ FloeField generate_broken_field(const FloeFieldSpec& spec) {
   std::vector<double> seed_d;
   {
     const double gcell = std::max(spec.d_max, 1e-9);
-    const int gx = std::max(1, int(std::ceil((R.x1 - R.x0) / gcell))), gy = std::max(1, int(std::ceil((R.y1 - R.y0) / gcell)));
+    const int gx = std::max(1, int(std::ceil((R.x1 - R.x0) / gcell))),
+              gy = std::max(1, int(std::ceil((R.y1 - R.y0) / gcell)));
     std::vector<std::vector<int>> grid(std::size_t(gx) * gy);
     for (double d : targets) {
       double beta = 1.0;
       for (int attempt = 0; attempt < 400; ++attempt) {
         if (attempt > 0 && attempt % 40 == 0) beta *= 0.8;
         const Vec2 p(R.x0 + rng.uniform() * (R.x1 - R.x0), R.y0 + rng.uniform() * (R.y1 - R.y0));
-        const int cx = std::min(gx - 1, int((p.x() - R.x0) / gcell)), cy = std::min(gy - 1, int((p.y() - R.y0) / gcell));
+        const int cx = std::min(gx - 1, int((p.x() - R.x0) / gcell)),
+                  cy = std::min(gy - 1, int((p.y() - R.y0) / gcell));
         bool ok = true;
         for (int yy = std::max(0, cy - 1); yy <= std::min(gy - 1, cy + 1) && ok; ++yy)
           for (int xx = std::max(0, cx - 1); xx <= std::min(gx - 1, cx + 1) && ok; ++xx)
@@ -187,7 +197,8 @@ FloeField generate_broken_field(const FloeFieldSpec& spec) {
     if (poly.size() < 3 || a <= 0.0) continue;
     cand.push_back(Candidate{poly, polygon_centroid(poly), std::sqrt(4.0 * a / M_PI), 0.0});
   }
-  std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.d_cell > b.d_cell; });
+  std::sort(cand.begin(), cand.end(),
+            [](const Candidate& a, const Candidate& b) { return a.d_cell > b.d_cell; });
   std::vector<double> sorted = seed_d;
   std::sort(sorted.begin(), sorted.end(), std::greater<double>());
   for (std::size_t k = 0; k < cand.size(); ++k) cand[k].target = sorted[std::min(k, sorted.size() - 1)];
@@ -254,7 +265,8 @@ FloeField generate_broken_field(const FloeFieldSpec& spec) {
     std::ostringstream os;
     os.precision(3);
     os << "concentration " << c << " is not reachable with floe_size [" << spec.d_min << ", " << spec.d_max
-       << "] m in this region and lattice (at most " << best.ice_fraction << "); widen floe_size or lower the concentration";
+       << "] m in this region and lattice (at most " << best.ice_fraction
+       << "); widen floe_size or lower the concentration";
     throw std::invalid_argument(os.str());
   }
   double a_lo = 0.0, a_hi = 1e6;
@@ -303,7 +315,8 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
     for (std::size_t n = 0; n < floe.cells.size(); ++n) where[n] = {floe.cells[n], int(n)};
     std::sort(where.begin(), where.end());
     auto find = [&](int i, int j) -> int {
-      const auto it = std::lower_bound(where.begin(), where.end(), std::make_pair(std::array<int, 2>{i, j}, -1));
+      const auto it =
+          std::lower_bound(where.begin(), where.end(), std::make_pair(std::array<int, 2>{i, j}, -1));
       return (it != where.end() && it->first[0] == i && it->first[1] == j) ? it->second : -1;
     };
     for (std::size_t n = 0; n < floe.cells.size(); ++n) {
@@ -312,8 +325,12 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
         const ParticleId self = floe_first + ParticleId(n) * spec.layers + k;
         if (k + 1 < spec.layers) body.bonds.push_back(BondRequest{self, self + 1, spec.bond_params});
         const int east = find(i + 1, j), north = find(i, j + 1);
-        if (east >= 0) body.bonds.push_back(BondRequest{self, floe_first + ParticleId(east) * spec.layers + k, spec.bond_params});
-        if (north >= 0) body.bonds.push_back(BondRequest{self, floe_first + ParticleId(north) * spec.layers + k, spec.bond_params});
+        if (east >= 0)
+          body.bonds.push_back(
+              BondRequest{self, floe_first + ParticleId(east) * spec.layers + k, spec.bond_params});
+        if (north >= 0)
+          body.bonds.push_back(
+              BondRequest{self, floe_first + ParticleId(north) * spec.layers + k, spec.bond_params});
       }
     }
   }

@@ -1,4 +1,4 @@
-// Restitution ↔ damping mapping with force clipping (PHYSICS.md §1.1).
+// Restitution ↔ damping mapping with force clipping (docs/design/PHYSICS.md §1.1).
 // Sources: Schwager & Pöschel (2007), "Coefficient of restitution and linear–dashpot model revisited",
 // Granular Matter 9:465–469 (linear law, closed form); Tsuji, Tanaka & Ishida (1992), Powder Technol.
 // 71:239 (the δ^{1/4} damping of the Hertz law, whose restitution is independent of impact speed).

@@ -58,7 +58,9 @@ void StateArchive::value(const std::string& name, Vec3& v) {
   if (loading()) v = Vec3(tmp.at(0), tmp.at(1), tmp.at(2));
 }
 void StateArchive::array(const std::string& name, std::vector<int>& v) { integer_array(*this, name, v); }
-void StateArchive::array(const std::string& name, std::vector<std::uint8_t>& v) { integer_array(*this, name, v); }
+void StateArchive::array(const std::string& name, std::vector<std::uint8_t>& v) {
+  integer_array(*this, name, v);
+}
 void StateArchive::array(const std::string& name, std::vector<std::uint64_t>& v) {
   // Bit patterns (masks, keys) through int64 unchanged.
   std::vector<std::int64_t> tmp(v.size());
@@ -76,7 +78,8 @@ void StateArchive::array(const std::string& name, std::vector<Vec3>& v) {
 }
 void StateArchive::array(const std::string& name, std::vector<Quat>& v) {
   record_array(
-      *this, name, v, 4, [](const Quat& a, double* d) { d[0] = a.w(), d[1] = a.x(), d[2] = a.y(), d[3] = a.z(); },
+      *this, name, v, 4,
+      [](const Quat& a, double* d) { d[0] = a.w(), d[1] = a.x(), d[2] = a.y(), d[3] = a.z(); },
       [](Quat& a, const double* d) { a = Quat(d[0], d[1], d[2], d[3]); });
 }
 void StateArchive::array(const std::string& name, Eigen::VectorXd& v) {

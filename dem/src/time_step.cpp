@@ -1,4 +1,4 @@
-// Time-step estimate of the spring network (PHYSICS.md §1.4): ω_max² = λ_max(M⁻¹K) by matrix-free
+// Time-step estimate of the spring network (docs/design/PHYSICS.md §1.4): ω_max² = λ_max(M⁻¹K) by matrix-free
 // power iteration on M^{-1/2} K M^{-1/2} over translational and rotational DOFs, with a 10 % margin,
 // never below the largest single-spring bound k·(1/m_i + 1/m_j + ℓ_i²/I_i + ℓ_j²/I_j).
 #include <algorithm>
@@ -14,7 +14,7 @@ struct Spring {
   Vec3 n;              // from i to j
   double lever_i = 0.0, lever_j = 0.0;
   double k_n = 0.0, k_t = 0.0;
-  double k_r = 0.0;    // rotational spring on θ_j − θ_i (bonds: the larger of bending and twist)
+  double k_r = 0.0;  // rotational spring on θ_j − θ_i (bonds: the larger of bending and twist)
 };
 
 struct SpringLaw {
@@ -52,7 +52,8 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
   auto bound = [&](const Spring& s) {
     const double ii = P.inv_mass[s.i], ti = P.inv_inertia[s.i];
     const double ij = s.j >= 0 ? P.inv_mass[s.j] : 0.0, tj = s.j >= 0 ? P.inv_inertia[s.j] : 0.0;
-    return std::max(s.k_n * (ii + ij), s.k_t * (ii + ij + s.lever_i * s.lever_i * ti + s.lever_j * s.lever_j * tj)) +
+    return std::max(s.k_n * (ii + ij),
+                    s.k_t * (ii + ij + s.lever_i * s.lever_i * ti + s.lever_j * s.lever_j * tj)) +
            s.k_r * (ti + tj);
   };
 
@@ -65,14 +66,15 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           if (inv_sum == 0.0) continue;
           if (!pair_bonded_.empty() && pair_bonded_[p]) continue;  // a bond carries the pair (below)
           const double r_star = P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]);
-          const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[j]), 1.0 / inv_sum, r_star, impact_speed);
+          const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[j]), 1.0 / inv_sum,
+                                                    r_star, impact_speed);
           Spring s{i, j, (P.x[j] - P.x[i]).normalized(), P.radius[i], P.radius[j], sl.k_n, sl.k_t};
           springs.push_back(s);
           lambda_pair = std::max(lambda_pair, bound(s));
           est.contact_time = std::min(est.contact_time, sl.contact_time);
           est.zeta = std::max(est.zeta, sl.zeta);
         }
-        // Intact bonds in all their modes (PHYSICS.md §1.4).
+        // Intact bonds in all their modes (docs/design/PHYSICS.md §1.4).
         for (std::size_t k = 0; k < bonds_.size(); ++k) {
           const Bond& b = bonds_[k];
           if (b.broken) continue;
@@ -92,7 +94,8 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           // Walls within the skin.
           for (const Wall& w : walls_) {
             if (w.distance(P.x[i]) >= r + skin_) continue;
-            const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], w.material), m, r, impact_speed);
+            const SpringLaw sl =
+                spring_law_at_impact(law, pairs_(P.material[i], w.material), m, r, impact_speed);
             Spring s{int(i), -1, -w.normal, r, 0.0, sl.k_n, sl.k_t};
             springs.push_back(s);
             lambda_pair = std::max(lambda_pair, bound(s));
@@ -100,7 +103,8 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
             est.zeta = std::max(est.zeta, sl.zeta);
           }
           // A contact with its like (any particle may meet one), as a bound only.
-          const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[i]), 0.5 * m, 0.5 * r, impact_speed);
+          const SpringLaw sl =
+              spring_law_at_impact(law, pairs_(P.material[i], P.material[i]), 0.5 * m, 0.5 * r, impact_speed);
           const double ti = P.inv_inertia[i];
           lambda_pair = std::max(lambda_pair, std::max(sl.k_n * 2.0 * P.inv_mass[i],
                                                        sl.k_t * (2.0 * P.inv_mass[i] + 2.0 * r * r * ti)));
@@ -108,7 +112,8 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           est.zeta = std::max(est.zeta, sl.zeta);
           const Material& mat = materials_[P.material[i]];
           const double nu = mat.poisson_ratio;
-          est.rayleigh = std::min(est.rayleigh, M_PI * r * std::sqrt(mat.density / mat.shear_modulus()) / (0.1631 * nu + 0.8766));
+          est.rayleigh = std::min(
+              est.rayleigh, M_PI * r * std::sqrt(mat.density / mat.shear_modulus()) / (0.1631 * nu + 0.8766));
         }
       },
       law_);

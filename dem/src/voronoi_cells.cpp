@@ -38,7 +38,7 @@ std::vector<std::vector<Vec2>> voronoi_cells(const std::vector<Vec2>& seeds, con
   std::vector<boost::polygon::point_data<int>> pts(n);
   for (std::size_t k = 0; k < n; ++k)
     pts[k] = boost::polygon::point_data<int>(int(std::lround((seeds[k].x() - r.x0) * scale)),
-                                            int(std::lround((seeds[k].y() - r.y0) * scale)));
+                                             int(std::lround((seeds[k].y() - r.y0) * scale)));
   voronoi_diagram<double> vd;
   boost::polygon::construct_voronoi(pts.begin(), pts.end(), &vd);
   for (const auto& cell : vd.cells()) {

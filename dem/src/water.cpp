@@ -1,4 +1,4 @@
-// Water on particles (see water.h; PHYSICS.md §1.3).
+// Water on particles (see water.h; docs/design/PHYSICS.md §1.3).
 #include "brash/dem/water.h"
 
 #include <algorithm>
@@ -67,7 +67,7 @@ WaterLoad water_load(const WaterSettings& w, bool lattice, double radius, const 
       if (nf.z() > 0.5) {
         area = h >= 2.0 * R ? face : 0.0;  // top face: wet only when the cell is under water
       } else if (nf.z() < -0.5) {
-        area = face;                        // bottom face: wet as soon as h > 0
+        area = face;  // bottom face: wet as soon as h > 0
         const Vec3 tangential = rel - rel.dot(nf) * nf;
         drag += (0.5 * rho * w.skin_drag * face * tangential.norm()) * tangential;
       } else {
@@ -80,7 +80,9 @@ WaterLoad water_load(const WaterSettings& w, bool lattice, double radius, const 
   load.drag = drag;
   load.force = drag + Vec3(0.0, 0.0, rho * w.gravity * load.submerged_volume);
   if (w.rotational_drag > 0.0) {
-    load.torque = (-w.rotational_drag * rho * (R * R * R * R * R) * (load.submerged_volume / volume) * omega.norm()) * omega;
+    load.torque =
+        (-w.rotational_drag * rho * (R * R * R * R * R) * (load.submerged_volume / volume) * omega.norm()) *
+        omega;
   }
   return load;
 }

@@ -73,8 +73,8 @@ TriangleMesh extract(const std::string& what) {
       int dim, order_, nn, np;
       std::vector<double> lc;
       gmsh::model::mesh::getElementProperties(types[t], name, dim, order_, nn, lc, np);
-      throw MeshError(what + ": contains " + std::to_string(etags[t].size()) + " surface elements of type '" + name +
-                      "'; only 3-node triangles are supported");
+      throw MeshError(what + ": contains " + std::to_string(etags[t].size()) + " surface elements of type '" +
+                      name + "'; only 3-node triangles are supported");
     }
     for (std::size_t e = 0; e < etags[t].size(); ++e) {
       std::array<int, 3> tri;
@@ -161,12 +161,15 @@ static void check_msh_structure(std::istream& in, const std::string& path, std::
     int file_type = -1, data_size = 0;
     ++line_no;
     if (!std::getline(in, line) || !(std::istringstream(line) >> version >> file_type >> data_size) ||
-        !((version >= 2.2 && version < 3.0) || (version >= 4.0 && version < 5.0)) || (file_type != 0 && file_type != 1) ||
-        data_size != 8) {
-      fail(line_no, "$MeshFormat: expected 'version file-type data-size' (version 2.2 or 4.x, file type 0 or 1, size 8)");
+        !((version >= 2.2 && version < 3.0) || (version >= 4.0 && version < 5.0)) ||
+        (file_type != 0 && file_type != 1) || data_size != 8) {
+      fail(
+          line_no,
+          "$MeshFormat: expected 'version file-type data-size' (version 2.2 or 4.x, file type 0 or 1, size 8)");
     }
     ++line_no;
-    if (!std::getline(in, line) || line.rfind("$EndMeshFormat", 0) != 0) fail(line_no, "expected $EndMeshFormat");
+    if (!std::getline(in, line) || line.rfind("$EndMeshFormat", 0) != 0)
+      fail(line_no, "expected $EndMeshFormat");
     if (file_type == 1) return;  // binary sections: gmsh's own checks
   }
   const double bound = 10.0 * double(file_bytes) + 1000.0;
@@ -174,7 +177,9 @@ static void check_msh_structure(std::istream& in, const std::string& path, std::
     ++line_no;
     if (line.empty() || line[0] != '$' || line.rfind("$End", 0) == 0) continue;
     const std::string section = line.substr(0, line.find_first_of(" \r"));
-    if (section != "$PhysicalNames" && section != "$Entities" && section != "$Nodes" && section != "$Elements") continue;
+    if (section != "$PhysicalNames" && section != "$Entities" && section != "$Nodes" &&
+        section != "$Elements")
+      continue;
     ++line_no;
     if (!std::getline(in, line)) fail(line_no, section + ": missing its header line");
     std::istringstream header(line);
@@ -182,8 +187,9 @@ static void check_msh_structure(std::istream& in, const std::string& path, std::
     int n = 0;
     while (header >> v) {
       ++n;
-      if (!(std::abs(v) <= bound)) fail(line_no, section + ": a count of " + std::to_string(v) + " in a file of " +
-                                                     std::to_string(file_bytes) + " bytes");
+      if (!(std::abs(v) <= bound))
+        fail(line_no, section + ": a count of " + std::to_string(v) + " in a file of " +
+                          std::to_string(file_bytes) + " bytes");
     }
     if (n == 0) fail(line_no, section + ": expected counts on its header line");
     if (section == "$PhysicalNames") {
@@ -204,7 +210,8 @@ TriangleMesh read_gmsh(const std::string& path) {
     std::ifstream in(path);
     std::string first;
     std::getline(in, first);
-    if (first.rfind("$MeshFormat", 0) != 0) throw MeshError(path + ": not a gmsh .msh file (no $MeshFormat header)");
+    if (first.rfind("$MeshFormat", 0) != 0)
+      throw MeshError(path + ": not a gmsh .msh file (no $MeshFormat header)");
     check_msh_structure(in, path, std::filesystem::file_size(path));
   }
   GmshSession session;
@@ -220,7 +227,8 @@ TriangleMesh read_gmsh(const std::string& path) {
 
 TriangleMesh make_cylinder_mesh(const CylinderMeshSpec& s, const std::string& msh_path) {
   if (!(s.outer_diameter > s.thickness && s.thickness > 0.0 && s.height > 0.0 && s.elements >= 16)) {
-    throw MeshError("cylinder mesh: need outer diameter > thickness > 0, height > 0 and at least 16 elements");
+    throw MeshError(
+        "cylinder mesh: need outer diameter > thickness > 0, height > 0 and at least 16 elements");
   }
   const double r = 0.5 * (s.outer_diameter - s.thickness);
   const double circ = 2.0 * M_PI * r;
@@ -232,7 +240,8 @@ TriangleMesh make_cylinder_mesh(const CylinderMeshSpec& s, const std::string& ms
   const double z0 = s.base_z;
   const int c = gmsh::model::geo::addPoint(0, 0, z0);
   int p[4];
-  for (int k = 0; k < 4; ++k) p[k] = gmsh::model::geo::addPoint(r * std::cos(k * M_PI / 2), r * std::sin(k * M_PI / 2), z0);
+  for (int k = 0; k < 4; ++k)
+    p[k] = gmsh::model::geo::addPoint(r * std::cos(k * M_PI / 2), r * std::sin(k * M_PI / 2), z0);
   gmsh::vectorpair base;
   std::vector<int> base_curves;
   for (int k = 0; k < 4; ++k) {
@@ -244,8 +253,10 @@ TriangleMesh make_cylinder_mesh(const CylinderMeshSpec& s, const std::string& ms
   // Axial layers: uniform, or three segments with the band at half the spacing.
   std::vector<double> cuts{0.0, s.height};
   if (s.waterline_band > 0.0) {
-    const double lo = s.waterline_z - 0.5 * s.waterline_band - z0, hi = s.waterline_z + 0.5 * s.waterline_band - z0;
-    if (!(lo > 0.0 && hi < s.height)) throw MeshError("cylinder mesh: the waterline band must lie inside the height");
+    const double lo = s.waterline_z - 0.5 * s.waterline_band - z0,
+                 hi = s.waterline_z + 0.5 * s.waterline_band - z0;
+    if (!(lo > 0.0 && hi < s.height))
+      throw MeshError("cylinder mesh: the waterline band must lie inside the height");
     cuts = {0.0, lo, hi, s.height};
   }
   const double dz = s.height / nz;

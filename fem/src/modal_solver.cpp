@@ -1,8 +1,8 @@
 #include "brash/fem/modal_solver.h"
 
-#include <Eigen/CholmodSupport>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
+#include <Eigen/CholmodSupport>
 
 #include <algorithm>
 #include <cmath>
@@ -16,15 +16,17 @@ namespace {
 class CholmodShiftInvert {
  public:
   using Scalar = double;
-  CholmodShiftInvert(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M) : K_(K), M_(M) {}
+  CholmodShiftInvert(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M)
+      : K_(K), M_(M) {}
   Eigen::Index rows() const { return K_.rows(); }
   Eigen::Index cols() const { return K_.cols(); }
   void set_shift(double sigma) {
     const Eigen::SparseMatrix<double> A = K_ - sigma * M_;
     chol_.compute(A);
     if (chol_.info() != Eigen::Success) {
-      throw std::runtime_error("modal solver: K − σM is not positive definite; lower the shift (a free "
-                               "structure needs a negative shift)");
+      throw std::runtime_error(
+          "modal solver: K − σM is not positive definite; lower the shift (a free "
+          "structure needs a negative shift)");
     }
   }
   void perform_op(const double* x, double* y) const {
@@ -41,9 +43,7 @@ class CholmodShiftInvert {
 
 }  // namespace
 
-Eigen::VectorXd Modes::frequency() const {
-  return omega2.cwiseMax(0.0).cwiseSqrt() / (2.0 * M_PI);
-}
+Eigen::VectorXd Modes::frequency() const { return omega2.cwiseMax(0.0).cwiseSqrt() / (2.0 * M_PI); }
 
 Modes lowest_modes(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M, int n_modes,
                    double shift) {
@@ -52,11 +52,13 @@ Modes lowest_modes(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatr
   CholmodShiftInvert op(K, M);
   Spectra::SparseSymMatProd<double> bop(M);
   const int ncv = std::min(n, std::max(2 * n_modes + 1, 20));
-  Spectra::SymGEigsShiftSolver<CholmodShiftInvert, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert>
+  Spectra::SymGEigsShiftSolver<CholmodShiftInvert, Spectra::SparseSymMatProd<double>,
+                               Spectra::GEigsMode::ShiftInvert>
       eigs(op, bop, n_modes, ncv, shift);
   eigs.init();
   eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-12);
-  if (eigs.info() != Spectra::CompInfo::Successful) throw std::runtime_error("modal solver: Lanczos did not converge");
+  if (eigs.info() != Spectra::CompInfo::Successful)
+    throw std::runtime_error("modal solver: Lanczos did not converge");
   const Eigen::VectorXd val = eigs.eigenvalues();
   const Eigen::MatrixXd vec = eigs.eigenvectors();
   std::vector<int> order(val.size());

@@ -19,7 +19,12 @@ Eigen::Matrix3d plane_stress(const ShellMaterial& m) {
 struct Sides {
   double x12, x23, x31, y12, y23, y31;
   Sides(const std::array<double, 3>& x, const std::array<double, 3>& y)
-      : x12(x[0] - x[1]), x23(x[1] - x[2]), x31(x[2] - x[0]), y12(y[0] - y[1]), y23(y[1] - y[2]), y31(y[2] - y[0]) {}
+      : x12(x[0] - x[1]),
+        x23(x[1] - x[2]),
+        x31(x[2] - x[0]),
+        y12(y[0] - y[1]),
+        y23(y[1] - y[2]),
+        y31(y[2] - y[0]) {}
 };
 
 }  // namespace
@@ -41,7 +46,8 @@ TriangleFrame triangle_frame(const std::array<Vec3, 3>& c) {
   return f;
 }
 
-Eigen::Matrix<double, 3, 9> opt_mean_strain_matrix(const std::array<double, 3>& x, const std::array<double, 3>& y) {
+Eigen::Matrix<double, 3, 9> opt_mean_strain_matrix(const std::array<double, 3>& x,
+                                                   const std::array<double, 3>& y) {
   // Felippa (2003) eq. (22): B = Lᵀ/V with the drilling parameter α_b = 3/2 (OPT).
   const Sides s(x, y);
   const double x21 = -s.x12, x32 = -s.x23, x13 = -s.x31, y21 = -s.y12, y32 = -s.y23, y13 = -s.y31;
@@ -94,7 +100,7 @@ Mat9 opt_membrane_stiffness(const std::array<double, 3>& x, const std::array<dou
   Te.col(2) << s.y12 * y32 * L13, s.x12 * x32 * L13, (s.y12 * s.x23 + x21 * y32) * L13;
   Te /= 4.0 * A * A;
   const double rs[3] = {2.0 * A / (3.0 * L21), 2.0 * A / (3.0 * L32), 2.0 * A / (3.0 * L13)};
-  auto q = [&](const int (&idx)[9]) {
+  auto q = [&](const int(&idx)[9]) {
     Eigen::Matrix3d Q;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) Q(r, c) = rs[r] * b[idx[3 * r + c] - 1];
@@ -107,13 +113,14 @@ Mat9 opt_membrane_stiffness(const std::array<double, 3>& x, const std::array<dou
   const Eigen::Matrix3d Q4 = 0.5 * (Q1 + Q2), Q5 = 0.5 * (Q2 + Q3), Q6 = 0.5 * (Q3 + Q1);
   const Eigen::Matrix3d Enat = Te.transpose() * D * Te;
   const Eigen::Matrix3d Kth =
-      (0.75 * beta0 * A * h) * (Q4.transpose() * Enat * Q4 + Q5.transpose() * Enat * Q5 + Q6.transpose() * Enat * Q6);
+      (0.75 * beta0 * A * h) *
+      (Q4.transpose() * Enat * Q4 + Q5.transpose() * Enat * Q5 + Q6.transpose() * Enat * Q6);
   K += T.transpose() * Kth * T;
   return 0.5 * (K + K.transpose());
 }
 
-Eigen::Matrix<double, 3, 9> dkt_curvature_matrix(const std::array<double, 3>& x, const std::array<double, 3>& y,
-                                                 double xi, double eta) {
+Eigen::Matrix<double, 3, 9> dkt_curvature_matrix(const std::array<double, 3>& x,
+                                                 const std::array<double, 3>& y, double xi, double eta) {
   // Batoz, Bathe & Ho (1980), with k = 4, 5, 6 for the sides ij = 23, 31, 12.
   const Sides s(x, y);
   const double xs[3] = {s.x23, s.x31, s.x12}, ys[3] = {s.y23, s.y31, s.y12};
@@ -187,7 +194,8 @@ Mat9 dkt_bending_stiffness(const std::array<double, 3>& x, const std::array<doub
   return 0.5 * (K + K.transpose());
 }
 
-ShellMatrices shell_triangle(const std::array<Vec3, 3>& corners, double h, const ShellMaterial& m, MassKind kind) {
+ShellMatrices shell_triangle(const std::array<Vec3, 3>& corners, double h, const ShellMaterial& m,
+                             MassKind kind) {
   const TriangleFrame f = triangle_frame(corners);
   const Mat9 Km = opt_membrane_stiffness(f.x, f.y, h, m);
   const Mat9 Kb = dkt_bending_stiffness(f.x, f.y, h, m);
@@ -212,7 +220,8 @@ ShellMatrices shell_triangle(const std::array<Vec3, 3>& corners, double h, const
   out.mass.setZero();
   for (int a = 0; a < 3; ++a) {
     for (int b = 0; b < 3; ++b) {
-      const double mab = kind == MassKind::consistent ? mt / 12.0 * (a == b ? 2.0 : 1.0) : (a == b ? mt / 3.0 : 0.0);
+      const double mab =
+          kind == MassKind::consistent ? mt / 12.0 * (a == b ? 2.0 : 1.0) : (a == b ? mt / 3.0 : 0.0);
       for (int c = 0; c < 3; ++c) out.mass(6 * a + c, 6 * b + c) = mab;
     }
     for (int c = 3; c < 6; ++c) out.mass(6 * a + c, 6 * a + c) = ir;

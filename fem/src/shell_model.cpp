@@ -10,7 +10,8 @@ ShellModel::ShellModel(TriangleMesh mesh, double thickness, const ShellMaterial&
       material_(mesh_.triangles.size(), material),
       fixed_(6 * mesh_.nodes.size(), 0) {}
 
-void ShellModel::set_section(const std::vector<int>& triangles, double thickness, const ShellMaterial& material) {
+void ShellModel::set_section(const std::vector<int>& triangles, double thickness,
+                             const ShellMaterial& material) {
   for (int t : triangles) {
     thickness_.at(t) = thickness;
     material_.at(t) = material;
@@ -92,8 +93,10 @@ Eigen::VectorXd ShellModel::support_reactions(const Eigen::VectorXd& u, const Ei
   const Eigen::VectorXd uf = restrict_to_free(u), vf = restrict_to_free(v), af = restrict_to_free(a);
   Eigen::VectorXd r = K_held_ * (uf + c_k * vf) + M_held_ * (af + c_m * vf);
   for (int d = 0; d < n_dof(); ++d) {
-    if (fixed_[d]) r(d) -= f(d);
-    else r(d) = 0.0;
+    if (fixed_[d])
+      r(d) -= f(d);
+    else
+      r(d) = 0.0;
   }
   for (const auto& [node, k] : springs_)
     for (int d = 0; d < 6; ++d)

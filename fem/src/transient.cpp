@@ -24,26 +24,32 @@ Rayleigh rayleigh_damping(double zeta, double f_a, double f_b) {
   return r;
 }
 
-NewmarkIntegrator::NewmarkIntegrator(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M,
-                                     Rayleigh d, double dt, double hht_alpha)
+NewmarkIntegrator::NewmarkIntegrator(const Eigen::SparseMatrix<double>& K,
+                                     const Eigen::SparseMatrix<double>& M, Rayleigh d, double dt,
+                                     double hht_alpha)
     : K_(K), M_(M), dt_(dt), alpha_(hht_alpha) {
-  if (!(hht_alpha <= 0.0 && hht_alpha >= -1.0 / 3.0)) throw std::invalid_argument("HHT-α must lie in [−1/3, 0]");
+  if (!(hht_alpha <= 0.0 && hht_alpha >= -1.0 / 3.0))
+    throw std::invalid_argument("HHT-α must lie in [−1/3, 0]");
   if (!(dt > 0.0)) throw std::invalid_argument("time step must be positive");
   gamma_ = 0.5 - alpha_;
   beta_ = 0.25 * (1.0 - alpha_) * (1.0 - alpha_);
   C_ = d.mass_factor * M + d.stiffness_factor * K;
-  const Eigen::SparseMatrix<double> eff = M + ((1.0 + alpha_) * gamma_ * dt) * C_ + ((1.0 + alpha_) * beta_ * dt * dt) * K;
+  const Eigen::SparseMatrix<double> eff =
+      M + ((1.0 + alpha_) * gamma_ * dt) * C_ + ((1.0 + alpha_) * beta_ * dt * dt) * K;
   eff_.setMode(Eigen::CholmodSimplicialLLt);  // repeated solves: no BLAS-2 calls on small supernodes
   eff_.compute(eff);
-  if (eff_.info() != Eigen::Success) throw std::runtime_error("Newmark: the effective matrix is not positive definite");
+  if (eff_.info() != Eigen::Success)
+    throw std::runtime_error("Newmark: the effective matrix is not positive definite");
 }
 
-void NewmarkIntegrator::initialize(const Eigen::VectorXd& u0, const Eigen::VectorXd& v0, const Eigen::VectorXd& f0) {
+void NewmarkIntegrator::initialize(const Eigen::VectorXd& u0, const Eigen::VectorXd& v0,
+                                   const Eigen::VectorXd& f0) {
   u_ = u0;
   v_ = v0;
   f_ = f0;
   Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> mfac(M_);
-  if (mfac.info() != Eigen::Success) throw std::runtime_error("Newmark: the mass matrix is not positive definite");
+  if (mfac.info() != Eigen::Success)
+    throw std::runtime_error("Newmark: the mass matrix is not positive definite");
   a_ = mfac.solve(f0 - C_ * v0 - K_ * u0);
 }
 
@@ -84,14 +90,15 @@ double max_frequency_squared(const Eigen::SparseMatrix<double>& K, const Eigen::
   double gersh = 0.0;
   for (int c = 0; c < K.outerSize(); ++c) {
     double row = 0.0;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it) row += std::abs(it.value()) * s(it.row()) * s(c);
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it)
+      row += std::abs(it.value()) * s(it.row()) * s(c);
     gersh = std::max(gersh, row);
   }
   return std::min(1.01 * lambda, gersh);
 }
 
-CentralDifference::CentralDifference(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M,
-                                     Rayleigh d, double dt)
+CentralDifference::CentralDifference(const Eigen::SparseMatrix<double>& K,
+                                     const Eigen::SparseMatrix<double>& M, Rayleigh d, double dt)
     : K_(K), dt_(dt) {
   inv_m_.resize(M.rows());
   for (int k = 0; k < M.outerSize(); ++k)
@@ -107,12 +114,13 @@ CentralDifference::CentralDifference(const Eigen::SparseMatrix<double>& K, const
   const double w2 = max_frequency_squared(K, inv_m_);
   dt_crit_ = 2.0 / std::sqrt(w2);
   if (dt > dt_crit_) {
-    throw std::invalid_argument("central differences: dt = " + std::to_string(dt) + " s exceeds the critical step " +
-                                std::to_string(dt_crit_) + " s = 2/ω_max");
+    throw std::invalid_argument("central differences: dt = " + std::to_string(dt) +
+                                " s exceeds the critical step " + std::to_string(dt_crit_) + " s = 2/ω_max");
   }
 }
 
-void CentralDifference::initialize(const Eigen::VectorXd& u0, const Eigen::VectorXd& v0, const Eigen::VectorXd& f0) {
+void CentralDifference::initialize(const Eigen::VectorXd& u0, const Eigen::VectorXd& v0,
+                                   const Eigen::VectorXd& f0) {
   u_ = u0;
   v_ = v0;
   a_ = inv_m_.asDiagonal() * (f0 - C_ * v0 - K_ * u0);
@@ -134,13 +142,16 @@ ModalSuperposition::ModalSuperposition(const Modes& modes, const Eigen::VectorXd
   coef_.resize(n);
   for (int i = 0; i < n; ++i) {
     const double w = std::sqrt(std::max(modes.omega2(i), 0.0)), z = zeta(i);
-    if (!(w > 0.0) || !(z >= 0.0 && z < 1.0)) throw std::invalid_argument("modal superposition: need ω > 0, 0 ≤ ζ < 1");
+    if (!(w > 0.0) || !(z >= 0.0 && z < 1.0))
+      throw std::invalid_argument("modal superposition: need ω > 0, 0 ≤ ζ < 1");
     const double k = w * w, r = std::sqrt(1.0 - z * z), wd = w * r;
     const double e = std::exp(-z * w * dt), s = std::sin(wd * dt), c = std::cos(wd * dt);
     Coefficients q;
     q.A = e * (z / r * s + c);
     q.B = e * s / wd;
-    q.C = (2.0 * z / (w * dt) + e * (((1.0 - 2.0 * z * z) / (wd * dt) - z / r) * s - (1.0 + 2.0 * z / (w * dt)) * c)) / k;
+    q.C = (2.0 * z / (w * dt) +
+           e * (((1.0 - 2.0 * z * z) / (wd * dt) - z / r) * s - (1.0 + 2.0 * z / (w * dt)) * c)) /
+          k;
     q.D = (1.0 - 2.0 * z / (w * dt) + e * ((2.0 * z * z - 1.0) / (wd * dt) * s + 2.0 * z / (w * dt) * c)) / k;
     q.Ap = -e * (w / r * s);
     q.Bp = e * (c - z / r * s);
@@ -152,7 +163,8 @@ ModalSuperposition::ModalSuperposition(const Modes& modes, const Eigen::VectorXd
     kfac_ = std::make_unique<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>>();
     kfac_->setMode(Eigen::CholmodSimplicialLLt);  // a solve every step: see NewmarkIntegrator
     kfac_->compute(*K);
-    if (kfac_->info() != Eigen::Success) throw std::runtime_error("modal superposition: K is not positive definite");
+    if (kfac_->info() != Eigen::Success)
+      throw std::runtime_error("modal superposition: K is not positive definite");
   }
 }
 
@@ -205,7 +217,8 @@ Eigen::VectorXd ModalSuperposition::displacement() const {
   if (kfac_) {
     // Static response of the truncated modes: K⁻¹f − Σ φ_i φ_iᵀ f / ω_i².
     const Eigen::VectorXd full = kfac_->solve(f_);
-    const Eigen::VectorXd kept = modes_.shapes * (modes_.omega2.cwiseInverse().asDiagonal() * (modes_.shapes.transpose() * f_));
+    const Eigen::VectorXd kept =
+        modes_.shapes * (modes_.omega2.cwiseInverse().asDiagonal() * (modes_.shapes.transpose() * f_));
     u += full - kept;
   }
   return u;

@@ -52,12 +52,14 @@ Scene make_scene() {
     }
   s.near = id;
   fem::CylinderMeshSpec spec{0.55, 0.01, 2.0, -1.0, 1400, 0.0, 0.0};
-  s.model = std::make_unique<fem::ShellModel>(fem::make_cylinder_mesh(spec), 0.01, fem::ShellMaterial{2.1e11, 0.3, 7850.0});
+  s.model = std::make_unique<fem::ShellModel>(fem::make_cylinder_mesh(spec), 0.01,
+                                              fem::ShellMaterial{2.1e11, 0.3, 7850.0});
   for (int n : s.model->mesh().group("base")->nodes) s.model->fix_all(n);
   s.model->assemble(fem::MassKind::consistent);
-  s.surface = std::make_unique<coupling::StructureSurface>(s.model->mesh(), std::vector<double>(s.model->mesh().triangles.size(), 0.005), false);
-  s.contacts = std::make_unique<coupling::StructureContacts>(*s.surface, s.sys->pair_table(), dem::ContactSettings{}, 1,
-                                                             dem::Vec3(0, 0, -1));
+  s.surface = std::make_unique<coupling::StructureSurface>(
+      s.model->mesh(), std::vector<double>(s.model->mesh().triangles.size(), 0.005), false);
+  s.contacts = std::make_unique<coupling::StructureContacts>(*s.surface, s.sys->pair_table(),
+                                                             dem::ContactSettings{}, 1, dem::Vec3(0, 0, -1));
   s.sys->set_external_contacts(s.contacts.get());
   s.sys->set_dt(5e-5);
   s.sys->initialize();
@@ -74,8 +76,8 @@ void ContactPhase(benchmark::State& state) {
   for (auto _ : state) s.contacts->add_forces(P, P.v, P.w, f, t, 5e-5);
   state.counters["near_particles"] = s.near;
   state.counters["contacts"] = double(s.contacts->contacts().size());
-  state.counters["ns_per_near_particle"] =
-      benchmark::Counter(double(s.near) * double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert) ;
+  state.counters["ns_per_near_particle"] = benchmark::Counter(
+      double(s.near) * double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void CoupledStep(benchmark::State& state) {

@@ -83,8 +83,16 @@ void BedSize(benchmark::State& state) { Bed(state); }
 }  // namespace
 
 // Named exactly Bed/<particles>/<threads>.
-BENCHMARK(Bed)->Args({10000, 1})->Args({10000, 2})->Args({100000, 1})->Args({100000, 2})->Args({1000000, 1})->Args({1000000, 2})
+BENCHMARK(Bed)
+    ->Args({10000, 1})
+    ->Args({10000, 2})
+    ->Args({100000, 1})
+    ->Args({100000, 2})
+    ->Args({1000000, 1})
+    ->Args({1000000, 2})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BedSize)->ArgsProduct({{10000, 20000, 30000, 50000, 100000, 200000}, {1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BedSize)
+    ->ArgsProduct({{10000, 20000, 30000, 50000, 100000, 200000}, {1}})
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

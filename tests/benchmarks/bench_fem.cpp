@@ -61,7 +61,8 @@ void NewmarkStep(benchmark::State& state) {
     ++steps;
   }
   state.counters["free_dof"] = double(m.n_free());
-  state.counters["dof_steps_per_second"] = benchmark::Counter(double(m.n_free()) * double(steps), benchmark::Counter::kIsRate);
+  state.counters["dof_steps_per_second"] =
+      benchmark::Counter(double(m.n_free()) * double(steps), benchmark::Counter::kIsRate);
 }
 
 void ModalStep(benchmark::State& state) {
@@ -78,7 +79,8 @@ void ModalStep(benchmark::State& state) {
     ++steps;
   }
   state.counters["free_dof"] = double(m.n_free());
-  state.counters["dof_steps_per_second"] = benchmark::Counter(double(m.n_free()) * double(steps), benchmark::Counter::kIsRate);
+  state.counters["dof_steps_per_second"] =
+      benchmark::Counter(double(m.n_free()) * double(steps), benchmark::Counter::kIsRate);
 }
 
 void ModalSolve(benchmark::State& state) {

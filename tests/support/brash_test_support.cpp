@@ -2,12 +2,12 @@
 
 #include <hdf5.h>
 
+#include <sys/wait.h>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
-#include <sys/wait.h>
 
 namespace brash::test {
 
@@ -101,7 +101,8 @@ bool has_dataset(const std::filesystem::path& file, const std::string& name) {
 }
 
 static herr_t collect(hid_t, const char* name, const H5O_info_t* info, void* data) {
-  if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->push_back(std::string("/") + name);
+  if (info->type == H5O_TYPE_DATASET)
+    static_cast<std::vector<std::string>*>(data)->push_back(std::string("/") + name);
   return 0;
 }
 

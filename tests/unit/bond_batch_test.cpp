@@ -97,8 +97,8 @@ TEST(BondBatch, EqualsUpdateBondBitForBit) {
   std::vector<BondResult> scalar_results;
   for (const Case& c : cases) {
     Bond b = c.bond;
-    const BondDampers d = bond_dampers(b, sets[c.params], c.kin.inv_mass_a, c.kin.inv_mass_b, c.kin.inv_inertia_a,
-                                       c.kin.inv_inertia_b);
+    const BondDampers d = bond_dampers(b, sets[c.params], c.kin.inv_mass_a, c.kin.inv_mass_b,
+                                       c.kin.inv_inertia_a, c.kin.inv_inertia_b);
     scalar_results.push_back(update_bond(b, sets[c.params], constants[c.params], d, c.kin, dt));
     scalar_bonds.push_back(b);
   }

@@ -1,4 +1,4 @@
-// Identities of the contact kernel (PHYSICS.md §1.1).
+// Identities of the contact kernel (docs/design/PHYSICS.md §1.1).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -131,4 +131,6 @@ void expect_batch_equals_scalar(const Law& law) {
 }
 
 TEST(ContactKernel, BatchEqualsOneByOneHertz) { expect_batch_equals_scalar(HertzMindlinLaw{}); }
-TEST(ContactKernel, BatchEqualsOneByOneLinear) { expect_batch_equals_scalar(LinearSpringLaw{5e5, 2.0 / 7.0}); }
+TEST(ContactKernel, BatchEqualsOneByOneLinear) {
+  expect_batch_equals_scalar(LinearSpringLaw{5e5, 2.0 / 7.0});
+}

@@ -80,8 +80,9 @@ TEST(CoupledRun, HistoryHasTheCoupledDatasets) {
     }
     EXPECT_EQ(test::read_dataset(h5, "/energy/structure").dims, std::vector<std::uint64_t>{n});
     // Every dataset has units; every series has a row per sample; the fixed ones their own length.
-    const std::vector<std::string> fixed = {"particles/id", "structure/monitor_names", "waterline/sector_angle",
-                                            "structure/modes/frequency", "bonds/events"};
+    const std::vector<std::string> fixed = {"particles/id", "structure/monitor_names",
+                                            "waterline/sector_angle", "structure/modes/frequency",
+                                            "bonds/events"};
     for (std::string name : test::dataset_names(h5)) {
       if (!test::is_float_dataset(h5, name)) continue;
       const test::Dataset d = test::read_dataset(h5, name);
@@ -108,7 +109,8 @@ TEST(CoupledRun, HistoryHasTheCoupledDatasets) {
     const test::Dataset t = test::read_dataset(h5, "/time");
     const test::Dataset v = test::read_dataset(h5, "/particles/velocity");
     double impulse = 0;
-    for (std::size_t k = 0; k < n; ++k) impulse += f.values[3 * k] * (t.values[k] - (k ? t.values[k - 1] : 0.0));
+    for (std::size_t k = 0; k < n; ++k)
+      impulse += f.values[3 * k] * (t.values[k] - (k ? t.values[k - 1] : 0.0));
     const double m = 910.0 * 4.0 / 3.0 * M_PI * 0.05 * 0.05 * 0.05;
     const double dp = m * (v.values[3 * (n - 1)] - 1.0);
     EXPECT_GT(impulse, 0.0) << model << ": no load recorded";
@@ -119,7 +121,8 @@ TEST(CoupledRun, HistoryHasTheCoupledDatasets) {
     const test::Dataset br = test::read_dataset(h5, "/structure/base_reaction");
     ASSERT_EQ(br.dims, (std::vector<std::uint64_t>{n, 6}));
     double reaction = 0;
-    for (std::size_t k = 0; k < n; ++k) reaction += br.values[6 * k] * (t.values[k] - (k ? t.values[k - 1] : 0.0));
+    for (std::size_t k = 0; k < n; ++k)
+      reaction += br.values[6 * k] * (t.values[k] - (k ? t.values[k - 1] : 0.0));
     EXPECT_NEAR(reaction + impulse, 0.0, 0.02 * impulse) << model << ": reaction impulse " << reaction;
   }
 }
@@ -143,14 +146,15 @@ TEST(CoupledRun, ParticleBehindTheSkinStopsTheRun) {
   EXPECT_NE(r.output.find("particle 0"), std::string::npos) << r.output;
 }
 
-// A coupled run gives the same bits with 1 and 2 threads (ARCHITECTURE.md "Threads").
+// A coupled run gives the same bits with 1 and 2 threads (docs/design/ARCHITECTURE.md "Threads").
 TEST(CoupledRun, OneAndTwoThreadsGiveIdenticalHistories) {
   const auto dir = test::fresh_dir("coupled_threads");
   const auto file = test::write_file(dir / "s.toml", scene("shell", -0.34));
   for (int threads : {1, 2}) {
-    const test::CommandResult r = test::run_brash("run " + file.string() + " --set run.duration=0.08 -o " +
-                                                  (dir / std::string("t").append(std::to_string(threads))).string() + " --threads " +
-                                                  std::to_string(threads));
+    const test::CommandResult r =
+        test::run_brash("run " + file.string() + " --set run.duration=0.08 -o " +
+                        (dir / std::string("t").append(std::to_string(threads))).string() + " --threads " +
+                        std::to_string(threads));
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   for (const std::string& name : test::dataset_names(dir / "t1" / "history.h5")) {
@@ -168,12 +172,13 @@ TEST(CoupledRun, OneAndTwoThreadsGiveIdenticalHistories) {
 TEST(CoupledRun, VtkFramesReadBack) {
   const auto dir = test::fresh_dir("coupled_vtk");
   const auto file = test::write_file(dir / "s.toml", scene("shell", -0.34));
-  const test::CommandResult r = test::run_brash("run " + file.string() +
-                                                " --set run.duration=0.06 --set output.vtk_interval=0.02 -o " +
-                                                (dir / "out").string());
+  const test::CommandResult r =
+      test::run_brash("run " + file.string() + " --set run.duration=0.06 --set output.vtk_interval=0.02 -o " +
+                      (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto vtk = dir / "out" / "vtk";
-  for (const char* f : {"particles.pvd", "structure.pvd", "contacts.pvd", "particles_00003.vtu", "structure_00003.vtu"})
+  for (const char* f :
+       {"particles.pvd", "structure.pvd", "contacts.pvd", "particles_00003.vtu", "structure_00003.vtu"})
     ASSERT_TRUE(std::filesystem::exists(vtk / f)) << f;
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   reader->SetFileName((vtk / "particles_00002.vtu").string().c_str());  // t = 0.04 s

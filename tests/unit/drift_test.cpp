@@ -1,5 +1,5 @@
 // The vectorized opening kick and drift (dem/src/drift.cpp) against the one-particle form written
-// with Eigen (velocity Verlet, PHYSICS.md §1.4): same velocities and positions to the bit, the same
+// with Eigen (velocity Verlet, docs/design/PHYSICS.md §1.4): same velocities and positions to the bit, the same
 // orientation to round-off (|Δq| < 1e-15), unit quaternions kept, q untouched where ω = 0, and the
 // displacement flag exactly where a particle left its skin.
 #include <gtest/gtest.h>
@@ -20,7 +20,8 @@ struct Particles {
   std::vector<double> inv_m, inv_i;
   DriftArrays arrays() {
     auto d = [](std::vector<Vec3>& a) { return a.data()->data(); };
-    return DriftArrays{d(x), d(v), d(w), q.data()->coeffs().data(), d(vp), d(wp), d(f), d(t),
+    return DriftArrays{d(x),         d(v),         d(w),    q.data()->coeffs().data(),
+                       d(vp),        d(wp),        d(f),    d(t),
                        inv_m.data(), inv_i.data(), d(x_ref)};
   }
 };

@@ -1,4 +1,4 @@
-// Every error class of INTERFACE.md yields its exit code and a message naming the key or file:
+// Every error class of docs/design/INTERFACE.md yields its exit code and a message naming the key or file:
 // bad input (unknown key with a suggestion, wrong type, out of range, `mesh` with `cylinder`, a
 // missing or broken mesh file, a dt above the critical step) exits 2 before anything runs; an
 // instability (a non-finite energy, a runaway energy balance, dt above the critical step during the
@@ -56,13 +56,15 @@ struct Outcome {
 Outcome run(const std::string& name, const std::string& scene, const std::string& args = "") {
   const std::filesystem::path dir = test::fresh_dir("errors_" + name);
   const std::filesystem::path file = test::write_file(dir / "scene.toml", scene);
-  const test::CommandResult r = test::run_brash("run " + file.string() + " " + args + " -o " + (dir / "out").string());
+  const test::CommandResult r =
+      test::run_brash("run " + file.string() + " " + args + " -o " + (dir / "out").string());
   return {r.exit_code, r.output, dir};
 }
 
 // dt_crit as `brash check` prints it for the scene.
 double critical_step(const std::string& name, const std::string& scene) {
-  const test::CommandResult c = test::run_brash("check " + test::write_file(test::fresh_dir(name) / "s.toml", scene).string());
+  const test::CommandResult c =
+      test::run_brash("check " + test::write_file(test::fresh_dir(name) / "s.toml", scene).string());
   EXPECT_EQ(c.exit_code, 0) << c.output;
   const double dt_crit = test::printed_dt_crit(c.output);
   EXPECT_TRUE(std::isfinite(dt_crit)) << c.output;
@@ -71,7 +73,8 @@ double critical_step(const std::string& name, const std::string& scene) {
 
 void expect_input_error(const Outcome& o, const std::vector<std::string>& fragments) {
   EXPECT_EQ(o.code, 2) << o.text;
-  for (const std::string& f : fragments) EXPECT_NE(o.text.find(f), std::string::npos) << "missing '" << f << "' in:\n" << o.text;
+  for (const std::string& f : fragments)
+    EXPECT_NE(o.text.find(f), std::string::npos) << "missing '" << f << "' in:\n" << o.text;
 }
 
 }  // namespace
@@ -82,12 +85,14 @@ TEST(ErrorClasses, BadInputExitsTwoNamingTheKeyOrFile) {
                      {"output.history_intervall: unknown key", "did you mean output.history_interval?"});
   expect_input_error(run("type", s + "[output]\nhistory_interval = \"often\"\n"),
                      {"output.history_interval", "expected a number"});
-  expect_input_error(run("range", s + "[output]\nhistory_interval = -1.0\n"), {"output.history_interval", "> 0"});
+  expect_input_error(run("range", s + "[output]\nhistory_interval = -1.0\n"),
+                     {"output.history_interval", "> 0"});
   std::string both = std::string(kBase) + kStructure;
   both.replace(both.find("material = \"steel\"\nthickness"), 0, "mesh = \"pile.msh\"\n");
   expect_input_error(run("mesh_and_cylinder", both), {"structure", "mesh", "cylinder"});
   std::string missing = std::string(kBase) + kStructure;
-  missing.replace(missing.find("cylinder = {"), missing.find("\nmaterial = \"steel\"\nthickness") - missing.find("cylinder = {"),
+  missing.replace(missing.find("cylinder = {"),
+                  missing.find("\nmaterial = \"steel\"\nthickness") - missing.find("cylinder = {"),
                   "mesh = \"no_such_pile.msh\"");
   const Outcome m = run("missing_mesh", missing);
   expect_input_error(m, {"no_such_pile.msh"});
@@ -95,7 +100,8 @@ TEST(ErrorClasses, BadInputExitsTwoNamingTheKeyOrFile) {
   std::string broken = missing;
   broken.replace(broken.find("no_such_pile.msh"), 16, (m.dir / "broken.msh").string());
   expect_input_error(run("broken_mesh", broken), {"broken.msh"});
-  expect_input_error(run("dt_above", s, "--set run.dt=1.0"), {"run.dt", "exceeds the critical time step", "--force-dt"});
+  expect_input_error(run("dt_above", s, "--set run.dt=1.0"),
+                     {"run.dt", "exceeds the critical time step", "--force-dt"});
 }
 
 TEST(ErrorClasses, NonFiniteEnergyExitsThreeWithACheckpoint) {

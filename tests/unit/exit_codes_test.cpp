@@ -1,4 +1,4 @@
-// Exit codes of `brash run` (INTERFACE.md): an unwritable output directory is bad input (2, naming
+// Exit codes of `brash run` (docs/design/INTERFACE.md): an unwritable output directory is bad input (2, naming
 // output.dir); SIGINT and SIGTERM stop a run with 130 and 143 and leave a readable history.h5.
 #include <gtest/gtest.h>
 
@@ -52,9 +52,10 @@ TEST(ExitCodes, SignalsStopTheRunAndKeepTheHistory) {
   for (const auto& [sig, code] : {std::pair{"INT", 130}, std::pair{"TERM", 143}}) {
     const auto out = dir / sig;
     // Start the run, wait until its history file exists and one more second, then send the signal.
-    const std::string cmd = "(" + std::string(BRASH_EXECUTABLE) + " run " + file.string() + " -o " + out.string() +
-                            " & pid=$!; for i in $(seq 1 600); do [ -f " + (out / "history.h5").string() +
-                            " ] && break; sleep 0.05; done; sleep 1; kill -" + sig + " $pid; wait $pid; echo EXIT=$?) 2>&1";
+    const std::string cmd = "(" + std::string(BRASH_EXECUTABLE) + " run " + file.string() + " -o " +
+                            out.string() + " & pid=$!; for i in $(seq 1 600); do [ -f " +
+                            (out / "history.h5").string() + " ] && break; sleep 0.05; done; sleep 1; kill -" +
+                            sig + " $pid; wait $pid; echo EXIT=$?) 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     ASSERT_NE(p, nullptr);
     char buf[4096];

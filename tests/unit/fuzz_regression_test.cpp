@@ -9,9 +9,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "brash/fem/mesh.h"
 #include "brash/app/errors.h"
 #include "brash/app/scene/scene.h"
+#include "brash/fem/mesh.h"
 
 namespace {
 

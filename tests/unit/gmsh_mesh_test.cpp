@@ -34,7 +34,8 @@ TEST(GmshMesh, CylinderHasGroupsAndGeometry) {
     for (int a : m.triangles[t]) EXPECT_LE(std::abs(m.nodes[a].z()), 0.1 + 1e-12);
   // Total area: the polygonal mid-surface, within 1 % of π(D − T)H.
   double area = 0;
-  for (const auto& t : m.triangles) area += 0.5 * (m.nodes[t[1]] - m.nodes[t[0]]).cross(m.nodes[t[2]] - m.nodes[t[0]]).norm();
+  for (const auto& t : m.triangles)
+    area += 0.5 * (m.nodes[t[1]] - m.nodes[t[0]]).cross(m.nodes[t[2]] - m.nodes[t[0]]).norm();
   EXPECT_NEAR(area, M_PI * 0.54 * 2.0, 0.01 * M_PI * 0.54 * 2.0);
   // Written and read back: the same mesh.
   const fem::TriangleMesh r = fem::read_gmsh((dir / "c.msh").string());
@@ -44,7 +45,8 @@ TEST(GmshMesh, CylinderHasGroupsAndGeometry) {
 }
 
 TEST(GmshMesh, ShippedStructureMesh) {
-  const fem::TriangleMesh m = fem::read_gmsh(std::string(BRASH_SOURCE_DIR) + "/meshes/cylinder_od055_t010.msh");
+  const fem::TriangleMesh m =
+      fem::read_gmsh(std::string(BRASH_SOURCE_DIR) + "/meshes/cylinder_od055_t010.msh");
   EXPECT_NEAR(double(m.triangles.size()), 1400.0, 50.0);
   EXPECT_NE(m.group("base"), nullptr);
   EXPECT_NE(m.group("wall"), nullptr);
@@ -65,7 +67,8 @@ TEST(GmshMesh, BadFilesAreRejectedNamingTheFile) {
   } catch (const MeshError& e) {
     EXPECT_NE(std::string(e.what()).find("junk.msh: not a gmsh .msh file"), std::string::npos) << e.what();
   }
-  const auto broken = test::write_file(dir / "broken.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2\n");
+  const auto broken =
+      test::write_file(dir / "broken.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2\n");
   try {
     fem::read_gmsh(broken.string());
     FAIL();
@@ -95,16 +98,20 @@ TEST(GmshMesh, BadFilesAreRejectedNamingTheFile) {
 TEST(GmshMesh, MeshCommand) {
   const auto dir = test::fresh_dir("mesh_cmd");
   const auto out = dir / "pile.msh";
-  test::CommandResult r = test::run_brash("mesh cylinder --outer-diameter 0.55 --thickness 0.01 --height 2 --base-z -1 "
-                                          "--elements 1400 -o " + out.string());
+  test::CommandResult r = test::run_brash(
+      "mesh cylinder --outer-diameter 0.55 --thickness 0.01 --height 2 --base-z -1 "
+      "--elements 1400 -o " +
+      out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(out));
   EXPECT_NE(r.output.find("groups: base"), std::string::npos) << r.output;
-  r = test::run_brash("mesh cylinder --outer-diameter 0.55 --thickness 0.6 --height 2 --base-z -1 --elements 1400 -o " +
-                      out.string());
+  r = test::run_brash(
+      "mesh cylinder --outer-diameter 0.55 --thickness 0.6 --height 2 --base-z -1 --elements 1400 -o " +
+      out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("--thickness"), std::string::npos) << r.output;
-  r = test::run_brash("mesh cylinder --outer-diameter 0.55 --height 2 --base-z -1 --elements 1400 -o " + out.string());
+  r = test::run_brash("mesh cylinder --outer-diameter 0.55 --height 2 --base-z -1 --elements 1400 -o " +
+                      out.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
 }
 

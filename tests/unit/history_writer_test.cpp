@@ -1,8 +1,8 @@
 // history.h5 written through HistoryWriter reads back with the HDF5 library: values, shapes, units.
 #include <gtest/gtest.h>
 
-#include "brash_test_support.h"
 #include "brash/app/output/history_writer.h"
+#include "brash_test_support.h"
 
 using namespace brash;
 

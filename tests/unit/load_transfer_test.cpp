@@ -1,4 +1,4 @@
-// Static equivalence of the load transfer (PHYSICS.md §3): for random contacts on random triangles,
+// Static equivalence of the load transfer (docs/design/PHYSICS.md §3): for random contacts on random triangles,
 // Σ nodal forces = −F and Σ (x_a × f_a + m_a) = p × (−F) − T, to 1e-12 relative. And the closest
 // point's barycentric coordinates reproduce it.
 #include <gtest/gtest.h>
@@ -50,7 +50,8 @@ TEST(LoadTransfer, ClosestPointIsTheMinimum) {
   std::mt19937_64 rng(2);
   std::uniform_real_distribution<double> u(-1.0, 1.0), s(0.0, 1.0);
   for (int trial = 0; trial < 200; ++trial) {
-    const Vec3 a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)), c(u(rng), u(rng), u(rng)), x(2 * u(rng), 2 * u(rng), 2 * u(rng));
+    const Vec3 a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)), c(u(rng), u(rng), u(rng)),
+        x(2 * u(rng), 2 * u(rng), 2 * u(rng));
     const double d = (x - closest_point_on_triangle(x, a, b, c).point).norm();
     for (int k = 0; k < 300; ++k) {
       double l1 = s(rng), l2 = s(rng);

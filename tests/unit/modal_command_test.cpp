@@ -68,7 +68,8 @@ TEST(ModalCommand, WritesModesAndVtkThatReadBack) {
   ASSERT_NE(disp, nullptr);
   ASSERT_EQ(disp->GetNumberOfComponents(), 3);
   for (std::size_t a = 0; a < nn; a += 37)
-    for (int c3 = 0; c3 < 3; ++c3) EXPECT_DOUBLE_EQ(disp->GetComponent(vtkIdType(a), c3), s.values[6 * a + c3]);
+    for (int c3 = 0; c3 < 3; ++c3)
+      EXPECT_DOUBLE_EQ(disp->GetComponent(vtkIdType(a), c3), s.values[6 * a + c3]);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "vtk" / "modes.pvd"));
 }
 
@@ -85,20 +86,22 @@ TEST(ModalCommand, StructureErrorsNameTheKey) {
       {"structure.modess=3", "did you mean structure.modes?"},
   };
   for (const Case& c : cases) {
-    const test::CommandResult r = test::run_brash("modal " + scene.string() + " --set " + c.set + " -o " + (dir / "o").string());
+    const test::CommandResult r =
+        test::run_brash("modal " + scene.string() + " --set " + c.set + " -o " + (dir / "o").string());
     EXPECT_EQ(r.exit_code, 2) << c.set << ": " << r.output;
     EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.set << ": " << r.output;
   }
   // A missing mesh file is named.
   std::string text = kTube;
-  text.replace(text.find("cylinder = {"), text.find("\nmaterial") - text.find("cylinder = {"), "mesh = \"nowhere.msh\"");
+  text.replace(text.find("cylinder = {"), text.find("\nmaterial") - text.find("cylinder = {"),
+               "mesh = \"nowhere.msh\"");
   const auto s2 = test::write_file(dir / "mesh.toml", text);
   const test::CommandResult r = test::run_brash("modal " + s2.string() + " -o " + (dir / "o").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("nowhere.msh: no such mesh file"), std::string::npos) << r.output;
 }
 
-// Hydrodynamic added mass (PHYSICS.md §2): a tube submerged over its whole length, bending like a
+// Hydrodynamic added mass (docs/design/PHYSICS.md §2): a tube submerged over its whole length, bending like a
 // beam, has f_wet/f_dry = √(m_s/(m_s + m_a)) with m_s = ρ·2πrt and m_a = ρ_w(C_a + 1)πr² per length
 // (outside with C_a, plus the entrained water inside). Within 1 %.
 TEST(ModalCommand, AddedMassLowersBendingFrequency) {
@@ -106,9 +109,10 @@ TEST(ModalCommand, AddedMassLowersBendingFrequency) {
   std::string text = kTube;
   text += "[water]\ndensity = 1025.0\nlevel = 5.0\nadded_mass_coefficient = 1.0\n";
   const auto scene = test::write_file(dir / "tube.toml", text);
-  const test::CommandResult dry = test::run_brash("modal " + scene.string() + " -o " + (dir / "dry").string());
-  const test::CommandResult wet =
-      test::run_brash("modal " + scene.string() + " --set structure.added_mass=true -o " + (dir / "wet").string());
+  const test::CommandResult dry =
+      test::run_brash("modal " + scene.string() + " -o " + (dir / "dry").string());
+  const test::CommandResult wet = test::run_brash(
+      "modal " + scene.string() + " --set structure.added_mass=true -o " + (dir / "wet").string());
   ASSERT_EQ(dry.exit_code, 0) << dry.output;
   ASSERT_EQ(wet.exit_code, 0) << wet.output;
   const double fd = test::read_dataset(dir / "dry" / "modes.h5", "/frequency").values[0];

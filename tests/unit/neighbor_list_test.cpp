@@ -47,7 +47,8 @@ TEST(NeighborList, MatchesBruteForceOnRandomSets) {
     for (int i = 0; i < n; ++i)
       for (int p = list.row_start[i]; p < list.row_start[i + 1]; ++p) EXPECT_EQ(list.first[p], i);
     for (int i = 0; i < n; ++i)
-      for (int e = list.second_offsets[i]; e < list.second_offsets[i + 1]; ++e) EXPECT_EQ(list.second[list.second_pairs[e]], i);
+      for (int e = list.second_offsets[i]; e < list.second_offsets[i + 1]; ++e)
+        EXPECT_EQ(list.second[list.second_pairs[e]], i);
   }
 }
 

@@ -19,7 +19,8 @@ struct Line {
 };
 
 // Runs a Progress from `first_step`, waits at least `wait`, reports step `step` and parses the line.
-Line report(std::int64_t n_steps, std::int64_t first_step, std::int64_t step, std::chrono::milliseconds wait) {
+Line report(std::int64_t n_steps, std::int64_t first_step, std::int64_t step,
+            std::chrono::milliseconds wait) {
   testing::internal::CaptureStderr();
   app::Progress p(10.0, n_steps, first_step);
   std::this_thread::sleep_for(wait);

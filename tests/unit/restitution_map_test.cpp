@@ -1,4 +1,4 @@
-// The clipped-force restitution mapping (PHYSICS.md §1.1).
+// The clipped-force restitution mapping (docs/design/PHYSICS.md §1.1).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,12 +11,13 @@ using namespace brash::dem;
 // must reproduce the closed form of the clipped linear dashpot on all three damping branches.
 TEST(RestitutionMap, LinearMatchesSchwagerPoeschelClosedForm) {
   for (double gamma : {0.0, 0.05, 0.2, 0.5, 0.69, 0.75, 0.95, 1.2, 2.0, 5.0}) {
-    EXPECT_NEAR(clipped_restitution(LawKind::linear, gamma), clipped_restitution_linear_closed_form(gamma), 1e-8)
+    EXPECT_NEAR(clipped_restitution(LawKind::linear, gamma), clipped_restitution_linear_closed_form(gamma),
+                1e-8)
         << "gamma = " << gamma;
   }
 }
 
-// PHYSICS.md §1.1: with the textbook γ(e) and clipping, e = 0.3 rebounds at about 0.40.
+// docs/design/PHYSICS.md §1.1: with the textbook γ(e) and clipping, e = 0.3 rebounds at about 0.40.
 TEST(RestitutionMap, TextbookDampingOverestimatesReboundWhenClipped) {
   const double e = clipped_restitution(LawKind::linear, textbook_damping_for_restitution(0.3));
   EXPECT_NEAR(e, 0.40, 0.01);
@@ -29,7 +30,7 @@ TEST(RestitutionMap, InverseRealizesTarget) {
       EXPECT_NEAR(clipped_restitution(law, g), e, 1e-9) << "e = " << e;
     }
   }
-  // The mapping is overdamped (γ > 1) below e ≈ 0.1 for the linear law (PHYSICS.md §1.1).
+  // The mapping is overdamped (γ > 1) below e ≈ 0.1 for the linear law (docs/design/PHYSICS.md §1.1).
   EXPECT_GT(damping_for_restitution(LawKind::linear, 0.05), 1.0);
   EXPECT_LT(damping_for_restitution(LawKind::linear, 0.3), 1.0);
 }

@@ -1,9 +1,9 @@
-// Scene reading: defaults, overrides, and errors that name the key (INTERFACE.md).
+// Scene reading: defaults, overrides, and errors that name the key (docs/design/INTERFACE.md).
 #include <gtest/gtest.h>
 
-#include "brash_test_support.h"
 #include "brash/app/errors.h"
 #include "brash/app/scene/scene.h"
+#include "brash_test_support.h"
 
 using namespace brash;
 using brash::app::InputError;
@@ -125,7 +125,8 @@ cohesion = 1.0e6
 strain_rate_transition = 0.06
 )";
   const auto dir = test::fresh_dir("scene_reader_pusher");
-  const app::Scene sc = app::read_scene(test::write_file(dir / "scene.toml", level), {"water.current=[0.03, 0.0, 0.0]"});
+  const app::Scene sc =
+      app::read_scene(test::write_file(dir / "scene.toml", level), {"water.current=[0.03, 0.0, 0.0]"});
   ASSERT_TRUE(sc.ice[0].pusher.has_value());
   EXPECT_EQ(sc.ice[0].pusher->x(), 0.03) << "the pusher takes the overridden current";
   EXPECT_EQ(sc.ice[0].bonds.strain_rate_transition, 0.06);

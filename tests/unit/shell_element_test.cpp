@@ -29,7 +29,8 @@ TEST(ShellElement, FreeElementHasSixZeroEnergyModes) {
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
-    std::array<Vec3, 3> c{Vec3(u(rng), u(rng), u(rng)), Vec3(u(rng), u(rng), u(rng)), Vec3(u(rng), u(rng), u(rng))};
+    std::array<Vec3, 3> c{Vec3(u(rng), u(rng), u(rng)), Vec3(u(rng), u(rng), u(rng)),
+                          Vec3(u(rng), u(rng), u(rng))};
     const ShellMatrices m = shell_triangle(c, 0.05, kSteel, MassKind::consistent);
     EXPECT_LT((m.stiffness - m.stiffness.transpose()).norm(), 1e-12 * m.stiffness.norm());
     EXPECT_EQ(zero_modes(m.stiffness), 6) << "trial " << trial;
@@ -58,7 +59,8 @@ struct Patch {
 Patch distorted_patch() {
   Patch s;
   s.p = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.37, 0.28}, {0.71, 0.41}, {0.62, 0.79}, {0.24, 0.66}};
-  s.t = {{0, 1, 4}, {1, 5, 4}, {1, 2, 5}, {2, 6, 5}, {2, 3, 6}, {3, 7, 6}, {3, 0, 7}, {0, 4, 7}, {4, 5, 7}, {5, 6, 7}};
+  s.t = {{0, 1, 4}, {1, 5, 4}, {1, 2, 5}, {2, 6, 5}, {2, 3, 6},
+         {3, 7, 6}, {3, 0, 7}, {0, 4, 7}, {4, 5, 7}, {5, 6, 7}};
   return s;
 }
 }  // namespace
@@ -111,7 +113,8 @@ TEST(ShellElement, ConstantCurvaturePatchTestOnDistortedMesh) {
       u(3 * a + 2) = -wx;
     }
     // βx = −w,x, βy = −w,y: κ = {βx,x, βy,y, βx,y + βy,x} = {−kx, −ky, −kxy}.
-    for (const auto& pt : {std::array<double, 2>{0.2, 0.3}, std::array<double, 2>{0.6, 0.1}, std::array<double, 2>{1.0 / 3, 1.0 / 3}}) {
+    for (const auto& pt : {std::array<double, 2>{0.2, 0.3}, std::array<double, 2>{0.6, 0.1},
+                           std::array<double, 2>{1.0 / 3, 1.0 / 3}}) {
       const Eigen::Vector3d k = dkt_curvature_matrix(x, y, pt[0], pt[1]) * u;
       EXPECT_NEAR(k(0), -kx, 1e-12);
       EXPECT_NEAR(k(1), -ky, 1e-12);

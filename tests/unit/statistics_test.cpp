@@ -1,12 +1,12 @@
-// Ice-load statistics (PHYSICS.md §4) on synthetic signals with known answers, and the independence
+// Ice-load statistics (docs/design/PHYSICS.md §4) on synthetic signals with known answers, and the independence
 // of the mean and maximum from the history interval on a real coupled run.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "brash_test_support.h"
 #include "brash/app/analysis/statistics.h"
+#include "brash_test_support.h"
 
 using namespace brash;
 
@@ -66,7 +66,7 @@ TEST(Statistics, SpinUpIsExcludedAndEmptyWindowIsEmpty) {
 }
 
 // The same coupled run stored at two history intervals: identical mean (interval averages are
-// impulse / interval) and maximum (interval maxima over every DEM step), as PHYSICS.md §4 says.
+// impulse / interval) and maximum (interval maxima over every DEM step), as docs/design/PHYSICS.md §4 says.
 TEST(Statistics, MeanAndMaximumDoNotDependOnTheHistoryInterval) {
   const auto dir = test::fresh_dir("stats_interval");
   const std::string scene = R"(
@@ -109,8 +109,8 @@ velocity = [1.0, 0.0, 0.0]
   std::vector<app::LoadStatistics> st;
   for (const char* interval : {"1e-4", "4e-4"}) {
     const auto out = dir / interval;
-    const test::CommandResult r =
-        test::run_brash("run " + file.string() + " --set output.history_interval=" + interval + " -o " + out.string());
+    const test::CommandResult r = test::run_brash(
+        "run " + file.string() + " --set output.history_interval=" + interval + " -o " + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const test::Dataset t = test::read_dataset(out / "history.h5", "/time");
     const test::Dataset f = test::read_dataset(out / "history.h5", "/ice_load/force");
@@ -135,8 +135,8 @@ TEST(StudyStatistics, StudentQuantilesAndInterval) {
   EXPECT_NEAR(brash::app::student_t975(1), 12.706, 1e-3);
   EXPECT_NEAR(brash::app::student_t975(4), 2.776, 1e-3);
   EXPECT_NEAR(brash::app::student_t975(30), 2.042, 1e-3);
-  EXPECT_NEAR(brash::app::student_t975(60), 2.000, 1e-3);    // table value 2.000
-  EXPECT_NEAR(brash::app::student_t975(120), 1.980, 1e-3);   // table value 1.980
+  EXPECT_NEAR(brash::app::student_t975(60), 2.000, 1e-3);   // table value 2.000
+  EXPECT_NEAR(brash::app::student_t975(120), 1.980, 1e-3);  // table value 1.980
   const brash::app::MeanInterval m = brash::app::mean_interval({1, 2, 3, 4, 5});
   EXPECT_DOUBLE_EQ(m.mean, 3.0);
   EXPECT_NEAR(m.half_width, 2.776 * std::sqrt(2.5) / std::sqrt(5.0), 1e-9);  // s² = 2.5

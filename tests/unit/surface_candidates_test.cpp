@@ -14,7 +14,8 @@ using namespace brash;
 using coupling::Vec3;
 
 TEST(SurfaceCandidates, ListWithinItsSkinEqualsAFreshQuery) {
-  const fem::TriangleMesh mesh = fem::make_cylinder_mesh(fem::CylinderMeshSpec{0.55, 0.01, 2.0, -1.0, 1400, 0.0, 0.0});
+  const fem::TriangleMesh mesh =
+      fem::make_cylinder_mesh(fem::CylinderMeshSpec{0.55, 0.01, 2.0, -1.0, 1400, 0.0, 0.0});
   const coupling::StructureSurface surf(mesh, std::vector<double>(mesh.triangles.size(), 0.005), false);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> angle(0.0, 6.283185307179586), u(-1.0, 1.0);
@@ -35,8 +36,8 @@ TEST(SurfaceCandidates, ListWithinItsSkinEqualsAFreshQuery) {
       // No triangle within R + its half thickness of x is missing (the narrow phase's test).
       for (int t = 0; t < int(mesh.triangles.size()); ++t) {
         const auto& tri = mesh.triangles[t];
-        const coupling::ClosestPoint cp =
-            coupling::closest_point_on_triangle(x, mesh.nodes[tri[0]], mesh.nodes[tri[1]], mesh.nodes[tri[2]]);
+        const coupling::ClosestPoint cp = coupling::closest_point_on_triangle(
+            x, mesh.nodes[tri[0]], mesh.nodes[tri[1]], mesh.nodes[tri[2]]);
         if ((x - cp.point).norm() < R + surf.half_thickness(t)) {
           EXPECT_TRUE(std::binary_search(fresh.begin(), fresh.end(), t)) << "triangle " << t;
         }

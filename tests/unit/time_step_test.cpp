@@ -1,4 +1,4 @@
-// Time-step estimate (PHYSICS.md §1.4).
+// Time-step estimate (docs/design/PHYSICS.md §1.4).
 #include <gtest/gtest.h>
 
 #include <cmath>

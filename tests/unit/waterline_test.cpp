@@ -1,4 +1,4 @@
-// Waterline loading (PHYSICS.md §4): the sector of a contact, the interval-mean pressure
+// Waterline loading (docs/design/PHYSICS.md §4): the sector of a contact, the interval-mean pressure
 // Σ F_n·dt / (interval × arc × band), the excursion Σ |v_t|·dt and the abrasion Σ rate(p, T)·Δs,
 // on contacts whose forces and slip are given, so each number has a closed form.
 #include <gtest/gtest.h>
@@ -33,8 +33,8 @@ TEST(Waterline, SectorsPressureExcursionAndAbrasion) {
   s.outer_radius = 0.275;
   s.ice_temperature = -10.0;
   // rate = 1e-6·(2 + 0.5·p/MPa − 0.1·T) m per m of sliding
-  s.law = std::make_shared<coupling::AbrasionLaw>(
-      coupling::AbrasionLaw{"linear", [](double p, double T) { return 1e-6 * (2.0 + 0.5 * p / 1e6 - 0.1 * T); }});
+  s.law = std::make_shared<coupling::AbrasionLaw>(coupling::AbrasionLaw{
+      "linear", [](double p, double T) { return 1e-6 * (2.0 + 0.5 * p / 1e6 - 0.1 * T); }});
   coupling::WaterlineMonitor m(s);
   const auto angles = m.sector_angles();
   ASSERT_EQ(angles.size(), 36u);

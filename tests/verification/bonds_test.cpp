@@ -1,4 +1,4 @@
-// Parallel bonds against beam theory and their failure criteria (PHYSICS.md §1.2, issue 5):
+// Parallel bonds against beam theory and their failure criteria (docs/design/PHYSICS.md §1.2, issue 5):
 // - a cantilever of N = 20 bonded spheres in a row (sphere 0 held in all 6 DOF, load P at the centre
 //   of the last, L = (N−1)·2R) deflects P·L³/(3·E_b·I_b) + P·L/(G_b·A_b) (Euler–Bernoulli plus the
 //   bonds' shear springs, which carry G_b·A_b/L₀ each) within 5 %;
@@ -38,7 +38,8 @@ SphereInit lattice_sphere(ParticleId id, const Vec3& x, bool fixed = false) {
   return p;
 }
 
-BondParams params(double sigma_t = INFINITY, double cohesion = INFINITY, double phi = 0.0, double zeta = 0.2) {
+BondParams params(double sigma_t = INFINITY, double cohesion = INFINITY, double phi = 0.0,
+                  double zeta = 0.2) {
   BondParams b;
   b.youngs_modulus = kE;
   b.shear_modulus = kE / (2 * (1 + kNu));
@@ -88,7 +89,8 @@ TEST(Bonds, BarInTensionBreaksAtTensileStrength) {
   const int N = 5;
   auto sys = make_system(2e-5);
   const int bp = sys->add_bond_params(params(sigma_t, INFINITY, 0.0, 0.5));
-  for (int k = 0; k < N; ++k) sys->add_sphere(lattice_sphere(k, Vec3(2 * kR * k, 0, 0), k == 0 || k == N - 1));
+  for (int k = 0; k < N; ++k)
+    sys->add_sphere(lattice_sphere(k, Vec3(2 * kR * k, 0, 0), k == 0 || k == N - 1));
   for (int k = 0; k + 1 < N; ++k) sys->add_bond(BondRequest{k, k + 1, bp});
   sys->initialize();
   sys->particles().v[sys->index_of(N - 1)] = Vec3(v, 0, 0);  // pulled at a constant speed
@@ -108,7 +110,9 @@ TEST(Bonds, BarInTensionBreaksAtTensileStrength) {
   }
   // Once broken the pair interacts by contact only: the two ends of the break drift apart.
   const BondEvent ev = sys->bond_events()[0];
-  auto gap = [&] { return (sys->particles().x[sys->index_of(ev.b)] - sys->particles().x[sys->index_of(ev.a)]).norm(); };
+  auto gap = [&] {
+    return (sys->particles().x[sys->index_of(ev.b)] - sys->particles().x[sys->index_of(ev.a)]).norm();
+  };
   const double g0 = gap();
   for (int k = 0; k < 5000; ++k) sys->step();
   EXPECT_GT(gap(), g0);

@@ -1,4 +1,4 @@
-// Calibration scenes (issue 5; PHYSICS.md §1.2 "Calibration"; docs/calibration.md): the virtual
+// Calibration scenes (issue 5; docs/design/PHYSICS.md §1.2 "Calibration"; docs/calibration.md): the virtual
 // uniaxial compression prism and three-point bending beam of apps/scenes/ measure the macroscopic
 // Young's modulus and strengths of the bonded simple-cubic lattice, which have closed forms:
 //
@@ -31,7 +31,8 @@ Curve run_calibration(const std::string& scene, const std::string& name, const s
   const test::CommandResult r =
       test::run_brash("run " + (test::scenes_dir() / scene).string() + " -o " + dir.string() + " " + sets);
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("calibration test complete"), std::string::npos) << "the specimen did not fail:\n" << r.output;
+  EXPECT_NE(r.output.find("calibration test complete"), std::string::npos) << "the specimen did not fail:\n"
+                                                                           << r.output;
   const auto stress = test::read_dataset(dir / "history.h5", "/calibration/stress");
   const auto strain = test::read_dataset(dir / "history.h5", "/calibration/strain");
   EXPECT_EQ(stress.units, "Pa");
@@ -60,7 +61,8 @@ constexpr double kEb = 1.27e9, kSigmaT = 0.65e6, kSigmaC = 2.5e6;  // the scenes
 
 TEST(Calibration, CompressionPrismModulusAndStrength) {
   for (double lambda : {1.0, 0.8}) {
-    const Curve c = run_calibration("calibration_compression.toml", "calib_compression_" + std::to_string(int(lambda * 10)),
+    const Curve c = run_calibration("calibration_compression.toml",
+                                    "calib_compression_" + std::to_string(int(lambda * 10)),
                                     "--set ice.0.bonds.radius_ratio=" + std::to_string(lambda));
     const double factor = M_PI * lambda * lambda / 4.0;
     EXPECT_NEAR(c.modulus / (factor * kEb), 1.0, 0.01) << "λ = " << lambda;
@@ -92,15 +94,17 @@ TEST(Calibration, RateDependentCompressiveStrength) {
   const std::string common =
       " --set calibration.ramp_time=0.01 --set ice.0.bonds.strain_rate_time=0.002 --set ice.0.bonds.strain_rate_transition=";
   for (double v : {0.005, 0.02}) {
-    const Curve c = run_calibration("calibration_compression.toml", "calib_rate_" + std::to_string(int(v * 1000)),
-                                    "--set calibration.rate=" + std::to_string(v) + common + "1.0");
+    const Curve c =
+        run_calibration("calibration_compression.toml", "calib_rate_" + std::to_string(int(v * 1000)),
+                        "--set calibration.rate=" + std::to_string(v) + common + "1.0");
     const double f = std::pow(v / L, 0.22);
     EXPECT_NEAR(c.peak / (factor * kSigmaC * f), 1.0, 0.02) << "ductile branch, platen at " << v << " m/s";
     ASSERT_FALSE(c.events.empty());
     EXPECT_EQ(c.events.front(), 3.0);
   }
   // Above the transition (ε̇ = 0.0143 s⁻¹ > 10⁻³ s⁻¹): the brittle strength, independent of rate.
-  const Curve b = run_calibration("calibration_compression.toml", "calib_rate_brittle",
-                                  "--set calibration.rate=0.01 --set ice.0.bonds.brittle_ratio=0.6" + common + "0.001");
+  const Curve b =
+      run_calibration("calibration_compression.toml", "calib_rate_brittle",
+                      "--set calibration.rate=0.01 --set ice.0.bonds.brittle_ratio=0.6" + common + "0.001");
   EXPECT_NEAR(b.peak / (factor * kSigmaC * 0.6), 1.0, 0.02) << "brittle branch";
 }

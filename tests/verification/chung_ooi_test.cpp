@@ -1,8 +1,8 @@
 // Chung & Ooi (2011), "Benchmark tests for verifying discrete element modelling codes at particle
 // impact level", Granular Matter 13:643–656, tests 1–3, run as scenes through `brash run` and read
-// back from history.h5. Closed forms (VERIFICATION.md):
+// back from history.h5. Closed forms (docs/design/VERIFICATION.md):
 //   δmax = (15 m* v² / (16 E* √R*))^{2/5},  Fmax = 4/3 E* √R* δmax^{3/2},  t_c = 2.9432 δmax / v.
-// Tolerance: 1 % (VERIFICATION.md; dt ≤ t_c/200, every step sampled, contact ends interpolated).
+// Tolerance: 1 % (docs/design/VERIFICATION.md; dt ≤ t_c/200, every step sampled, contact ends interpolated).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -103,7 +103,8 @@ TEST_P(ChungOoiTest1, TwoSpheresHeadOn) {
   if (HasFailure()) return;
   const double R = 0.010, m = c.rho * 4.0 / 3.0 * M_PI * R * R * R;
   const Hertz h = closed_form(0.5 * m, c.e / (2.0 * (1.0 - c.nu * c.nu)), 0.5 * R, 20.0);
-  const Measured got = measure(dir / "history.h5", [&](const double* x) { return 2 * R - (x[3] - x[0]); }, 20.0, 0);
+  const Measured got = measure(
+      dir / "history.h5", [&](const double* x) { return 2 * R - (x[3] - x[0]); }, 20.0, 0);
   expect_hertz_and_published(got, h, c);
 }
 
@@ -120,7 +121,8 @@ TEST_P(ChungOoiTest2, SphereOnRigidPlane) {
   if (HasFailure()) return;
   const double R = 0.10, m = c.rho * 4.0 / 3.0 * M_PI * R * R * R;
   const Hertz h = closed_form(m, c.e / (1.0 - c.nu * c.nu), R, 0.2);
-  const Measured got = measure(dir / "history.h5", [&](const double* x) { return R - x[2]; }, 0.2, 2);
+  const Measured got = measure(
+      dir / "history.h5", [&](const double* x) { return R - x[2]; }, 0.2, 2);
   expect_hertz_and_published(got, h, c);
   expect_within(got.rebound, 1.0, 0.005, "elastic rebound");
 }
@@ -137,7 +139,7 @@ struct Case3 {
 
 class ChungOoiTest3 : public ::testing::TestWithParam<Case3> {};
 
-// Rebound speed ratio = e within 0.5 % for both laws (clipped-force mapping of PHYSICS.md §1.1).
+// Rebound speed ratio = e within 0.5 % for both laws (clipped-force mapping of docs/design/PHYSICS.md §1.1).
 TEST_P(ChungOoiTest3, ReboundRatioEqualsRestitution) {
   const Case3 c = GetParam();
   const std::string tag = std::string(c.law) + "_" + std::to_string(int(c.e * 10));
@@ -150,7 +152,8 @@ TEST_P(ChungOoiTest3, ReboundRatioEqualsRestitution) {
   const test::CommandResult r = test::run_brash(args.str());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const double R = 0.0025;
-  const Measured got = measure(dir / "history.h5", [&](const double* x) { return R - x[2]; }, 3.9, 2);
+  const Measured got = measure(
+      dir / "history.h5", [&](const double* x) { return R - x[2]; }, 3.9, 2);
   expect_within(got.rebound, c.e, 0.005, "rebound speed ratio");
   if (!linear && c.e == 1.0) {
     const double m = 4000.0 * 4.0 / 3.0 * M_PI * R * R * R;
@@ -168,5 +171,6 @@ INSTANTIATE_TEST_SUITE_P(Restitution, ChungOoiTest3,
                                            Case3{"linear", 0.4}, Case3{"linear", 0.6}, Case3{"linear", 0.8},
                                            Case3{"linear", 1.0}),
                          [](const auto& pinfo) {
-                           return std::string(pinfo.param.law) + "_e" + std::to_string(int(pinfo.param.e * 10));
+                           return std::string(pinfo.param.law) + "_e" +
+                                  std::to_string(int(pinfo.param.e * 10));
                          });

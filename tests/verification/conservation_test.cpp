@@ -1,4 +1,4 @@
-// Conservation laws of the particle system (VERIFICATION.md "Energy"; ARCHITECTURE.md).
+// Conservation laws of the particle system (docs/design/VERIFICATION.md "Energy"; docs/design/ARCHITECTURE.md).
 // - Linear momentum to round-off in particle–particle collisions (equal and opposite pair forces).
 // - Angular momentum to round-off in a frictional oblique collision (both tangential forces act at
 //   the same contact point; velocity Verlet's drift conserves x × mv exactly).
@@ -15,7 +15,9 @@ using namespace brash::dem;
 
 namespace {
 
-Material material(double e, double mu, double E = 1e7) { return Material{"m", 1000.0, E, 0.3, e, mu, false, -5}; }
+Material material(double e, double mu, double E = 1e7) {
+  return Material{"m", 1000.0, E, 0.3, e, mu, false, -5};
+}
 
 Vec3 momentum(const ParticleStore& P) {
   Vec3 p = Vec3::Zero();
@@ -25,7 +27,8 @@ Vec3 momentum(const ParticleStore& P) {
 
 Vec3 angular_momentum(const ParticleStore& P) {
   Vec3 l = Vec3::Zero();
-  for (std::size_t i = 0; i < P.size(); ++i) l += P.x[i].cross(P.v[i] / P.inv_mass[i]) + P.w[i] / P.inv_inertia[i];
+  for (std::size_t i = 0; i < P.size(); ++i)
+    l += P.x[i].cross(P.v[i] / P.inv_mass[i]) + P.w[i] / P.inv_inertia[i];
   return l;
 }
 
@@ -55,12 +58,13 @@ TEST(Conservation, LinearMomentumInCollisions) {
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
       for (int k = 0; k < 6; ++k)
-        sys.add_sphere(sphere(id++, Vec3(0.025 * i, 0.025 * j, 0.025 * k), Vec3(u(rng), u(rng), u(rng)), rad(rng),
-                              Vec3(10 * u(rng), 10 * u(rng), 10 * u(rng))));
+        sys.add_sphere(sphere(id++, Vec3(0.025 * i, 0.025 * j, 0.025 * k), Vec3(u(rng), u(rng), u(rng)),
+                              rad(rng), Vec3(10 * u(rng), 10 * u(rng), 10 * u(rng))));
   sys.initialize();
   const Vec3 p0 = momentum(sys.particles());
   double scale = 0;
-  for (std::size_t i = 0; i < sys.particles().size(); ++i) scale += (sys.particles().v[i] / sys.particles().inv_mass[i]).norm();
+  for (std::size_t i = 0; i < sys.particles().size(); ++i)
+    scale += (sys.particles().v[i] / sys.particles().inv_mass[i]).norm();
   for (int step = 0; step < 20000; ++step) sys.step();
   EXPECT_GT(sys.energy().dissipated, 0.0) << "the spheres must have collided";
   EXPECT_LT((momentum(sys.particles()) - p0).norm(), 1e-12 * scale);
@@ -75,7 +79,8 @@ TEST(Conservation, AngularMomentumInFrictionalObliqueCollision) {
   sys.add_sphere(sphere(1, Vec3(0.021, -0.004, 0.0), Vec3(-1.0, 0.1, 0.0), 0.012, Vec3(5, -20, 0)));
   sys.initialize();
   const Vec3 l0 = angular_momentum(sys.particles());
-  const double scale = l0.norm() + (sys.particles().x[0].norm() * sys.particles().v[0].norm() / sys.particles().inv_mass[0]);
+  const double scale =
+      l0.norm() + (sys.particles().x[0].norm() * sys.particles().v[0].norm() / sys.particles().inv_mass[0]);
   bool touched = false;
   for (int step = 0; step < 20000; ++step) {
     sys.step();
@@ -125,8 +130,9 @@ TEST(Conservation, ElasticGasKeepsEnergy) {
       contacts_seen += sys.n_contacts();
     }
   }
-  std::printf("gas: worst relative energy error %.3e over 1e5 steps, %lld rebuilds, contacts per sample %.1f\n",
-              worst, (long long)sys.n_rebuilds(), contacts_seen / 100.0);
+  std::printf(
+      "gas: worst relative energy error %.3e over 1e5 steps, %lld rebuilds, contacts per sample %.1f\n",
+      worst, (long long)sys.n_rebuilds(), contacts_seen / 100.0);
   EXPECT_GT(contacts_seen, 100);
   EXPECT_LT(worst, 1e-4);
 }

@@ -1,4 +1,4 @@
-// Particle–structure coupling (PHYSICS.md §3; issue "Coupling"): contact on triangulated surfaces
+// Particle–structure coupling (docs/design/PHYSICS.md §3; issue "Coupling"): contact on triangulated surfaces
 // against the analytic plane, Chung & Ooi test 2 on a triangulated rigid plate, momentum and energy
 // of a sphere hitting a shell plate, the settled deflection under a resting sphere, and rigid,
 // modal and shell models against each other on a stiff pile.
@@ -48,7 +48,8 @@ fem::TriangleMesh plate_mesh(int n, double a) {
 fem::TriangleMesh fan_mesh(int k, double r) {
   fem::TriangleMesh m;
   m.nodes.emplace_back(0.0, 0.0, 0.0);
-  for (int s = 0; s < k; ++s) m.nodes.emplace_back(r * std::cos(2 * M_PI * s / k), r * std::sin(2 * M_PI * s / k), 0.0);
+  for (int s = 0; s < k; ++s)
+    m.nodes.emplace_back(r * std::cos(2 * M_PI * s / k), r * std::sin(2 * M_PI * s / k), 0.0);
   for (int s = 0; s < k; ++s) m.triangles.push_back({0, 1 + s, 1 + (s + 1) % k});
   return m;
 }
@@ -97,7 +98,8 @@ struct StaticProbe {
   StructureSurface surf;
   coupling::StructureContacts sc;
   StaticProbe(const fem::TriangleMesh& mesh, double half_t, double r, StructureSurface::Outward out)
-      : sys({kIce, kRigid}, dem::DemSettings{dem::ContactSettings{}, Vec3::Zero(), 0.0, 0.0, dem::WaterSettings{}}),
+      : sys({kIce, kRigid},
+            dem::DemSettings{dem::ContactSettings{}, Vec3::Zero(), 0.0, 0.0, dem::WaterSettings{}}),
         surf(mesh, std::vector<double>(mesh.triangles.size(), half_t), false, out),
         sc(surf, sys.pair_table(), dem::ContactSettings{}, 1, Vec3::Zero()) {
     sys.add_sphere(sphere(Vec3(0, 0, 10), r, 910.0));
@@ -128,14 +130,16 @@ TEST(Coupling, FlatMeshGivesThePlaneForceAcrossEdgesAndVertices) {
   for (double scale : {0.1, 1.0, 10.0}) {
     const double r = scale * tri, overlap = 1e-3 * r;
     const double ref = hertz_plane(r, overlap);
-    StaticProbe on_plate(plate, h, r, StructureSurface::Outward::winding), on_fan(fan, h, r, StructureSurface::Outward::winding);
+    StaticProbe on_plate(plate, h, r, StructureSurface::Outward::winding),
+        on_fan(fan, h, r, StructureSurface::Outward::winding);
     for (int k = 0; k <= 400; ++k) {
       const double s = double(k) / 400.0;
       // Path 1 along the cells' diagonals (through vertices and along diagonal edges), path 2 along
       // the grid line y = 0.5 (along edges), path 3 across the fan's centre.
       const Vec3 p1(0.3 + 0.4 * s, 0.3 + 0.4 * s, r + h - overlap), p2(0.3 + 0.4 * s, 0.5, r + h - overlap);
       const Vec3 p3(-0.2 + 0.4 * s, 0.013 * s, r + h - overlap);
-      for (const auto& [probe, p] : {std::pair{&on_plate, p1}, std::pair{&on_plate, p2}, std::pair{&on_fan, p3}}) {
+      for (const auto& [probe, p] :
+           {std::pair{&on_plate, p1}, std::pair{&on_plate, p2}, std::pair{&on_fan, p3}}) {
         const auto [fn, count] = probe->force_at(p);
         ASSERT_EQ(count, 1) << "scale " << scale << " s " << s;
         ASSERT_NEAR(fn, ref, 1e-6 * ref) << "scale " << scale << " s " << s;
@@ -159,7 +163,8 @@ TEST(Coupling, ConvexFacetEdgesOfTheCylinderGiveNoDoubleForce) {
     // Closest distance to the faceted surface, by brute force.
     double dmin = 1e9;
     for (const auto& t : mesh.triangles) {
-      const auto cp = coupling::closest_point_on_triangle(x, mesh.nodes[t[0]], mesh.nodes[t[1]], mesh.nodes[t[2]]);
+      const auto cp =
+          coupling::closest_point_on_triangle(x, mesh.nodes[t[0]], mesh.nodes[t[1]], mesh.nodes[t[2]]);
       dmin = std::min(dmin, (x - cp.point).norm());
     }
     const auto [fn, count] = probe.force_at(x);
@@ -182,7 +187,8 @@ Impact rigid_plate_impact(double x, double y) {
   dem::DemSystem sys({al, kRigid}, ds);
   sys.add_sphere(sphere(Vec3(x, y, R + h + 1e-6), R, 2699.0, Vec3(0, 0, -v)));
   const fem::TriangleMesh mesh = plate_mesh(20, 1.0);
-  StructureSurface surf(mesh, std::vector<double>(mesh.triangles.size(), h), false, StructureSurface::Outward::winding);
+  StructureSurface surf(mesh, std::vector<double>(mesh.triangles.size(), h), false,
+                        StructureSurface::Outward::winding);
   coupling::StructureContacts sc(surf, sys.pair_table(), dem::ContactSettings{}, 1, Vec3::Zero());
   sys.set_external_contacts(&sc);
   sys.set_dt(3.5e-6);
@@ -217,9 +223,11 @@ TEST(Coupling, ChungOoiTest2OnTriangulatedPlate) {
   const double e_star = 70e9 / (1 - 0.09), m = 2699.0 * 4.0 / 3.0 * M_PI * 1e-3, R = 0.1, v = 0.2;
   const double dmax = std::pow(15 * m * v * v / (16 * e_star * std::sqrt(R)), 0.4);
   const double fmax = 4.0 / 3.0 * e_star * std::sqrt(R) * std::pow(dmax, 1.5), tc = 2.9432 * dmax / v;
-  for (const auto& [x, y, where] : {std::tuple{0.513, 0.537, "face"}, std::tuple{0.525, 0.5, "edge"}, std::tuple{0.5, 0.5, "vertex"}}) {
+  for (const auto& [x, y, where] :
+       {std::tuple{0.513, 0.537, "face"}, std::tuple{0.525, 0.5, "edge"}, std::tuple{0.5, 0.5, "vertex"}}) {
     const Impact imp = rigid_plate_impact(x, y);
-    std::printf("%s: peak %.5g N (%.5g), duration %.5g s (%.5g), rebound %.6f\n", where, imp.peak_force, fmax, imp.duration, tc, imp.rebound);
+    std::printf("%s: peak %.5g N (%.5g), duration %.5g s (%.5g), rebound %.6f\n", where, imp.peak_force, fmax,
+                imp.duration, tc, imp.rebound);
     EXPECT_NEAR(imp.peak_force, fmax, 0.01 * fmax) << where;
     EXPECT_NEAR(imp.duration, tc, 0.01 * tc) << where;
   }
@@ -245,7 +253,8 @@ PlateRun sphere_on_plate(const PlateStructure& make_structure, bool damped = fal
   ds.gravity = Vec3::Zero();
   dem::Material ball{"ball", 7850.0, 2.1e11, 0.3, 1.0, 0.0, false, -5};
   dem::DemSystem sys({ball, kSteel}, ds);
-  sys.add_sphere(sphere(Vec3(0.5 * a + 0.003, 0.5 * a + 0.002, R + 0.5 * t + 1e-5), R, 7850.0, Vec3(0, 0, -v)));
+  sys.add_sphere(
+      sphere(Vec3(0.5 * a + 0.003, 0.5 * a + 0.002, R + 0.5 * t + 1e-5), R, 7850.0, Vec3(0, 0, -v)));
   ClampedPlate pl(sys, t, a);
   const double m_s = 7850.0 * 4.0 / 3.0 * M_PI * R * R * R;
   // Contact time of the sphere on a rigid plane at v: the DEM step gives ≥ 50 steps per contact.
@@ -287,8 +296,9 @@ PlateRun sphere_on_plate(const PlateStructure& make_structure, bool damped = fal
 PlateRun sphere_on_plate(int substeps, double plate_damping = 0.0) {
   return sphere_on_plate(
       [&](const dem::DemSystem&, const fem::ShellModel& model, double dt) {
-        return std::make_pair(substeps, coupling::make_shell_structure(model, fem::rayleigh_damping(plate_damping, 100.0, 300.0),
-                                                                       substeps * dt, coupling::Integrator::newmark, 0.0));
+        return std::make_pair(substeps, coupling::make_shell_structure(
+                                            model, fem::rayleigh_damping(plate_damping, 100.0, 300.0),
+                                            substeps * dt, coupling::Integrator::newmark, 0.0));
       },
       plate_damping > 0);
 }
@@ -301,8 +311,9 @@ TEST(Coupling, SphereOnShellPlateMomentumAndEnergy) {
   double prev = 1e9;
   for (int n : {8, 4, 2, 1}) {
     const PlateRun r = sphere_on_plate(n);
-    std::printf("substeps %d: energy error %.4e, momentum error %.2e, %d steps in contact, sphere/plate mass %.4f\n", n,
-                r.energy_error, r.momentum_error, r.steps_per_contact, r.mass_ratio);
+    std::printf(
+        "substeps %d: energy error %.4e, momentum error %.2e, %d steps in contact, sphere/plate mass %.4f\n",
+        n, r.energy_error, r.momentum_error, r.steps_per_contact, r.mass_ratio);
     EXPECT_LT(r.momentum_error, 1e-6);
     EXPECT_LT(r.energy_error, prev * 1.05) << "the error must fall as substeps → 1";
     prev = r.energy_error;
@@ -330,7 +341,8 @@ TEST(Coupling, DampedPlateDissipationAccountsForTheLoss) {
   const fem::Rayleigh ray = fem::rayleigh_damping(0.05, 100.0, 400.0);
   auto structure = coupling::make_shell_structure(pl.model, ray, dt, coupling::Integrator::newmark, 0.0);
   coupling::CoupledStepper stepper(sys, pl.surf, pl.sc, *structure, 1);
-  const Eigen::SparseMatrix<double> C = ray.mass_factor * pl.model.mass() + ray.stiffness_factor * pl.model.stiffness();
+  const Eigen::SparseMatrix<double> C =
+      ray.mass_factor * pl.model.mass() + ray.stiffness_factor * pl.model.stiffness();
   // Newmark's (trapezoidal) energy balance dissipates Δt·v̄ᵀCv̄ per step, v̄ the mean of the step's
   // end velocities.
   const double e0 = sys.energy().kinetic;
@@ -345,8 +357,9 @@ TEST(Coupling, DampedPlateDissipationAccountsForTheLoss) {
   }
   const dem::EnergyReport e = sys.energy();
   const double balance = e.kinetic + e.rotational + e.elastic + e.dissipated + structure->energy() + damping;
-  std::printf("damped plate: E0 %.6e, sphere %.3e, plate %.3e, contact loss %.3e, plate damping %.3e, residual %.2e\n",
-              e0, e.kinetic + e.rotational, structure->energy(), e.dissipated, damping, (balance - e0) / e0);
+  std::printf(
+      "damped plate: E0 %.6e, sphere %.3e, plate %.3e, contact loss %.3e, plate damping %.3e, residual %.2e\n",
+      e0, e.kinetic + e.rotational, structure->energy(), e.dissipated, damping, (balance - e0) / e0);
   EXPECT_GT(damping, 0.01 * e0);
   EXPECT_NEAR(balance, e0, 0.01 * e0);
 }
@@ -378,7 +391,8 @@ TEST(Coupling, SettledSphereDeflectsThePlateAsAPointLoad) {
   const double m = 7850.0 * 4.0 / 3.0 * M_PI * R * R * R;
   Eigen::VectorXd f = Eigen::VectorXd::Zero(pl.model.n_dof());
   f(6 * centre + 2) = -m * 9.81;
-  const Eigen::VectorXd u = pl.model.expand_to_full(fem::StaticSolver(pl.model.stiffness()).solve(pl.model.restrict_to_free(f)));
+  const Eigen::VectorXd u =
+      pl.model.expand_to_full(fem::StaticSolver(pl.model.stiffness()).solve(pl.model.restrict_to_free(f)));
   std::printf("settled: w = %.6e m, point-load FEM %.6e m, sphere speed %.2e m/s\n", w, u(6 * centre + 2),
               sys.particles().v[0].norm());
   EXPECT_NEAR(w, u(6 * centre + 2), 0.01 * std::abs(u(6 * centre + 2)));
@@ -433,8 +447,8 @@ PileHit pile_hit(const std::string& model_kind) {
 
 TEST(Coupling, RigidModalAndShellAgreeOnAStiffPile) {
   const PileHit r = pile_hit("rigid"), m = pile_hit("modal"), s = pile_hit("shell");
-  std::printf("pile: impulse rigid %.6e modal %.6e shell %.6e N·s; peak %.5e %.5e %.5e N\n", r.impulse, m.impulse,
-              s.impulse, r.peak, m.peak, s.peak);
+  std::printf("pile: impulse rigid %.6e modal %.6e shell %.6e N·s; peak %.5e %.5e %.5e N\n", r.impulse,
+              m.impulse, s.impulse, r.peak, m.peak, s.peak);
   ASSERT_GT(r.impulse, 0.0);
   EXPECT_NEAR(m.impulse, r.impulse, 0.02 * r.impulse);
   EXPECT_NEAR(s.impulse, r.impulse, 0.02 * r.impulse);
@@ -490,21 +504,27 @@ TEST(Coupling, ModalPlateIsStableAtItsModalCouplingLimit) {
       const fem::Modes six{eig.eigenvalues().head(6), eig.eigenvectors().leftCols(6)};
       const Eigen::VectorXd m_modal = coupling::modal_nodal_mass(model, six);
       auto limit = [&](const Eigen::VectorXd& m, int per_contact) {
-        return coupling::coupling_step_limit(m, sys.particles(), sys.pair_table(), dem::ContactSettings{}, 1, v, per_contact);
+        return coupling::coupling_step_limit(m, sys.particles(), sys.pair_table(), dem::ContactSettings{}, 1,
+                                             v, per_contact);
       };
       ratio = limit(m_modal, 0) / limit(model.lumped_nodal_mass(), 0);
-      const int substeps = fixed_substeps > 0 ? fixed_substeps
-                                              : std::max(1, int(std::floor(limit(m_modal, coupling::kModalStepsPerContact) / dt)));
-      return std::make_pair(substeps, coupling::make_modal_structure(model, six, Eigen::VectorXd::Zero(6), substeps * dt, false));
+      const int substeps =
+          fixed_substeps > 0
+              ? fixed_substeps
+              : std::max(1, int(std::floor(limit(m_modal, coupling::kModalStepsPerContact) / dt)));
+      return std::make_pair(substeps, coupling::make_modal_structure(model, six, Eigen::VectorXd::Zero(6),
+                                                                     substeps * dt, false));
     };
   };
   const PlateRun coarse = sphere_on_plate(modal(32));
   const PlateRun guarded = sphere_on_plate(modal(-1));
-  std::printf("modal stability limit %.3g x the lumped one; guarded: %d substeps, energy error %.3e; %d substeps: %.3e\n",
-              ratio, guarded.substeps, guarded.energy_error, coarse.substeps, coarse.energy_error);
+  std::printf(
+      "modal stability limit %.3g x the lumped one; guarded: %d substeps, energy error %.3e; %d substeps: %.3e\n",
+      ratio, guarded.substeps, guarded.energy_error, coarse.substeps, coarse.energy_error);
   EXPECT_GT(ratio, 1.5);
   EXPECT_GT(guarded.substeps, 1);
   EXPECT_LT(guarded.momentum_error, 1e-6);
   EXPECT_LT(guarded.energy_error, 0.01);
-  EXPECT_GT(coarse.energy_error, 0.05) << "two structure steps per contact should be visibly wrong (the guard's reason)";
+  EXPECT_GT(coarse.energy_error, 0.05)
+      << "two structure steps per contact should be visibly wrong (the guard's reason)";
 }

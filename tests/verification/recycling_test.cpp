@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "brash_test_support.h"
 #include "brash/app/scene/scene.h"
 #include "brash/app/setup/simulation.h"
+#include "brash_test_support.h"
 
 using namespace brash;
 
@@ -64,17 +64,21 @@ TEST(Recycling, WindowKeepsItsIceArea) {
     sim.step();
     if (++steps % 500 == 0) {
       worst = std::max(worst, std::abs(window_area(sys, cell) / a0 - 1.0));
-      if (std::getenv("BRASH_TEST_VERBOSE")) std::printf("t %.2f area ratio %.4f n %zu\n", sys.time(), window_area(sys, cell) / a0, sys.particles().size());
+      if (std::getenv("BRASH_TEST_VERBOSE"))
+        std::printf("t %.2f area ratio %.4f n %zu\n", sys.time(), window_area(sys, cell) / a0,
+                    sys.particles().size());
     }
   }
   EXPECT_LT(worst, 0.05) << "largest departure of the window's ice area from its start";
   ASSERT_FALSE(sim.recyclers.empty());
-  EXPECT_GT(sim.recyclers[0].removed(), std::int64_t(0.5 * a0 / (cell * cell)));  // more than half a window left
+  EXPECT_GT(sim.recyclers[0].removed(),
+            std::int64_t(0.5 * a0 / (cell * cell)));  // more than half a window left
   // Ids: every particle now present was made after the start or is an original still in the window.
   dem::ParticleId max_id = 0;
   for (dem::ParticleId id : sys.particles().id) max_id = std::max(max_id, id);
   EXPECT_LT(max_id, sim.ids.next_id);
   const dem::EnergyReport e = sys.energy();
   EXPECT_LT(std::abs(e.residual), 0.02 * (std::abs(e.water_work) + std::abs(e.external_work)) + 1e-6)
-      << "residual " << e.residual << " J, water work " << e.water_work << " J, external work " << e.external_work;
+      << "residual " << e.residual << " J, water work " << e.water_work << " J, external work "
+      << e.external_work;
 }

@@ -1,4 +1,4 @@
-// Checkpoints and restart (issue 6; INTERFACE.md "Checkpoints"): a run interrupted by SIGINT writes
+// Checkpoints and restart (issue 6; docs/design/INTERFACE.md "Checkpoints"): a run interrupted by SIGINT writes
 // DIR/checkpoint.h5 and exits 130; `brash run --restart DIR/checkpoint.h5` cuts history.h5 back to the
 // checkpoint and continues, and every dataset then equals, bit for bit, that of the uninterrupted
 // run: particles in their order, contact, wall and structure-contact histories, bonds with their
@@ -29,7 +29,8 @@ void expect_same_history(const std::filesystem::path& a, const std::filesystem::
   EXPECT_EQ(names, test::dataset_names(b / "history.h5"));
   for (const std::string& n : names) {
     if (!test::is_float_dataset(a / "history.h5", n)) continue;
-    const test::Dataset x = test::read_dataset(a / "history.h5", n), y = test::read_dataset(b / "history.h5", n);
+    const test::Dataset x = test::read_dataset(a / "history.h5", n),
+                        y = test::read_dataset(b / "history.h5", n);
     ASSERT_EQ(x.dims, y.dims) << n;
     ASSERT_EQ(x.values.size(), y.values.size()) << n;
     std::size_t differ = 0;
@@ -51,13 +52,15 @@ double summary_number(const std::filesystem::path& dir, const std::string& key) 
 // from its checkpoint's step, which it names).
 void expect_throughput_of_this_process(const std::filesystem::path& dir, double first_step) {
   const double steps = summary_number(dir, "n_steps"), n = summary_number(dir, "n_particles");
-  const double wall = summary_number(dir, "wall_time"), rate = summary_number(dir, "particle_steps_per_second");
+  const double wall = summary_number(dir, "wall_time"),
+               rate = summary_number(dir, "particle_steps_per_second");
   ASSERT_GT(wall, 0.0);
   EXPECT_NEAR(rate, n * (steps - first_step) / wall, 1e-8 * rate) << dir;
 }
 
 // Runs `scene` (with `sets`) once straight through and once interrupted after step `at` and restarted.
-void check_restart(const std::string& name, const std::filesystem::path& scene, const std::string& sets, int at) {
+void check_restart(const std::string& name, const std::filesystem::path& scene, const std::string& sets,
+                   int at) {
   const std::filesystem::path full = test::fresh_dir(name + "_full"), cut = test::fresh_dir(name + "_cut");
   const std::string run = "run " + scene.string() + " " + sets + " -o ";
   test::CommandResult r = test::run_brash(run + full.string());
@@ -102,10 +105,11 @@ TEST(Restart, RateDependentBondsAreBitIdentical) {
   // (0.2 s) and a transition at 1 s⁻¹ keep the bonds' factors in the ductile branch, above its
   // floor; the cut (step 7000, t = 0.22 s) falls inside the crushing, which starts at 0.18 s.
   // (Checked: with the filtered rate zeroed on loading, /bonds/broken differs in 376 of 599 rows.)
-  check_restart("restart_rate", test::scenes_dir() / "level_ice_pile.toml",
-                "--set run.duration=0.6 --set ice.0.bonds.tensile_strength=3e6 --set ice.0.bonds.compressive_strength=0.6e6 "
-                "--set ice.0.bonds.strain_rate_transition=1 --set ice.0.bonds.strain_rate_time=0.2",
-                7000);
+  check_restart(
+      "restart_rate", test::scenes_dir() / "level_ice_pile.toml",
+      "--set run.duration=0.6 --set ice.0.bonds.tensile_strength=3e6 --set ice.0.bonds.compressive_strength=0.6e6 "
+      "--set ice.0.bonds.strain_rate_transition=1 --set ice.0.bonds.strain_rate_time=0.2",
+      7000);
 }
 
 TEST(Restart, RecycledWindowIsBitIdentical) {
@@ -145,9 +149,10 @@ TEST(Restart, RealSigintThenRestartIsBitIdentical) {
   const std::filesystem::path full = test::fresh_dir("sigint_full"), cut = test::fresh_dir("sigint_cut");
   test::CommandResult r = test::run_brash("run " + scene.string() + " -o " + full.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const int rc = std::system(("timeout --preserve-status -s INT 2 " + std::string(BRASH_EXECUTABLE) + " run " + scene.string() +
-                              " -o " + cut.string() + " > " + (cut / "log.txt").string() + " 2>&1")
-                                 .c_str());
+  const int rc =
+      std::system(("timeout --preserve-status -s INT 2 " + std::string(BRASH_EXECUTABLE) + " run " +
+                   scene.string() + " -o " + cut.string() + " > " + (cut / "log.txt").string() + " 2>&1")
+                      .c_str());
   ASSERT_TRUE(WIFEXITED(rc));
   ASSERT_EQ(WEXITSTATUS(rc), 130) << "the run finished within 2 s or did not stop on SIGINT";
   r = test::run_brash("run --restart " + (cut / "checkpoint.h5").string());
@@ -158,8 +163,9 @@ TEST(Restart, RealSigintThenRestartIsBitIdentical) {
 TEST(Restart, EditedSceneOrMissingCheckpointIsRefused) {
   const std::filesystem::path dir = test::fresh_dir("restart_refused");
   std::filesystem::copy_file(test::scenes_dir() / "level_ice_pile.toml", dir / "scene.toml");
-  test::CommandResult r = test::run_brash("run " + (dir / "scene.toml").string() + " --set run.duration=0.2 -o " +
-                                          (dir / "out").string() + " --interrupt-at-step 100");
+  test::CommandResult r =
+      test::run_brash("run " + (dir / "scene.toml").string() + " --set run.duration=0.2 -o " +
+                      (dir / "out").string() + " --interrupt-at-step 100");
   ASSERT_EQ(r.exit_code, 130) << r.output;
   {
     std::ifstream in(dir / "scene.toml");
@@ -181,7 +187,8 @@ TEST(Restart, SigkilledRunRecoversWithTheDocumentedH5clear) {
   // SIGKILL gives the run no chance to close history.h5: the file stays marked open and its recorded
   // end of file is the one written when SWMR writing began. The restart must refuse it with the fix
   // (docs/scenes.md), and after `h5clear -s -i` continue to the uninterrupted run's history, bit for bit.
-  if (std::system("command -v h5clear > /dev/null 2>&1") != 0) GTEST_SKIP() << "h5clear (hdf5-tools) is not installed";
+  if (std::system("command -v h5clear > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "h5clear (hdf5-tools) is not installed";
   const std::filesystem::path scene = test::scenes_dir() / "level_ice_pile.toml";
   const std::filesystem::path full = test::fresh_dir("sigkill_full"), cut = test::fresh_dir("sigkill_cut");
   const std::string sets = " --set output.checkpoint_interval=0.3 -o ";
@@ -189,10 +196,11 @@ TEST(Restart, SigkilledRunRecoversWithTheDocumentedH5clear) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Kill the run 1 s after its first checkpoint appeared (written to a temporary file, then renamed).
   const std::string checkpoint = (cut / "checkpoint.h5").string();
-  const std::string script = std::string(BRASH_EXECUTABLE) + " run " + scene.string() + sets + cut.string() + " > " +
-                             (cut / "log.txt").string() + " 2>&1 & pid=$!; for i in $(seq 600); do [ -f " + checkpoint +
-                             " ] && break; sleep 0.05; done; sleep 1; kill -KILL $pid 2> /dev/null; wait $pid; echo $? > " +
-                             (cut / "rc.txt").string();
+  const std::string script =
+      std::string(BRASH_EXECUTABLE) + " run " + scene.string() + sets + cut.string() + " > " +
+      (cut / "log.txt").string() + " 2>&1 & pid=$!; for i in $(seq 600); do [ -f " + checkpoint +
+      " ] && break; sleep 0.05; done; sleep 1; kill -KILL $pid 2> /dev/null; wait $pid; echo $? > " +
+      (cut / "rc.txt").string();
   ASSERT_EQ(std::system(("bash -c '" + script + "'").c_str()), 0);
   std::ifstream rc_file(cut / "rc.txt");
   int rc = 0;
@@ -231,7 +239,8 @@ TEST(Restart, CheckpointOfAnotherBuildContinuesWithItsStep) {
   // the checkpoint's dt and the step counts that dt gives, and says so; a dt 2 % away is refused.
   const std::filesystem::path scene = test::scenes_dir() / "level_ice_pile.toml";
   const std::string sets = " --set run.duration=0.3 --set output.history_interval=2e-3 -o ";
-  const std::filesystem::path full = test::fresh_dir("other_build_full"), near = test::fresh_dir("other_build_near"),
+  const std::filesystem::path full = test::fresh_dir("other_build_full"),
+                              near = test::fresh_dir("other_build_near"),
                               far = test::fresh_dir("other_build_far");
   test::CommandResult r = test::run_brash("run " + scene.string() + sets + full.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -287,8 +296,10 @@ TEST(Restart, CheckpointOfAnotherBuildAtTheCouplingLimit) {
   // estimate to the same tolerance), with one DEM step per structure step as before.
   const std::filesystem::path scene = test::scenes_dir() / "study_broken_ice.toml";
   const std::filesystem::path dir = test::fresh_dir("other_build_limit");
-  const std::string sets = " --set 'structure.model=\"shell\"' --set structure.thickness=0.002 --set run.duration=0.003 -o ";
-  test::CommandResult r = test::run_brash("run " + scene.string() + sets + dir.string() + " --interrupt-at-step 50");
+  const std::string sets =
+      " --set 'structure.model=\"shell\"' --set structure.thickness=0.002 --set run.duration=0.003 -o ";
+  test::CommandResult r =
+      test::run_brash("run " + scene.string() + sets + dir.string() + " --interrupt-at-step 50");
   ASSERT_EQ(r.exit_code, 130) << r.output;
   ASSERT_NE(r.output.find("1 DEM steps per structure step (coupling limit"), std::string::npos)
       << "the scene no longer caps dt at the coupling limit: " << r.output;

@@ -1,4 +1,4 @@
-// Realized restitution of a normal impact through the stepping code path (PHYSICS.md §1.1): for
+// Realized restitution of a normal impact through the stepping code path (docs/design/PHYSICS.md §1.1): for
 // e = 0.05 … 1.0 and both laws, within 0.5 % of e at dt ≤ t_c/1000. Ice-like spheres (R = 0.1 m,
 // E = 1 GPa, ν = 0.33, ρ = 910) head on at 0.5 m/s, and the same sphere on a rigid wall.
 #include <gtest/gtest.h>
@@ -59,7 +59,8 @@ TEST(Restitution, ErrorAtDefaultStepIsMeasuredAndSmall) {
       const double dt = contact_time(law, false, r, v) / 20.0;
       const ImpactProbe p = probe_impact(materials(e), contact, {}, 0, 0, false, r, v, dt);
       std::printf("law %s e = %.2f: realized %.4f at dt = t_c/20 (error %+.2f %%)\n",
-                  law == LawKind::hertz ? "hertz" : "linear", e, p.restitution, 100 * (p.restitution / e - 1));
+                  law == LawKind::hertz ? "hertz" : "linear", e, p.restitution,
+                  100 * (p.restitution / e - 1));
       EXPECT_NEAR(p.restitution, e, 0.1 * e);
     }
   }

@@ -1,4 +1,4 @@
-// Shell dynamics (VERIFICATION.md): cantilever tube frequencies against beam theory, the modal solver
+// Shell dynamics (docs/design/VERIFICATION.md): cantilever tube frequencies against beam theory, the modal solver
 // against a dense generalized eigensolver, a free mesh's six rigid-body modes, and the transient
 // schemes: Newmark's energy conservation, the static mean and first-mode period of a step response,
 // HHT-α's numerical damping against its amplification matrix, and modal superposition against
@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <complex>
 #include <cmath>
+#include <complex>
 
 #include "brash/fem/modal_solver.h"
 #include "brash/fem/shell_model.h"
@@ -68,12 +68,14 @@ TEST(ShellDynamics, CantileverTubeBendingFrequencies) {
   const Modes modes = lowest_modes(m.stiffness(), m.mass(), 6);
   const std::vector<double> f = distinct(modes.frequency());
   const double c = std::sqrt(kSteel.youngs_modulus * r * r / (2.0 * kSteel.density));
-  const double f1 = std::pow(1.875104, 2) / (2 * M_PI * L * L) * c, f2 = std::pow(4.694091, 2) / (2 * M_PI * L * L) * c;
+  const double f1 = std::pow(1.875104, 2) / (2 * M_PI * L * L) * c,
+               f2 = std::pow(4.694091, 2) / (2 * M_PI * L * L) * c;
   std::printf("tube: f1 = %.4f Hz (beam %.4f), f2 = %.4f Hz (beam %.4f)\n", f[0], f1, f[1], f2);
   EXPECT_NEAR(f[0], f1, 0.02 * f1);
   EXPECT_NEAR(f[1], f2, 0.02 * f2);
   // Mass normalization.
-  for (int k = 0; k < 6; ++k) EXPECT_NEAR(modes.shapes.col(k).dot(m.mass() * modes.shapes.col(k)), 1.0, 1e-10);
+  for (int k = 0; k < 6; ++k)
+    EXPECT_NEAR(modes.shapes.col(k).dot(m.mass() * modes.shapes.col(k)), 1.0, 1e-10);
 }
 
 TEST(ShellDynamics, ModalSolverMatchesDenseEigensolver) {
@@ -118,7 +120,8 @@ TEST(ShellDynamics, NewmarkConservesEnergy) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.n_free());
   nm.initialize(u0, zero, zero);
   auto energy = [&]() {
-    return 0.5 * nm.velocity().dot(m.mass() * nm.velocity()) + 0.5 * nm.displacement().dot(m.stiffness() * nm.displacement());
+    return 0.5 * nm.velocity().dot(m.mass() * nm.velocity()) +
+           0.5 * nm.displacement().dot(m.stiffness() * nm.displacement());
   };
   double prev = energy();
   const double e0 = prev;
@@ -153,7 +156,8 @@ TEST(ShellDynamics, StepLoadMeanAndPeriod) {
   EXPECT_NEAR(mean, u_static, 0.005 * std::abs(u_static));
   std::vector<double> up;  // upward crossings of the static value
   for (std::size_t k = 1; k < u.size(); ++k)
-    if (u[k - 1] < u_static && u[k] >= u_static) up.push_back(dt * (k - 1 + (u_static - u[k - 1]) / (u[k] - u[k - 1])));
+    if (u[k - 1] < u_static && u[k] >= u_static)
+      up.push_back(dt * (k - 1 + (u_static - u[k - 1]) / (u[k] - u[k - 1])));
   ASSERT_GT(up.size(), 10u);
   const double period = (up.back() - up.front()) / double(up.size() - 1);
   std::printf("step load: mean %.6e (static %.6e), period %.6f s (T1 %.6f s)\n", mean, u_static, period, T1);
@@ -213,9 +217,11 @@ TEST(ShellDynamics, HhtAlgorithmicDampingMatchesTheory) {
       Eigen::EigenSolver<Eigen::Matrix3d> es(hht_amplification(Omega, alpha));
       std::complex<double> principal = es.eigenvalues()(0);
       for (int k = 0; k < 3; ++k)
-        if (std::abs(es.eigenvalues()(k).imag()) > std::abs(principal.imag())) principal = es.eigenvalues()(k);
+        if (std::abs(es.eigenvalues()(k).imag()) > std::abs(principal.imag()))
+          principal = es.eigenvalues()(k);
       const double theory = damping_from_root(principal);
-      std::printf("HHT α = %.2f, ωΔt = %4.1f: ζ measured %.6f, theory %.6f\n", alpha, Omega, measured, theory);
+      std::printf("HHT α = %.2f, ωΔt = %4.1f: ζ measured %.6f, theory %.6f\n", alpha, Omega, measured,
+                  theory);
       EXPECT_NEAR(measured, theory, 0.01 * theory);
     }
   }
@@ -246,7 +252,8 @@ TEST(ShellDynamics, ModalSuperpositionMatchesNewmark) {
     peak = std::max(peak, std::abs(a));
     worst = std::max(worst, std::abs(a - b));
   }
-  std::printf("modal vs Newmark: worst difference %.3e of peak %.3e (%.3f %%)\n", worst, peak, 100 * worst / peak);
+  std::printf("modal vs Newmark: worst difference %.3e of peak %.3e (%.3f %%)\n", worst, peak,
+              100 * worst / peak);
   EXPECT_LT(worst, 0.01 * peak);
 }
 
@@ -265,7 +272,9 @@ TEST(ShellDynamics, ModalUpdateIsExactForStepLoad) {
   for (int s = 1; s <= 50; ++s) {
     ms.step(p);
     const double t = s * dt;
-    const double exact = 2.0 / 25.0 * (1 - std::exp(-z * w * t) * (std::cos(wd * t) + z / std::sqrt(1 - z * z) * std::sin(wd * t)));
+    const double exact =
+        2.0 / 25.0 *
+        (1 - std::exp(-z * w * t) * (std::cos(wd * t) + z / std::sqrt(1 - z * z) * std::sin(wd * t)));
     EXPECT_NEAR(ms.modal_coordinates()(0), exact, 1e-12);
   }
 }

@@ -1,4 +1,4 @@
-// Static shell benchmarks (VERIFICATION.md "Shell: published benchmarks").
+// Static shell benchmarks (docs/design/VERIFICATION.md "Shell: published benchmarks").
 // - Square plate under uniform load q, side a, D = Et³/(12(1−ν²)): centre deflection
 //   0.004062·qa⁴/D (hard simply supported) and 0.001265·qa⁴/D (clamped), Timoshenko &
 //   Woinowsky-Krieger; within 1 % on a 16×16 mesh, the error falling with refinement. Mesh: each
@@ -105,10 +105,11 @@ double pinched_cylinder(int n) {
   const double R = 300.0, L = 600.0, t = 3.0;
   const ShellMaterial mat{3.0e6, 0.3, 1.0};
   // Octant: φ ∈ [0, π/2], z ∈ [0, L/2]; z = 0 the diaphragm, z = L/2 the mid-length symmetry plane.
-  ShellModel model(grid(n, [&](double s, double r) {
-                     const double phi = 0.5 * M_PI * s;
-                     return Vec3(R * std::cos(phi), R * std::sin(phi), 0.5 * L * r);
-                   }),
+  ShellModel model(grid(n,
+                        [&](double s, double r) {
+                          const double phi = 0.5 * M_PI * s;
+                          return Vec3(R * std::cos(phi), R * std::sin(phi), 0.5 * L * r);
+                        }),
                    t, mat);
   const auto& nodes = model.mesh().nodes;
   int load = -1;

@@ -1,4 +1,4 @@
-// `brash study` (issue 6; INTERFACE.md): a 2 × 2 grid with 2 seeds writes study.csv with one row per
+// `brash study` (issue 6; docs/design/INTERFACE.md): a 2 × 2 grid with 2 seeds writes study.csv with one row per
 // setting (the varied keys, seeds, statistics with their 95 % intervals, timing columns) and
 // runs.csv with one row per run; each row's mean and interval agree with the runs it summarizes,
 // computed here independently (mean, s/√n × t(0.975, 1) = 12.706).
@@ -19,9 +19,12 @@ std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> out(1);
   bool quoted = false;
   for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) out.emplace_back();
-    else out.back() += c;
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      out.emplace_back();
+    else
+      out.back() += c;
   }
   return out;
 }
@@ -82,9 +85,11 @@ clamp = ["base"]
 TEST(Study, GridOfTwoByTwoWithTwoSeeds) {
   const std::filesystem::path dir = test::fresh_dir("study_grid");
   const std::filesystem::path scene = test::write_file(dir / "scene.toml", kScene);
-  const test::CommandResult r = test::run_brash("study " + scene.string() +
-                                                " --vary materials.ice.friction=0.1,0.4 --vary 'water.current=[0.4, 0.0, 0.0],[0.6, 0.0, 0.0]'"
-                                                " --seeds 2 -o " + (dir / "out").string());
+  const test::CommandResult r = test::run_brash(
+      "study " + scene.string() +
+      " --vary materials.ice.friction=0.1,0.4 --vary 'water.current=[0.4, 0.0, 0.0],[0.6, 0.0, 0.0]'"
+      " --seeds 2 -o " +
+      (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto study = read_csv(dir / "out" / "study.csv");
   const auto runs = read_csv(dir / "out" / "runs.csv");
@@ -112,7 +117,7 @@ TEST(Study, GridOfTwoByTwoWithTwoSeeds) {
     EXPECT_GT(std::stod(study[g][column(head, "particle_steps_per_second")]), 0.0);
     EXPECT_GT(mean, 0.0) << "the ice drifts in +x onto the pile";
   }
-  // Each run's summary has the ice force coefficient C = F/(ρ_i·v²·D·h) (PHYSICS.md §4) on the scale
+  // Each run's summary has the ice force coefficient C = F/(ρ_i·v²·D·h) (docs/design/PHYSICS.md §4) on the scale
   // 910 kg/m³ × (0.4 m/s)² × 0.55 m × 0.1 m for the first setting.
   {
     std::ifstream in(dir / "out" / "runs" / "000_seed1" / "summary.json");
@@ -124,7 +129,8 @@ TEST(Study, GridOfTwoByTwoWithTwoSeeds) {
       return std::stod(text.substr(k + key.size() + 4));
     };
     EXPECT_NEAR(number_after("scale"), 910.0 * 0.16 * 0.55 * 0.1, 1e-9);
-    EXPECT_NEAR(number_after("mean") * number_after("scale"), std::stod(runs[1][r_mean]), 1e-5 * std::abs(std::stod(runs[1][r_mean])));
+    EXPECT_NEAR(number_after("mean") * number_after("scale"), std::stod(runs[1][r_mean]),
+                1e-5 * std::abs(std::stod(runs[1][r_mean])));
   }
   // The two seeds of a setting are different fields: different loads.
   EXPECT_NE(runs[1][r_mean], runs[2][r_mean]);
@@ -161,8 +167,10 @@ TEST(Study, ResumeKeepsFinishedRunsAndContinuesACheckpointedOne) {
     std::ofstream(dir / "parts" / "runs.csv") << head << "\n" << first << "\n";
   }
   const std::filesystem::path second = dir / "parts" / "runs" / "001_seed1";
-  r = test::run_brash("run " + scene.string() + " --set materials.ice.friction=0.4 --set run.seed=1 --set "
-                      "output.vtk_interval=0.0 -o " + second.string() + " --interrupt-at-step 150");
+  r = test::run_brash("run " + scene.string() +
+                      " --set materials.ice.friction=0.4 --set run.seed=1 --set "
+                      "output.vtk_interval=0.0 -o " +
+                      second.string() + " --interrupt-at-step 150");
   ASSERT_EQ(r.exit_code, 130) << r.output;
   r = test::run_brash(study + (dir / "parts").string() + " --resume");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -171,7 +179,8 @@ TEST(Study, ResumeKeepsFinishedRunsAndContinuesACheckpointedOne) {
   const auto whole = read_csv(dir / "whole" / "study.csv"), parts = read_csv(dir / "parts" / "study.csv");
   ASSERT_EQ(whole.size(), 3u);
   ASSERT_EQ(parts.size(), whole.size());
-  for (const char* c : {"Fx_mean", "Fx_significant", "Fx_max", "Fy_mean", "steps", "particles", "bonds_broken"})
+  for (const char* c :
+       {"Fx_mean", "Fx_significant", "Fx_max", "Fy_mean", "steps", "particles", "bonds_broken"})
     for (std::size_t g = 1; g < whole.size(); ++g)
       EXPECT_EQ(parts[g][column(parts[0], c)], whole[g][column(whole[0], c)]) << c << ", setting " << g - 1;
   // The continued run's row: both parts' wall time, which its summary gives as wall_time_total.
@@ -188,8 +197,8 @@ TEST(Study, ResumeKeepsFinishedRunsAndContinuesACheckpointedOne) {
   EXPECT_NEAR(std::stod(runs[2][column(runs[0], "wall_time")]), total, 1e-5 * total);
 
   // Resuming with other --vary values is refused before anything runs.
-  r = test::run_brash("study " + scene.string() + " --vary materials.ice.friction=0.1,0.5 -o " + (dir / "parts").string() +
-                      " --resume");
+  r = test::run_brash("study " + scene.string() + " --vary materials.ice.friction=0.1,0.5 -o " +
+                      (dir / "parts").string() + " --resume");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("resume with the same --vary values"), std::string::npos) << r.output;
   // So is a runs.csv whose columns are not those of this scene's runs.
@@ -205,5 +214,6 @@ TEST(Study, ResumeKeepsFinishedRunsAndContinuesACheckpointedOne) {
   r = test::run_brash(study + (dir / "parts").string() + " --resume");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("its columns are not those of this scene's runs"), std::string::npos) << r.output;
-  EXPECT_EQ(r.output.find("study: run 1 kept"), std::string::npos) << "refused before anything ran: " << r.output;
+  EXPECT_EQ(r.output.find("study: run 1 kept"), std::string::npos)
+      << "refused before anything ran: " << r.output;
 }

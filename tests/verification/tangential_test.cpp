@@ -1,4 +1,4 @@
-// Tangential law against the closed forms of a sphere on a rigid plane (VERIFICATION.md):
+// Tangential law against the closed forms of a sphere on a rigid plane (docs/design/VERIFICATION.md):
 // - on an incline with tan θ ≤ 7μ/2 the sphere rolls, accelerating at (5/7)·g·sin θ;
 //   on a steeper one it slides at g·(sin θ − μ cos θ) while its spin grows at (5/2)·μ·g·cos θ/R;
 // - launched sliding at v₀ with no spin on a flat plane it ends rolling at (5/7)·v₀ after
@@ -35,7 +35,8 @@ PlaneCase sphere_on_plane(double theta, double mu, LawKind law, Vec3 v0 = Vec3::
   // Start at the static overlap so the normal force is steady from the start.
   const double e_star = kE / (1 - kNu * kNu);
   const double fn = m * kG * std::cos(theta);
-  const double delta = law == LawKind::hertz ? std::pow(3 * fn / (4 * e_star * std::sqrt(kR)), 2.0 / 3.0) : fn / (e_star * kR);
+  const double delta =
+      law == LawKind::hertz ? std::pow(3 * fn / (4 * e_star * std::sqrt(kR)), 2.0 / 3.0) : fn / (e_star * kR);
   SphereInit p;
   p.id = 0;
   p.position = (kR - delta) * n;
@@ -102,4 +103,6 @@ TEST_P(Incline, SlidingSphereEndsRollingAtFiveSevenths) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Laws, Incline, ::testing::Values(LawKind::hertz, LawKind::linear),
-                         [](const auto& pinfo) { return pinfo.param == LawKind::hertz ? "hertz" : "linear"; });
+                         [](const auto& pinfo) {
+                           return pinfo.param == LawKind::hertz ? "hertz" : "linear";
+                         });

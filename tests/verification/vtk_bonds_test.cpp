@@ -1,4 +1,4 @@
-// bonds.pvd (INTERFACE.md "Outputs"): read back with VTK's XML reader (the one ParaView uses), a frame
+// bonds.pvd (docs/design/INTERFACE.md "Outputs"): read back with VTK's XML reader (the one ParaView uses), a frame
 // has one line cell per bond between the particle centres, points at the particle positions of
 // particles.pvd's frame, and cell arrays sigma_max, tau_max, normal_force and broken, whose count of
 // broken bonds equals /bonds/broken at that time; an intact bond's sigma_max is its outer-fibre
@@ -21,8 +21,9 @@ using namespace brash;
 
 TEST(VtkBonds, FramesReadBackWithTheBondState) {
   const std::filesystem::path dir = test::fresh_dir("vtk_bonds");
-  const test::CommandResult r = test::run_brash("run " + (test::scenes_dir() / "level_ice_pile.toml").string() +
-                                                " --set run.duration=0.8 --set output.vtk_interval=0.2 -o " + dir.string());
+  const test::CommandResult r =
+      test::run_brash("run " + (test::scenes_dir() / "level_ice_pile.toml").string() +
+                      " --set run.duration=0.8 --set output.vtk_interval=0.2 -o " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const double n_bonds = test::read_double_attribute(dir / "history.h5", "n_bonds");
   const test::Dataset t = test::read_dataset(dir / "history.h5", "/time");
@@ -58,7 +59,8 @@ TEST(VtkBonds, FramesReadBackWithTheBondState) {
       double pa[3], pb[3];
       g->GetPoint(ids->GetId(0), pa);
       g->GetPoint(ids->GetId(1), pb);
-      const double len = std::sqrt(std::pow(pa[0] - pb[0], 2) + std::pow(pa[1] - pb[1], 2) + std::pow(pa[2] - pb[2], 2));
+      const double len =
+          std::sqrt(std::pow(pa[0] - pb[0], 2) + std::pow(pa[1] - pb[1], 2) + std::pow(pa[2] - pb[2], 2));
       if (b->GetTuple1(c) == 0.0) {
         EXPECT_NEAR(len, 2.0 * 0.05, 0.01) << "an intact bond joins two face neighbours (2R = 0.1 m)";
         const double area = M_PI * 0.05 * 0.05;

@@ -1,4 +1,4 @@
-// Water on particles against closed forms (PHYSICS.md §1.3, issue 5):
+// Water on particles against closed forms (docs/design/PHYSICS.md §1.3, issue 5):
 // - a free sphere floats with submerged cap volume × ρ_w = mass, within 0.5 %;
 // - a bonded lattice sheet floats at draft (ρ_i/ρ_w)·h, within 0.5 %;
 // - a released floe heaves at f = (1/2π)·√(ρ_w·g·A_wp/(m + m_a)), within 5 %, and without drag keeps
@@ -19,7 +19,8 @@ namespace {
 
 constexpr double kRhoI = 910.0, kRhoW = 1025.0, kG = 9.81;
 
-WaterSettings water(double cd = 0.5, double cf = 1.0, double cs = 0.005, double ca = 0.0, Vec3 u = Vec3::Zero()) {
+WaterSettings water(double cd = 0.5, double cf = 1.0, double cs = 0.005, double ca = 0.0,
+                    Vec3 u = Vec3::Zero()) {
   WaterSettings w;
   w.enabled = true;
   w.density = kRhoW;
@@ -54,7 +55,8 @@ double floating_depth(double R) {
 }
 
 // A bonded nx × ny floe, `layers` thick (R = thickness/(2·layers)), bottom at z_bottom.
-void add_floe(DemSystem& sys, int nx, int ny, int layers, double thickness, double z_bottom, double zeta = 0.3) {
+void add_floe(DemSystem& sys, int nx, int ny, int layers, double thickness, double z_bottom,
+              double zeta = 0.3) {
   const double R = thickness / (2 * layers);
   const Region2 region{0.0, nx * 2 * R, 0.0, ny * 2 * R};
   const FloeField field = generate_level_sheet(region, 2 * R, {});
@@ -83,7 +85,7 @@ double mean_vx(const DemSystem& sys) {
   return v / double(sys.particles().size());
 }
 
-// dt = 0.25 of the critical step of the bonded lattice (PHYSICS.md §1.4).
+// dt = 0.25 of the critical step of the bonded lattice (docs/design/PHYSICS.md §1.4).
 void initialize_with_safe_dt(DemSystem& sys) {
   sys.initialize();
   sys.set_dt(0.25 * sys.estimate_time_step(0.1).dt_crit);
@@ -148,7 +150,8 @@ TEST(Water, ReleasedFloeHeavesAtTheHydrostaticFrequency) {
     }
     ASSERT_GE(up.size(), 4u);
     const double period = (up.back() - up.front()) / double(up.size() - 1);
-    EXPECT_NEAR(1.0 / period / f, 1.0, 0.05) << "C_a = " << ca << ": f = " << 1 / period << " Hz, expected " << f;
+    EXPECT_NEAR(1.0 / period / f, 1.0, 0.05)
+        << "C_a = " << ca << ": f = " << 1 / period << " Hz, expected " << f;
     if (ca == 0.0) {
       const EnergyReport e = sys->energy();
       EXPECT_LT(std::abs(e.residual), 1e-2 * 0.5 * kRhoW * kG * area * 0.005 * 0.005 + 1e-9)

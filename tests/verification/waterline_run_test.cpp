@@ -1,4 +1,4 @@
-// /waterline/* in a coupled run (PHYSICS.md §4): a floating sphere held against the pile at the
+// /waterline/* in a coupled run (docs/design/PHYSICS.md §4): a floating sphere held against the pile at the
 // waterline by a current, on the pile's upstream generator (y = 0, so the contact is purely radial by
 // symmetry, with 35 sectors so that 180° is the middle of sector 17). Every history interval, the
 // sector pressures times their areas (arc × band) sum to the normal contact forces, whose resultant

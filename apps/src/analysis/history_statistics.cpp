@@ -59,14 +59,16 @@ double coefficient_scale(const toml::table& scene, double stored_diameter, std::
   const double h = ice["thickness"].value_or(0.0);
   const std::string material = ice["material"].value_or(std::string());
   const double rho = scene["materials"][material]["density"].value_or(0.0);
-  const double D = stored_diameter > 0.0 ? stored_diameter : scene["structure"]["cylinder"]["diameter"].value_or(0.0);
+  const double D =
+      stored_diameter > 0.0 ? stored_diameter : scene["structure"]["cylinder"]["diameter"].value_or(0.0);
   double v = norm_of(ice["pusher"]["velocity"]);
   std::string from = "pusher velocity";
   if (v < 0.0) v = norm_of(ice["velocity"]), from = "ice velocity";
   if (v < 0.0) v = norm_of(scene["water"]["current"]), from = "current";
   if (!(h > 0.0 && rho > 0.0 && D > 0.0 && v > 0.0)) return 0.0;
   std::ostringstream os;
-  os << "rho_i = " << rho << " kg/m3, v = " << v << " m/s (" << from << "), D = " << D << " m, h = " << h << " m";
+  os << "rho_i = " << rho << " kg/m3, v = " << v << " m/s (" << from << "), D = " << D << " m, h = " << h
+     << " m";
   basis = os.str();
   return rho * v * v * D * h;
 }
@@ -88,7 +90,8 @@ RunLoadStatistics history_load_statistics(const std::filesystem::path& history, 
     const toml::table scene = stored_scene(f);
     out.from = from ? *from : scene["output"]["spin_up"].value_or(0.0);
     out.to = to ? *to : std::numeric_limits<double>::infinity();
-    if (!(out.to > out.from)) throw InputError(file + ": the analysis window needs --to > --from (or output.spin_up)");
+    if (!(out.to > out.from))
+      throw InputError(file + ": the analysis window needs --to > --from (or output.spin_up)");
     double diameter = 0.0;
     if (H5Aexists(f, "structure_outer_diameter") > 0) {
       const hid_t a = H5Aopen(f, "structure_outer_diameter", H5P_DEFAULT);

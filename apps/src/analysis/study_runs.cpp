@@ -58,7 +58,8 @@ FinishedRuns read_runs_csv(const std::filesystem::path& file, const std::vector<
       expected += ',';
       expected += csv_field(k);  // (not "," + …: GCC 12's bogus -Wrestrict, its bug 105329)
     }
-    throw InputError(file.string() + ":1: expected the header " + expected + ",seed,... (the same --vary keys, in the same order)");
+    throw InputError(file.string() + ":1: expected the header " + expected +
+                     ",seed,... (the same --vary keys, in the same order)");
   }
   r.columns.assign(head.begin() + std::ptrdiff_t(first), head.end());
   int number = 1;
@@ -68,19 +69,23 @@ FinishedRuns read_runs_csv(const std::filesystem::path& file, const std::vector<
     const std::vector<std::string> f = split_csv_line(line);
     const std::string where = file.string() + ":" + std::to_string(number) + ": ";
     if (f.size() != head.size()) {
-      throw InputError(where + "expected " + std::to_string(head.size()) + " fields, found " + std::to_string(f.size()));
+      throw InputError(where + "expected " + std::to_string(head.size()) + " fields, found " +
+                       std::to_string(f.size()));
     }
     FinishedRun run;
     char* end = nullptr;
     const long long setting = std::strtoll(f[0].c_str(), &end, 10);
-    if (f[0].empty() || *end != '\0' || setting < 0) throw InputError(where + "setting: expected an index, found '" + f[0] + "'");
+    if (f[0].empty() || *end != '\0' || setting < 0)
+      throw InputError(where + "setting: expected an index, found '" + f[0] + "'");
     run.setting = std::size_t(setting);
     run.values.assign(f.begin() + 1, f.begin() + std::ptrdiff_t(first - 1));
     run.seed = std::strtoll(f[first - 1].c_str(), &end, 10);
-    if (f[first - 1].empty() || *end != '\0') throw InputError(where + "seed: expected an integer, found '" + f[first - 1] + "'");
+    if (f[first - 1].empty() || *end != '\0')
+      throw InputError(where + "seed: expected an integer, found '" + f[first - 1] + "'");
     for (std::size_t k = first; k < f.size(); ++k) {
       const double v = std::strtod(f[k].c_str(), &end);
-      if (f[k].empty() || *end != '\0') throw InputError(where + head[k] + ": expected a number, found '" + f[k] + "'");
+      if (f[k].empty() || *end != '\0')
+        throw InputError(where + head[k] + ": expected a number, found '" + f[k] + "'");
       run.quantities.push_back(v);
     }
     run.line = line;

@@ -7,13 +7,13 @@
 #include <map>
 #include <set>
 
-#include "brash/coupling/coupled_stepper.h"
-#include "brash/dem/contact_law_registry.h"
-#include "brash/dem/restitution_probe.h"
 #include "brash/app/cli/commands.h"
 #include "brash/app/errors.h"
 #include "brash/app/setup/simulation.h"
 #include "brash/app/setup/structure_builder.h"
+#include "brash/coupling/coupled_stepper.h"
+#include "brash/dem/contact_law_registry.h"
+#include "brash/dem/restitution_probe.h"
 
 namespace brash::app {
 
@@ -34,12 +34,15 @@ int check_command(const CommonOptions& options) {
   if (scene.structure.present) {
     const StructureModel sm = build_structure(scene);
     const fem::ShellModel& m = *sm.model;
-    std::printf("structure:\n  model %s, %zu nodes, %zu triangles, %d DOF (%d free), moments about z = %.6g m\n",
-                scene.structure.model.c_str(), m.mesh().nodes.size(), m.mesh().triangles.size(), m.n_dof(), m.n_free(),
-                sm.base_z);
-    const double dd = scene.structure.thickness / (scene.structure.cylinder ? scene.structure.cylinder_diameter : 1.0);
+    std::printf(
+        "structure:\n  model %s, %zu nodes, %zu triangles, %d DOF (%d free), moments about z = %.6g m\n",
+        scene.structure.model.c_str(), m.mesh().nodes.size(), m.mesh().triangles.size(), m.n_dof(),
+        m.n_free(), sm.base_z);
+    const double dd =
+        scene.structure.thickness / (scene.structure.cylinder ? scene.structure.cylinder_diameter : 1.0);
     if (scene.structure.cylinder && dd > 0.1) {
-      std::printf("  warning: thickness/diameter = %.3g > 1/10: thin-shell (Kirchhoff) theory loses accuracy\n", dd);
+      std::printf(
+          "  warning: thickness/diameter = %.3g > 1/10: thin-shell (Kirchhoff) theory loses accuracy\n", dd);
     }
     if (scene.structure.model != "rigid") {
       const ModalResult r = structure_modes(scene, m);
@@ -56,45 +59,56 @@ int check_command(const CommonOptions& options) {
   // 3. System and time steps.
   Simulation sim = prepare_simulation(scene, options.force_dt);
   const dem::TimeStepEstimate& e = sim.estimate;
-  std::printf("counts:\n  particles %zu\n  walls %zu\n  bonds %zu\n  materials %zu\n  neighbour pairs %zu (skin %.4g m)\n",
-              sim.system->particles().size(), scene.walls.size(), sim.system->bonds().size(), scene.materials.size(),
-              sim.system->neighbor_list().n_pairs(), sim.system->skin());
+  std::printf(
+      "counts:\n  particles %zu\n  walls %zu\n  bonds %zu\n  materials %zu\n  neighbour pairs %zu (skin %.4g m)\n",
+      sim.system->particles().size(), scene.walls.size(), sim.system->bonds().size(), scene.materials.size(),
+      sim.system->neighbor_list().n_pairs(), sim.system->skin());
   for (std::size_t b = 0; b < sim.bodies.size(); ++b) {
     const Simulation::BodyReport& r = sim.bodies[b];
     if (r.kind == "spheres") {
       std::printf("  ice.%zu: %lld listed spheres\n", b, (long long)r.spheres);
       continue;
     }
-    std::printf("  ice.%zu: %s, %lld floes, %lld spheres (R = %.4g m, bottom at z = %.4g m), %lld bonds; ice area fraction "
-                "%.4f (lattice cells), %.4f (floe polygons)%s\n",
-                b, r.kind.c_str(), (long long)r.floes, (long long)r.spheres, r.radius, r.z_bottom, (long long)r.bonds,
-                r.ice_fraction, r.polygon_fraction, scene.ice[b].recycle ? "; recycled (one strip of new ice waits upstream)" : "");
+    std::printf(
+        "  ice.%zu: %s, %lld floes, %lld spheres (R = %.4g m, bottom at z = %.4g m), %lld bonds; ice area fraction "
+        "%.4f (lattice cells), %.4f (floe polygons)%s\n",
+        b, r.kind.c_str(), (long long)r.floes, (long long)r.spheres, r.radius, r.z_bottom, (long long)r.bonds,
+        r.ice_fraction, r.polygon_fraction,
+        scene.ice[b].recycle ? "; recycled (one strip of new ice waits upstream)" : "");
   }
-  std::printf("time step (PHYSICS.md §1.4):\n");
-  std::printf("  impact speed      %.6g m/s (%s)\n", sim.impact_speed, sim.impact_speed_auto ? "auto: 2 × largest speed, ≥ 0.1" : "run.impact_speed");
-  std::printf("  omega_max         %.6g rad/s (power iteration %.6g rad/s after %d iterations, +10 %%; pair bound %.6g rad/s; %ld springs)\n",
-              e.omega_max, e.omega_power, e.power_iterations, e.omega_pair, e.n_springs);
+  std::printf("time step (docs/design/PHYSICS.md §1.4):\n");
+  std::printf("  impact speed      %.6g m/s (%s)\n", sim.impact_speed,
+              sim.impact_speed_auto ? "auto: 2 × largest speed, ≥ 0.1" : "run.impact_speed");
+  std::printf(
+      "  omega_max         %.6g rad/s (power iteration %.6g rad/s after %d iterations, +10 %%; pair bound %.6g rad/s; %ld springs)\n",
+      e.omega_max, e.omega_power, e.power_iterations, e.omega_pair, e.n_springs);
   std::printf("  damping ratio     %.6g\n", e.zeta);
   std::printf("  dt_crit           %.6g s\n", e.dt_crit);
   std::printf("  contact time t_c  %.6g s\n", e.contact_time);
   std::printf("  Rayleigh step     %.6g s\n", e.rayleigh);
   std::printf("  auto dt           %.6g s = min(%.3g × dt_crit, t_c/20)\n", sim.dt_auto, scene.run.dt_safety);
-  std::printf("  chosen dt         %.6g s (%s; %.4g × dt_crit, t_c/%.4g)%s\n", sim.dt, scene.run.dt ? "run.dt" : "auto",
-              sim.dt / e.dt_crit, e.contact_time / sim.dt, sim.dt > e.dt_crit ? "  ABOVE dt_crit (forced)" : "");
+  std::printf("  chosen dt         %.6g s (%s; %.4g × dt_crit, t_c/%.4g)%s\n", sim.dt,
+              scene.run.dt ? "run.dt" : "auto", sim.dt / e.dt_crit, e.contact_time / sim.dt,
+              sim.dt > e.dt_crit ? "  ABOVE dt_crit (forced)" : "");
   if (sim.structure) {
     const CoupledStructure& cs = *sim.structure;
     if (cs.modal_coupling_limit)
-      std::printf("  coupling limit    %.6g s = min(√(m_modal/k_c)·(√(1+ζ²) − ζ), π√(m_p/k_c)/%d), m_modal = 1/Σφ² "
-                  "(docs/physics-choices.md §32)\n", cs.coupling_limit, coupling::kModalStepsPerContact);
+      std::printf(
+          "  coupling limit    %.6g s = min(√(m_modal/k_c)·(√(1+ζ²) − ζ), π√(m_p/k_c)/%d), m_modal = 1/Σφ² "
+          "(docs/physics-choices.md §32)\n",
+          cs.coupling_limit, coupling::kModalStepsPerContact);
     else
-      std::printf("  coupling limit    %.6g s = √(m_node/k_c)·(√(1+ζ²) − ζ) (PHYSICS.md §3, docs/physics-choices.md §30)\n",
-                  cs.coupling_limit);
-    std::printf("  substeps          %d DEM steps per structure step (requested %d%s); structure step %.6g s\n",
-                cs.substeps, cs.substeps_requested, cs.substeps < cs.substeps_requested ? ", lowered to the limit" : "",
-                cs.substeps * sim.dt);
+      std::printf(
+          "  coupling limit    %.6g s = √(m_node/k_c)·(√(1+ζ²) − ζ) (docs/design/PHYSICS.md §3, docs/physics-choices.md §30)\n",
+          cs.coupling_limit);
+    std::printf(
+        "  substeps          %d DEM steps per structure step (requested %d%s); structure step %.6g s\n",
+        cs.substeps, cs.substeps_requested,
+        cs.substeps < cs.substeps_requested ? ", lowered to the limit" : "", cs.substeps * sim.dt);
   }
   std::printf("  steps             %lld for %.6g s; a history sample every %lld steps (%.6g s)\n",
-              (long long)sim.n_steps, scene.run.duration, (long long)sim.history_every, sim.history_every * sim.dt);
+              (long long)sim.n_steps, scene.run.duration, (long long)sim.history_every,
+              sim.history_every * sim.dt);
 
   // 4. Restitution realized at the chosen dt, per material pair in use, by one impact at the
   //    impact speed through the stepping code path.
@@ -113,7 +127,8 @@ int check_command(const CommonOptions& options) {
   std::printf("  %-24s %8s %10s %9s %12s\n", "pair", "target", "realized", "error", "steps/contact");
   auto report = [&](int a, int b, bool wall) {
     const double r = radius_sum[a].first / radius_sum[a].second;
-    const dem::ImpactProbe p = dem::probe_impact(scene.materials, scene.contact, scene.pairs, a, b, wall, r, sim.impact_speed, sim.dt);
+    const dem::ImpactProbe p = dem::probe_impact(scene.materials, scene.contact, scene.pairs, a, b, wall, r,
+                                                 sim.impact_speed, sim.dt);
     const double target = sim.system->pair_table()(a, b).restitution;
     const std::string name = scene.materials[a].name + (wall ? " – wall " : " – ") + scene.materials[b].name;
     std::printf("  %-24s %8.4f %10.4f %8.2f%% %12ld\n", name.c_str(), target, p.restitution,
@@ -136,13 +151,14 @@ int check_command(const CommonOptions& options) {
   const double per_pair = 41.0 + 48.0 * cross + (scene.contact.rolling_friction > 0.0 ? 24.0 : 0.0);
   // Per bond: the bond, its forces and dashpots, two indices, its pair slot, face and failure flags, two
   // adjacency entries.
-  const double per_bond = double(sizeof(dem::Bond) + sizeof(dem::BondForces) + sizeof(dem::BondDampers) + 3 * sizeof(int) + 2 +
-                                 2 * sizeof(int));
+  const double per_bond = double(sizeof(dem::Bond) + sizeof(dem::BondForces) + sizeof(dem::BondDampers) +
+                                 3 * sizeof(int) + 2 + 2 * sizeof(int));
   const double bonds = double(sim.system->bonds().size());
   const double bytes = n * per_particle + pairs * per_pair + bonds * per_bond;
-  std::printf("memory: about %.3g MB for the DEM state (%.0f B per particle, %.0f B per neighbour pair, %.0f B per bond), "
-              "twice that with the last-good-state snapshot a run keeps for checkpoints\n",
-              bytes / 1e6, per_particle, per_pair, per_bond);
+  std::printf(
+      "memory: about %.3g MB for the DEM state (%.0f B per particle, %.0f B per neighbour pair, %.0f B per bond), "
+      "twice that with the last-good-state snapshot a run keeps for checkpoints\n",
+      bytes / 1e6, per_particle, per_pair, per_bond);
   // A few coupled steps (DEM, structure contacts, and every `substeps` a structure step).
   const int substeps = sim.structure ? sim.structure->substeps : 1;
   const int probe_steps = int(std::min<std::int64_t>(sim.n_steps, std::max(20, 3 * substeps)));
@@ -150,9 +166,10 @@ int check_command(const CommonOptions& options) {
   for (int s = 0; s < probe_steps; ++s) sim.step();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double per_step = probe_steps > 0 ? wall / probe_steps : 0.0;
-  std::printf("run-time estimate: %lld steps × %.3g s/step (measured over %d steps, %d threads) ≈ %.3g s (%.3g particle-steps/s)\n",
-              (long long)sim.n_steps, per_step, probe_steps, omp_get_max_threads(), per_step * double(sim.n_steps),
-              per_step > 0.0 ? n / per_step : 0.0);
+  std::printf(
+      "run-time estimate: %lld steps × %.3g s/step (measured over %d steps, %d threads) ≈ %.3g s (%.3g particle-steps/s)\n",
+      (long long)sim.n_steps, per_step, probe_steps, omp_get_max_threads(), per_step * double(sim.n_steps),
+      per_step > 0.0 ? n / per_step : 0.0);
   std::printf("check: ok\n");
   return 0;
 }

@@ -1,9 +1,9 @@
 // `brash mesh cylinder …`: a cylinder mid-surface mesh through gmsh's API.
 #include <cstdio>
 
-#include "brash/fem/mesh.h"
 #include "brash/app/cli/commands.h"
 #include "brash/app/errors.h"
+#include "brash/fem/mesh.h"
 
 namespace brash::app {
 
@@ -17,7 +17,8 @@ int mesh_cylinder_command(const MeshCylinderOptions& o) {
   spec.waterline_band = o.waterline_band;
   spec.waterline_z = o.waterline_z;
   if (!(o.outer_diameter > 0)) throw InputError("--outer-diameter: expected a number > 0");
-  if (!(o.thickness > 0 && o.thickness < o.outer_diameter)) throw InputError("--thickness: expected 0 < T < D");
+  if (!(o.thickness > 0 && o.thickness < o.outer_diameter))
+    throw InputError("--thickness: expected 0 < T < D");
   if (!(o.height > 0)) throw InputError("--height: expected a number > 0");
   if (o.elements < 16) throw InputError("--elements: expected at least 16");
   if (o.waterline_band < 0) throw InputError("--waterline-band: expected a number ≥ 0");
@@ -27,8 +28,9 @@ int mesh_cylinder_command(const MeshCylinderOptions& o) {
   } catch (const fem::MeshError& e) {
     throw InputError(e.what());
   }
-  std::printf("wrote %s: %zu nodes, %zu triangles, mid-surface diameter %.6g m; groups:", o.output.string().c_str(),
-              mesh.nodes.size(), mesh.triangles.size(), o.outer_diameter - o.thickness);
+  std::printf(
+      "wrote %s: %zu nodes, %zu triangles, mid-surface diameter %.6g m; groups:", o.output.string().c_str(),
+      mesh.nodes.size(), mesh.triangles.size(), o.outer_diameter - o.thickness);
   for (const auto& g : mesh.groups) std::printf(" %s (%zu nodes)", g.name.c_str(), g.nodes.size());
   std::printf("\n");
   return 0;

@@ -1,4 +1,4 @@
-// `brash modal`: natural frequencies and mode shapes of the structure (INTERFACE.md).
+// `brash modal`: natural frequencies and mode shapes of the structure (docs/design/INTERFACE.md).
 #include <hdf5.h>
 
 #include <cstdio>
@@ -6,13 +6,14 @@
 
 #include "brash/app/cli/commands.h"
 #include "brash/app/errors.h"
-#include "brash/app/setup/structure_builder.h"
 #include "brash/app/output/vtk_writer.h"
+#include "brash/app/setup/structure_builder.h"
 
 namespace brash::app {
 namespace {
 
-void write_array(hid_t file, const char* name, const std::vector<hsize_t>& dims, const double* data, const char* units) {
+void write_array(hid_t file, const char* name, const std::vector<hsize_t>& dims, const double* data,
+                 const char* units) {
   const hid_t space = H5Screate_simple(int(dims.size()), dims.data(), nullptr);
   const hid_t ds = H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
@@ -35,30 +36,35 @@ int modal_command(const CommonOptions& options) {
   Scene scene = read_scene(options.scene, options.overrides);
   if (options.output_dir) scene.output.dir = *options.output_dir;
   for (const std::string& k : scene.unused_keys) std::cerr << "brash: warning: unused key " << k << "\n";
-  if (!scene.structure.present) throw InputError(scene.file.string() + ": [structure]: missing; `brash modal` needs a structure");
+  if (!scene.structure.present)
+    throw InputError(scene.file.string() + ": [structure]: missing; `brash modal` needs a structure");
   const StructureModel sm = build_structure(scene);
   const fem::ShellModel& m = *sm.model;
 
   // 2. Modes.
   const ModalResult r = structure_modes(scene, m);
   const int n = int(r.frequency.size());
-  std::printf("structure: %zu nodes, %zu triangles, %d DOF (%d free), model %s, mass %s\n", m.mesh().nodes.size(),
-              m.mesh().triangles.size(), m.n_dof(), m.n_free(), scene.structure.model.c_str(), scene.structure.mass.c_str());
+  std::printf("structure: %zu nodes, %zu triangles, %d DOF (%d free), model %s, mass %s\n",
+              m.mesh().nodes.size(), m.mesh().triangles.size(), m.n_dof(), m.n_free(),
+              scene.structure.model.c_str(), scene.structure.mass.c_str());
   if (scene.structure.model != "modal") {
-    std::printf("damping: Rayleigh, ζ = %.4g at %.6g Hz and %.6g Hz (C = %.6g·M + %.6g·K)\n", scene.structure.damping_ratio,
-                r.f_a, r.f_b, r.rayleigh.mass_factor, r.rayleigh.stiffness_factor);
+    std::printf("damping: Rayleigh, ζ = %.4g at %.6g Hz and %.6g Hz (C = %.6g·M + %.6g·K)\n",
+                scene.structure.damping_ratio, r.f_a, r.f_b, r.rayleigh.mass_factor,
+                r.rayleigh.stiffness_factor);
   } else {
     std::printf("damping: modal, ζ = %.4g in every mode\n", scene.structure.damping_ratio);
   }
   std::printf("%6s %16s %16s %12s\n", "mode", "frequency (Hz)", "period (s)", "damping");
   for (int k = 0; k < n; ++k)
-    std::printf("%6d %16.8g %16.8g %12.6g\n", k + 1, r.frequency(k), r.frequency(k) > 0 ? 1.0 / r.frequency(k) : 0.0,
-                r.damping_ratio(k));
+    std::printf("%6d %16.8g %16.8g %12.6g\n", k + 1, r.frequency(k),
+                r.frequency(k) > 0 ? 1.0 / r.frequency(k) : 0.0, r.damping_ratio(k));
 
   // 3. modes.h5 and the VTK series.
   std::error_code ec;
   std::filesystem::create_directories(scene.output.dir / "vtk", ec);
-  if (ec) throw InputError(scene.output.dir.string() + ": output.dir: cannot create the directory (" + ec.message() + ")");
+  if (ec)
+    throw InputError(scene.output.dir.string() + ": output.dir: cannot create the directory (" +
+                     ec.message() + ")");
   const std::size_t nn = m.mesh().nodes.size();
   std::vector<double> shapes(std::size_t(n) * nn * 6, 0.0);
   for (int k = 0; k < n; ++k) {
@@ -70,7 +76,8 @@ int modal_command(const CommonOptions& options) {
   if (f < 0) throw InputError(h5.string() + ": cannot create the file");
   write_array(f, "/frequency", {hsize_t(n)}, r.frequency.data(), "Hz");
   write_array(f, "/damping_ratio", {hsize_t(n)}, r.damping_ratio.data(), "1");
-  write_array(f, "/shapes", {hsize_t(n), hsize_t(nn), 6}, shapes.data(), "mass-normalized (u, v, w in m·kg^-1/2; rotations in rad·kg^-1/2)");
+  write_array(f, "/shapes", {hsize_t(n), hsize_t(nn), 6}, shapes.data(),
+              "mass-normalized (u, v, w in m·kg^-1/2; rotations in rad·kg^-1/2)");
   std::vector<double> xyz;
   for (const auto& p : m.mesh().nodes) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
   write_array(f, "/nodes", {hsize_t(nn), 3}, xyz.data(), "m");

@@ -7,8 +7,12 @@
 namespace brash::app {
 
 Progress::Progress(double t_end, std::int64_t n_steps, std::int64_t first_step)
-    : t_end_(t_end), n_steps_(n_steps), first_step_(first_step), tty_(isatty(STDERR_FILENO) != 0),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : t_end_(t_end),
+      n_steps_(n_steps),
+      first_step_(first_step),
+      tty_(isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 void Progress::update(double t, std::int64_t step, bool force) {
   const auto now = std::chrono::steady_clock::now();
@@ -24,7 +28,8 @@ void Progress::update(double t, std::int64_t step, bool force) {
     const int filled = int(frac * 30.0);
     for (int k = 0; k < 30; ++k) bar[k] = k < filled ? '#' : '.';
     bar[30] = '\0';
-    std::fprintf(stderr, "\r[%s] t = %.4g / %.4g s  %.3g steps/s  %.0f s left   ", bar, t, t_end_, rate, left);
+    std::fprintf(stderr, "\r[%s] t = %.4g / %.4g s  %.3g steps/s  %.0f s left   ", bar, t, t_end_, rate,
+                 left);
   } else {
     std::fprintf(stderr, "progress: t = %.6g / %.6g s (%.1f %%), %.3g steps/s, %.0f s left\n", t, t_end_,
                  100.0 * frac, rate, left);

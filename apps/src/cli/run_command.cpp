@@ -11,11 +11,11 @@
 #include <optional>
 #include <sstream>
 
-#include "brash/app/output/checkpoint.h"
-#include "brash/app/cli/commands.h"
-#include "brash/app/errors.h"
 #include "brash/app/analysis/history_statistics.h"
+#include "brash/app/cli/commands.h"
 #include "brash/app/cli/progress.h"
+#include "brash/app/errors.h"
+#include "brash/app/output/checkpoint.h"
 #include "brash/app/output/run_output.h"
 #include "brash/app/setup/simulation.h"
 
@@ -39,8 +39,7 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 // the steps made in it.
 void write_summary(const std::filesystem::path& file, const Scene& scene, const Simulation& sim,
                    std::int64_t steps, std::int64_t first_step, double wall, double wall_total,
-                   const std::vector<std::string>& statistics,
-                   const CalibrationResult* calib) {
+                   const std::vector<std::string>& statistics, const CalibrationResult* calib) {
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write the summary");
   out.precision(10);
@@ -62,8 +61,10 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
   if (first_step > 0) {
     out << "  \"restarted_at_step\": " << first_step << ",\n";
     out << "  \"wall_time_total\": ";  // all parts of the run; null where an old checkpoint did not record it
-    if (std::isfinite(wall_total)) out << wall_total;
-    else out << "null";
+    if (std::isfinite(wall_total))
+      out << wall_total;
+    else
+      out << "null";
     out << ",\n";
   }
   out << "  \"threads\": " << omp_get_max_threads() << ",\n"
@@ -71,23 +72,27 @@ void write_summary(const std::filesystem::path& file, const Scene& scene, const 
   if (sim.structure) {
     // Where the stepping time went (wall clock, this process: a restarted run counts from the restart).
     const coupling::CoupledStepper::Timing t = sim.structure->stepper->timing();
-    out << ",\n  \"step_time\": {\"total\": " << t.step << ", \"dem\": " << t.dem() << ", \"contacts\": " << t.contacts
-        << ", \"structure\": " << t.structure << ", \"structure_and_coupling_fraction\": " << t.coupling_fraction() << "}";
+    out << ",\n  \"step_time\": {\"total\": " << t.step << ", \"dem\": " << t.dem()
+        << ", \"contacts\": " << t.contacts << ", \"structure\": " << t.structure
+        << ", \"structure_and_coupling_fraction\": " << t.coupling_fraction() << "}";
   }
   if (!statistics.empty()) {
     out << ",\n  \"ice_load_statistics\": {\n    \"from\": " << scene.output.spin_up
         << ",\n    \"history_interval\": " << sim.history_every * sim.dt << ",\n";
-    for (std::size_t k = 0; k < statistics.size(); ++k) out << "    " << statistics[k] << (k + 1 < statistics.size() ? ",\n" : "\n");
+    for (std::size_t k = 0; k < statistics.size(); ++k)
+      out << "    " << statistics[k] << (k + 1 < statistics.size() ? ",\n" : "\n");
     out << "  }";
   }
   if (calib) {
     const bool bending = calib->test == "bending";
     out << ",\n  \"calibration\": {\"test\": \"" << calib->test << "\", \"span\": " << calib->span
-        << ", \"width\": " << calib->width << ", \"depth\": " << calib->depth << ", \"height\": " << calib->height
-        << ", \"gauge\": " << calib->gauge << ", \"youngs_modulus\": " << calib->youngs_modulus << ", \""
+        << ", \"width\": " << calib->width << ", \"depth\": " << calib->depth
+        << ", \"height\": " << calib->height << ", \"gauge\": " << calib->gauge
+        << ", \"youngs_modulus\": " << calib->youngs_modulus << ", \""
         << (bending ? "flexural_strength" : "compressive_strength") << "\": " << calib->strength
         << ", \"peak_force\": " << calib->peak_force << ", \"strain_at_peak\": " << calib->strain_at_peak
-        << ", \"failed\": " << (calib->failed ? "true" : "false") << ", \"bonds_broken\": " << calib->bonds_broken << "}";
+        << ", \"failed\": " << (calib->failed ? "true" : "false")
+        << ", \"bonds_broken\": " << calib->bonds_broken << "}";
   }
   out << "\n}\n";
 }
@@ -107,19 +112,22 @@ int run_command(const CommonOptions& given, RunReport* report) {
   if (options.restart) {
     restart = read_checkpoint(*options.restart, saved);
     if (!options.scene.empty() || !options.overrides.empty() || options.output_dir) {
-      throw InputError("run --restart " + options.restart->string() + ": takes no scene, --set or -o (the checkpoint "
-                       "records them: " + saved.scene.string() + ")");
+      throw InputError("run --restart " + options.restart->string() +
+                       ": takes no scene, --set or -o (the checkpoint "
+                       "records them: " +
+                       saved.scene.string() + ")");
     }
     options.scene = saved.scene;
     options.overrides = saved.overrides;
     // The run continues where its checkpoint lies: the history and frames beside it are the ones it
     // matches. A run directory copied (to branch a run) or moved continues there, not in the
     // directory the run started in (which may be another process's).
-    const std::filesystem::path here = options.restart->parent_path().empty() ? "." : options.restart->parent_path();
+    const std::filesystem::path here =
+        options.restart->parent_path().empty() ? "." : options.restart->parent_path();
     std::error_code ec;
     if (!std::filesystem::equivalent(here, saved.output_dir, ec)) {
-      std::cerr << "brash: note: continuing in " << here.string() << ", the checkpoint's directory (the run started in "
-                << saved.output_dir.string() << ")\n";
+      std::cerr << "brash: note: continuing in " << here.string()
+                << ", the checkpoint's directory (the run started in " << saved.output_dir.string() << ")\n";
     }
     options.output_dir = here;
     options.force_dt = options.force_dt || saved.force_dt;
@@ -128,8 +136,9 @@ int run_command(const CommonOptions& given, RunReport* report) {
   Scene scene = read_scene(options.scene, options.overrides);
   if (options.output_dir) scene.output.dir = *options.output_dir;
   if (restart && scene.resolved_toml != saved.resolved_scene) {
-    throw InputError(options.restart->string() + ": the scene " + saved.scene.string() +
-                     " (with its --set overrides) has changed since the checkpoint was written; restore it to continue");
+    throw InputError(
+        options.restart->string() + ": the scene " + saved.scene.string() +
+        " (with its --set overrides) has changed since the checkpoint was written; restore it to continue");
   }
   for (const std::string& k : scene.unused_keys) std::cerr << "brash: warning: unused key " << k << "\n";
   apply_threads(options.threads, scene.run.threads);
@@ -147,14 +156,14 @@ int run_command(const CommonOptions& given, RunReport* report) {
   }
   Simulation sim = prepare_simulation(scene, options.force_dt, checkpoint_dt);
   dem::DemSystem& sys = *sim.system;
-  std::cerr << "brash: " << sys.particles().size() << " particles, " << sys.bonds().size() << " bonds, dt = " << sim.dt
-            << " s (dt_crit = " << sim.estimate.dt_crit << " s, t_c = " << sim.estimate.contact_time << " s), "
-            << sim.n_steps << " steps\n";
+  std::cerr << "brash: " << sys.particles().size() << " particles, " << sys.bonds().size()
+            << " bonds, dt = " << sim.dt << " s (dt_crit = " << sim.estimate.dt_crit
+            << " s, t_c = " << sim.estimate.contact_time << " s), " << sim.n_steps << " steps\n";
   CoupledStructure* cs = sim.structure.get();
   if (cs) {
-    std::cerr << "brash: structure " << scene.structure.model << ", " << cs->built.model->mesh().triangles.size()
-              << " triangles, " << cs->substeps << " DEM steps per structure step (coupling limit "
-              << cs->coupling_limit << " s)\n";
+    std::cerr << "brash: structure " << scene.structure.model << ", "
+              << cs->built.model->mesh().triangles.size() << " triangles, " << cs->substeps
+              << " DEM steps per structure step (coupling limit " << cs->coupling_limit << " s)\n";
   }
   if (restart) {
     try {
@@ -173,12 +182,13 @@ int run_command(const CommonOptions& given, RunReport* report) {
       throw InputError(options.restart->string() + ": " + os.str());
     }
     if (sim.dt != sim.dt_own) {
-      std::cerr << "brash: warning: " << os.str() << " (a checkpoint of another build); continuing with the "
-                << "checkpoint's, and its step counts. The run will not repeat an uninterrupted run of either build "
-                   "bit for bit\n";
+      std::cerr
+          << "brash: warning: " << os.str() << " (a checkpoint of another build); continuing with the "
+          << "checkpoint's, and its step counts. The run will not repeat an uninterrupted run of either build "
+             "bit for bit\n";
     }
-    std::cerr << "brash: restarting from " << options.restart->string() << " at t = " << sys.time() << " s, step "
-              << sys.step_count() << "\n";
+    std::cerr << "brash: restarting from " << options.restart->string() << " at t = " << sys.time()
+              << " s, step " << sys.step_count() << "\n";
   }
   const std::int64_t first_step = sys.step_count();  // 0, or the checkpoint's step
   // Wall time of the earlier parts of a restarted run (NaN: a checkpoint that did not record it).
@@ -246,14 +256,16 @@ int run_command(const CommonOptions& given, RunReport* report) {
     sim.step();
     if (cs && cs->contacts->behind_skin() >= 0) {
       std::ostringstream os;
-      os << "particle " << cs->contacts->behind_skin() << " is behind the structure's skin (it went through the "
+      os << "particle " << cs->contacts->behind_skin()
+         << " is behind the structure's skin (it went through the "
          << "structure); lower run.dt or structure.substeps";
       fail(os.str());
     }
     if (sys.n_rebuilds() != rebuilds) {
       // Re-estimate the critical step on the new neighbour list (warm-started power iteration).
       rebuilds = sys.n_rebuilds();
-      const double v_imp = sim.impact_speed_auto ? std::max(v_imp0, default_impact_speed(sys.max_speed())) : v_imp0;
+      const double v_imp =
+          sim.impact_speed_auto ? std::max(v_imp0, default_impact_speed(sys.max_speed())) : v_imp0;
       const dem::TimeStepEstimate est = sys.estimate_time_step(v_imp, 10);
       if (sim.dt > 1.1 * est.dt_crit && !sim.force_dt) {
         std::ostringstream os;
@@ -277,11 +289,12 @@ int run_command(const CommonOptions& given, RunReport* report) {
       progress.finish();
       out.close(seconds_since(t0));
       std::cerr << "brash: stopped by signal " << sig << " at t = " << sys.time() << " s, step " << s
-                << "; history kept, checkpoint " << checkpoint_file.string() << " (continue with brash run --restart "
-                << checkpoint_file.string() << ")\n";
+                << "; history kept, checkpoint " << checkpoint_file.string()
+                << " (continue with brash run --restart " << checkpoint_file.string() << ")\n";
       return 128 + sig;
     }
-    if (scene.output.checkpoint_interval > 0.0 && seconds_since(last_checkpoint) >= scene.output.checkpoint_interval)
+    if (scene.output.checkpoint_interval > 0.0 &&
+        seconds_since(last_checkpoint) >= scene.output.checkpoint_interval)
       checkpoint_now();
     if (sim.calibration && sim.calibration->done()) {
       std::cerr << "brash: the specimen failed at t = " << sys.time() << " s; calibration test complete\n";
@@ -295,12 +308,13 @@ int run_command(const CommonOptions& given, RunReport* report) {
   // 5. Close and summarize.
   const double wall = seconds_since(t0);
   out.close(wall);
-  // Statistics of the stored series (PHYSICS.md §4), the same numbers `brash stats` gives.
+  // Statistics of the stored series (docs/design/PHYSICS.md §4), the same numbers `brash stats` gives.
   std::vector<std::string> stats;
   std::string coefficient_text;
   RunReport rep;
   if (cs) {
-    const RunLoadStatistics r = history_load_statistics(scene.output.dir / "history.h5", scene.output.spin_up);
+    const RunLoadStatistics r =
+        history_load_statistics(scene.output.dir / "history.h5", scene.output.spin_up);
     const char* names[3] = {"x", "y", "z"};
     rep.has_loads = true;
     for (int d = 0; d < 3; ++d) {
@@ -309,9 +323,11 @@ int run_command(const CommonOptions& given, RunReport* report) {
       if (d == 0 && r.coefficient_scale > 0.0) {
         std::ostringstream cs_text;
         cs_text.precision(10);
-        cs_text << "\"force_coefficient_x\": {\"mean\": " << st.mean / r.coefficient_scale << ", \"significant\": "
-                << st.significant / r.coefficient_scale << ", \"maximum\": " << st.maximum / r.coefficient_scale
-                << ", \"scale\": " << r.coefficient_scale << ", \"basis\": \"" << r.coefficient_basis << "\"}";
+        cs_text << "\"force_coefficient_x\": {\"mean\": " << st.mean / r.coefficient_scale
+                << ", \"significant\": " << st.significant / r.coefficient_scale
+                << ", \"maximum\": " << st.maximum / r.coefficient_scale
+                << ", \"scale\": " << r.coefficient_scale << ", \"basis\": \"" << r.coefficient_basis
+                << "\"}";
         coefficient_text = cs_text.str();
       }
       std::ostringstream os;
@@ -327,17 +343,19 @@ int run_command(const CommonOptions& given, RunReport* report) {
     calib = sim.calibration->result(sys);
     const bool bending = calib->test == "bending";
     std::cout.precision(4);
-    std::cout << "calibration (" << (bending ? "three-point bending" : "uniaxial compression") << "): specimen "
-              << (bending ? calib->span : calib->gauge) << " m " << (bending ? "span" : "gauge") << ", "
-              << calib->width << " m x " << (bending ? calib->height : calib->depth) << " m section\n"
+    std::cout << "calibration (" << (bending ? "three-point bending" : "uniaxial compression")
+              << "): specimen " << (bending ? calib->span : calib->gauge) << " m "
+              << (bending ? "span" : "gauge") << ", " << calib->width << " m x "
+              << (bending ? calib->height : calib->depth) << " m section\n"
               << "  Young's modulus      " << calib->youngs_modulus / 1e9 << " GPa\n"
-              << "  " << (bending ? "flexural strength    " : "compressive strength ") << calib->strength / 1e6
-              << " MPa at strain " << calib->strain_at_peak << (calib->failed ? "" : " (no failure: the peak so far)")
-              << "\n  bonds broken         " << calib->bonds_broken << "\n";
+              << "  " << (bending ? "flexural strength    " : "compressive strength ")
+              << calib->strength / 1e6 << " MPa at strain " << calib->strain_at_peak
+              << (calib->failed ? "" : " (no failure: the peak so far)") << "\n  bonds broken         "
+              << calib->bonds_broken << "\n";
   }
   const double wall_total = wall_before + wall;
-  write_summary(scene.output.dir / "summary.json", scene, sim, steps_done, first_step, wall, wall_total, stats,
-                calib ? &*calib : nullptr);
+  write_summary(scene.output.dir / "summary.json", scene, sim, steps_done, first_step, wall, wall_total,
+                stats, calib ? &*calib : nullptr);
   if (report) {
     rep.wall_time = wall;
     rep.wall_time_total = wall_total;
@@ -345,7 +363,8 @@ int run_command(const CommonOptions& given, RunReport* report) {
     rep.steps = steps_done;
     rep.particles = std::int64_t(sys.particles().size());
     rep.bonds_broken = sys.n_bonds_broken();
-    rep.particle_steps_per_second = wall > 0.0 ? double(rep.particles) * double(steps_done - first_step) / wall : 0.0;
+    rep.particle_steps_per_second =
+        wall > 0.0 ? double(rep.particles) * double(steps_done - first_step) / wall : 0.0;
     if (calib) {
       rep.has_calibration = true;
       rep.calibration_modulus = calib->youngs_modulus;
@@ -360,8 +379,8 @@ int run_command(const CommonOptions& given, RunReport* report) {
                 << " %, particle-structure contacts " << 100.0 * t.contacts / t.step << " %, structure "
                 << 100.0 * t.structure / t.step << " %\n";
   }
-  std::cerr << "brash: done in " << wall << " s; wrote " << (scene.output.dir / "history.h5").string() << " and "
-            << (scene.output.dir / "summary.json").string() << "\n";
+  std::cerr << "brash: done in " << wall << " s; wrote " << (scene.output.dir / "history.h5").string()
+            << " and " << (scene.output.dir / "summary.json").string() << "\n";
   return 0;
 }
 

@@ -1,9 +1,9 @@
-// `brash stats DIR/history.h5 [--from T] [--to T]`: ice-load statistics of a finished run (PHYSICS.md §4).
+// `brash stats DIR/history.h5 [--from T] [--to T]`: ice-load statistics of a finished run (docs/design/PHYSICS.md §4).
 #include <cstdio>
 #include <iostream>
 
-#include "brash/app/cli/commands.h"
 #include "brash/app/analysis/history_statistics.h"
+#include "brash/app/cli/commands.h"
 
 namespace brash::app {
 
@@ -15,7 +15,8 @@ int stats_command(const StatsOptions& o) {
               o.from >= 0.0 ? "--from" : "output.spin_up");
   if (o.to >= 0.0) std::printf(" up to t = %.6g s (--to)", r.to);
   std::printf("; history interval %.6g s\n", r.history_interval);
-  std::printf("%10s %14s %14s %14s %8s\n", "direction", "mean (N)", "significant (N)", "maximum (N)", "peaks");
+  std::printf("%10s %14s %14s %14s %8s\n", "direction", "mean (N)", "significant (N)", "maximum (N)",
+              "peaks");
   const char* names[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d) {
     const LoadStatistics& s = r.direction[std::size_t(d)];
@@ -27,7 +28,8 @@ int stats_command(const StatsOptions& o) {
     std::printf("force coefficient C = F_x/(rho_i v^2 D h), %s: mean %.4g, significant %.4g, maximum %.4g\n",
                 r.coefficient_basis.c_str(), x.mean / c, x.significant / c, x.maximum / c);
   }
-  if (r.direction[0].n_samples == 0) std::cerr << "brash: warning: the analysis window after t = " << r.from << " s is empty\n";
+  if (r.direction[0].n_samples == 0)
+    std::cerr << "brash: warning: the analysis window after t = " << r.from << " s is empty\n";
   return 0;
 }
 

@@ -1,4 +1,4 @@
-// `brash study SCENE --vary KEY=V1,V2,... [--vary ...] [--seeds N] [-o DIR]` (INTERFACE.md): runs the
+// `brash study SCENE --vary KEY=V1,V2,... [--vary ...] [--seeds N] [-o DIR]` (docs/design/INTERFACE.md): runs the
 // scene over the grid of the varied keys, N seeds each (run.seed = the scene's seed + 0 … N−1), and
 // writes DIR/study.csv (one row per setting: each statistic's mean over the seeds with its 95 %
 // confidence interval, beside wall time, steps, particles and particle-steps per second) and
@@ -10,12 +10,12 @@
 #include <iostream>
 #include <sstream>
 
-#include "brash/app/cli/commands.h"
-#include "brash/app/errors.h"
-#include "brash/app/scene/scene.h"
-#include "brash/app/output/checkpoint.h"
 #include "brash/app/analysis/study_runs.h"
 #include "brash/app/analysis/study_statistics.h"
+#include "brash/app/cli/commands.h"
+#include "brash/app/errors.h"
+#include "brash/app/output/checkpoint.h"
+#include "brash/app/scene/scene.h"
 
 namespace brash::app {
 namespace {
@@ -64,8 +64,9 @@ std::vector<std::pair<std::string, double>> quantities(const RunReport& r) {
   // record the earlier parts' time leaves this process's.
   const bool total = std::isfinite(r.wall_time_total) && r.wall_time_total > 0.0;
   q.emplace_back("wall_time", total ? r.wall_time_total : r.wall_time);
-  q.emplace_back("particle_steps_per_second",
-                 total ? double(r.particles) * double(r.steps) / r.wall_time_total : r.particle_steps_per_second);
+  q.emplace_back("particle_steps_per_second", total
+                                                  ? double(r.particles) * double(r.steps) / r.wall_time_total
+                                                  : r.particle_steps_per_second);
   return q;
 }
 
@@ -114,13 +115,15 @@ int study_command(const StudyOptions& o) {
     std::vector<std::string> expected;
     for (const auto& [n, v] : quantities(probe)) expected.push_back(n);
     if (!finished.columns.empty() && finished.columns != expected) {
-      throw InputError((dir / "runs.csv").string() + ": its columns are not those of this scene's runs; resume into "
+      throw InputError((dir / "runs.csv").string() +
+                       ": its columns are not those of this scene's runs; resume into "
                        "the directory of a study of the same scene");
     }
     for (const FinishedRun& f : finished.runs) {
       if (f.setting >= grid.size() || f.values != grid[f.setting]) {
-        throw InputError((dir / "runs.csv").string() + ": a run of setting " + std::to_string(f.setting) +
-                         " whose values are not this study's; resume with the same --vary values, in the same order");
+        throw InputError(
+            (dir / "runs.csv").string() + ": a run of setting " + std::to_string(f.setting) +
+            " whose values are not this study's; resume with the same --vary values, in the same order");
       }
     }
   }
@@ -147,12 +150,14 @@ int study_command(const StudyOptions& o) {
     for (int seed = 0; seed < o.seeds; ++seed) {
       ++run_no;
       std::ostringstream label;
-      for (std::size_t k = 0; k < vary.size(); ++k) label << (k ? ", " : "") << vary[k].key << " = " << grid[g][k];
+      for (std::size_t k = 0; k < vary.size(); ++k)
+        label << (k ? ", " : "") << vary[k].key << " = " << grid[g][k];
       std::cerr << "study: run " << run_no << " of " << n_runs << ": " << label.str() << ", seed "
                 << base.run.seed + seed << "\n";
       const std::int64_t run_seed = base.run.seed + seed;
-      const auto kept = std::find_if(finished.runs.begin(), finished.runs.end(),
-                                     [&](const FinishedRun& f) { return f.setting == g && f.seed == run_seed; });
+      const auto kept = std::find_if(finished.runs.begin(), finished.runs.end(), [&](const FinishedRun& f) {
+        return f.setting == g && f.seed == run_seed;
+      });
       if (kept != finished.runs.end()) {
         std::cerr << "study: run " << run_no << " kept from " << (dir / "runs.csv").string() << "\n";
         values[g].resize(columns.size());
@@ -169,8 +174,10 @@ int study_command(const StudyOptions& o) {
         // An interrupted run continues from its checkpoint, which must be this run's.
         const RunIdentity id = read_checkpoint_identity(checkpoint);
         if (id.scene != std::filesystem::absolute(o.common.scene) || id.overrides != c.overrides) {
-          throw InputError(checkpoint.string() + ": the checkpoint is of another scene or other --set values than "
-                           "this study's run " + std::to_string(run_no) + "; remove it to run the run afresh");
+          throw InputError(checkpoint.string() +
+                           ": the checkpoint is of another scene or other --set values than "
+                           "this study's run " +
+                           std::to_string(run_no) + "; remove it to run the run afresh");
         }
         std::cerr << "study: run " << run_no << " continues from " << checkpoint.string() << "\n";
         CommonOptions cont;
@@ -228,7 +235,8 @@ int study_command(const StudyOptions& o) {
     out << row.str() << "\n";
     std::printf("%s\n", row.str().c_str());
   }
-  std::cerr << "study: wrote " << (dir / "study.csv").string() << " and " << (dir / "runs.csv").string() << "\n";
+  std::cerr << "study: wrote " << (dir / "study.csv").string() << " and " << (dir / "runs.csv").string()
+            << "\n";
   int n_failed = 0;
   for (int f : failed) n_failed += f;
   return n_failed == 0 ? 0 : 3;

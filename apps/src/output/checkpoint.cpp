@@ -13,13 +13,15 @@ namespace brash::app {
 namespace {
 
 template <class T>
-void exchange(bool loading, std::map<std::string, std::vector<T>>& store, const std::string& name, std::vector<T>& v) {
+void exchange(bool loading, std::map<std::string, std::vector<T>>& store, const std::string& name,
+              std::vector<T>& v) {
   if (!loading) {
     store[name] = v;
     return;
   }
   const auto it = store.find(name);
-  if (it == store.end()) throw std::runtime_error("checkpoint: no state '" + name + "' (written by another version?)");
+  if (it == store.end())
+    throw std::runtime_error("checkpoint: no state '" + name + "' (written by another version?)");
   v = it->second;
 }
 
@@ -66,13 +68,14 @@ T read_scalar_attribute(hid_t obj, const char* name, hid_t type) {
 }
 
 template <class T>
-void write_array(hid_t group, const std::string& name, hid_t file_type, hid_t mem_type, const std::vector<T>& v,
-                 hid_t lcpl) {
+void write_array(hid_t group, const std::string& name, hid_t file_type, hid_t mem_type,
+                 const std::vector<T>& v, hid_t lcpl) {
   const hsize_t n = v.size();
   const hid_t space = H5Screate_simple(1, &n, nullptr);
   const hid_t d = H5Dcreate2(group, name.c_str(), file_type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
   if (d < 0) throw std::runtime_error("creating " + name);
-  if (n > 0 && H5Dwrite(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) throw std::runtime_error("writing " + name);
+  if (n > 0 && H5Dwrite(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    throw std::runtime_error("writing " + name);
   H5Dclose(d);
   H5Sclose(space);
 }
@@ -125,7 +128,8 @@ void MemoryArchive::integers(const std::string& name, std::vector<std::int64_t>&
 void write_checkpoint(const std::filesystem::path& file, const RunIdentity& id, const MemoryArchive& state) {
   const std::filesystem::path tmp = file.string() + ".tmp";
   const hid_t f = H5Fcreate(tmp.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw InputError(tmp.string() + ": cannot create the checkpoint file (is the directory writable?)");
+  if (f < 0)
+    throw InputError(tmp.string() + ": cannot create the checkpoint file (is the directory writable?)");
   try {
     string_attribute(f, "format", "brash checkpoint 1");
     string_attribute(f, "scene_file", id.scene.string());
@@ -139,8 +143,10 @@ void write_checkpoint(const std::filesystem::path& file, const RunIdentity& id, 
     const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
     H5Pset_create_intermediate_group(lcpl, 1);
     const hid_t g = H5Gcreate2(f, "state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    for (const auto& [name, v] : state.doubles_) write_array(g, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v, lcpl);
-    for (const auto& [name, v] : state.integers_) write_array(g, name, H5T_STD_I64LE, H5T_NATIVE_INT64, v, lcpl);
+    for (const auto& [name, v] : state.doubles_)
+      write_array(g, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v, lcpl);
+    for (const auto& [name, v] : state.integers_)
+      write_array(g, name, H5T_STD_I64LE, H5T_NATIVE_INT64, v, lcpl);
     H5Gclose(g);
     H5Pclose(lcpl);
   } catch (const std::exception& e) {
@@ -150,7 +156,8 @@ void write_checkpoint(const std::filesystem::path& file, const RunIdentity& id, 
   if (H5Fclose(f) < 0) throw InputError(tmp.string() + ": closing the checkpoint failed (disk full?)");
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
-  if (ec) throw InputError(file.string() + ": cannot rename the checkpoint into place (" + ec.message() + ")");
+  if (ec)
+    throw InputError(file.string() + ": cannot rename the checkpoint into place (" + ec.message() + ")");
 }
 
 namespace {
@@ -169,8 +176,9 @@ void read_identity(hid_t f, RunIdentity& id) {
   id.time = read_scalar_attribute<double>(f, "time", H5T_NATIVE_DOUBLE);
   id.step = read_scalar_attribute<std::int64_t>(f, "step", H5T_NATIVE_INT64);
   // Checkpoints written before the attribute existed: the earlier parts' wall time is unknown.
-  id.wall_time = H5Aexists(f, "wall_time") > 0 ? read_scalar_attribute<double>(f, "wall_time", H5T_NATIVE_DOUBLE)
-                                               : std::nan("");
+  id.wall_time = H5Aexists(f, "wall_time") > 0
+                     ? read_scalar_attribute<double>(f, "wall_time", H5T_NATIVE_DOUBLE)
+                     : std::nan("");
 }
 
 hid_t open_checkpoint(const std::filesystem::path& file) {

@@ -43,7 +43,8 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttrib
   H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
   file_ = H5Fcreate(file.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   H5Pclose(fapl);
-  if (file_ < 0) throw InputError(file.string() + ": cannot create the history file (is the directory writable?)");
+  if (file_ < 0)
+    throw InputError(file.string() + ": cannot create the history file (is the directory writable?)");
 
   string_attribute(file_, "version", attrs.version);
   string_attribute(file_, "scene", attrs.scene);
@@ -60,7 +61,8 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttrib
     Dataset d;
     d.row_shape = s.row_shape;
     for (hsize_t e : s.row_shape) d.row_size *= e;
-    std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{std::max<hsize_t>(1, 4096 / std::max<std::size_t>(1, d.row_size))};
+    std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED},
+        chunk{std::max<hsize_t>(1, 4096 / std::max<std::size_t>(1, d.row_size))};
     for (hsize_t e : s.row_shape) {
       dims.push_back(e);
       maxdims.push_back(e);
@@ -92,7 +94,8 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttrib
     std::size_t len = 1;
     for (const std::string& n : monitor_names) len = std::max(len, n.size());
     std::vector<char> buf(len * monitor_names.size(), '\0');
-    for (std::size_t k = 0; k < monitor_names.size(); ++k) std::copy(monitor_names[k].begin(), monitor_names[k].end(), buf.begin() + std::ptrdiff_t(k * len));
+    for (std::size_t k = 0; k < monitor_names.size(); ++k)
+      std::copy(monitor_names[k].begin(), monitor_names[k].end(), buf.begin() + std::ptrdiff_t(k * len));
     const hid_t type = H5Tcopy(H5T_C_S1);
     H5Tset_size(type, len);
     H5Tset_strpad(type, H5T_STR_NULLPAD);
@@ -100,7 +103,8 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, const RootAttrib
     H5Tclose(type);
   }
   for (const Fixed& f : fixed)
-    write_fixed(f.path.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.values.size(), f.values.data(), f.units.c_str());
+    write_fixed(f.path.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.values.size(), f.values.data(),
+                f.units.c_str());
   H5Pclose(lcpl);
   check(H5Fstart_swmr_write(file_), "starting SWMR write mode");
   last_flush_ = std::chrono::steady_clock::now();
@@ -116,28 +120,34 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, std::vector<Seri
   file_ = H5Fopen(file.string().c_str(), H5F_ACC_RDWR, fapl);
   H5Pclose(fapl);
   if (file_ < 0) {
-    throw InputError(file.string() + ": cannot reopen the history file to continue it (missing, or left open by a "
-                     "killed run: `h5clear -s -i " + file.string() + "` clears the mark and restores the end of the file)");
+    throw InputError(file.string() +
+                     ": cannot reopen the history file to continue it (missing, or left open by a "
+                     "killed run: `h5clear -s -i " +
+                     file.string() + "` clears the mark and restores the end of the file)");
   }
   for (std::size_t k = 0; k < series.size(); ++k) {
     Dataset d;
     d.row_shape = series[k].row_shape;
     for (hsize_t e : d.row_shape) d.row_size *= e;
     d.id = H5Dopen2(file_, series[k].path.c_str(), H5P_DEFAULT);
-    if (d.id < 0) throw InputError(file.string() + ": " + series[k].path + ": missing; cannot continue this history");
+    if (d.id < 0)
+      throw InputError(file.string() + ": " + series[k].path + ": missing; cannot continue this history");
     const hid_t space = H5Dget_space(d.id);
     std::vector<hsize_t> dims(std::size_t(H5Sget_simple_extent_ndims(space)));
     H5Sget_simple_extent_dims(space, dims.data(), nullptr);
     H5Sclose(space);
     if (dims.empty() || dims[0] < hsize_t(rows[k])) {
-      throw InputError(file.string() + ": " + series[k].path + " holds fewer rows than the checkpoint recorded; the "
+      throw InputError(file.string() + ": " + series[k].path +
+                       " holds fewer rows than the checkpoint recorded; the "
                        "history does not belong to this checkpoint");
     }
     dims[0] = hsize_t(rows[k]);  // cut back to the checkpoint
     if (H5Dset_extent(d.id, dims.data()) < 0) {
-      throw InputError(file.string() + ": " + series[k].path + ": cutting it back to the checkpoint failed; a run "
-                       "killed while writing leaves the file's recorded end short of its data, and `h5clear -s -i " +
-                       file.string() + "` restores it");
+      throw InputError(
+          file.string() + ": " + series[k].path +
+          ": cutting it back to the checkpoint failed; a run "
+          "killed while writing leaves the file's recorded end short of its data, and `h5clear -s -i " +
+          file.string() + "` restores it");
     }
     d.rows_written = hsize_t(rows[k]);
     sets_.push_back(std::move(d));

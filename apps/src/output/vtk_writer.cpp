@@ -1,9 +1,9 @@
 #include "brash/app/output/vtk_writer.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
-#include <vtkCellData.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
@@ -46,7 +46,8 @@ void write_shell_vtu(const std::filesystem::path& file, const fem::TriangleMesh&
   points->SetDataTypeToDouble();
   for (std::size_t k = 0; k < mesh.nodes.size(); ++k) {
     Eigen::Vector3d p = mesh.nodes[k];
-    if (displacement) p += Eigen::Vector3d((*displacement)[3 * k], (*displacement)[3 * k + 1], (*displacement)[3 * k + 2]);
+    if (displacement)
+      p += Eigen::Vector3d((*displacement)[3 * k], (*displacement)[3 * k + 1], (*displacement)[3 * k + 2]);
     points->InsertNextPoint(p.x(), p.y(), p.z());
   }
   vtkNew<vtkUnstructuredGrid> grid;
@@ -75,18 +76,21 @@ void write_points_vtu(const std::filesystem::path& file, const std::vector<doubl
   write_grid(file, grid);
 }
 
-void write_pvd(const std::filesystem::path& file, const std::vector<std::pair<double, std::string>>& entries) {
+void write_pvd(const std::filesystem::path& file,
+               const std::vector<std::pair<double, std::string>>& entries) {
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write the VTK collection");
   out.precision(17);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
          "  <Collection>\n";
-  for (const auto& [t, f] : entries) out << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
+  for (const auto& [t, f] : entries)
+    out << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
   out << "  </Collection>\n</VTKFile>\n";
 }
 
 void write_lines_vtu(const std::filesystem::path& file, const std::vector<double>& xyz,
-                     const std::vector<std::array<int, 2>>& lines, const std::vector<PointArray>& cell_arrays) {
+                     const std::vector<std::array<int, 2>>& lines,
+                     const std::vector<PointArray>& cell_arrays) {
   const vtkIdType n = vtkIdType(xyz.size() / 3);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();

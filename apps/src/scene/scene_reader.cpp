@@ -1,14 +1,14 @@
-// Scene file reading and validation (INTERFACE.md "Scene files").
+// Scene file reading and validation (docs/design/INTERFACE.md "Scene files").
 #include <algorithm>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
-#include "brash/dem/contact_law_registry.h"
 #include "brash/app/errors.h"
 #include "brash/app/scene/scene.h"
 #include "brash/app/scene/scene_overrides.h"
 #include "brash/app/scene/table_reader.h"
+#include "brash/dem/contact_law_registry.h"
 
 namespace brash::app {
 namespace {
@@ -61,8 +61,9 @@ void read_materials(Scene& scene, const toml::table& root, toml::table& resolved
   for (auto&& [k, v] : *mats) {
     const std::string name(k.str());
     if (!v.is_table()) throw InputError(file + ": materials." + name + ": expected a table");
-    TableReader r(*v.as_table(), file, "materials." + name, child_table(out, name),
-                  {"density", "youngs_modulus", "poisson_ratio", "restitution", "friction", "temperature", "rigid"});
+    TableReader r(
+        *v.as_table(), file, "materials." + name, child_table(out, name),
+        {"density", "youngs_modulus", "poisson_ratio", "restitution", "friction", "temperature", "rigid"});
     dem::Material m;
     m.name = name;
     m.rigid = r.boolean("rigid", false);
@@ -72,7 +73,8 @@ void read_materials(Scene& scene, const toml::table& root, toml::table& resolved
     } else {
       m.youngs_modulus = r.number("youngs_modulus", std::nullopt, positive());
     }
-    m.poisson_ratio = r.number("poisson_ratio", m.rigid ? std::optional<double>(0.0) : std::nullopt, {-1.0, 0.5, true, true});
+    m.poisson_ratio = r.number("poisson_ratio", m.rigid ? std::optional<double>(0.0) : std::nullopt,
+                               {-1.0, 0.5, true, true});
     m.restitution = r.number("restitution", std::nullopt, {0.0, 1.0, true, false});
     m.friction = r.number("friction", std::nullopt, non_negative());
     m.temperature = r.number("temperature", -5.0, {-273.15, 0.0, false, false});
@@ -84,8 +86,9 @@ void read_materials(Scene& scene, const toml::table& root, toml::table& resolved
 void read_contact(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
   static const toml::table empty;
   const toml::table* t = table_at(root, "contact", file);
-  TableReader r(t ? *t : empty, file, "contact", child_table(resolved, "contact"),
-                {"law", "linear_stiffness", "tangential_ratio", "rolling_friction", "rolling_damping", "pair"});
+  TableReader r(
+      t ? *t : empty, file, "contact", child_table(resolved, "contact"),
+      {"law", "linear_stiffness", "tangential_ratio", "rolling_friction", "rolling_damping", "pair"});
   const std::string law = r.string("law", "hertz", dem::law_keywords());
   scene.contact.law = *dem::law_from_keyword(law);
   if (scene.contact.law == dem::LawKind::linear) {
@@ -116,7 +119,8 @@ void read_contact(Scene& scene, const toml::table& root, toml::table& resolved, 
         if (idx < 0) pr.fail("materials", "no material named \"" + name + "\" in [materials]");
         (s == 0 ? o.material_a : o.material_b) = idx;
       }
-      pr.resolved().insert_or_assign("materials", toml::array{ma->get(0)->as_string()->get(), ma->get(1)->as_string()->get()});
+      pr.resolved().insert_or_assign(
+          "materials", toml::array{ma->get(0)->as_string()->get(), ma->get(1)->as_string()->get()});
       o.friction = pr.optional_number("friction", non_negative());
       o.restitution = pr.optional_number("restitution", {0.0, 1.0, true, false});
       pr.finish(scene.unused_keys);
@@ -131,7 +135,8 @@ void read_run(Scene& scene, const toml::table& root, toml::table& resolved, cons
   static const toml::table empty;
   const toml::table* t = table_at(root, "run", file);
   TableReader r(t ? *t : empty, file, "run", child_table(resolved, "run"),
-                {"duration", "dt", "dt_safety", "impact_speed", "force_dt", "seed", "gravity", "threads", "neighbor_skin"});
+                {"duration", "dt", "dt_safety", "impact_speed", "force_dt", "seed", "gravity", "threads",
+                 "neighbor_skin"});
   RunSpec& run = scene.run;
   // Required by `brash run` (checked there); a modal-analysis scene needs none.
   run.duration = r.optional_number("duration", positive()).value_or(0.0);
@@ -156,11 +161,13 @@ void read_run(Scene& scene, const toml::table& root, toml::table& resolved, cons
 void read_output(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
   static const toml::table empty;
   const toml::table* t = table_at(root, "output", file);
-  TableReader r(t ? *t : empty, file, "output", child_table(resolved, "output"),
-                {"dir", "history_interval", "vtk_interval", "checkpoint_interval", "spin_up", "monitor_particles"});
+  TableReader r(
+      t ? *t : empty, file, "output", child_table(resolved, "output"),
+      {"dir", "history_interval", "vtk_interval", "checkpoint_interval", "spin_up", "monitor_particles"});
   OutputSpec& out = scene.output;
   const std::string dir = r.string("dir", "runs/" + scene.file.stem().string());
-  out.dir = std::filesystem::path(dir).is_absolute() ? std::filesystem::path(dir) : scene.file.parent_path() / dir;
+  out.dir =
+      std::filesystem::path(dir).is_absolute() ? std::filesystem::path(dir) : scene.file.parent_path() / dir;
   out.history_interval = r.number("history_interval", 1e-3, positive());
   out.vtk_interval = r.number("vtk_interval", 0.0, non_negative());
   out.checkpoint_interval = r.number("checkpoint_interval", 0.0, non_negative());
@@ -169,14 +176,15 @@ void read_output(Scene& scene, const toml::table& root, toml::table& resolved, c
   r.finish(scene.unused_keys);
 }
 
-// The keys of a generated body (`kind` = "broken" | "level"; INTERFACE.md [[ice]], PHYSICS.md §1.2).
+// The keys of a generated body (`kind` = "broken" | "level"; docs/design/INTERFACE.md [[ice]], docs/design/PHYSICS.md §1.2).
 void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
   const dem::Material& mat = scene.materials[body.material];
   static const toml::table empty;
   {
     const toml::node* n = r.node("region");
     if (!n || !n->is_table()) r.fail("region", "expected a table { x = [x0, x1], y = [y0, y1] } (m)");
-    TableReader rr(*n->as_table(), r.file(), r.key_path("region"), child_table(r.resolved(), "region"), {"x", "y"});
+    TableReader rr(*n->as_table(), r.file(), r.key_path("region"), child_table(r.resolved(), "region"),
+                   {"x", "y"});
     for (const char* axis : {"x", "y"}) {
       const std::array<double, 2> v = rr.number_pair(axis, "two numbers [low, high] (m)");
       if (!(v[1] > v[0])) rr.fail(axis, "expected [low, high] with high > low");
@@ -191,20 +199,24 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
   body.layers = int(r.integer("layers", 2, 1, 1000));
   if (body.kind == "broken") {
     body.concentration = r.number("concentration", std::nullopt, Range{0.0, 1.0, true, true});
-    const std::array<double, 2> d = r.number_pair("floe_size", "[d_min, d_max], floe equivalent-area diameters in m");
+    const std::array<double, 2> d =
+        r.number_pair("floe_size", "[d_min, d_max], floe equivalent-area diameters in m");
     body.floe_min = d[0];
     body.floe_max = d[1];
-    if (!(body.floe_min > 0.0 && body.floe_max >= body.floe_min)) r.fail("floe_size", "expected 0 < d_min ≤ d_max");
+    if (!(body.floe_min > 0.0 && body.floe_max >= body.floe_min))
+      r.fail("floe_size", "expected 0 < d_min ≤ d_max");
     const double cell = body.thickness / body.layers;
     if (body.floe_min < 2.0 * cell)
-      r.fail("floe_size", "d_min = " + std::to_string(body.floe_min) + " m is below two lattice cells (2 × thickness/layers = " +
+      r.fail("floe_size", "d_min = " + std::to_string(body.floe_min) +
+                              " m is below two lattice cells (2 × thickness/layers = " +
                               std::to_string(2.0 * cell) + " m); raise it or use more layers");
     body.floe_exponent = r.number("floe_size_exponent", 0.0, non_negative());
   } else {
     r.unused({"concentration", "floe_size", "floe_size_exponent"});
   }
   if (const toml::node* n = r.node("velocity"); n && n->is_string()) {
-    if (n->value<std::string>().value() != "current") r.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
+    if (n->value<std::string>().value() != "current")
+      r.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
     r.resolved().insert_or_assign("velocity", "current");
   } else if (n) {
     body.velocity = r.vec3("velocity", std::nullopt);
@@ -213,10 +225,13 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
   }
   body.recycle = r.boolean("recycle", false);
   if (const toml::node* n = r.node("pusher")) {
-    if (!n->is_table()) r.fail("pusher", "expected a table { velocity = [vx, vy, vz] } or { velocity = \"current\" }");
-    TableReader pr(*n->as_table(), r.file(), r.key_path("pusher"), child_table(r.resolved(), "pusher"), {"velocity"});
+    if (!n->is_table())
+      r.fail("pusher", "expected a table { velocity = [vx, vy, vz] } or { velocity = \"current\" }");
+    TableReader pr(*n->as_table(), r.file(), r.key_path("pusher"), child_table(r.resolved(), "pusher"),
+                   {"velocity"});
     if (const toml::node* pv = pr.node("velocity"); pv && pv->is_string()) {
-      if (pv->value<std::string>().value() != "current") pr.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
+      if (pv->value<std::string>().value() != "current")
+        pr.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
       body.pusher = dem::Vec3::Zero();  // the current, once [water] is read (read_scene)
       body.pusher_follows_current = true;
       pr.resolved().insert_or_assign("velocity", "current");
@@ -236,10 +251,11 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
     r.fail("bonds", "expected a table [ice.bonds] or bonds = false");
   }
   if (b.enabled) {
-    TableReader br(bn ? *bn->as_table() : empty, r.file(), r.key_path("bonds"), child_table(r.resolved(), "bonds"),
-                   {"tensile_strength", "cohesion", "compressive_strength", "friction_angle", "youngs_modulus", "poisson_ratio", "radius_ratio",
-                    "damping_ratio", "strain_rate_transition", "strain_rate_exponent", "brittle_ratio",
-                    "strain_rate_time"});
+    TableReader br(bn ? *bn->as_table() : empty, r.file(), r.key_path("bonds"),
+                   child_table(r.resolved(), "bonds"),
+                   {"tensile_strength", "cohesion", "compressive_strength", "friction_angle",
+                    "youngs_modulus", "poisson_ratio", "radius_ratio", "damping_ratio",
+                    "strain_rate_transition", "strain_rate_exponent", "brittle_ratio", "strain_rate_time"});
     const double inf = std::numeric_limits<double>::infinity();
     b.youngs_modulus = br.number("youngs_modulus", mat.youngs_modulus, positive());
     b.poisson_ratio = br.number("poisson_ratio", mat.poisson_ratio, Range{-1.0, 0.5, true, true});
@@ -283,11 +299,12 @@ void read_ice(Scene& scene, const toml::table& root, toml::table& resolved, cons
         scene.ice.push_back(body);
         continue;
       }
-      r.unused({"region", "thickness", "layers", "concentration", "floe_size", "floe_size_exponent", "velocity",
-                "recycle", "pusher", "bonds"});
+      r.unused({"region", "thickness", "layers", "concentration", "floe_size", "floe_size_exponent",
+                "velocity", "recycle", "pusher", "bonds"});
       toml::array spheres_out;
       const toml::array* spheres = array_of_tables(r.node("spheres"), file, path + ".spheres");
-      if (!spheres || spheres->empty()) r.fail("spheres", "expected at least one [[ice.spheres]] for kind = \"spheres\"");
+      if (!spheres || spheres->empty())
+        r.fail("spheres", "expected at least one [[ice.spheres]] for kind = \"spheres\"");
       for (std::size_t s = 0; s < spheres->size(); ++s) {
         const std::string spath = path + ".spheres." + std::to_string(s);
         TableReader sr(*spheres->get(s)->as_table(), file, spath, push_table(spheres_out),
@@ -315,7 +332,8 @@ void read_walls(Scene& scene, const toml::table& root, toml::table& resolved, co
   if (const toml::array* walls = array_of_tables(root.get("wall"), file, "wall")) {
     for (std::size_t w = 0; w < walls->size(); ++w) {
       const std::string path = "wall." + std::to_string(w);
-      TableReader r(*walls->get(w)->as_table(), file, path, push_table(walls_out), {"point", "normal", "material"});
+      TableReader r(*walls->get(w)->as_table(), file, path, push_table(walls_out),
+                    {"point", "normal", "material"});
       WallSpec spec;
       spec.point = r.vec3("point", std::nullopt);
       const dem::Vec3 n = r.vec3("normal", std::nullopt);
@@ -371,15 +389,24 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
   StructureSpec& st = scene.structure;
   st.present = true;
   TableReader r(*t, file, "structure", child_table(resolved, "structure"),
-                {"model", "cylinder", "mesh", "material", "thickness", "regions", "clamp", "springs", "point_masses",
-                 "added_mass", "mass", "base_z", "damping_ratio", "damping_frequencies", "modes", "static_correction",
-                 "substeps", "integrator", "hht_alpha", "two_sided", "monitor", "waterline"});
+                {"model",         "cylinder",
+                 "mesh",          "material",
+                 "thickness",     "regions",
+                 "clamp",         "springs",
+                 "point_masses",  "added_mass",
+                 "mass",          "base_z",
+                 "damping_ratio", "damping_frequencies",
+                 "modes",         "static_correction",
+                 "substeps",      "integrator",
+                 "hht_alpha",     "two_sided",
+                 "monitor",       "waterline"});
   st.where = r.where("model");
   st.model = r.string("model", "rigid", {"rigid", "modal", "shell"});
   const toml::node* cyl = t->get("cylinder");
   const toml::node* mesh = t->get("mesh");
   if (cyl && mesh) r.fail("mesh", "`cylinder` and `mesh` exclude each other; give one");
-  if (!cyl && !mesh) r.fail("cylinder", "missing; give `cylinder = { diameter, height, base_z, elements }` or `mesh`");
+  if (!cyl && !mesh)
+    r.fail("cylinder", "missing; give `cylinder = { diameter, height, base_z, elements }` or `mesh`");
   st.material = material_index(scene, r, "material");
   st.thickness = r.number("thickness", std::nullopt, positive());
   if (cyl) {
@@ -396,7 +423,8 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     cr.finish(scene.unused_keys);
   } else {
     const std::string m = r.string("mesh", std::nullopt);
-    st.mesh = std::filesystem::path(m).is_absolute() ? std::filesystem::path(m) : scene.file.parent_path() / m;
+    st.mesh =
+        std::filesystem::path(m).is_absolute() ? std::filesystem::path(m) : scene.file.parent_path() / m;
   }
   toml::array regions_out;
   if (const toml::node* n = r.node("regions")) {
@@ -404,8 +432,8 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     if (!a) r.fail("regions", "expected an array of { group, thickness, material }");
     for (std::size_t k = 0; k < a->size(); ++k) {
       if (!a->get(k)->is_table()) r.fail("regions", "expected an array of { group, thickness, material }");
-      TableReader rr(*a->get(k)->as_table(), file, "structure.regions." + std::to_string(k), push_table(regions_out),
-                     {"group", "thickness", "material"});
+      TableReader rr(*a->get(k)->as_table(), file, "structure.regions." + std::to_string(k),
+                     push_table(regions_out), {"group", "thickness", "material"});
       StructureSpec::Region reg;
       reg.group = rr.string("group", std::nullopt);
       reg.thickness = rr.number("thickness", st.thickness, positive());
@@ -422,13 +450,14 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     if (!a) r.fail("springs", "expected an array of { group, stiffness = [6 values] }");
     for (std::size_t k = 0; k < a->size(); ++k) {
       if (!a->get(k)->is_table()) r.fail("springs", "expected an array of { group, stiffness }");
-      TableReader sr(*a->get(k)->as_table(), file, "structure.springs." + std::to_string(k), push_table(springs_out),
-                     {"group", "stiffness"});
+      TableReader sr(*a->get(k)->as_table(), file, "structure.springs." + std::to_string(k),
+                     push_table(springs_out), {"group", "stiffness"});
       StructureSpec::Spring sp;
       sp.group = sr.string("group", std::nullopt);
       const toml::node* kn = sr.node("stiffness");
       const toml::array* ka = kn ? kn->as_array() : nullptr;
-      if (!ka || ka->size() != 6) sr.fail("stiffness", "expected six stiffnesses [kx, ky, kz, krx, kry, krz] (N/m, N·m/rad)");
+      if (!ka || ka->size() != 6)
+        sr.fail("stiffness", "expected six stiffnesses [kx, ky, kz, krx, kry, krz] (N/m, N·m/rad)");
       toml::array kout;
       for (int d = 0; d < 6; ++d) {
         const toml::node* e = ka->get(std::size_t(d));
@@ -451,8 +480,8 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     if (!a) r.fail("point_masses", "expected an array of { group, mass }");
     for (std::size_t k = 0; k < a->size(); ++k) {
       if (!a->get(k)->is_table()) r.fail("point_masses", "expected an array of { group, mass }");
-      TableReader pr(*a->get(k)->as_table(), file, "structure.point_masses." + std::to_string(k), push_table(masses_out),
-                     {"group", "mass"});
+      TableReader pr(*a->get(k)->as_table(), file, "structure.point_masses." + std::to_string(k),
+                     push_table(masses_out), {"group", "mass"});
       StructureSpec::PointMass pm;
       pm.group = pr.string("group", std::nullopt);
       pm.mass = pr.number("mass", std::nullopt, non_negative());
@@ -462,17 +491,22 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
   }
   r.resolved().insert_or_assign("point_masses", masses_out);
   st.added_mass = r.boolean("added_mass", false);
-  if (st.added_mass && !scene.water.present) r.fail("added_mass", "needs a [water] table (its density and level)");
+  if (st.added_mass && !scene.water.present)
+    r.fail("added_mass", "needs a [water] table (its density and level)");
   st.mass = r.string("mass", "consistent", {"consistent", "lumped"});
   st.base_z = r.optional_number("base_z", any_number());
   st.damping_ratio = r.number("damping_ratio", 0.0, {0.0, 1.0, false, true});
-  if (const toml::node* n = r.node("damping_frequencies"); n && !(n->is_string() && n->as_string()->get() == "auto")) {
+  if (const toml::node* n = r.node("damping_frequencies");
+      n && !(n->is_string() && n->as_string()->get() == "auto")) {
     const toml::array* a = n->as_array();
-    if (!a || a->size() != 2) r.fail("damping_frequencies", "expected \"auto\" or two frequencies [f_a, f_b] in Hz");
+    if (!a || a->size() != 2)
+      r.fail("damping_frequencies", "expected \"auto\" or two frequencies [f_a, f_b] in Hz");
     std::array<double, 2> f{};
     for (int k = 0; k < 2; ++k) {
       const toml::node* e = a->get(std::size_t(k));
-      f[k] = e->is_floating_point() ? e->as_floating_point()->get() : e->is_integer() ? double(e->as_integer()->get()) : -1.0;
+      f[k] = e->is_floating_point() ? e->as_floating_point()->get()
+             : e->is_integer()      ? double(e->as_integer()->get())
+                                    : -1.0;
       if (!(f[k] > 0.0)) r.fail("damping_frequencies", "expected two frequencies > 0 Hz");
     }
     st.damping_frequencies = f;
@@ -500,7 +534,8 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     static const toml::table empty;
     const toml::node* n = r.node("waterline");
     if (n && !n->is_table()) r.fail("waterline", "expected a table { z, band, sectors, abrasion_law }");
-    TableReader wr(n ? *n->as_table() : empty, file, "structure.waterline", child_table(r.resolved(), "waterline"),
+    TableReader wr(n ? *n->as_table() : empty, file, "structure.waterline",
+                   child_table(r.resolved(), "waterline"),
                    {"z", "band", "sectors", "abrasion_law", "abrasion_coefficients"});
     st.waterline_z = wr.number("z", scene.water.present ? scene.water.level : 0.0, any_number());
     st.waterline_band = wr.number("band", 0.2, positive());
@@ -510,13 +545,15 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
       const toml::node* c = wr.node("abrasion_coefficients");
       const toml::array* a = c ? c->as_array() : nullptr;
       if (!a || a->size() != 3) {
-        wr.fail("abrasion_coefficients", "expected [a, b, c]: rate = a + b·p + c·T in mm of abrasion per km of ice "
-                                         "sliding, p in MPa, T in °C (abrasion_law = \"linear\")");
+        wr.fail("abrasion_coefficients",
+                "expected [a, b, c]: rate = a + b·p + c·T in mm of abrasion per km of ice "
+                "sliding, p in MPa, T in °C (abrasion_law = \"linear\")");
       }
       toml::array out;
       for (std::size_t k = 0; k < 3; ++k) {
         const std::optional<double> v = a->get(k)->value<double>();
-        if (!v || !std::isfinite(*v)) wr.fail("abrasion_coefficients", "expected three finite numbers [a, b, c]");
+        if (!v || !std::isfinite(*v))
+          wr.fail("abrasion_coefficients", "expected three finite numbers [a, b, c]");
         st.abrasion_coefficients[k] = *v;
         out.push_back(*v);
       }
@@ -528,14 +565,16 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
   }
   // Keys that do not apply to the chosen model (listed as unused, not errors).
   if (st.model == "rigid") {
-    for (const char* k : {"regions", "clamp", "springs", "point_masses", "added_mass", "mass", "damping_ratio",
-                          "damping_frequencies", "static_correction", "substeps", "integrator", "hht_alpha"})
+    for (const char* k :
+         {"regions", "clamp", "springs", "point_masses", "added_mass", "mass", "damping_ratio",
+          "damping_frequencies", "static_correction", "substeps", "integrator", "hht_alpha"})
       if (t->contains(k)) scene.unused_keys.push_back(std::string("structure.") + k + " (model = \"rigid\")");
   } else if (st.model == "modal") {
     for (const char* k : {"integrator", "hht_alpha"})
       if (t->contains(k)) scene.unused_keys.push_back(std::string("structure.") + k + " (model = \"modal\")");
   } else {
-    if (t->contains("static_correction")) scene.unused_keys.push_back("structure.static_correction (model = \"shell\")");
+    if (t->contains("static_correction"))
+      scene.unused_keys.push_back("structure.static_correction (model = \"shell\")");
   }
   r.finish(scene.unused_keys);
 }
@@ -543,7 +582,8 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
 void read_calibration(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
   const toml::table* t = table_at(root, "calibration", file);
   if (!t) return;
-  TableReader r(*t, file, "calibration", child_table(resolved, "calibration"), {"test", "rate", "ramp_time", "span"});
+  TableReader r(*t, file, "calibration", child_table(resolved, "calibration"),
+                {"test", "rate", "ramp_time", "span"});
   CalibrationSpec& c = scene.calibration;
   c.present = true;
   c.where = r.where("test");
@@ -557,7 +597,8 @@ void read_calibration(Scene& scene, const toml::table& root, toml::table& resolv
   }
   r.finish(scene.unused_keys);
   if (scene.ice.size() != 1 || scene.ice[0].kind != "level") {
-    throw InputError(c.where + ": [calibration] needs exactly one [[ice]] body of kind = \"level\" (the specimen)");
+    throw InputError(c.where +
+                     ": [calibration] needs exactly one [[ice]] body of kind = \"level\" (the specimen)");
   }
   if (scene.water.present || scene.structure.present) {
     throw InputError(c.where + ": [calibration] runs a specimen on its own; remove [water] and [structure]");
@@ -592,8 +633,8 @@ Scene read_scene_text(const std::string& text, const std::filesystem::path& path
   }
   for (const std::string& o : overrides) apply_override(root, o);
 
-  static const std::vector<std::string> top = {"run", "output", "water", "materials", "contact", "ice", "wall", "structure",
-                                                "calibration"};
+  static const std::vector<std::string> top = {"run", "output", "water",     "materials",  "contact",
+                                               "ice", "wall",   "structure", "calibration"};
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
     if (std::find(top.begin(), top.end(), key) == top.end()) {
@@ -620,7 +661,8 @@ Scene read_scene_text(const std::string& text, const std::filesystem::path& path
   read_structure(scene, root, resolved, file);
   read_calibration(scene, root, resolved, file);
   // With listed spheres only the ids are known now (generated ice: checked once it is built).
-  const bool listed_only = std::all_of(scene.ice.begin(), scene.ice.end(), [](const IceSpec& b) { return !b.generated(); });
+  const bool listed_only =
+      std::all_of(scene.ice.begin(), scene.ice.end(), [](const IceSpec& b) { return !b.generated(); });
   const std::int64_t n = std::int64_t(scene.n_listed_particles());
   for (std::int64_t id : scene.output.monitor_particles) {
     if (listed_only && (id < 0 || id >= n)) {

@@ -47,16 +47,22 @@ std::string nearest_key(const std::string& key, const std::vector<std::string>& 
   return best_d <= std::max<std::size_t>(3, key.size() / 2) ? best : std::string();
 }
 
-TableReader::TableReader(const toml::table& table, std::string file, std::string path,
-                         toml::table& resolved, std::vector<std::string> known)
-    : table_(table), file_(std::move(file)), path_(std::move(path)), resolved_(resolved), known_(std::move(known)) {}
+TableReader::TableReader(const toml::table& table, std::string file, std::string path, toml::table& resolved,
+                         std::vector<std::string> known)
+    : table_(table),
+      file_(std::move(file)),
+      path_(std::move(path)),
+      resolved_(resolved),
+      known_(std::move(known)) {}
 
 std::string TableReader::where(const std::string& key) const {
   std::ostringstream os;
   os << file_;
   const toml::node* n = table_.get(key);
-  if (n && n->source().begin.line > 0) os << ":" << n->source().begin.line;
-  else if (table_.source().begin.line > 0) os << ":" << table_.source().begin.line;
+  if (n && n->source().begin.line > 0)
+    os << ":" << n->source().begin.line;
+  else if (table_.source().begin.line > 0)
+    os << ":" << table_.source().begin.line;
   os << ": " << key_path(key);
   return os.str();
 }
@@ -114,7 +120,8 @@ std::int64_t TableReader::integer(const std::string& key, std::optional<std::int
   if (!n->is_integer()) fail(key, "expected an integer, got a " + describe(*n));
   const std::int64_t v = n->as_integer()->get();
   if (v < lo || v > hi) {
-    fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
+    fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                  std::to_string(v));
   }
   resolved_.insert_or_assign(key, v);
   return v;
@@ -223,8 +230,10 @@ void TableReader::finish(std::vector<std::string>& unused_out) {
     if (!near.empty()) msg += " (did you mean " + key_path(near) + "?)";
     std::ostringstream os;
     os << file_;
-    if (k.source().begin.line > 0) os << ":" << k.source().begin.line;
-    else if (v.source().begin.line > 0) os << ":" << v.source().begin.line;
+    if (k.source().begin.line > 0)
+      os << ":" << k.source().begin.line;
+    else if (v.source().begin.line > 0)
+      os << ":" << v.source().begin.line;
     os << ": " << key_path(key) << ": " << msg;
     throw InputError(os.str());
   }

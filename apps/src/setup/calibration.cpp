@@ -40,7 +40,8 @@ CalibrationProbe::CalibrationProbe(const CalibrationSpec& spec, double radius, d
   if (xs.empty()) throw InputError(spec.where + ": the calibration sample holds no spheres");
   const std::vector<double> cx = distinct(xs, tol), cy = distinct(ys, tol), cz = distinct(zs, tol);
   const double z_bot = cz.front(), z_top = cz.back();
-  if (cz.size() < 2) throw InputError(spec.where + ": the calibration sample needs at least 2 layers (ice.0.layers)");
+  if (cz.size() < 2)
+    throw InputError(spec.where + ": the calibration sample needs at least 2 layers (ice.0.layers)");
   width_ = double(cy.size()) * 2.0 * radius;
   depth_ = double(cx.size()) * 2.0 * radius;
   height_ = double(cz.size()) * 2.0 * radius;
@@ -73,8 +74,9 @@ CalibrationProbe::CalibrationProbe(const CalibrationSpec& spec, double radius, d
   if (!(x_a > cx.front() - tol && x_b < cx.back() + tol) || spec.span > cx.back() - cx.front() + tol ||
       span_ < 4.0 * radius) {
     std::ostringstream os;
-    os << spec.where << ": calibration.span: " << spec.span << " m does not fit the sample (column centres from "
-       << cx.front() << " to " << cx.back() << " m along x); expected a span between 4R and the sample's length";
+    os << spec.where << ": calibration.span: " << spec.span
+       << " m does not fit the sample (column centres from " << cx.front() << " to " << cx.back()
+       << " m along x); expected a span between 4R and the sample's length";
     throw InputError(os.str());
   }
   std::vector<dem::SphereInit> added;

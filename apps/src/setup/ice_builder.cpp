@@ -20,7 +20,8 @@ bool Obstacles::blocks(const dem::Vec3& c, double r) const {
 
 bool Obstacles::overlaps_shell(const dem::Vec3& c, double r) const {
   const double r_mid = radius - half_thickness;
-  return near_axis(c, r, radius) && std::abs(std::hypot(c.x(), c.y()) - r_mid) < half_thickness + r * (1.0 - 1e-9);
+  return near_axis(c, r, radius) &&
+         std::abs(std::hypot(c.x(), c.y()) - r_mid) < half_thickness + r * (1.0 - 1e-9);
 }
 
 dem::BondParams bond_params(const BondSpec& b) {
@@ -51,8 +52,9 @@ double body_z_bottom(const Scene& scene, const IceSpec& body) {
   return scene.water.level - rho_i / scene.water.density * body.thickness;
 }
 
-GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::Region2& region, std::uint64_t seed,
-                            const Obstacles& obstacles, dem::ParticleId first_id, int first_floe, int bond_params_index) {
+GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::Region2& region,
+                            std::uint64_t seed, const Obstacles& obstacles, dem::ParticleId first_id,
+                            int first_floe, int bond_params_index) {
   GeneratedBody out;
   const double R = body.thickness / (2.0 * body.layers), cell = 2.0 * R;
   out.z_bottom = body_z_bottom(scene, body);
@@ -95,10 +97,11 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
   ls.first_floe = first_floe;
   out.lattice = dem::build_lattice_body(out.field, region, ls);
   if (body.pusher) {
-    // The spheres within one cell of the upstream edge move at the pusher's velocity (PHYSICS.md §1.3).
+    // The spheres within one cell of the upstream edge move at the pusher's velocity (docs/design/PHYSICS.md §1.3).
     const dem::Vec3 v = *body.pusher;
     const int axis = std::abs(v.y()) > std::abs(v.x()) ? 1 : 0;
-    double front = v[axis] >= 0.0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    double front =
+        v[axis] >= 0.0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
     for (const dem::SphereInit& s : out.lattice.spheres)
       front = v[axis] >= 0.0 ? std::min(front, s.position[axis]) : std::max(front, s.position[axis]);
     for (dem::SphereInit& s : out.lattice.spheres) {

@@ -7,15 +7,23 @@
 
 namespace brash::app {
 
-IceRecycler::IceRecycler(const Scene& scene, int body, Obstacles obstacles, int bond_params_index, std::uint64_t seed)
-    : scene_(scene), body_(body), obstacles_(std::move(obstacles)), bond_params_(bond_params_index), seed_(seed) {
+IceRecycler::IceRecycler(const Scene& scene, int body, Obstacles obstacles, int bond_params_index,
+                         std::uint64_t seed)
+    : scene_(scene),
+      body_(body),
+      obstacles_(std::move(obstacles)),
+      bond_params_(bond_params_index),
+      seed_(seed) {
   const IceSpec& b = scene.ice[std::size_t(body)];
   const double drive = body_velocity(scene, b).x();
   if (drive == 0.0) {
-    throw InputError(b.where + ": recycle = true needs a drive along x (the body's velocity or water.current has "
-                               "no x component); recycling runs along x");
+    throw InputError(b.where +
+                     ": recycle = true needs a drive along x (the body's velocity or water.current has "
+                     "no x component); recycling runs along x");
   }
-  if (b.pusher) throw InputError(b.where + ": recycle and pusher exclude each other (the pusher holds the upstream edge)");
+  if (b.pusher)
+    throw InputError(b.where +
+                     ": recycle and pusher exclude each other (the pusher holds the upstream edge)");
   dir_ = drive > 0.0 ? 1.0 : -1.0;
   const double cell = b.thickness / b.layers;
   strip_ = std::max(b.kind == "broken" ? 1.5 * b.floe_max : 0.0, 10.0 * cell);
@@ -65,7 +73,8 @@ bool IceRecycler::apply(dem::DemSystem& sys, IdCounter& ids, std::vector<int>& f
     floe_body.resize(std::size_t(ids.next_floe), body_);
     double new_front = dir_ > 0 ? 1e300 : -1e300;
     for (const dem::SphereInit& s : g.lattice.spheres)
-      new_front = dir_ > 0 ? std::min(new_front, s.position.x() - s.radius) : std::max(new_front, s.position.x() + s.radius);
+      new_front = dir_ > 0 ? std::min(new_front, s.position.x() - s.radius)
+                           : std::max(new_front, s.position.x() + s.radius);
     if (!g.lattice.spheres.empty()) front_offset_ = dir_ * (new_front - far);
     sys.insert(g.lattice.spheres, g.lattice.bonds);
     inserted_ += std::int64_t(g.lattice.spheres.size());

@@ -14,7 +14,8 @@ double default_impact_speed(double max_speed) { return std::max(0.1, 2.0 * max_s
 Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optional<double> checkpoint_dt) {
   Simulation sim;
   const std::string file = scene.file.string();
-  if (!(scene.run.duration > 0.0)) throw InputError(file + ": run.duration: missing; expected a number > 0 (s)");
+  if (!(scene.run.duration > 0.0))
+    throw InputError(file + ": run.duration: missing; expected a number > 0 (s)");
   if (scene.ice.empty()) throw InputError(file + ": [[ice]]: the scene has no particles");
 
   // 1. The DEM system: materials, contact law, gravity, neighbour skin.
@@ -67,11 +68,12 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
       const dem::Region2 region{body.region_x[0], body.region_x[1], body.region_y[0], body.region_y[1]};
       const std::uint64_t seed = std::uint64_t(scene.run.seed) * 1000003ull + bi;
       GeneratedBody g = generate_body(scene, body, region, seed, obstacles, next_id, sim.ids.next_floe, bp);
-      if (g.lattice.spheres.empty()) throw InputError(body.where + ": the body's region holds no ice (all of it blocked?)");
+      if (g.lattice.spheres.empty())
+        throw InputError(body.where + ": the body's region holds no ice (all of it blocked?)");
       next_id += dem::ParticleId(g.lattice.spheres.size());
       if (scene.calibration.present) {
-        sim.calibration = std::make_unique<CalibrationProbe>(scene.calibration, body.thickness / (2.0 * body.layers),
-                                                             g.lattice, next_id);
+        sim.calibration = std::make_unique<CalibrationProbe>(
+            scene.calibration, body.thickness / (2.0 * body.layers), g.lattice, next_id);
       }
       sim.ids.next_floe += int(g.field.floes.size());
       sim.floe_body.resize(std::size_t(sim.ids.next_floe), int(bi));
@@ -108,8 +110,10 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
       // one-sided skin the run then stops when it reaches the wall from behind).
       if (obstacles.overlaps_shell(s.position, s.radius)) {
         std::ostringstream os;
-        os << s.where << ": the sphere (radius " << s.radius << " m) overlaps the structure's wall (mid-surface radius "
-           << obstacles.radius - obstacles.half_thickness << " m about the z axis, thickness " << 2.0 * obstacles.half_thickness << " m); move it clear";
+        os << s.where << ": the sphere (radius " << s.radius
+           << " m) overlaps the structure's wall (mid-surface radius "
+           << obstacles.radius - obstacles.half_thickness << " m about the z axis, thickness "
+           << 2.0 * obstacles.half_thickness << " m); move it clear";
         throw InputError(os.str());
       }
       for (std::size_t w = 0; w < scene.walls.size(); ++w) {
@@ -132,8 +136,9 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
     std::vector<double> half(m.mesh().triangles.size());
     for (std::size_t t = 0; t < half.size(); ++t) half[t] = 0.5 * m.thickness(int(t));
     cs.surface = std::make_unique<coupling::StructureSurface>(m.mesh(), half, scene.structure.two_sided);
-    cs.contacts = std::make_unique<coupling::StructureContacts>(*cs.surface, sim.system->pair_table(), scene.contact,
-                                                               scene.structure.material, dem::Vec3(0, 0, cs.built.base_z));
+    cs.contacts = std::make_unique<coupling::StructureContacts>(*cs.surface, sim.system->pair_table(),
+                                                                scene.contact, scene.structure.material,
+                                                                dem::Vec3(0, 0, cs.built.base_z));
     sim.system->set_external_contacts(cs.contacts.get());
     coupling::WaterlineSettings ws;
     ws.z = scene.structure.waterline_z;
@@ -145,7 +150,8 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
     if (scene.structure.abrasion_law == "linear") {
       const std::array<double, 3> c = scene.structure.abrasion_coefficients;
       ws.law = std::make_shared<coupling::AbrasionLaw>(coupling::AbrasionLaw{
-          "linear", [c](double p, double T) { return 1e-6 * (c[0] + c[1] * p / 1e6 + c[2] * T); }});  // mm/km → m/m
+          "linear",
+          [c](double p, double T) { return 1e-6 * (c[0] + c[1] * p / 1e6 + c[2] * T); }});  // mm/km → m/m
     }
     cs.waterline = std::make_unique<coupling::WaterlineMonitor>(ws);
     for (const auto& [name, point] : scene.structure.monitor) {
@@ -171,7 +177,8 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
   for (std::int64_t id : scene.output.monitor_particles) {
     const int f = sim.system->particles().floe[std::size_t(sim.system->index_of(id))];
     if (f >= 0 && scene.ice[std::size_t(sim.floe_body[std::size_t(f)])].recycle) {
-      throw InputError(file + ": output.monitor_particles: particle " + std::to_string(id) + " belongs to a body with "
+      throw InputError(file + ": output.monitor_particles: particle " + std::to_string(id) +
+                       " belongs to a body with "
                        "recycle = true and may leave the window; monitor a particle of another body");
     }
   }
@@ -188,27 +195,29 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
   if (scene.run.dt && *scene.run.dt > sim.estimate.dt_crit && !sim.force_dt) {
     std::ostringstream os;
     os.precision(4);
-    os << scene.file.string() << ": run.dt: " << *scene.run.dt << " s exceeds the critical time step dt_crit = "
-       << sim.estimate.dt_crit << " s (ω_max = " << sim.estimate.omega_max << " rad/s, ζ = " << sim.estimate.zeta
-       << ", impact speed " << sim.impact_speed << " m/s); lower run.dt, use dt = \"auto\", or force it with "
+    os << scene.file.string() << ": run.dt: " << *scene.run.dt
+       << " s exceeds the critical time step dt_crit = " << sim.estimate.dt_crit
+       << " s (ω_max = " << sim.estimate.omega_max << " rad/s, ζ = " << sim.estimate.zeta << ", impact speed "
+       << sim.impact_speed << " m/s); lower run.dt, use dt = \"auto\", or force it with "
        << "run.force_dt = true or --force-dt";
     throw InputError(os.str());
   }
-  // The coupling limit (PHYSICS.md §3, docs/physics-choices.md §30). A flexible structure needs at
+  // The coupling limit (docs/design/PHYSICS.md §3, docs/physics-choices.md §30). A flexible structure needs at
   // least one DEM step per structure step: "auto" keeps dt within it; an explicit dt above it is
   // refused below.
   // The modal model without static correction moves a node only through its modes: to an impulse
   // it responds as the node's modal mass 1/Σ_i φ_i², not as the lumped mass (docs/physics-choices.md §32).
   std::optional<ModalResult> modes;
-  if (sim.structure && scene.structure.model != "rigid") modes = structure_modes(scene, *sim.structure->built.model);
+  if (sim.structure && scene.structure.model != "rigid")
+    modes = structure_modes(scene, *sim.structure->built.model);
   if (sim.structure) {
     const bool modal_only = scene.structure.model == "modal" && !scene.structure.static_correction;
     sim.structure->modal_coupling_limit = modal_only;
     sim.structure->coupling_limit = coupling::coupling_step_limit(
         modal_only ? coupling::modal_nodal_mass(*sim.structure->built.model, modes->modes)
                    : sim.structure->built.model->lumped_nodal_mass(),
-        sim.system->particles(), sim.system->pair_table(), scene.contact, scene.structure.material, sim.impact_speed,
-        modal_only ? coupling::kModalStepsPerContact : 0);
+        sim.system->particles(), sim.system->pair_table(), scene.contact, scene.structure.material,
+        sim.impact_speed, modal_only ? coupling::kModalStepsPerContact : 0);
     if (scene.structure.model != "rigid" && !scene.run.dt && sim.dt > sim.structure->coupling_limit) {
       sim.dt = sim.structure->coupling_limit;
       sim.dt_auto = sim.dt;
@@ -220,7 +229,7 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
   if (adopted) sim.dt = *checkpoint_dt;
   sim.system->set_dt(sim.dt);
   sim.n_steps = std::max<std::int64_t>(1, std::llround(scene.run.duration / sim.dt));
-  // 4. The structure model and the coupling step (PHYSICS.md §3): substeps lowered to the coupling
+  // 4. The structure model and the coupling step (docs/design/PHYSICS.md §3): substeps lowered to the coupling
   //    limit Δt_s ≤ √(m_node/k_c); a DEM step above the limit is refused.
   if (sim.structure) {
     CoupledStructure& cs = *sim.structure;
@@ -232,8 +241,9 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
       // An adopted step may exceed this build's estimate of the limit by the tolerance.
       if (sim.dt > cs.coupling_limit * (adopted ? 1.0 + kRestartDtTolerance : 1.0)) {
         std::ostringstream os;
-        os << st.where << ": structure.substeps: even one DEM step (" << sim.dt << " s) exceeds the coupling limit "
-           << cs.coupling_limit << " s = √(m_node/k_c); lower run.dt or use model = \"rigid\"";
+        os << st.where << ": structure.substeps: even one DEM step (" << sim.dt
+           << " s) exceeds the coupling limit " << cs.coupling_limit
+           << " s = √(m_node/k_c); lower run.dt or use model = \"rigid\"";
         throw InputError(os.str());
       }
       cs.substeps = std::max(1, int(std::min(double(st.substeps), std::floor(cs.coupling_limit / sim.dt))));
@@ -247,9 +257,10 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
       cs.rayleigh = modes->rayleigh;
       try {
         if (st.model == "modal") {
-          cs.model = coupling::make_modal_structure(m, modes->modes, modes->damping_ratio, dts, st.static_correction);
+          cs.model = coupling::make_modal_structure(m, modes->modes, modes->damping_ratio, dts,
+                                                    st.static_correction);
         } else {
-          const coupling::Integrator integ = st.integrator == "hht" ? coupling::Integrator::hht
+          const coupling::Integrator integ = st.integrator == "hht"       ? coupling::Integrator::hht
                                              : st.integrator == "central" ? coupling::Integrator::central
                                                                           : coupling::Integrator::newmark;
           cs.model = coupling::make_shell_structure(m, modes->rayleigh, dts, integ, st.hht_alpha);
@@ -258,7 +269,8 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
         throw InputError(st.where + ": structure.integrator: " + e.what());
       }
     }
-    cs.stepper = std::make_unique<coupling::CoupledStepper>(*sim.system, *cs.surface, *cs.contacts, *cs.model, cs.substeps);
+    cs.stepper = std::make_unique<coupling::CoupledStepper>(*sim.system, *cs.surface, *cs.contacts, *cs.model,
+                                                            cs.substeps);
   }
   sim.history_every = std::max<std::int64_t>(1, std::llround(scene.output.history_interval / sim.dt));
   if (!sim.recyclers.empty()) sim.recycle_every = std::max<std::int64_t>(1, std::llround(0.02 / sim.dt));
@@ -290,7 +302,8 @@ void Simulation::archive_state(dem::StateArchive& ar) {
   ar.value("simulation/next_id", ids.next_id);
   ar.value("simulation/next_floe", ids.next_floe);
   ar.array("simulation/floe_body", floe_body);
-  for (std::size_t k = 0; k < recyclers.size(); ++k) recyclers[k].archive_state(ar, "recycler/" + std::to_string(k) + "/");
+  for (std::size_t k = 0; k < recyclers.size(); ++k)
+    recyclers[k].archive_state(ar, "recycler/" + std::to_string(k) + "/");
   if (calibration) calibration->archive_state(ar);
 }
 

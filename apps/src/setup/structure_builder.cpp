@@ -24,7 +24,8 @@ const fem::PhysicalGroup& group_of(const Scene& scene, const fem::TriangleMesh& 
   if (!g) {
     std::string list;
     for (const std::string& n : mesh.group_names()) list += (list.empty() ? "" : ", ") + n;
-    throw InputError(scene.structure.where + ": " + key + ": the mesh has no group \"" + name + "\" (it has " + list + ")");
+    throw InputError(scene.structure.where + ": " + key + ": the mesh has no group \"" + name +
+                     "\" (it has " + list + ")");
   }
   return *g;
 }
@@ -61,19 +62,25 @@ StructureModel build_structure(const Scene& scene) {
   for (std::size_t k = 0; k < st.regions.size(); ++k) {
     const std::string key = "structure.regions." + std::to_string(k);
     const fem::PhysicalGroup& g = group_of(scene, m.mesh(), st.regions[k].group, key + ".group");
-    if (g.dim != 2) throw InputError(st.where + ": " + key + ".group: \"" + g.name + "\" is not a surface group");
-    m.set_section(g.triangles, st.regions[k].thickness, shell_material(scene, st.regions[k].material, key + ".material"));
+    if (g.dim != 2)
+      throw InputError(st.where + ": " + key + ".group: \"" + g.name + "\" is not a surface group");
+    m.set_section(g.triangles, st.regions[k].thickness,
+                  shell_material(scene, st.regions[k].material, key + ".material"));
   }
   for (const std::string& name : st.clamp)
     for (int n : group_of(scene, m.mesh(), name, "structure.clamp").nodes) m.fix_all(n);
   for (std::size_t k = 0; k < st.springs.size(); ++k) {
-    const auto& nodes = group_of(scene, m.mesh(), st.springs[k].group, "structure.springs." + std::to_string(k) + ".group").nodes;
+    const auto& nodes =
+        group_of(scene, m.mesh(), st.springs[k].group, "structure.springs." + std::to_string(k) + ".group")
+            .nodes;
     std::array<double, 6> share;
     for (int d = 0; d < 6; ++d) share[d] = st.springs[k].stiffness[d] / double(nodes.size());
     for (int n : nodes) m.add_spring(n, share);
   }
   for (std::size_t k = 0; k < st.point_masses.size(); ++k) {
-    const auto& nodes = group_of(scene, m.mesh(), st.point_masses[k].group, "structure.point_masses." + std::to_string(k) + ".group").nodes;
+    const auto& nodes = group_of(scene, m.mesh(), st.point_masses[k].group,
+                                 "structure.point_masses." + std::to_string(k) + ".group")
+                            .nodes;
     for (int n : nodes) m.add_point_mass(n, st.point_masses[k].mass / double(nodes.size()));
   }
   // Reference z for moments: base_z, the cylinder's base, or the lowest z of group `base`.
@@ -125,7 +132,8 @@ ModalResult structure_modes(const Scene& scene, const fem::ShellModel& m) {
   try {
     r.modes = fem::lowest_modes(m.stiffness(), m.mass(), n, shift);
   } catch (const std::runtime_error& e) {
-    throw InputError(st.where + ": [structure]: " + e.what() + " (is the structure held by clamp or springs?)");
+    throw InputError(st.where + ": [structure]: " + e.what() +
+                     " (is the structure held by clamp or springs?)");
   }
   r.frequency = r.modes.frequency();
   r.damping_ratio = Eigen::VectorXd::Constant(n, st.damping_ratio);
@@ -146,7 +154,8 @@ ModalResult structure_modes(const Scene& scene, const fem::ShellModel& m) {
         }
     }
     r.rayleigh = fem::rayleigh_damping(st.damping_ratio, r.f_a, r.f_b);
-    for (int k = 0; k < n; ++k) r.damping_ratio(k) = r.frequency(k) > 0.0 ? r.rayleigh.ratio_at(r.frequency(k)) : 0.0;
+    for (int k = 0; k < n; ++k)
+      r.damping_ratio(k) = r.frequency(k) > 0.0 ? r.rayleigh.ratio_at(r.frequency(k)) : 0.0;
   }
   return r;
 }

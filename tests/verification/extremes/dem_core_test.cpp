@@ -1,4 +1,4 @@
-// Stability at the extremes of the DEM core (issue "Foundation", PHYSICS.md §1.4):
+// Stability at the extremes of the DEM core (issue "Foundation", docs/design/PHYSICS.md §1.4):
 // - dt = 0.9 × dt_crit stays bounded; a dt above dt_crit is refused by `check` and `run` unless forced;
 // - a 100 m/s impact and a 50 % initial overlap give no NaN;
 // - negative radius, ν ≥ 0.5 and e outside (0, 1] are errors that name the key.
@@ -167,7 +167,7 @@ TEST(Extremes, BadValuesNameTheKey) {
   }
 }
 
-// PHYSICS.md §1.4: the critical step is re-estimated at neighbour rebuilds at 2 × the current
+// docs/design/PHYSICS.md §1.4: the critical step is re-estimated at neighbour rebuilds at 2 × the current
 // largest speed; a sphere that starts at rest (auto impact speed 0.1 m/s) and falls 5 m onto a stiff
 // floor with dt forced to the start-up estimate must be stopped with exit 3, naming time and step.
 TEST(Extremes, RunStopsWhenTheCriticalStepDropsBelowDt) {
@@ -209,7 +209,8 @@ radius = 0.05
   const double dt_crit = std::stod(c.output.substr(at + 18, 20));
   std::ostringstream set;
   set << " --set run.dt=" << 0.95 * dt_crit;
-  const test::CommandResult r = test::run_brash("run " + file.string() + set.str() + " -o " + (dir / "out").string());
+  const test::CommandResult r =
+      test::run_brash("run " + file.string() + set.str() + " -o " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("exceeds the current critical step"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("step "), std::string::npos) << r.output;

@@ -30,8 +30,9 @@ std::string scene(const Case& c, double duration) {
   s.precision(17);
   s << "[run]\nduration = " << duration << "\ngravity = 0.0\nimpact_speed = " << c.v
     << "\n[output]\nhistory_interval = " << duration / 400.0 << "\nmonitor_particles = [0, 1]\n"
-    << "[materials.ice]\ndensity = 910.0\nyoungs_modulus = " << c.E << "\npoisson_ratio = 0.33\nrestitution = " << c.e
-    << "\nfriction = " << c.mu << "\n[[ice]]\nkind = \"spheres\"\nmaterial = \"ice\"\n"
+    << "[materials.ice]\ndensity = 910.0\nyoungs_modulus = " << c.E
+    << "\npoisson_ratio = 0.33\nrestitution = " << c.e << "\nfriction = " << c.mu
+    << "\n[[ice]]\nkind = \"spheres\"\nmaterial = \"ice\"\n"
     << "[[ice.spheres]]\nposition = [" << -(std::sqrt(0.02 * 0.02 - 0.005 * 0.005) + 1e-7)
     << ", 0.005, 0.0]\nradius = 0.01\nvelocity = [" << c.v << ", 0.0, 0.0]\n"
     << "[[ice.spheres]]\nposition = [0.0, 0.0, 0.0]\nradius = 0.01\n";
@@ -66,7 +67,8 @@ TEST(ExtremesDem, ImpactsAtTheCornersOfTheRanges) {
           std::ostringstream dt;
           dt.precision(17);
           dt << f * dt_crit;
-          const test::CommandResult r = test::run_brash("run " + file.string() + " --set run.dt=" + dt.str() + " -o " + (dir / "out").string());
+          const test::CommandResult r = test::run_brash("run " + file.string() + " --set run.dt=" + dt.str() +
+                                                        " -o " + (dir / "out").string());
           ASSERT_EQ(r.exit_code, 0) << tag.str() << "\n" << r.output;
           const std::filesystem::path h5 = dir / "out" / "history.h5";
           ASSERT_EQ(test::first_non_finite(h5), "") << tag.str();
@@ -78,8 +80,8 @@ TEST(ExtremesDem, ImpactsAtTheCornersOfTheRanges) {
           const std::size_t rows = res.values.size(), last = 6 * (rows - 1);
           double worst = 0.0;
           for (double x : res.values) worst = std::max(worst, std::abs(x));
-          EXPECT_LT(worst, (e == 1.0 ? 0.10 : 0.50) * ke0) << tag.str() << ": worst residual " << worst / ke0
-                                                           << " of the impact energy";
+          EXPECT_LT(worst, (e == 1.0 ? 0.10 : 0.50) * ke0)
+              << tag.str() << ": worst residual " << worst / ke0 << " of the impact energy";
           for (std::size_t k = rows / 2; k < rows; ++k) EXPECT_LE(ke.values[k], 1.03 * ke0) << tag.str();
           // Separating: relative velocity along the line of centres positive at the end.
           double nrm[3], dv[3], nn = 0.0, along = 0.0;
@@ -91,6 +93,7 @@ TEST(ExtremesDem, ImpactsAtTheCornersOfTheRanges) {
           for (int k = 0; k < 3; ++k) along += dv[k] * nrm[k] / std::sqrt(nn);
           EXPECT_GT(along, 0.0) << tag.str() << ": the spheres did not separate";
           for (int k = 0; k < 3; ++k)
-            EXPECT_NEAR(vel.values[last + k] + vel.values[last + 3 + k], k == 0 ? v : 0.0, 1e-9 * v) << tag.str();
+            EXPECT_NEAR(vel.values[last + k] + vel.values[last + 3 + k], k == 0 ? v : 0.0, 1e-9 * v)
+                << tag.str();
         }
 }

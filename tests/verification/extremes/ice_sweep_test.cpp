@@ -76,7 +76,8 @@ floe_size = [0.3, 0.8]
 [ice.bonds]
 tensile_strength = 0.5e6
 cohesion = 1.0e6
-)", h5);
+)",
+                                    h5);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_finite(h5);
   const test::Dataset f = test::read_dataset(h5, "/ice_load/force");
@@ -119,7 +120,8 @@ concentration = 0.8
 floe_size = [0.3, 0.6]
 velocity = [0.5, 0.0, 0.0]
 pusher = { velocity = [0.5, 0.0, 0.0] }
-)", h5);
+)",
+                                    h5);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_finite(h5);
   const test::Dataset x = test::read_dataset(h5, "/particles/position");
@@ -171,7 +173,8 @@ cohesion = 0.6e6
 friction_angle = 30.0
 compressive_strength = 2.0e6
 damping_ratio = 0.2
-)", h5);
+)",
+                                    h5);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_finite(h5);
   const test::Dataset broken = test::read_dataset(h5, "/bonds/broken");

@@ -25,10 +25,12 @@ std::string scene(double thickness, double radius, const std::string& model = "s
     << "[output]\nhistory_interval = 1e-3\nmonitor_particles = [0]\n"
     << "[materials.ice]\ndensity = 910.0\nyoungs_modulus = 1e8\npoisson_ratio = 0.33\nrestitution = 0.5\nfriction = 0.2\n"
     << "[materials.steel]\ndensity = 7850.0\nyoungs_modulus = 2.1e11\npoisson_ratio = 0.3\nrestitution = 0.5\nfriction = 0.2\n"
-    << "[structure]\nmodel = \"" << model << "\"\ncylinder = { diameter = 0.55, height = 2.0, base_z = -1.0, elements = 600 }\n"
-    << "material = \"steel\"\nthickness = " << thickness << "\nclamp = [\"base\"]\ndamping_ratio = 0.05\nsubsteps = 5\n"
-    << "[[ice]]\nkind = \"spheres\"\nmaterial = \"ice\"\n[[ice.spheres]]\nposition = [" << -(0.275 + radius + 0.01)
-    << ", 0.0, 0.0]\nradius = " << radius << "\nvelocity = [1.0, 0.0, 0.0]\n";
+    << "[structure]\nmodel = \"" << model
+    << "\"\ncylinder = { diameter = 0.55, height = 2.0, base_z = -1.0, elements = 600 }\n"
+    << "material = \"steel\"\nthickness = " << thickness
+    << "\nclamp = [\"base\"]\ndamping_ratio = 0.05\nsubsteps = 5\n"
+    << "[[ice]]\nkind = \"spheres\"\nmaterial = \"ice\"\n[[ice.spheres]]\nposition = ["
+    << -(0.275 + radius + 0.01) << ", 0.0, 0.0]\nradius = " << radius << "\nvelocity = [1.0, 0.0, 0.0]\n";
   return s.str();
 }
 
@@ -57,9 +59,12 @@ TEST(ExtremesStructure, ShellThicknessFromOneThousandthToOneFifthOfTheDiameter) 
     const double t = 0.55 * ratio;
     std::ostringstream tag;
     tag << "t/D = " << ratio;
-    const std::filesystem::path dir = test::fresh_dir("extremes_shell_check_" + std::to_string(int(1 / ratio)));
-    const test::CommandResult chk = test::run_brash("check " + test::write_file(dir / "s.toml", scene(t, 0.05)).string());
-    EXPECT_EQ(chk.output.find("thin-shell") != std::string::npos, ratio > 0.1) << tag.str() << "\n" << chk.output;
+    const std::filesystem::path dir =
+        test::fresh_dir("extremes_shell_check_" + std::to_string(int(1 / ratio)));
+    const test::CommandResult chk =
+        test::run_brash("check " + test::write_file(dir / "s.toml", scene(t, 0.05)).string());
+    EXPECT_EQ(chk.output.find("thin-shell") != std::string::npos, ratio > 0.1) << tag.str() << "\n"
+                                                                               << chk.output;
     const Outcome r = run("extremes_shell_" + std::to_string(int(1 / ratio)), t, 0.05);
     if (r.code == 2) {
       EXPECT_NE(r.text.find("coupling limit"), std::string::npos) << tag.str() << "\n" << r.text;
@@ -85,7 +90,8 @@ TEST(ExtremesStructure, ParticleRadiusFromATenthToTenTimesTheTriangleSize) {
     const test::Dataset t = test::read_dataset(r.h5, "/time");
     const test::Dataset v = test::read_dataset(r.h5, "/particles/velocity");
     double impulse = 0.0;
-    for (std::size_t k = 0; k < t.values.size(); ++k) impulse += f.values[3 * k] * (t.values[k] - (k ? t.values[k - 1] : 0.0));
+    for (std::size_t k = 0; k < t.values.size(); ++k)
+      impulse += f.values[3 * k] * (t.values[k] - (k ? t.values[k - 1] : 0.0));
     const double m = 910.0 * 4.0 / 3.0 * M_PI * radius * radius * radius;
     const double dp = m * (v.values[v.values.size() - 3] - 1.0);
     EXPECT_GT(impulse, 0.0) << tag.str();

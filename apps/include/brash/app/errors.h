@@ -1,5 +1,5 @@
 #pragma once
-// The program's two error classes (INTERFACE.md "Exit codes").
+// The program's two error classes (docs/design/INTERFACE.md "Exit codes").
 #include <stdexcept>
 #include <string>
 

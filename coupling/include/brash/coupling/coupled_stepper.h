@@ -1,5 +1,5 @@
 #pragma once
-// Staggered coupling (PHYSICS.md §3): the structure step is Δt_s = n·Δt_d. Over one structure step
+// Staggered coupling (docs/design/PHYSICS.md §3): the structure step is Δt_s = n·Δt_d. Over one structure step
 // the DEM substeps see the surface move with the structure's last velocity; the structure then
 // receives the nodal impulses of every substep divided by Δt_s, advances, and the surface takes its
 // new position and velocity. First order in Δt_s; stable while Δt_s ≤ 0.5·2√(m_node/k_c).
@@ -59,7 +59,7 @@ constexpr int kModalStepsPerContact = 8;
 Eigen::VectorXd modal_nodal_mass(const fem::ShellModel& model, const fem::Modes& modes);
 
 double coupling_step_limit(const Eigen::VectorXd& nodal_mass, const dem::ParticleStore& particles,
-                           const dem::PairTable& pairs, const dem::ContactSettings& contact, int structure_material,
-                           double impact_speed, int min_steps_per_contact = 0);
+                           const dem::PairTable& pairs, const dem::ContactSettings& contact,
+                           int structure_material, double impact_speed, int min_steps_per_contact = 0);
 
 }  // namespace brash::coupling

@@ -1,5 +1,5 @@
 #pragma once
-// Equivalent nodal loads of one particle–structure contact (PHYSICS.md §3). A contact force F at p
+// Equivalent nodal loads of one particle–structure contact (docs/design/PHYSICS.md §3). A contact force F at p
 // and a contact couple T act on the particle; −F at p and −T act on the structure. With the
 // barycentric coordinates L_a of the closest point q and the lever arm e = p − q:
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Particle–structure contacts (PHYSICS.md §3): broad phase on the surface grid, narrow phase sphere–
+// Particle–structure contacts (docs/design/PHYSICS.md §3): broad phase on the surface grid, narrow phase sphere–
 // triangle, one contact per touched feature (a feature shared by triangles counts once; an edge or
 // vertex contact is dropped where an adjacent face — or, for a vertex, an adjacent edge — already
 // touches: on flat and convex parts exactly the closest feature stays, concave parts keep several),
@@ -22,23 +22,24 @@ namespace brash::coupling {
 struct ContactRecord {
   dem::ParticleId particle = 0;
   int triangle = 0;
-  Vec3 point = Vec3::Zero();       // p, the middle of the overlap
-  Vec3 normal = Vec3::Zero();      // n_c, from the structure to the particle
-  Vec3 force = Vec3::Zero();       // on the particle
+  Vec3 point = Vec3::Zero();   // p, the middle of the overlap
+  Vec3 normal = Vec3::Zero();  // n_c, from the structure to the particle
+  Vec3 force = Vec3::Zero();   // on the particle
   double normal_force = 0.0;
   double overlap = 0.0;
-  Vec3 slip = Vec3::Zero();        // tangential velocity of the particle's contact point relative to the surface
+  Vec3 slip = Vec3::Zero();  // tangential velocity of the particle's contact point relative to the surface
 };
 
 class StructureContacts : public dem::ExternalContacts {
  public:
   // `pairs` and `law` as the DEM system uses them; `material` the structure's material index in
   // that table; `moment_origin` the point of the ice-load moment, (0, 0, base_z).
-  StructureContacts(const StructureSurface& surface, const dem::PairTable& pairs, const dem::ContactSettings& contact,
-                    int material, const Vec3& moment_origin);
+  StructureContacts(const StructureSurface& surface, const dem::PairTable& pairs,
+                    const dem::ContactSettings& contact, int material, const Vec3& moment_origin);
 
   void add_forces(const dem::ParticleStore& particles, const std::vector<Vec3>& v_pred,
-                  const std::vector<Vec3>& w_pred, std::vector<Vec3>& f, std::vector<Vec3>& t, double dt) override;
+                  const std::vector<Vec3>& w_pred, std::vector<Vec3>& f, std::vector<Vec3>& t,
+                  double dt) override;
   double elastic_energy() const override { return elastic_; }
   double dissipated() const override { return dissipated_; }
   double omega2_bound(const dem::ParticleStore& particles, double impact_speed) const override;
@@ -77,7 +78,7 @@ class StructureContacts : public dem::ExternalContacts {
   dem::ContactLaw law_;
   int material_;
   Vec3 origin_;
-  std::vector<std::vector<History>> history_;   // by particle id
+  std::vector<std::vector<History>> history_;  // by particle id
   // Per particle id: the triangles within reach R + s of where the list was taken (s = a quarter of
   // R); while the particle stays within s of it and the grid is the same, its candidates are among them.
   struct CandidateList {
@@ -87,14 +88,14 @@ class StructureContacts : public dem::ExternalContacts {
     std::vector<int> listed;
   };
   std::vector<CandidateList> candidate_lists_;
-  std::vector<int> near_;                       // particle indices near the surface this step
-  struct alignas(64) NearPart {                 // a thread's share of near_ (own cache lines)
+  std::vector<int> near_;        // particle indices near the surface this step
+  struct alignas(64) NearPart {  // a thread's share of near_ (own cache lines)
     std::vector<int> near;
     dem::ParticleId id_max = -1;
   };
   std::vector<NearPart> near_parts_;
-  std::vector<dem::ParticleId> with_history_;   // ids whose history is not empty
-  std::vector<char> near_mark_;                 // by id, scratch of add_forces (all zero between calls)
+  std::vector<dem::ParticleId> with_history_;  // ids whose history is not empty
+  std::vector<char> near_mark_;                // by id, scratch of add_forces (all zero between calls)
   std::vector<std::vector<ContactRecord>> per_particle_;
   std::vector<std::vector<dem::ContactResult>> results_;
   std::vector<std::vector<std::array<double, 3>>> bary_;

@@ -1,5 +1,5 @@
 #pragma once
-// The structure models behind one interface (ARCHITECTURE.md "Extension points"): `rigid` (no FEM,
+// The structure models behind one interface (docs/design/ARCHITECTURE.md "Extension points"): `rigid` (no FEM,
 // loads only), `modal` (N modes, exact update for loads held within a step, optional static
 // correction), `shell` (the full mesh: Newmark, HHT-α or central differences). The coupled stepper
 // applies the interval-average nodal loads, advances one structure step and reads the motion back.
@@ -34,7 +34,7 @@ std::unique_ptr<StructureModel> make_modal_structure(const fem::ShellModel& mode
                                                      const Eigen::VectorXd& damping_ratio, double dt,
                                                      bool static_correction);
 enum class Integrator { newmark, hht, central };
-std::unique_ptr<StructureModel> make_shell_structure(const fem::ShellModel& model, fem::Rayleigh damping, double dt,
-                                                     Integrator integrator, double hht_alpha);
+std::unique_ptr<StructureModel> make_shell_structure(const fem::ShellModel& model, fem::Rayleigh damping,
+                                                     double dt, Integrator integrator, double hht_alpha);
 
 }  // namespace brash::coupling

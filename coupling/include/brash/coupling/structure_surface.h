@@ -1,5 +1,5 @@
 #pragma once
-// The structure's contact surface (PHYSICS.md §3): the two skins at t/2 from the mid-surface
+// The structure's contact surface (docs/design/PHYSICS.md §3): the two skins at t/2 from the mid-surface
 // triangles, rounded at edges and vertices, moving with the structure. Holds the current node
 // positions and velocities, outward normals, the mesh's edge and vertex adjacency, and a uniform
 // grid over the triangles (rebuilt when the structure has moved more than a margin) for the broad
@@ -9,8 +9,8 @@
 // cylindrical structures brash models); `two_sided` allows contact on both skins.
 #include <Eigen/Core>
 #include <array>
-#include <map>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "brash/fem/mesh.h"
@@ -37,7 +37,8 @@ class StructureSurface {
   int n_triangles() const { return int(tris_.size()); }
   const std::array<int, 3>& triangle(int t) const { return tris_[t]; }
   Vec3 node(int n) const {
-    return x0_[std::size_t(n)] + (u_.segment<3>(6 * Eigen::Index(n)) + s_ * v_.segment<3>(6 * Eigen::Index(n)));
+    return x0_[std::size_t(n)] +
+           (u_.segment<3>(6 * Eigen::Index(n)) + s_ * v_.segment<3>(6 * Eigen::Index(n)));
   }
   Vec3 node_velocity(int n) const { return v_.segment<3>(6 * Eigen::Index(n)); }
   Vec3 node_rotation_rate(int n) const { return v_.segment<3>(6 * Eigen::Index(n) + 3); }
@@ -55,7 +56,8 @@ class StructureSurface {
   // The triangles of `listed` (ascending) that candidates_near(x, reach) would return. `listed` must
   // hold all of them: candidates_near(x_l, reach + s) at some x_l with |x − x_l| ≤ s, taken while
   // the grid was the current one (same grid_generation()).
-  void candidates_among(const Vec3& x, double reach, const std::vector<int>& listed, std::vector<int>& out) const;
+  void candidates_among(const Vec3& x, double reach, const std::vector<int>& listed,
+                        std::vector<int>& out) const;
   // Counts the grid's rebuilds: lists from candidates_near hold only while it is unchanged.
   std::int64_t grid_generation() const { return grid_generation_; }
   const Vec3& box_lo() const { return lo_; }
@@ -90,8 +92,8 @@ class StructureSurface {
   double cell_ = 1.0;
   int nx_ = 1, ny_ = 1, nz_ = 1;
   std::vector<int> cell_start_, cell_tris_;
-  std::vector<Vec3> sphere_centre_;     // per triangle, at the grid's build
-  std::vector<double> sphere_radius_;   // circumradius about the centroid + half thickness + margin
+  std::vector<Vec3> sphere_centre_;    // per triangle, at the grid's build
+  std::vector<double> sphere_radius_;  // circumradius about the centroid + half thickness + margin
   double max_sphere_radius_ = 0.0;
   std::int64_t grid_generation_ = 0;
 };

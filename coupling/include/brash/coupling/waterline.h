@@ -1,5 +1,5 @@
 #pragma once
-// Waterline loading (PHYSICS.md §4 "Waterline loading"; INTERFACE.md /waterline/*): per sector of
+// Waterline loading (docs/design/PHYSICS.md §4 "Waterline loading"; docs/design/INTERFACE.md /waterline/*): per sector of
 // `sectors` equal angles (centres (k + ½)·360°/s from +x) within the band |z − z_w| ≤ band/2 on the
 // outer skin of a vertical cylinder, accumulated at every DEM step from the structure contacts:
 //   pressure  = Σ normal contact force / (sector arc × band), averaged over the sample interval (Pa);
@@ -26,8 +26,8 @@ struct AbrasionLaw {
 struct WaterlineSettings {
   double z = 0.0, band = 0.2;
   int sectors = 36;
-  double outer_radius = 0.0;       // m, for the sector arc 2πR/s and the outer-skin test
-  double ice_temperature = -5.0;   // °C
+  double outer_radius = 0.0;               // m, for the sector arc 2πR/s and the outer-skin test
+  double ice_temperature = -5.0;           // °C
   std::shared_ptr<const AbrasionLaw> law;  // null: no abrasion
 };
 

@@ -37,8 +37,8 @@ class BlockSchedule {
   static double clock();
 
  private:
-  std::vector<double> cost_;   // smoothed time per block; all zero until a step was measured
-  std::vector<double> now_;    // recorded since the last plan
+  std::vector<double> cost_;  // smoothed time per block; all zero until a step was measured
+  std::vector<double> now_;   // recorded since the last plan
   std::vector<std::int64_t> start_;
   int threads_ = 1;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Breakable parallel bonds (PHYSICS.md §1.2): a beam of radius R_b = λ_b·min(R_a, R_b) joining two
+// Breakable parallel bonds (docs/design/PHYSICS.md §1.2): a beam of radius R_b = λ_b·min(R_a, R_b) joining two
 // sphere centres, carrying normal and shear force, bending and twisting moment, updated incrementally
 // from the relative motion in the bond's frame; broken for good when the outer-fibre stress reaches
 // the tensile strength or the shear strength (Potyondy & Cundall 2004, "A bonded-particle model for
@@ -17,22 +17,22 @@
 namespace brash::dem {
 
 struct BondParams {
-  double youngs_modulus = 0.0;     // Pa
-  double shear_modulus = 0.0;      // Pa
-  double radius_ratio = 1.0;       // λ_b
-  double damping_ratio = 0.1;      // ζ_b, of every mode
+  double youngs_modulus = 0.0;                                        // Pa
+  double shear_modulus = 0.0;                                         // Pa
+  double radius_ratio = 1.0;                                          // λ_b
+  double damping_ratio = 0.1;                                         // ζ_b, of every mode
   double tensile_strength = std::numeric_limits<double>::infinity();  // σ_t, Pa
   double cohesion = std::numeric_limits<double>::infinity();          // c, Pa
-  double friction_angle = 0.0;     // φ, rad
+  double friction_angle = 0.0;                                        // φ, rad
   // σ_c, Pa (ours, docs/physics-choices.md §29): crushing when −F_n/A + |M_b|·R_b/I ≥ σ_c
   double compressive_strength = std::numeric_limits<double>::infinity();
   // Strain-rate dependence of the compressive strength σ_c and the cohesion c (ours,
   // docs/physics-choices.md §31): both are multiplied by rate_factor(ε̇) of the bond's low-pass
   // filtered axial strain rate. rate_transition = ε̇_t > 0 switches it on (0: rate-independent).
-  double rate_transition = 0.0;    // ε̇_t, 1/s: the ductile-to-brittle transition
-  double rate_exponent = 0.22;     // m: ductile branch σ ∝ ε̇^m (Timco & Frederking 1990)
-  double brittle_ratio = 0.5;      // strength above ε̇_t over the strength at ε̇_t
-  double rate_time = 0.01;         // τ, s: time constant of the strain-rate filter
+  double rate_transition = 0.0;  // ε̇_t, 1/s: the ductile-to-brittle transition
+  double rate_exponent = 0.22;   // m: ductile branch σ ∝ ε̇^m (Timco & Frederking 1990)
+  double brittle_ratio = 0.5;    // strength above ε̇_t over the strength at ε̇_t
+  double rate_time = 0.01;       // τ, s: time constant of the strain-rate filter
 };
 
 // The strength factor at filtered axial strain rate `rate` (1/s, either sign): 1 without rate
@@ -43,18 +43,18 @@ double rate_factor(const BondParams& p, double rate);
 enum class BondFailure : std::uint8_t { none = 0, tension = 1, shear = 2, compression = 3 };
 
 struct Bond {
-  ParticleId a = 0, b = 0;         // persistent ids
-  int params = 0;                  // index into the parameter table
-  double length0 = 0.0;            // L₀, m
-  double radius = 0.0;             // R_b, m
+  ParticleId a = 0, b = 0;                        // persistent ids
+  int params = 0;                                 // index into the parameter table
+  double length0 = 0.0;                           // L₀, m
+  double radius = 0.0;                            // R_b, m
   double area = 0.0, inertia = 0.0, polar = 0.0;  // A, I, J
   double k_n = 0.0, k_s = 0.0, k_b = 0.0, k_t = 0.0;
-  Vec3 normal = Vec3::UnitX();     // n at the last update
-  double normal_force = 0.0;       // elastic, > 0 in tension
-  Vec3 shear_force = Vec3::Zero(); // elastic, on a, in the tangent plane
-  Vec3 bend_moment = Vec3::Zero(); // on a, in the tangent plane
-  double twist_moment = 0.0;       // on a, along n
-  double strain_rate = 0.0;        // low-pass filtered axial strain rate, 1/s (> 0 extending)
+  Vec3 normal = Vec3::UnitX();      // n at the last update
+  double normal_force = 0.0;        // elastic, > 0 in tension
+  Vec3 shear_force = Vec3::Zero();  // elastic, on a, in the tangent plane
+  Vec3 bend_moment = Vec3::Zero();  // on a, in the tangent plane
+  double twist_moment = 0.0;        // on a, along n
+  double strain_rate = 0.0;         // low-pass filtered axial strain rate, 1/s (> 0 extending)
   bool broken = false;
 };
 
@@ -79,7 +79,7 @@ struct BondForces {
 
 struct BondResult {
   BondForces forces;
-  double dissipated = 0.0;   // J, dashpots over this step (and the released energy of a break)
+  double dissipated = 0.0;  // J, dashpots over this step (and the released energy of a break)
   BondFailure failure = BondFailure::none;
 };
 
@@ -108,7 +108,8 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
                        const BondKinematics& k, double dt);
 inline BondResult update_bond(Bond& bond, const BondParams& p, const BondKinematics& k, double dt) {
   return update_bond(bond, p, bond_constants(p),
-                     bond_dampers(bond, p, k.inv_mass_a, k.inv_mass_b, k.inv_inertia_a, k.inv_inertia_b), k, dt);
+                     bond_dampers(bond, p, k.inv_mass_a, k.inv_mass_b, k.inv_inertia_a, k.inv_inertia_b), k,
+                     dt);
 }
 
 // Elastic energy stored in an intact bond, J.

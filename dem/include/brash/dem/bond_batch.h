@@ -34,16 +34,19 @@ struct BondBatch {
   // Constants of the bond: geometry, stiffnesses, dashpots, and of its parameter set: the tensile
   // strength, the cohesion and compressive strength at the smallest rate factor, tan φ, and the
   // strain-rate filter's weight min(1, dt/τ) (rate_on = 0: no rate dependence).
-  alignas(64) double length0[kCapacity], area[kCapacity], radius[kCapacity], inertia[kCapacity], polar[kCapacity];
+  alignas(64) double length0[kCapacity], area[kCapacity], radius[kCapacity], inertia[kCapacity],
+      polar[kCapacity];
   alignas(64) double k_n[kCapacity], k_s[kCapacity], k_b[kCapacity], k_t[kCapacity];
   alignas(64) double c_n[kCapacity], c_s[kCapacity], c_b[kCapacity], c_t[kCapacity];
-  alignas(64) double tensile[kCapacity], cohesion_lo[kCapacity], compressive_lo[kCapacity], tan_friction[kCapacity];
+  alignas(64) double tensile[kCapacity], cohesion_lo[kCapacity], compressive_lo[kCapacity],
+      tan_friction[kCapacity];
   alignas(64) double rate_weight[kCapacity];
   alignas(64) int rate_on[kCapacity];
   // Results: force on a, torques on a and b, energy dissipated over the step; scalar = 1 where
   // update_bond must do the bond instead.
   alignas(64) double fx[kCapacity], fy[kCapacity], fz[kCapacity];
-  alignas(64) double tax[kCapacity], tay[kCapacity], taz[kCapacity], tbx[kCapacity], tby[kCapacity], tbz[kCapacity];
+  alignas(64) double tax[kCapacity], tay[kCapacity], taz[kCapacity], tbx[kCapacity], tby[kCapacity],
+      tbz[kCapacity];
   alignas(64) double dissipated[kCapacity];
   alignas(64) int scalar[kCapacity];
 
@@ -56,8 +59,8 @@ struct BondBatch {
   BondResult result(int c) const;
 };
 
-inline void BondBatch::push(int t, const Bond& bond, const BondParams& p, const BondConstants& k, const BondDampers& d,
-                            int a, int b, double dt) {
+inline void BondBatch::push(int t, const Bond& bond, const BondParams& p, const BondConstants& k,
+                            const BondDampers& d, int a, int b, double dt) {
   const int c = size++;
   tag[c] = t;
   ia[c] = a, ib[c] = b;

@@ -25,15 +25,19 @@ struct ContactBatch {
   alignas(64) double overlap[kCapacity], lever_i[kCapacity], lever_j[kCapacity];
   alignas(64) double m_star[kCapacity], r_star[kCapacity];
   // Kinematics at the force time.
-  alignas(64) double vix[kCapacity], viy[kCapacity], viz[kCapacity], wix[kCapacity], wiy[kCapacity], wiz[kCapacity];
-  alignas(64) double vjx[kCapacity], vjy[kCapacity], vjz[kCapacity], wjx[kCapacity], wjy[kCapacity], wjz[kCapacity];
+  alignas(64) double vix[kCapacity], viy[kCapacity], viz[kCapacity], wix[kCapacity], wiy[kCapacity],
+      wiz[kCapacity];
+  alignas(64) double vjx[kCapacity], vjy[kCapacity], vjz[kCapacity], wjx[kCapacity], wjy[kCapacity],
+      wjz[kCapacity];
   // Tangential history ξ: read, and replaced by its update.
   alignas(64) double xix[kCapacity], xiy[kCapacity], xiz[kCapacity];
   // Pair parameters.
-  alignas(64) double e_star[kCapacity], g_star[kCapacity], gamma[kCapacity], friction[kCapacity], tds[kCapacity];
+  alignas(64) double e_star[kCapacity], g_star[kCapacity], gamma[kCapacity], friction[kCapacity],
+      tds[kCapacity];
   // Results: force and torque on i, torque on j, F_n, S_n, energy dissipated over the step.
   alignas(64) double fx[kCapacity], fy[kCapacity], fz[kCapacity];
-  alignas(64) double tix[kCapacity], tiy[kCapacity], tiz[kCapacity], tjx[kCapacity], tjy[kCapacity], tjz[kCapacity];
+  alignas(64) double tix[kCapacity], tiy[kCapacity], tiz[kCapacity], tjx[kCapacity], tjy[kCapacity],
+      tjz[kCapacity];
   alignas(64) double fn[kCapacity], sn[kCapacity], dissipated[kCapacity];
 
   // A pair of spheres: centres, radii, inverse masses (pair_geometry completes the geometry).
@@ -49,7 +53,8 @@ struct ContactBatch {
   }
   // A contact whose geometry and effective body are known (a wall: lever_j = 0, j at rest).
   void push_contact(int t, int i, int j, const ContactGeometry& g, const ContactBody& b, const Vec3& v_i,
-                    const Vec3& w_i, const Vec3& v_j, const Vec3& w_j, const Vec3& history, const PairParams& p) {
+                    const Vec3& w_i, const Vec3& v_j, const Vec3& w_j, const Vec3& history,
+                    const PairParams& p) {
     const int c = size++;
     tag[c] = t, tag_i[c] = i, tag_j[c] = j;
     nx[c] = g.normal.x(), ny[c] = g.normal.y(), nz[c] = g.normal.z();

@@ -1,5 +1,5 @@
 #pragma once
-// One spring–damper–slider contact, as a pure function of small structs (PHYSICS.md §1.1):
+// One spring–damper–slider contact, as a pure function of small structs (docs/design/PHYSICS.md §1.1):
 //
 //         i                 j           n: unit normal from i to j, δ: overlap,
 //       (   )  ·  c  ·    (   )         c: contact point, ℓ_i = R_i − δ/2 from i's centre,
@@ -25,10 +25,10 @@ struct ContactHistory {
 };
 
 struct ContactGeometry {
-  Vec3 normal;            // unit, from i to j
-  double overlap = 0.0;   // δ > 0
-  double lever_i = 0.0;   // |c − x_i|
-  double lever_j = 0.0;   // |c − x_j| (0 for a wall)
+  Vec3 normal;           // unit, from i to j
+  double overlap = 0.0;  // δ > 0
+  double lever_i = 0.0;  // |c − x_i|
+  double lever_j = 0.0;  // |c − x_j| (0 for a wall)
 };
 
 struct ContactKinematics {
@@ -36,18 +36,18 @@ struct ContactKinematics {
 };
 
 struct ContactBody {
-  double m_star = 0.0;          // effective mass
-  double r_star = 0.0;          // effective radius
-  double rolling_inertia = 0.0; // I_r of Ai et al.; only read with rolling resistance
+  double m_star = 0.0;           // effective mass
+  double r_star = 0.0;           // effective radius
+  double rolling_inertia = 0.0;  // I_r of Ai et al.; only read with rolling resistance
 };
 
 struct ContactResult {
-  Vec3 force_i = Vec3::Zero();   // on i; j receives −force_i
+  Vec3 force_i = Vec3::Zero();  // on i; j receives −force_i
   Vec3 torque_i = Vec3::Zero();
   Vec3 torque_j = Vec3::Zero();
-  double normal_force = 0.0;     // F_n ≥ 0
-  double elastic_energy = 0.0;   // normal + tangential + rolling springs after the update, J
-  double dissipated = 0.0;       // energy dissipated over this step (damping, slip), J
+  double normal_force = 0.0;    // F_n ≥ 0
+  double elastic_energy = 0.0;  // normal + tangential + rolling springs after the update, J
+  double dissipated = 0.0;      // energy dissipated over this step (damping, slip), J
 };
 
 // Plain 3-vectors for contact_core: a loop over many contacts vectorizes across contacts with
@@ -71,10 +71,10 @@ inline V3 cross(const V3& a, const V3& b) {
 
 // One contact's inputs and results for contact_core.
 struct CoreContact {
-  kernel::V3 normal;                      // unit, from i to j
-  double overlap, lever_i, lever_j;       // as ContactGeometry
-  double m_star, r_star;                  // as ContactBody
-  kernel::V3 v_i, w_i, v_j, w_j;          // as ContactKinematics
+  kernel::V3 normal;                                                 // unit, from i to j
+  double overlap, lever_i, lever_j;                                  // as ContactGeometry
+  double m_star, r_star;                                             // as ContactBody
+  kernel::V3 v_i, w_i, v_j, w_j;                                     // as ContactKinematics
   double e_star, g_star, gamma, friction, tangential_damping_scale;  // as PairParams
 };
 struct CoreResult {
@@ -86,7 +86,8 @@ struct CoreResult {
 // (every quotient and root is formed, then selected), so that a loop over many contacts vectorizes
 // (contact_batch.h); the selected values are exactly those of the branching form.
 template <class Law>
-[[gnu::always_inline]] inline CoreResult contact_core(const Law& law, const CoreContact& c, double dt, kernel::V3& xi) {
+[[gnu::always_inline]] inline CoreResult contact_core(const Law& law, const CoreContact& c, double dt,
+                                                      kernel::V3& xi) {
   using namespace kernel;
   const V3& n = c.normal;
   const NormalElastic el = law.normal(c.e_star, c.g_star, c.r_star, c.overlap);
@@ -173,13 +174,14 @@ inline void add_rolling_resistance(const PairParams& p, const Vec3& n, const Vec
 
 // One contact: contact_core, then rolling resistance where the pair has it.
 template <class Law>
-[[gnu::always_inline]] inline void contact_force(const Law& law, const PairParams& p, const ContactGeometry& g,
-                          const ContactKinematics& k, const ContactBody& b, double dt,
-                          ContactHistory& h, ContactResult& out) {
+[[gnu::always_inline]] inline void contact_force(const Law& law, const PairParams& p,
+                                                 const ContactGeometry& g, const ContactKinematics& k,
+                                                 const ContactBody& b, double dt, ContactHistory& h,
+                                                 ContactResult& out) {
   using kernel::v3;
-  const CoreContact c{v3(g.normal), g.overlap, g.lever_i, g.lever_j, b.m_star, b.r_star,
-                      v3(k.v_i), v3(k.w_i), v3(k.v_j), v3(k.w_j),
-                      p.e_star, p.g_star, p.gamma, p.friction, p.tangential_damping_scale};
+  const CoreContact c{v3(g.normal), g.overlap, g.lever_i, g.lever_j,  b.m_star,
+                      b.r_star,     v3(k.v_i), v3(k.w_i), v3(k.v_j),  v3(k.w_j),
+                      p.e_star,     p.g_star,  p.gamma,   p.friction, p.tangential_damping_scale};
   kernel::V3 xi = v3(h.xi);
   const CoreResult r = contact_core(law, c, dt, xi);
   h.xi = kernel::vec(xi);
@@ -189,7 +191,8 @@ template <class Law>
   out.normal_force = r.normal_force;
   out.elastic_energy = r.elastic_energy;
   out.dissipated = r.dissipated;
-  if (p.rolling_friction > 0.0) add_rolling_resistance(p, g.normal, k.w_i, k.w_j, b, r.normal_stiffness, dt, h.rolling, out);
+  if (p.rolling_friction > 0.0)
+    add_rolling_resistance(p, g.normal, k.w_i, k.w_j, b, r.normal_stiffness, dt, h.rolling, out);
 }
 
 // Hertz overlap and stiffness at the peak of an impact at relative speed v (for the time step).

@@ -1,12 +1,12 @@
 #pragma once
-// Normal/tangential elastic laws of the spring–damper–slider contact (PHYSICS.md §1.1).
+// Normal/tangential elastic laws of the spring–damper–slider contact (docs/design/PHYSICS.md §1.1).
 //
 //   hertz  : Hertz (1882) normal force with Mindlin (1949) tangential stiffness, damping after
 //            Tsuji, Tanaka & Ishida (1992) with the √(5/6) factor; F = 4/3·E*·√R*·δ^{3/2}.
 //   linear : linear spring k_n (given, or E*·R*), tangential k_t = κ·k_n.
 //
 // Each law is a small value type with pure member functions; the contact kernel is a template over
-// the law, so the inner loop has no virtual call (ARCHITECTURE.md "Extension points").
+// the law, so the inner loop has no virtual call (docs/design/ARCHITECTURE.md "Extension points").
 #include <cmath>
 #include <string_view>
 
@@ -26,7 +26,7 @@ struct NormalElastic {
 struct HertzMindlinLaw {
   static constexpr LawKind kind = LawKind::hertz;
   static constexpr std::string_view keyword = "hertz";
-  // c_n = 2·γ·√(5/6)·√(S_n m*) (PHYSICS.md §1.1).
+  // c_n = 2·γ·√(5/6)·√(S_n m*) (docs/design/PHYSICS.md §1.1).
   static constexpr double damping_factor = 0.91287092917527685;  // √(5/6)
 
   NormalElastic normal(double e_star, double g_star, double r_star, double delta) const {
@@ -45,7 +45,7 @@ struct LinearSpringLaw {
   static constexpr std::string_view keyword = "linear";
   static constexpr double damping_factor = 1.0;
 
-  double stiffness = 0.0;            // N/m; 0 → E*·R*
+  double stiffness = 0.0;  // N/m; 0 → E*·R*
   double tangential_ratio = 2.0 / 7.0;
 
   NormalElastic normal(double e_star, double /*g_star*/, double r_star, double delta) const {

@@ -1,6 +1,6 @@
 #pragma once
 // Per material pair contact parameters: effective moduli, friction, restitution and the damping
-// ratio that realizes it (PHYSICS.md §1.1). Unlike materials take the geometric means of μ and e
+// ratio that realizes it (docs/design/PHYSICS.md §1.1). Unlike materials take the geometric means of μ and e
 // unless a [[contact.pair]] override names the pair.
 #include <optional>
 #include <vector>
@@ -34,7 +34,7 @@ struct PairParams {
   double rolling_friction = 0.0;
   double rolling_damping = 0.0;
   double tangential_damping_scale = 0.0;  // √(k_t/S_n): hertz √(4G*/E*), linear √κ
-  bool valid = false;        // false for two rigid materials (no finite stiffness)
+  bool valid = false;                     // false for two rigid materials (no finite stiffness)
 };
 
 class PairTable {

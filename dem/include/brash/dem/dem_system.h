@@ -1,7 +1,7 @@
 #pragma once
 // The DEM system: particles, walls, contact law and parameters, neighbour list and contact
 // histories, stepped by velocity Verlet (kick–drift–kick) for translation and rotation
-// (PHYSICS.md §1.1, §1.4; ARCHITECTURE.md "The flow of one coupled step").
+// (docs/design/PHYSICS.md §1.1, §1.4; docs/design/ARCHITECTURE.md "The flow of one coupled step").
 //
 // Determinism: every pair's force is computed once; the first particle of the pair sums it in list
 // order at once; the second adds its share at once when it lies in the same fixed block of
@@ -34,9 +34,9 @@ struct BondBatch;     // bond_batch.h
 struct DemSettings {
   ContactSettings contact;
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);
-  double dt = 0.0;                  // s; set before stepping
-  double skin = 0.0;                // m; 0 → 0.1 × largest diameter
-  WaterSettings water;              // buoyancy, drag, added mass (off by default)
+  double dt = 0.0;      // s; set before stepping
+  double skin = 0.0;    // m; 0 → 0.1 × largest diameter
+  WaterSettings water;  // buoyancy, drag, added mass (off by default)
 };
 
 // A bond to create between two particles (by id) with parameters `params` (add_bond_params).
@@ -54,8 +54,7 @@ struct BondEvent {
 
 class DemSystem {
  public:
-  DemSystem(std::vector<Material> materials, DemSettings settings,
-            std::vector<PairOverride> overrides = {});
+  DemSystem(std::vector<Material> materials, DemSettings settings, std::vector<PairOverride> overrides = {});
 
   // 1. Build the system.
   void add_sphere(const SphereInit& s) { particles_.add(s); }
@@ -90,7 +89,7 @@ class DemSystem {
   std::int64_t step_count() const { return step_; }
   double skin() const { return skin_; }
 
-  // ω_max, dt_crit, t_c and the Rayleigh step for the current spring network (PHYSICS.md §1.4):
+  // ω_max, dt_crit, t_c and the Rayleigh step for the current spring network (docs/design/PHYSICS.md §1.4):
   // every pair in the neighbour list, every wall within the skin, and for each particle a contact
   // with its like, all at the overlap of an impact at `impact_speed`. `iterations` power iterations,
   // warm-started from the previous estimate's vector.
@@ -138,11 +137,14 @@ class DemSystem {
   // advance by `increment_dt` (0 at start-up).
   // The passes are in force_passes.cpp.
   void compute_forces(double kick_h, double increment_dt);
-  template <class Law> void compute_forces_with(const Law& law, double kick_h, double increment_dt);
+  template <class Law>
+  void compute_forces_with(const Law& law, double kick_h, double increment_dt);
   struct ForceStep;  // one call's sizes and settings
-  template <class Law> void pair_block(const Law& law, const ForceStep& s, std::int64_t b, ContactBatch& B);
+  template <class Law>
+  void pair_block(const Law& law, const ForceStep& s, std::int64_t b, ContactBatch& B);
   void bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB);
-  template <class Law> void gather_block(const Law& law, const ForceStep& s, std::int64_t b, ContactBatch& B);
+  template <class Law>
+  void gather_block(const Law& law, const ForceStep& s, std::int64_t b, ContactBatch& B);
   void record_breaks(double time);
   // Clears the face bits bond k covers, on end a and/or end b.
   void clear_bond_faces(std::size_t k, bool on_a, bool on_b);
@@ -150,7 +152,8 @@ class DemSystem {
   const double* kick_inverse_mass() const {
     return kick_inv_mass_.size() == particles_.size() ? kick_inv_mass_.data() : particles_.inv_mass.data();
   }
-  template <class Law> double elastic_energy_with(const Law& law) const;
+  template <class Law>
+  double elastic_energy_with(const Law& law) const;
 
   std::vector<Material> materials_;
   DemSettings settings_;
@@ -162,48 +165,49 @@ class DemSystem {
   double skin_ = 0.0;
 
   ExternalContacts* external_ = nullptr;
-  bool rolling_ = false;                    // rolling resistance on (μ_r > 0)
-  std::vector<Vec3> pair_xi_;               // per pair of the list: tangential spring ξ
-  std::vector<Vec3> pair_roll_;             // per pair: rolling spring moment (only with rolling)
-  std::vector<std::uint8_t> pair_touch_;    // 1 while the pair is in contact
-  std::vector<int> cross_slot_;             // per pair: its slot if it reaches across blocks, else −1
-  std::vector<Vec3> cross_force_, cross_torque_j_;  // per slot: force on the first particle, torque on the second
-  std::vector<int> cross_offsets_;          // per particle: its slots (as the second particle)
-  std::vector<std::vector<ContactHistory>> wall_hist_;   // [wall][particle]
+  bool rolling_ = false;                  // rolling resistance on (μ_r > 0)
+  std::vector<Vec3> pair_xi_;             // per pair of the list: tangential spring ξ
+  std::vector<Vec3> pair_roll_;           // per pair: rolling spring moment (only with rolling)
+  std::vector<std::uint8_t> pair_touch_;  // 1 while the pair is in contact
+  std::vector<int> cross_slot_;           // per pair: its slot if it reaches across blocks, else −1
+  std::vector<Vec3> cross_force_,
+      cross_torque_j_;              // per slot: force on the first particle, torque on the second
+  std::vector<int> cross_offsets_;  // per particle: its slots (as the second particle)
+  std::vector<std::vector<ContactHistory>> wall_hist_;  // [wall][particle]
   std::vector<std::vector<std::uint8_t>> wall_touch_;
-  std::vector<Vec3> x_ref_;                 // positions at the last rebuild
-  std::vector<std::uint64_t> near_walls_;   // bit w: wall w within reach (first 64 walls)
-  std::vector<Vec3> v_pred_, w_pred_;       // velocities at the force time (see gather_block)
-  std::int64_t block_ = 1024;               // particles per fixed block (block_size, index_cross_pairs)
-  std::int64_t bond_block_size_ = 1024;     // bonds per fixed block (block_size, index_bonds)
-  std::vector<double> block_sum_;           // fixed-block partial sums (determinism)
+  std::vector<Vec3> x_ref_;                // positions at the last rebuild
+  std::vector<std::uint64_t> near_walls_;  // bit w: wall w within reach (first 64 walls)
+  std::vector<Vec3> v_pred_, w_pred_;      // velocities at the force time (see gather_block)
+  std::int64_t block_ = 1024;              // particles per fixed block (block_size, index_cross_pairs)
+  std::int64_t bond_block_size_ = 1024;    // bonds per fixed block (block_size, index_bonds)
+  std::vector<double> block_sum_;          // fixed-block partial sums (determinism)
   std::vector<double> block_water_, block_ext_, bond_block_;
   // The threads' blocks in pass 1, the bond pass and pass 2, by measured time (speed only).
   BlockSchedule pair_schedule_, bond_schedule_, gather_schedule_;
 
-  // Bonds (PHYSICS.md §1.2).
+  // Bonds (docs/design/PHYSICS.md §1.2).
   std::vector<BondParams> bond_params_;
   std::vector<BondConstants> bond_constants_;  // bond_constants(bond_params_[k])
-  std::vector<BondDampers> bond_dampers_;  // per bond, from its spheres' masses (index_bonds)
+  std::vector<BondDampers> bond_dampers_;      // per bond, from its spheres' masses (index_bonds)
   std::vector<BondRequest> pending_bonds_;
   std::vector<Bond> bonds_;
-  std::vector<std::uint8_t> bond_face_a_;   // face of a (its lattice frame) the bond covers
-  std::vector<int> bond_ia_, bond_ib_;      // current particle indices
-  std::vector<int> bond_slot_;              // pair of the neighbour list, or −1
-  std::vector<BondForces> bond_forces_;     // of the current step (zero for broken bonds)
-  std::vector<BondFailure> bond_failure_;   // failure found in the current step's pass
-  std::vector<int> bond_block_breaks_;      // per fixed block of bonds: failures found in the pass
+  std::vector<std::uint8_t> bond_face_a_;         // face of a (its lattice frame) the bond covers
+  std::vector<int> bond_ia_, bond_ib_;            // current particle indices
+  std::vector<int> bond_slot_;                    // pair of the neighbour list, or −1
+  std::vector<BondForces> bond_forces_;           // of the current step (zero for broken bonds)
+  std::vector<BondFailure> bond_failure_;         // failure found in the current step's pass
+  std::vector<int> bond_block_breaks_;            // per fixed block of bonds: failures found in the pass
   std::vector<int> bond_offsets_, bond_entries_;  // per particle: 2·bond + (0: is a, 1: is b)
-  std::vector<std::uint8_t> pair_bonded_;   // per pair of the list: joined by an intact bond
+  std::vector<std::uint8_t> pair_bonded_;         // per pair of the list: joined by an intact bond
   std::vector<BondEvent> bond_events_;
-  std::int64_t broken_ = 0;                 // broken bonds still in bonds_
-  std::int64_t broken_total_ = 0;           // every break of the run
+  std::int64_t broken_ = 0;        // broken bonds still in bonds_
+  std::int64_t broken_total_ = 0;  // every break of the run
   std::vector<std::pair<ParticleId, Vec3>> applied_;
-  std::vector<double> kick_inv_mass_;       // 1/(m + m_a) with added mass; empty otherwise
+  std::vector<double> kick_inv_mass_;  // 1/(m + m_a) with added mass; empty otherwise
   double water_work_ = 0.0, external_work_ = 0.0;
   std::vector<int> index_of_id_;
-  std::vector<Vec3> power_u_, power_theta_; // warm start of the power iteration (per particle DOF)
-  double time_origin_ = 0.0;                // time at the last change of dt
+  std::vector<Vec3> power_u_, power_theta_;  // warm start of the power iteration (per particle DOF)
+  double time_origin_ = 0.0;                 // time at the last change of dt
   std::int64_t step_origin_ = 0;
 
   std::int64_t step_ = 0;

@@ -1,6 +1,6 @@
 #pragma once
 // The opening half kick and drift of velocity Verlet over a range of particles, written on the
-// particle arrays' components so that the loop runs in SIMD lanes across particles (PHYSICS.md
+// particle arrays' components so that the loop runs in SIMD lanes across particles (docs/design/PHYSICS.md
 // §1.4):
 //
 //   v += h·F/m, ω += h·T/I (h = dt/2),  v_pred = v + h·F/m, ω_pred = ω + h·T/I,  x += dt·v,
@@ -23,7 +23,7 @@ struct DriftArrays {
   const double* t;         // torques, 3
   const double* inv_mass;  // 1 per particle (1/(m + m_a) with added mass)
   const double* inv_inertia;
-  const double* x_ref;     // positions at the last neighbour-list build, 3
+  const double* x_ref;  // positions at the last neighbour-list build, 3
 };
 
 // Particles [begin, end). Returns 1 if some particle moved more than √limit2 from x_ref.

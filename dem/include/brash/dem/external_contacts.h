@@ -14,7 +14,8 @@ class ExternalContacts {
   virtual ~ExternalContacts() = default;
   // v_pred, w_pred: the velocities at the force time (see DemSystem). dt: the DEM step.
   virtual void add_forces(const ParticleStore& particles, const std::vector<Vec3>& v_pred,
-                          const std::vector<Vec3>& w_pred, std::vector<Vec3>& f, std::vector<Vec3>& t, double dt) = 0;
+                          const std::vector<Vec3>& w_pred, std::vector<Vec3>& f, std::vector<Vec3>& t,
+                          double dt) = 0;
   // Stored elastic energy of the current contacts and energy dissipated so far, J.
   virtual double elastic_energy() const = 0;
   virtual double dissipated() const = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// Ice bodies built from a simple-cubic lattice of spheres (PHYSICS.md §1 "Represented volume", §1.2):
+// Ice bodies built from a simple-cubic lattice of spheres (docs/design/PHYSICS.md §1 "Represented volume", §1.2):
 // a broken floe field (a Voronoi tessellation of the region, cells shrunk and thinned to the requested
 // concentration and floe sizes) or a level sheet filling the region; each filled with lattice spheres
 // in `layers` layers and bonded within the floe. Reproducible from the seed.
@@ -29,19 +29,19 @@ using ColumnBlocked = std::function<bool(double x, double y)>;
 
 struct FloeFieldSpec {
   Region2 region;
-  double cell = 0.0;              // lattice pitch 2R, m
-  double concentration = 0.7;     // lattice cell area / region area, in (0, 1)
+  double cell = 0.0;                // lattice pitch 2R, m
+  double concentration = 0.7;       // lattice cell area / region area, in (0, 1)
   double d_min = 0.5, d_max = 2.0;  // floe equivalent-area diameters, m
-  double exponent = 0.0;          // 0: uniform in d; > 0: N(>d) ∝ d^−exponent on [d_min, d_max]
+  double exponent = 0.0;            // 0: uniform in d; > 0: N(>d) ∝ d^−exponent on [d_min, d_max]
   std::uint64_t seed = 1;
-  ColumnBlocked blocked;          // may be empty
+  ColumnBlocked blocked;  // may be empty
 };
 
 struct Floe {
   std::vector<std::array<int, 2>> cells;  // lattice indices (i, j)
   std::vector<Vec2> polygon;              // the shrunk Voronoi cell (counter-clockwise)
   double polygon_area = 0.0;
-  double diameter(double cell) const;     // equivalent-area diameter of the lattice cells
+  double diameter(double cell) const;  // equivalent-area diameter of the lattice cells
 };
 
 struct FloeField {
@@ -62,20 +62,20 @@ FloeField generate_broken_field(const FloeFieldSpec& spec);
 FloeField generate_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked);
 
 struct LatticeBodySpec {
-  double radius = 0.0;            // R = thickness / (2·layers)
+  double radius = 0.0;  // R = thickness / (2·layers)
   int layers = 2;
-  double z_bottom = 0.0;          // bottom of the lowest layer
-  double density = 910.0;         // mass ρ·(2R)³ and inertia 2/3·m·R² per sphere
+  double z_bottom = 0.0;   // bottom of the lowest layer
+  double density = 910.0;  // mass ρ·(2R)³ and inertia 2/3·m·R² per sphere
   int material = 0;
   Vec3 velocity = Vec3::Zero();
-  bool bonded = true;             // bond the six face neighbours within each floe
+  bool bonded = true;  // bond the six face neighbours within each floe
   int bond_params = 0;
   ParticleId first_id = 0;
-  int first_floe = 0;             // floe numbers continue across bodies
+  int first_floe = 0;  // floe numbers continue across bodies
 };
 
 struct LatticeBody {
-  std::vector<SphereInit> spheres;   // in generation order: floes, cells, layers (bottom up)
+  std::vector<SphereInit> spheres;  // in generation order: floes, cells, layers (bottom up)
   std::vector<BondRequest> bonds;
 };
 

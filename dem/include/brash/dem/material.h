@@ -1,18 +1,18 @@
 #pragma once
-// Materials of particles, walls and structures (PHYSICS.md §1.1).
+// Materials of particles, walls and structures (docs/design/PHYSICS.md §1.1).
 #include <string>
 
 namespace brash::dem {
 
 struct Material {
   std::string name;
-  double density = 0.0;          // kg/m³
-  double youngs_modulus = 0.0;   // Pa
-  double poisson_ratio = 0.0;    // -
-  double restitution = 1.0;      // coefficient of normal restitution, (0, 1]
-  double friction = 0.0;         // Coulomb coefficient μ
-  bool rigid = false;            // no compliance in contacts (an ideal wall)
-  double temperature = -5.0;     // °C, for abrasion laws
+  double density = 0.0;         // kg/m³
+  double youngs_modulus = 0.0;  // Pa
+  double poisson_ratio = 0.0;   // -
+  double restitution = 1.0;     // coefficient of normal restitution, (0, 1]
+  double friction = 0.0;        // Coulomb coefficient μ
+  bool rigid = false;           // no compliance in contacts (an ideal wall)
+  double temperature = -5.0;    // °C, for abrasion laws
 
   // Compliance terms of the effective moduli: (1−ν²)/E and 2(2−ν)(1+ν)/E; zero for a rigid material.
   double normal_compliance() const {

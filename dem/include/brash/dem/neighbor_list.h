@@ -1,7 +1,7 @@
 #pragma once
 // Neighbour search: a cell list sorts the particles spatially and finds every pair closer than
 // R_i + R_j + skin; the resulting Verlet (half) list is reused until some particle has moved more
-// than half the skin since the build (ARCHITECTURE.md "Data"; Allen & Tildesley, ch. 5).
+// than half the skin since the build (docs/design/ARCHITECTURE.md "Data"; Allen & Tildesley, ch. 5).
 #include <cstdint>
 #include <vector>
 
@@ -20,7 +20,9 @@ struct CellGrid {
   static CellGrid fit(const std::vector<Vec3>& x, double min_cell);
   std::int64_t n_cells() const { return std::int64_t(nx) * ny * nz; }
   void coords(const Vec3& p, int& ix, int& iy, int& iz) const;
-  std::int64_t index(int ix, int iy, int iz) const { return ix + std::int64_t(nx) * (iy + std::int64_t(ny) * iz); }
+  std::int64_t index(int ix, int iy, int iz) const {
+    return ix + std::int64_t(nx) * (iy + std::int64_t(ny) * iz);
+  }
 };
 
 // Stable counting sort of the particles by cell: order[k] is the old index of new index k. The
@@ -43,9 +45,9 @@ class NeighborList {
   std::vector<int> first, second;  // the pair's two particle indices, first < second
 
   // Pairs are stored row by row: those with first == i are row_start[i] … row_start[i+1]−1.
-  std::vector<int> row_start;      // size n+1
+  std::vector<int> row_start;  // size n+1
   // For each particle, the pairs in which it is the second particle, in pair order.
-  std::vector<int> second_offsets; // size n+1
+  std::vector<int> second_offsets;  // size n+1
   std::vector<int> second_pairs;
 
   CellGrid grid;

@@ -1,6 +1,6 @@
 #pragma once
 // The particle store: one contiguous array per property (structure of arrays), persistent ids that
-// stay with the particles when the store is sorted (ARCHITECTURE.md "Data").
+// stay with the particles when the store is sorted (docs/design/ARCHITECTURE.md "Data").
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -15,12 +15,12 @@ struct SphereInit {
   Vec3 velocity = Vec3::Zero();
   Vec3 angular_velocity = Vec3::Zero();
   double radius = 0.0;
-  double mass = 0.0;      // kg; 0 with fixed = true
-  double inertia = 0.0;   // kg·m², about any axis (spheres and lattice cells are isotropic)
+  double mass = 0.0;     // kg; 0 with fixed = true
+  double inertia = 0.0;  // kg·m², about any axis (spheres and lattice cells are isotropic)
   int material = 0;
-  int floe = -1;          // -1: not part of a floe
-  bool lattice = false;   // stands for one cell of a simple-cubic lattice (buoyancy and drag of the cell)
-  bool fixed = false;     // all 6 DOF held (inverse mass and inertia zero); moves at `velocity`
+  int floe = -1;         // -1: not part of a floe
+  bool lattice = false;  // stands for one cell of a simple-cubic lattice (buoyancy and drag of the cell)
+  bool fixed = false;    // all 6 DOF held (inverse mass and inertia zero); moves at `velocity`
 };
 
 class ParticleStore {
@@ -31,12 +31,12 @@ class ParticleStore {
   void permute(const std::vector<int>& order);
 
   std::vector<ParticleId> id;
-  std::vector<Vec3> x, v, w;        // position, velocity, angular velocity
-  std::vector<Vec3> f, t;           // force and torque of the current step
-  std::vector<Quat> q;              // orientation
+  std::vector<Vec3> x, v, w;  // position, velocity, angular velocity
+  std::vector<Vec3> f, t;     // force and torque of the current step
+  std::vector<Quat> q;        // orientation
   std::vector<double> radius, inv_mass, inv_inertia;
   std::vector<int> material, floe;
-  std::vector<std::uint8_t> lattice;  // 1: a lattice cell (PHYSICS.md §1, "Represented volume")
+  std::vector<std::uint8_t> lattice;  // 1: a lattice cell (docs/design/PHYSICS.md §1, "Represented volume")
   std::vector<std::uint8_t> faces;    // lattice cells: bit k set = face k has an intact bond (water.h)
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 // Maps a coefficient of restitution e to the damping ratio γ that realizes it when the normal force
-// is clipped at zero (PHYSICS.md §1.1). The textbook γ = −ln e/√(π²+ln²e) ignores the clipping and
+// is clipped at zero (docs/design/PHYSICS.md §1.1). The textbook γ = −ln e/√(π²+ln²e) ignores the clipping and
 // gives a rebound above e; here γ comes from the dimensionless single-contact problem of each law:
 //
 //   linear:  ξ'' + 2γ ξ' + ξ = 0                  (closed form: Schwager & Pöschel 2007,

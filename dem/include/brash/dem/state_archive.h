@@ -1,5 +1,5 @@
 #pragma once
-// Checkpoint state as named arrays (ARCHITECTURE.md "Extension points"): a module lists its state
+// Checkpoint state as named arrays (docs/design/ARCHITECTURE.md "Extension points"): a module lists its state
 // once, in one function that both saves and loads, through this interface; the program maps it
 // onto a file (apps/src/output/checkpoint.cpp, HDF5) or memory. dem and coupling stay free of I/O.
 #include <Eigen/Core>

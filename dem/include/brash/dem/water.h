@@ -1,7 +1,7 @@
 #pragma once
-// Water on particles (PHYSICS.md §1.3): buoyancy, drag on the relative velocity w = u − v, rotational
+// Water on particles (docs/design/PHYSICS.md §1.3): buoyancy, drag on the relative velocity w = u − v, rotational
 // drag and added mass, for free spheres and for lattice spheres (which stand for one cell of a
-// simple-cubic lattice, a prism of height 2R; PHYSICS.md §1 "Represented volume").
+// simple-cubic lattice, a prism of height 2R; docs/design/PHYSICS.md §1 "Represented volume").
 #include <cmath>
 #include <cstdint>
 
@@ -11,15 +11,15 @@ namespace brash::dem {
 
 struct WaterSettings {
   bool enabled = false;
-  double density = 1025.0;              // ρ_w, kg/m³
-  double level = 0.0;                   // z_w, m
-  double gravity = 9.81;                // |g|, m/s² (buoyancy = ρ_w·g·V_sub)
-  Vec3 current = Vec3::Zero();          // u, m/s
-  double drag = 0.5;                    // C_d, free spheres
-  double rotational_drag = 0.0;         // C_ω
-  double form_drag = 1.0;               // C_f, lattice spheres, exposed faces
-  double skin_drag = 0.005;             // C_s, lattice spheres, exposed bottom faces
-  double added_mass = 0.0;              // C_a on ρ_w·V_sub
+  double density = 1025.0;       // ρ_w, kg/m³
+  double level = 0.0;            // z_w, m
+  double gravity = 9.81;         // |g|, m/s² (buoyancy = ρ_w·g·V_sub)
+  Vec3 current = Vec3::Zero();   // u, m/s
+  double drag = 0.5;             // C_d, free spheres
+  double rotational_drag = 0.0;  // C_ω
+  double form_drag = 1.0;        // C_f, lattice spheres, exposed faces
+  double skin_drag = 0.005;      // C_s, lattice spheres, exposed bottom faces
+  double added_mass = 0.0;       // C_a on ρ_w·V_sub
 };
 
 // Faces of a lattice cell in its own frame: bit k of a face mask is face k (+x, −x, +y, −y, +z, −z).
@@ -32,11 +32,11 @@ inline int face_of_direction(const Vec3& d) {
 inline int opposite_face(int face) { return face ^ 1; }
 
 struct WaterLoad {
-  Vec3 force = Vec3::Zero();            // buoyancy + drag
-  Vec3 drag = Vec3::Zero();             // the drag part of `force`
+  Vec3 force = Vec3::Zero();  // buoyancy + drag
+  Vec3 drag = Vec3::Zero();   // the drag part of `force`
   Vec3 torque = Vec3::Zero();
-  double submerged_volume = 0.0;        // m³
-  double added_mass = 0.0;              // kg
+  double submerged_volume = 0.0;  // m³
+  double added_mass = 0.0;        // kg
 };
 
 // Submerged depth h = clamp(z_w − (z − R), 0, 2R).

@@ -12,9 +12,9 @@ namespace brash::fem {
 
 struct PhysicalGroup {
   std::string name;
-  int dim = 2;                     // 0 points, 1 curves, 2 surfaces
-  std::vector<int> nodes;          // node indices, ascending
-  std::vector<int> triangles;      // triangle indices (dim 2 groups)
+  int dim = 2;                 // 0 points, 1 curves, 2 surfaces
+  std::vector<int> nodes;      // node indices, ascending
+  std::vector<int> triangles;  // triangle indices (dim 2 groups)
 };
 
 struct TriangleMesh {

@@ -7,8 +7,8 @@
 namespace brash::fem {
 
 struct Modes {
-  Eigen::VectorXd omega2;       // ω², ascending
-  Eigen::MatrixXd shapes;       // free DOF × modes, mass-normalized
+  Eigen::VectorXd omega2;             // ω², ascending
+  Eigen::MatrixXd shapes;             // free DOF × modes, mass-normalized
   Eigen::VectorXd frequency() const;  // Hz
 };
 

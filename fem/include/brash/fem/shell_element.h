@@ -1,5 +1,5 @@
 #pragma once
-// Flat facet shell triangle, 6 DOF per node (PHYSICS.md §2):
+// Flat facet shell triangle, 6 DOF per node (docs/design/PHYSICS.md §2):
 //   membrane: OPT, the optimal ANDES membrane triangle with drilling rotations
 //             (Felippa 2003, Comput. Methods Appl. Mech. Engrg. 192:2125–2168);
 //   bending:  DKT, the discrete Kirchhoff triangle (Batoz, Bathe & Ho 1980, IJNME 15:1771–1812).
@@ -49,10 +49,11 @@ Mat9 dkt_bending_stiffness(const std::array<double, 3>& x, const std::array<doub
                            const ShellMaterial& m);
 // DKT curvature–displacement matrix (3×9) at area coordinates (ξ = L2, η = L3):
 // κ = {βx,x, βy,y, βx,y + βy,x} with βx = −∂w/∂x, βy = −∂w/∂y.
-Eigen::Matrix<double, 3, 9> dkt_curvature_matrix(const std::array<double, 3>& x, const std::array<double, 3>& y,
-                                                 double xi, double eta);
+Eigen::Matrix<double, 3, 9> dkt_curvature_matrix(const std::array<double, 3>& x,
+                                                 const std::array<double, 3>& y, double xi, double eta);
 // OPT mean membrane strain (3×9, {εx, εy, γxy}) — the basic part of the strain field.
-Eigen::Matrix<double, 3, 9> opt_mean_strain_matrix(const std::array<double, 3>& x, const std::array<double, 3>& y);
+Eigen::Matrix<double, 3, 9> opt_mean_strain_matrix(const std::array<double, 3>& x,
+                                                   const std::array<double, 3>& y);
 
 struct ShellMatrices {
   Mat18 stiffness;

@@ -1,7 +1,7 @@
 #pragma once
 // Assembly of the shell: element matrices scattered into global sparse K and M (6 DOF per node:
 // u_x, u_y, u_z, θ_x, θ_y, θ_z), per-triangle thickness and material, constrained DOFs, nodal springs
-// and point masses, and the reduction to the free DOFs (PHYSICS.md §2).
+// and point masses, and the reduction to the free DOFs (docs/design/PHYSICS.md §2).
 #include <Eigen/Sparse>
 #include <vector>
 
@@ -36,8 +36,8 @@ class ShellModel {
   int n_free() const { return n_free_; }
   // Free index of a global DOF (6·node + dof), or −1 where it is fixed.
   int free_index(int node, int dof) const { return free_of_[6 * node + dof]; }
-  const SparseMatrix& stiffness() const { return K_; }      // free × free
-  const SparseMatrix& mass() const { return M_; }           // free × free
+  const SparseMatrix& stiffness() const { return K_; }                     // free × free
+  const SparseMatrix& mass() const { return M_; }                          // free × free
   const Eigen::VectorXd& lumped_nodal_mass() const { return node_mass_; }  // per node, kg
   double thickness(int triangle) const { return thickness_[triangle]; }
   const ShellMaterial& material(int triangle) const { return material_[triangle]; }
@@ -45,8 +45,9 @@ class ShellModel {
   // Forces and moments the supports exert on the structure (6 per node, all nodes): at held DOF
   // R = (K u + M a + C v − f)_held with C = c_m·M + c_k·K, and at springs −k·u. Arguments are full
   // vectors (n_dof).
-  Eigen::VectorXd support_reactions(const Eigen::VectorXd& u, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                                    const Eigen::VectorXd& f, double c_m, double c_k) const;
+  Eigen::VectorXd support_reactions(const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                                    const Eigen::VectorXd& a, const Eigen::VectorXd& f, double c_m,
+                                    double c_k) const;
 
   // Global vector (n_dof) ↔ free vector (n_free).
   Eigen::VectorXd restrict_to_free(const Eigen::VectorXd& full) const;

@@ -13,8 +13,9 @@ class StaticSolver {
     chol_.analyzePattern(K);
     chol_.factorize(K);
     if (chol_.info() != Eigen::Success) {
-      throw std::runtime_error("static solver: the stiffness matrix is not positive definite "
-                               "(is the structure held against rigid-body motion?)");
+      throw std::runtime_error(
+          "static solver: the stiffness matrix is not positive definite "
+          "(is the structure held against rigid-body motion?)");
     }
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& f) const {

@@ -1,5 +1,5 @@
 #pragma once
-// Transient response of the linear shell (PHYSICS.md §2): M ü + C u̇ + K u = f(t) on the free DOF.
+// Transient response of the linear shell (docs/design/PHYSICS.md §2): M ü + C u̇ + K u = f(t) on the free DOF.
 //
 //  - NewmarkIntegrator: HHT-α (Hilber, Hughes & Taylor 1977, α ∈ [−1/3, 0], γ = ½ − α,
 //    β = (1 − α)²/4); α = 0 is Newmark's average acceleration. Factorizes its effective matrix once.
@@ -28,8 +28,8 @@ Rayleigh rayleigh_damping(double zeta, double f_a, double f_b);
 
 class NewmarkIntegrator {
  public:
-  NewmarkIntegrator(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M, Rayleigh damping,
-                    double dt, double hht_alpha = 0.0);
+  NewmarkIntegrator(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M,
+                    Rayleigh damping, double dt, double hht_alpha = 0.0);
   // State at t0; the initial acceleration solves M a0 = f0 − C v0 − K u0.
   void initialize(const Eigen::VectorXd& u0, const Eigen::VectorXd& v0, const Eigen::VectorXd& f0);
   void step(const Eigen::VectorXd& f_next);
@@ -53,8 +53,8 @@ class NewmarkIntegrator {
 class CentralDifference {
  public:
   // M must be diagonal (lumped). Throws std::invalid_argument if dt > 2/ω_max.
-  CentralDifference(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M, Rayleigh damping,
-                    double dt);
+  CentralDifference(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M,
+                    Rayleigh damping, double dt);
   void initialize(const Eigen::VectorXd& u0, const Eigen::VectorXd& v0, const Eigen::VectorXd& f0);
   void step(const Eigen::VectorXd& f_next);
   const Eigen::VectorXd& displacement() const { return u_; }
@@ -100,11 +100,11 @@ class ModalSuperposition {
   };
   Modes modes_;
   std::vector<Coefficients> coef_;
-  void advance_modal(const Eigen::VectorXd& p_next);  // q, q̇ over one step, modal load p_ → p_next
+  void advance_modal(const Eigen::VectorXd& p_next);     // q, q̇ over one step, modal load p_ → p_next
   Eigen::VectorXd modal_load(const Eigen::VectorXd& f);  // Φᵀf (over f's nonzero DOF when few)
-  Eigen::VectorXd q_, qd_, p_;   // modal coordinates, velocities, modal loads Φᵀf
-  Eigen::VectorXd f_;            // current load (for the static correction)
-  std::vector<Eigen::Index> nonzero_;  // scratch of modal_load
+  Eigen::VectorXd q_, qd_, p_;                           // modal coordinates, velocities, modal loads Φᵀf
+  Eigen::VectorXd f_;                                    // current load (for the static correction)
+  std::vector<Eigen::Index> nonzero_;                    // scratch of modal_load
   std::unique_ptr<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>> kfac_;
 };
 

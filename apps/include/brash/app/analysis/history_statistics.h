@@ -11,11 +11,11 @@
 namespace brash::app {
 
 struct RunLoadStatistics {
-  double from = 0.0;              // start of the analysis window, s
-  double to = 0.0;                // its end, s (infinity: the end of the run)
-  double history_interval = 0.0;  // s (first interval)
+  double from = 0.0;                        // start of the analysis window, s
+  double to = 0.0;                          // its end, s (infinity: the end of the run)
+  double history_interval = 0.0;            // s (first interval)
   std::array<LoadStatistics, 3> direction;  // x, y, z
-  // Ice force coefficient C = F/(ρ_i·v²·D·h) (PHYSICS.md §4): the scale ρ_i·v²·D·h in N from the stored
+  // Ice force coefficient C = F/(ρ_i·v²·D·h) (docs/design/PHYSICS.md §4): the scale ρ_i·v²·D·h in N from the stored
   // scene (first [[ice]] body: its material's density and thickness; v its pusher's or own velocity,
   // else the current; D the cylinder's outer diameter), 0 where the scene does not give all four.
   double coefficient_scale = 0.0;

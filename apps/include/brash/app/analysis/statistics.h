@@ -1,5 +1,5 @@
 #pragma once
-// Ice-load statistics (PHYSICS.md §4) on stored series: over the analysis window (after spin-up),
+// Ice-load statistics (docs/design/PHYSICS.md §4) on stored series: over the analysis window (after spin-up),
 // the mean of the interval averages (weighted by interval length, so independent of the interval),
 // the maximum from the interval maxima (independent of the interval), and the significant load:
 // the mean of the highest third of the peaks of the interval-average series, a peak being the
@@ -11,11 +11,11 @@ namespace brash::app {
 
 struct LoadStatistics {
   double mean = 0.0;
-  double maximum = 0.0;      // signed: the value of largest magnitude
+  double maximum = 0.0;  // signed: the value of largest magnitude
   double significant = 0.0;
   int n_peaks = 0;
   int n_samples = 0;
-  double window = 0.0;       // s
+  double window = 0.0;  // s
 };
 
 // t: end times of the intervals; avg: interval averages; max: interval maxima (signed, largest

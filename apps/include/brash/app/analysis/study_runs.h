@@ -17,8 +17,8 @@ struct FinishedRun {
   std::size_t setting = 0;          // index into the study's grid
   std::vector<std::string> values;  // the varied keys' values
   std::int64_t seed = 0;
-  std::vector<double> quantities;   // in the file's column order
-  std::string line;                 // as read, to write back unchanged
+  std::vector<double> quantities;  // in the file's column order
+  std::string line;                // as read, to write back unchanged
 };
 
 struct FinishedRuns {

@@ -1,5 +1,5 @@
 #pragma once
-// The brash commands (INTERFACE.md "Command line"). Each returns the process exit code; input errors
+// The brash commands (docs/design/INTERFACE.md "Command line"). Each returns the process exit code; input errors
 // and instabilities are thrown (InputError → 2, InstabilityError → 3) and mapped in main.cpp.
 #include <array>
 #include <cstdint>
@@ -12,12 +12,12 @@ namespace brash::app {
 
 struct CommonOptions {
   std::filesystem::path scene;
-  std::vector<std::string> overrides;  // --set KEY=VALUE
-  int threads = -1;                    // --threads; −1 = the scene's run.threads
-  bool force_dt = false;               // --force-dt
+  std::vector<std::string> overrides;               // --set KEY=VALUE
+  int threads = -1;                                 // --threads; −1 = the scene's run.threads
+  bool force_dt = false;                            // --force-dt
   std::optional<std::filesystem::path> output_dir;  // -o DIR
   std::optional<std::filesystem::path> restart;     // run --restart CHECKPOINT
-  std::int64_t interrupt_at_step = -1;              // run --interrupt-at-step N (tests: as SIGINT after step N)
+  std::int64_t interrupt_at_step = -1;  // run --interrupt-at-step N (tests: as SIGINT after step N)
 };
 
 struct MeshCylinderOptions {
@@ -45,11 +45,11 @@ struct RunReport {
 };
 
 struct StudyOptions {
-  CommonOptions common;                // scene, --set, --threads, --force-dt, -o
-  std::vector<std::string> vary;       // KEY=V1,V2,...
+  CommonOptions common;           // scene, --set, --threads, --force-dt, -o
+  std::vector<std::string> vary;  // KEY=V1,V2,...
   int seeds = 1;
   bool keep_vtk = false;
-  bool resume = false;                 // --resume: keep DIR/runs.csv's runs, continue checkpointed ones
+  bool resume = false;  // --resume: keep DIR/runs.csv's runs, continue checkpointed ones
 };
 
 int run_command(const CommonOptions& options, RunReport* report = nullptr);

@@ -1,5 +1,5 @@
 #pragma once
-// Checkpoint files (INTERFACE.md "Checkpoints", `brash run --restart`): the state every module lists
+// Checkpoint files (docs/design/INTERFACE.md "Checkpoints", `brash run --restart`): the state every module lists
 // through dem::StateArchive, kept in memory (snapshots of the last good state) and written to HDF5
 // (a temporary name, then renamed, so a checkpoint on disk is always whole).
 #include <cstdint>
@@ -29,14 +29,14 @@ class MemoryArchive final : public dem::StateArchive {
 
 // How the run was started, so a restart rebuilds the same system.
 struct RunIdentity {
-  std::filesystem::path scene;          // absolute
-  std::vector<std::string> overrides;   // --set, in order
-  std::filesystem::path output_dir;     // absolute
-  std::string resolved_scene;           // the scene with every default, to detect an edited scene
+  std::filesystem::path scene;         // absolute
+  std::vector<std::string> overrides;  // --set, in order
+  std::filesystem::path output_dir;    // absolute
+  std::string resolved_scene;          // the scene with every default, to detect an edited scene
   bool force_dt = false;
-  double time = 0.0;                    // simulated time of the state
+  double time = 0.0;  // simulated time of the state
   std::int64_t step = 0;
-  double wall_time = 0.0;               // s, the run's wall time up to the state, all parts (NaN: unknown)
+  double wall_time = 0.0;  // s, the run's wall time up to the state, all parts (NaN: unknown)
 };
 
 // Writes `state` to `file` (through `file`.tmp and a rename). Throws InputError when it cannot.

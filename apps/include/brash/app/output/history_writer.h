@@ -1,5 +1,5 @@
 #pragma once
-// history.h5 (INTERFACE.md "Outputs"): float64 series that grow by one row per sample, each with a
+// history.h5 (docs/design/INTERFACE.md "Outputs"): float64 series that grow by one row per sample, each with a
 // `units` attribute, written in SWMR mode; rows are buffered and flushed at most every 0.5 s of wall
 // time (and at close), so a reader can follow the run and a killed run leaves a readable file.
 #include <hdf5.h>
@@ -36,11 +36,12 @@ class HistoryWriter {
     std::vector<double> values;
   };
   HistoryWriter(const std::filesystem::path& file, const RootAttributes& attrs, std::vector<Series> series,
-                const std::vector<std::int64_t>& monitor_ids, const std::vector<std::string>& monitor_names = {},
-                const std::vector<Fixed>& fixed = {});
+                const std::vector<std::int64_t>& monitor_ids,
+                const std::vector<std::string>& monitor_names = {}, const std::vector<Fixed>& fixed = {});
   // Restart: reopens an existing history.h5 whose series are `series`, cuts each back to
   // `rows[k]` rows (the checkpoint's), and continues appending.
-  HistoryWriter(const std::filesystem::path& file, std::vector<Series> series, const std::vector<std::int64_t>& rows);
+  HistoryWriter(const std::filesystem::path& file, std::vector<Series> series,
+                const std::vector<std::int64_t>& rows);
   ~HistoryWriter();
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;

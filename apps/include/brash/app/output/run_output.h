@@ -1,5 +1,5 @@
 #pragma once
-// What `brash run` writes as it goes (INTERFACE.md "Outputs"): history.h5 samples and the VTK
+// What `brash run` writes as it goes (docs/design/INTERFACE.md "Outputs"): history.h5 samples and the VTK
 // series (particles, bonds, structure, structure contacts). On a restart it continues the files of
 // the interrupted run, cut back to the checkpoint.
 #include <filesystem>
@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "brash/dem/state_archive.h"
 #include "brash/app/output/history_writer.h"
+#include "brash/app/output/vtk_writer.h"
 #include "brash/app/scene/scene.h"
 #include "brash/app/setup/simulation.h"
-#include "brash/app/output/vtk_writer.h"
+#include "brash/dem/state_archive.h"
 
 namespace brash::app {
 

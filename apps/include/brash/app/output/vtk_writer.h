@@ -30,7 +30,8 @@ void write_points_vtu(const std::filesystem::path& file, const std::vector<doubl
 
 // Line cells between points (bonds): `lines` index the points; arrays per line.
 void write_lines_vtu(const std::filesystem::path& file, const std::vector<double>& xyz,
-                     const std::vector<std::array<int, 2>>& lines, const std::vector<PointArray>& cell_arrays);
+                     const std::vector<std::array<int, 2>>& lines,
+                     const std::vector<PointArray>& cell_arrays);
 
 // A growing ParaView series: each added frame rewrites the .pvd, so a stopped run leaves a valid one.
 class PvdSeries {
@@ -48,7 +49,5 @@ class PvdSeries {
   std::filesystem::path file_;
   std::vector<std::pair<double, std::string>> entries_;
 };
-
-
 
 }  // namespace brash::app

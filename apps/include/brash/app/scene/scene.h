@@ -1,5 +1,5 @@
 #pragma once
-// A scene as read from its TOML file, validated, with every default resolved (INTERFACE.md).
+// A scene as read from its TOML file, validated, with every default resolved (docs/design/INTERFACE.md).
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -15,14 +15,14 @@ namespace brash::app {
 
 struct RunSpec {
   double duration = 0.0;
-  std::optional<double> dt;            // nullopt = "auto"
+  std::optional<double> dt;  // nullopt = "auto"
   double dt_safety = 0.2;
   std::optional<double> impact_speed;  // nullopt = 2 × largest speed, at least 0.1 m/s
   bool force_dt = false;
   std::int64_t seed = 1;
   double gravity = 9.81;
   int threads = 0;
-  std::optional<double> neighbor_skin; // nullopt = 0.2 × largest radius
+  std::optional<double> neighbor_skin;  // nullopt = 0.2 × largest radius
 };
 
 struct OutputSpec {
@@ -44,38 +44,38 @@ struct SphereSpec {
 };
 
 struct BondSpec {
-  bool enabled = true;                 // `bonds = false`: a loose lattice
-  double youngs_modulus = 0.0;         // Pa (default: the material's)
-  double poisson_ratio = 0.0;          // (default: the material's)
-  double tensile_strength = 0.0;       // Pa; infinity = unlimited
-  double cohesion = 0.0;               // Pa; infinity = unlimited
-  double compressive_strength = 0.0;   // Pa; infinity = unlimited (crushing of the bond)
-  double friction_angle = 0.0;         // degrees
+  bool enabled = true;                // `bonds = false`: a loose lattice
+  double youngs_modulus = 0.0;        // Pa (default: the material's)
+  double poisson_ratio = 0.0;         // (default: the material's)
+  double tensile_strength = 0.0;      // Pa; infinity = unlimited
+  double cohesion = 0.0;              // Pa; infinity = unlimited
+  double compressive_strength = 0.0;  // Pa; infinity = unlimited (crushing of the bond)
+  double friction_angle = 0.0;        // degrees
   double radius_ratio = 1.0;
   double damping_ratio = 0.1;
   // Strain-rate-dependent c and σ_c (docs/physics-choices.md §31); transition 0 = off.
-  double strain_rate_transition = 0.0; // 1/s
+  double strain_rate_transition = 0.0;  // 1/s
   double strain_rate_exponent = 0.22;
   double brittle_ratio = 0.5;
-  double strain_rate_time = 0.01;      // s
+  double strain_rate_time = 0.01;  // s
 };
 
 struct IceSpec {
-  std::string kind;                    // "broken" | "level" | "spheres"
+  std::string kind;  // "broken" | "level" | "spheres"
   int material = 0;
-  std::vector<SphereSpec> spheres;     // kind = "spheres"
+  std::vector<SphereSpec> spheres;  // kind = "spheres"
   // Generated ice (kind = "broken" | "level").
   double region_x[2] = {0.0, 0.0}, region_y[2] = {0.0, 0.0};
   double thickness = 0.0;
   int layers = 2;
-  double concentration = 0.0;          // broken
+  double concentration = 0.0;                                  // broken
   double floe_min = 0.0, floe_max = 0.0, floe_exponent = 0.0;  // broken
-  std::optional<dem::Vec3> velocity;   // nullopt = the current
+  std::optional<dem::Vec3> velocity;                           // nullopt = the current
   bool recycle = false;
-  std::optional<dem::Vec3> pusher;     // prescribed velocity of the upstream edge
-  bool pusher_follows_current = false; // pusher = { velocity = "current" }: *pusher is the current
+  std::optional<dem::Vec3> pusher;      // prescribed velocity of the upstream edge
+  bool pusher_follows_current = false;  // pusher = { velocity = "current" }: *pusher is the current
   BondSpec bonds;
-  std::string where;                   // file:line of the body
+  std::string where;  // file:line of the body
   bool generated() const { return kind != "spheres"; }
 };
 
@@ -99,11 +99,11 @@ struct WaterSpec {
 
 struct StructureSpec {
   bool present = false;
-  std::string model = "rigid";          // rigid | modal | shell
-  bool cylinder = false;                // generated mesh (else `mesh`)
+  std::string model = "rigid";  // rigid | modal | shell
+  bool cylinder = false;        // generated mesh (else `mesh`)
   double cylinder_diameter = 0.0, cylinder_height = 0.0, cylinder_base_z = 0.0;
   int cylinder_elements = 0;
-  std::filesystem::path mesh;           // resolved against the scene's folder
+  std::filesystem::path mesh;  // resolved against the scene's folder
   int material = -1;
   double thickness = 0.0;
   struct Region {
@@ -120,7 +120,7 @@ struct StructureSpec {
   std::vector<Spring> springs;
   struct PointMass {
     std::string group;
-    double mass = 0.0;                  // total, shared equally by the group's nodes
+    double mass = 0.0;  // total, shared equally by the group's nodes
   };
   std::vector<PointMass> point_masses;
   bool added_mass = false;
@@ -137,18 +137,18 @@ struct StructureSpec {
   std::vector<std::pair<std::string, dem::Vec3>> monitor;
   double waterline_z = 0.0, waterline_band = 0.2;
   int waterline_sectors = 36;
-  std::string abrasion_law = "none";     // "none" | "linear"
+  std::string abrasion_law = "none";              // "none" | "linear"
   std::array<double, 3> abrasion_coefficients{};  // linear: a (mm/km), b (mm/km per MPa), c (mm/km per °C)
-  std::string where;                    // file:line of [structure]
+  std::string where;                              // file:line of [structure]
 };
 
 // [calibration]: the scene's one `level` body becomes a virtual test specimen (brash/app/setup/calibration.h).
 struct CalibrationSpec {
   bool present = false;
-  std::string test;                     // "bending" (three-point) | "compression" (uniaxial)
-  double rate = 0.0;                    // m/s, loader speed after the ramp
-  double ramp_time = 0.0;               // s, smooth start of the loader
-  double span = 0.0;                    // m, bending: distance of the supports
+  std::string test;        // "bending" (three-point) | "compression" (uniaxial)
+  double rate = 0.0;       // m/s, loader speed after the ramp
+  double ramp_time = 0.0;  // s, smooth start of the loader
+  double span = 0.0;       // m, bending: distance of the supports
   std::string where;
 };
 
@@ -164,8 +164,8 @@ struct Scene {
   WaterSpec water;
   StructureSpec structure;
   CalibrationSpec calibration;
-  std::string resolved_toml;            // the scene with every default filled in
-  std::vector<std::string> unused_keys; // keys that do not apply to the chosen kind/model
+  std::string resolved_toml;             // the scene with every default filled in
+  std::vector<std::string> unused_keys;  // keys that do not apply to the chosen kind/model
 
   // Listed spheres only; generated ice is counted when it is built (Simulation).
   std::size_t n_listed_particles() const {

@@ -1,5 +1,5 @@
 #pragma once
-// `--set KEY=VALUE` overrides of a parsed scene (INTERFACE.md "Command line").
+// `--set KEY=VALUE` overrides of a parsed scene (docs/design/INTERFACE.md "Command line").
 #include <toml++/toml.h>
 
 #include <string>

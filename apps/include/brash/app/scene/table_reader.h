@@ -18,9 +18,7 @@ struct Range {
   double lo = -1e308, hi = 1e308;
   bool lo_open = false, hi_open = false;
   std::string text() const;
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
 };
 inline Range positive() { return {0.0, 1e308, true, false}; }
 inline Range non_negative() { return {0.0, 1e308, false, false}; }
@@ -35,8 +33,8 @@ class TableReader {
 
   double number(const std::string& key, std::optional<double> fallback, Range range);
   std::optional<double> optional_number(const std::string& key, Range range);
-  std::int64_t integer(const std::string& key, std::optional<std::int64_t> fallback,
-                       std::int64_t lo, std::int64_t hi);
+  std::int64_t integer(const std::string& key, std::optional<std::int64_t> fallback, std::int64_t lo,
+                       std::int64_t hi);
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, std::optional<std::string> fallback,
                      const std::vector<std::string>& choices = {});

@@ -1,5 +1,5 @@
 #pragma once
-// Calibration tests of bonded ice (PHYSICS.md §1.2 "Calibration"; docs/calibration.md): a virtual
+// Calibration tests of bonded ice (docs/design/PHYSICS.md §1.2 "Calibration"; docs/calibration.md): a virtual
 // three-point bending beam and a uniaxial compression prism cut from a `level` sheet, loaded at a
 // prescribed rate by kinematic spheres, reporting the macroscopic Young's modulus and the flexural or
 // compressive strength.
@@ -13,20 +13,20 @@
 #include <string>
 #include <vector>
 
+#include "brash/app/scene/scene.h"
 #include "brash/dem/dem_system.h"
 #include "brash/dem/ice_field.h"
-#include "brash/app/scene/scene.h"
 
 namespace brash::app {
 
 struct CalibrationResult {
   std::string test;
   double span = 0.0, width = 0.0, depth = 0.0, height = 0.0, gauge = 0.0;  // m
-  double youngs_modulus = 0.0;   // Pa, slope of σ(ε) up to half the peak
-  double strength = 0.0;         // Pa, peak σ (flexural or compressive)
-  double peak_force = 0.0;       // N
+  double youngs_modulus = 0.0;  // Pa, slope of σ(ε) up to half the peak
+  double strength = 0.0;        // Pa, peak σ (flexural or compressive)
+  double peak_force = 0.0;      // N
   double strain_at_peak = 0.0;
-  bool failed = false;           // the load fell below half its peak after bonds broke
+  bool failed = false;  // the load fell below half its peak after bonds broke
   std::int64_t bonds_broken = 0;
 };
 
@@ -34,7 +34,8 @@ class CalibrationProbe {
  public:
   // Turns the generated sample into the test: holds/moves its platen layers (compression) or adds
   // support and loader spheres after it (bending, ids from `next_id`, which advances).
-  CalibrationProbe(const CalibrationSpec& spec, double radius, dem::LatticeBody& sample, dem::ParticleId& next_id);
+  CalibrationProbe(const CalibrationSpec& spec, double radius, dem::LatticeBody& sample,
+                   dem::ParticleId& next_id);
 
   // Before each step: the loader's speed, ramped smoothly to `rate` over `ramp_time`.
   void drive(dem::DemSystem& system) const;
@@ -54,10 +55,10 @@ class CalibrationProbe {
   double mean_z(const dem::DemSystem& s, const std::vector<dem::ParticleId>& ids) const;
   CalibrationSpec spec_;
   double span_ = 0.0, width_ = 0.0, depth_ = 0.0, height_ = 0.0, gauge_ = 0.0;
-  std::vector<dem::ParticleId> loader_;           // moving kinematic spheres (force measured on them)
-  std::vector<dem::ParticleId> mid_, support_;    // bending: bottom spheres at mid-span / over supports
-  std::vector<dem::ParticleId> top_, bottom_;     // compression: the platen layers
-  double ref_a_ = 0.0, ref_b_ = 0.0;              // their mean z at the start
+  std::vector<dem::ParticleId> loader_;         // moving kinematic spheres (force measured on them)
+  std::vector<dem::ParticleId> mid_, support_;  // bending: bottom spheres at mid-span / over supports
+  std::vector<dem::ParticleId> top_, bottom_;   // compression: the platen layers
+  double ref_a_ = 0.0, ref_b_ = 0.0;            // their mean z at the start
   std::vector<Sample> samples_;
   double peak_ = 0.0;
   std::size_t peak_at_ = 0;

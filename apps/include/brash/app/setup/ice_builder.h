@@ -1,5 +1,5 @@
 #pragma once
-// Generated ice of a scene (`kind` = "broken" | "level"; INTERFACE.md [[ice]], PHYSICS.md §1, §1.2,
+// Generated ice of a scene (`kind` = "broken" | "level"; docs/design/INTERFACE.md [[ice]], docs/design/PHYSICS.md §1, §1.2,
 // §1.3): the lattice field in a region, kept clear of the structure and the walls, placed at its
 // floating equilibrium, moving with the current unless given a velocity, with a pusher on its
 // upstream edge if asked.
@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "brash/app/scene/scene.h"
 #include "brash/dem/dem_system.h"
 #include "brash/dem/ice_field.h"
-#include "brash/app/scene/scene.h"
 
 namespace brash::app {
 
@@ -17,8 +17,8 @@ namespace brash::app {
 // radius, z range) and the walls.
 struct Obstacles {
   bool cylinder = false;
-  double radius = 0.0, z_lo = 0.0, z_hi = 0.0;   // outer radius and z range of the shell
-  double half_thickness = 0.0;                    // of the shell wall
+  double radius = 0.0, z_lo = 0.0, z_hi = 0.0;  // outer radius and z range of the shell
+  double half_thickness = 0.0;                  // of the shell wall
   std::vector<WallSpec> walls;
 
   // A sphere at c of radius r within the cylinder's z range and closer to the axis than
@@ -43,7 +43,8 @@ double body_z_bottom(const Scene& scene, const IceSpec& body);
 
 // The body's ice in `region` (its own region, or a strip of it when recycling), ids from `first_id`,
 // floe numbers from `first_floe`, random stream `seed`. Throws InputError naming the body's keys.
-GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::Region2& region, std::uint64_t seed,
-                            const Obstacles& obstacles, dem::ParticleId first_id, int first_floe, int bond_params_index);
+GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::Region2& region,
+                            std::uint64_t seed, const Obstacles& obstacles, dem::ParticleId first_id,
+                            int first_floe, int bond_params_index);
 
 }  // namespace brash::app

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "brash/dem/dem_system.h"
 #include "brash/app/setup/ice_builder.h"
+#include "brash/dem/dem_system.h"
 
 namespace brash::app {
 
@@ -35,8 +35,8 @@ class IceRecycler {
   Obstacles obstacles_;
   int bond_params_;
   std::uint64_t seed_;
-  double dir_ = 1.0;      // +1: downstream is +x
-  double strip_ = 0.0;    // strip length along x
+  double dir_ = 1.0;    // +1: downstream is +x
+  double strip_ = 0.0;  // strip length along x
   int strips_ = 0;
   // How far the upstream-most ice lies inside the upstream edge of the region it was generated in (a
   // floe field's edge floes do not reach the region's edge): the next strip starts at that edge.

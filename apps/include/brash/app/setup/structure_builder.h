@@ -1,17 +1,17 @@
 #pragma once
-// From a scene's [structure] table to the assembled shell model (PHYSICS.md §2; INTERFACE.md).
+// From a scene's [structure] table to the assembled shell model (docs/design/PHYSICS.md §2; docs/design/INTERFACE.md).
 #include <memory>
 
+#include "brash/app/scene/scene.h"
 #include "brash/fem/modal_solver.h"
 #include "brash/fem/shell_model.h"
 #include "brash/fem/transient.h"
-#include "brash/app/scene/scene.h"
 
 namespace brash::app {
 
 struct StructureModel {
   std::unique_ptr<fem::ShellModel> model;
-  double base_z = 0.0;   // reference for moments
+  double base_z = 0.0;  // reference for moments
 };
 
 // Mesh (generated or read), sections per group, clamps, springs and point masses shared by the
