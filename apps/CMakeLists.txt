@@ -5,6 +5,14 @@
 #   output/    what a run writes: history.h5, checkpoints, VTK, summary.json
 #   analysis/  statistics of histories and studies
 # Headers are include/brash/app/<folder>/; a library so tests can reach it.
+
+# The one HDF5 layer (history, checkpoints, modes, statistics, tests): HDF5 and nothing else.
+add_library(brash_h5 STATIC src/output/h5.cpp)
+target_include_directories(brash_h5 PUBLIC include ${HDF5_INCLUDE_DIRS})
+target_link_libraries(brash_h5 PUBLIC ${HDF5_C_LIBRARIES})
+target_compile_definitions(brash_h5 PUBLIC ${HDF5_DEFINITIONS})
+brash_target_defaults(brash_h5)
+
 add_library(brash_app STATIC
   src/analysis/history_statistics.cpp
   src/analysis/statistics.cpp
@@ -15,11 +23,15 @@ add_library(brash_app STATIC
   src/cli/modal_command.cpp
   src/cli/progress.cpp
   src/cli/run_command.cpp
+  src/cli/run_loop.cpp
   src/cli/stats_command.cpp
   src/cli/study_command.cpp
   src/output/checkpoint.cpp
+  src/output/history_sections.cpp
   src/output/history_writer.cpp
   src/output/run_output.cpp
+  src/output/summary.cpp
+  src/output/vtk_frames.cpp
   src/output/vtk_writer.cpp
   src/scene/scene_overrides.cpp
   src/scene/scene_reader.cpp
@@ -30,9 +42,9 @@ add_library(brash_app STATIC
   src/setup/simulation.cpp
   src/setup/structure_builder.cpp
 )
-target_include_directories(brash_app PUBLIC include ${HDF5_INCLUDE_DIRS})
-target_link_libraries(brash_app PUBLIC brash_dem brash_fem brash_coupling PkgConfig::TOMLPP ${HDF5_C_LIBRARIES} ${VTK_LIBRARIES})
-target_compile_definitions(brash_app PUBLIC ${HDF5_DEFINITIONS})
+target_include_directories(brash_app PUBLIC include)
+target_link_libraries(brash_app PUBLIC brash_dem brash_fem brash_coupling brash_h5 PkgConfig::TOMLPP
+                      nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 brash_target_defaults(brash_app)
 
 add_executable(brash src/cli/main.cpp)

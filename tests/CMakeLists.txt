@@ -5,8 +5,8 @@ set(BRASH_TEST_WORK_DIR ${CMAKE_BINARY_DIR}/test-work)
 file(MAKE_DIRECTORY ${BRASH_TEST_WORK_DIR})
 
 add_library(brash_test_support STATIC support/brash_test_support.cpp)
-target_include_directories(brash_test_support PUBLIC support ${HDF5_INCLUDE_DIRS})
-target_link_libraries(brash_test_support PUBLIC GTest::gtest GTest::gtest_main ${HDF5_C_LIBRARIES})
+target_include_directories(brash_test_support PUBLIC support)
+target_link_libraries(brash_test_support PUBLIC GTest::gtest GTest::gtest_main brash_h5)
 target_compile_definitions(brash_test_support PUBLIC
   BRASH_EXECUTABLE="$<TARGET_FILE:brash>"
   BRASH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -57,7 +57,8 @@ brash_test(unit_app unit
   unit/exit_codes_test.cpp
   unit/error_classes_test.cpp
   unit/fuzz_regression_test.cpp
-  unit/progress_test.cpp)
+  unit/progress_test.cpp
+  unit/output_failure_test.cpp)
 brash_test(verification_dem verification
   verification/chung_ooi_test.cpp
   verification/restitution_test.cpp

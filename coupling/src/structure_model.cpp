@@ -1,5 +1,7 @@
 #include "brash/coupling/structure_model.h"
 
+#include <Eigen/Geometry>
+
 namespace brash::coupling {
 namespace {
 
@@ -137,6 +139,20 @@ std::unique_ptr<StructureModel> make_modal_structure(const fem::ShellModel& mode
 std::unique_ptr<StructureModel> make_shell_structure(const fem::ShellModel& model, fem::Rayleigh damping,
                                                      double dt, Integrator integrator, double hht_alpha) {
   return std::make_unique<ShellStructure>(model, damping, dt, integrator, hht_alpha);
+}
+
+std::array<double, 6> support_reaction(const fem::ShellModel& shell, const StructureModel& model,
+                                       const Eigen::VectorXd& loads, const fem::Rayleigh& damping,
+                                       const Eigen::Vector3d& origin) {
+  const Eigen::VectorXd r = shell.support_reactions(model.displacement(), model.velocity(), model.acceleration(),
+                                                    loads, damping.mass_factor, damping.stiffness_factor);
+  Eigen::Vector3d rf = Eigen::Vector3d::Zero(), rm = Eigen::Vector3d::Zero();
+  for (int node = 0; node < int(shell.mesh().nodes.size()); ++node) {
+    const Eigen::Vector3d fn = r.segment<3>(6 * node), mn = r.segment<3>(6 * node + 3);
+    rf += fn;
+    rm += (shell.mesh().nodes[node] - origin).cross(fn) + mn;
+  }
+  return {rf[0], rf[1], rf[2], rm[0], rm[1], rm[2]};
 }
 
 }  // namespace brash::coupling

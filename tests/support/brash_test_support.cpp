@@ -1,6 +1,6 @@
 #include "brash_test_support.h"
 
-#include <hdf5.h>
+#include "brash/app/output/h5.h"
 
 #include <sys/wait.h>
 #include <array>
@@ -41,88 +41,35 @@ std::filesystem::path write_file(const std::filesystem::path& path, const std::s
 std::filesystem::path scenes_dir() { return std::filesystem::path(BRASH_SOURCE_DIR) / "apps" / "scenes"; }
 
 Dataset read_dataset(const std::filesystem::path& file, const std::string& name) {
+  const h5::File f = h5::File::open(file);
+  const h5::Dataset ds = f.dataset(name);
   Dataset d;
-  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error("cannot open " + file.string());
-  const hid_t ds = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
-  if (ds < 0) {
-    H5Fclose(f);
-    throw std::runtime_error("no dataset " + name + " in " + file.string());
-  }
-  const hid_t space = H5Dget_space(ds);
-  const int rank = H5Sget_simple_extent_ndims(space);
-  std::vector<hsize_t> dims(std::size_t(std::max(rank, 0)));
-  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-  std::size_t total = 1;
-  for (hsize_t e : dims) {
-    d.dims.push_back(e);
-    total *= e;
-  }
-  d.values.resize(total);
-  if (total > 0) H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.values.data());
-  if (H5Aexists(ds, "units") > 0) {
-    const hid_t a = H5Aopen(ds, "units", H5P_DEFAULT);
-    const hid_t type = H5Aget_type(a);
-    std::string s(H5Tget_size(type), '\0');
-    H5Aread(a, type, s.data());
-    d.units = s.c_str();
-    H5Tclose(type);
-    H5Aclose(a);
-  }
-  H5Sclose(space);
-  H5Dclose(ds);
-  H5Fclose(f);
+  for (hsize_t e : ds.shape()) d.dims.push_back(e);
+  d.values = ds.read_doubles();
+  if (ds.has_attribute("units")) d.units = ds.string_attribute("units");
   return d;
 }
 
 bool is_float_dataset(const std::filesystem::path& file, const std::string& name) {
-  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  const hid_t ds = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
-  const hid_t type = H5Dget_type(ds);
-  const bool is_float = H5Tget_class(type) == H5T_FLOAT;
-  H5Tclose(type);
-  H5Dclose(ds);
-  H5Fclose(f);
-  return is_float;
+  return h5::File::open(file).dataset(name).is_float();
 }
 
 bool has_dataset(const std::filesystem::path& file, const std::string& name) {
-  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return false;
-  bool ok = true;
-  std::string prefix;
-  for (std::size_t pos = 1; ok && pos <= name.size(); ++pos) {
-    if (pos == name.size() || name[pos] == '/') {
-      ok = H5Lexists(f, name.substr(0, pos).c_str(), H5P_DEFAULT) > 0;
-    }
+  try {
+    return h5::File::open(file).exists(name);
+  } catch (const h5::Error&) {
+    return false;
   }
-  H5Fclose(f);
-  return ok;
-}
-
-static herr_t collect(hid_t, const char* name, const H5O_info_t* info, void* data) {
-  if (info->type == H5O_TYPE_DATASET)
-    static_cast<std::vector<std::string>*>(data)->push_back(std::string("/") + name);
-  return 0;
 }
 
 std::vector<std::string> dataset_names(const std::filesystem::path& file) {
   std::vector<std::string> names;
-  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error("cannot open " + file.string());
-  H5Ovisit2(f, H5_INDEX_NAME, H5_ITER_INC, collect, &names, H5O_INFO_BASIC);
-  H5Fclose(f);
+  for (const std::string& n : h5::File::open(file).datasets("/")) names.push_back("/" + n);
   return names;
 }
 
 double read_double_attribute(const std::filesystem::path& file, const std::string& name) {
-  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  const hid_t a = H5Aopen(f, name.c_str(), H5P_DEFAULT);
-  double v = 0.0;
-  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
-  H5Aclose(a);
-  H5Fclose(f);
-  return v;
+  return h5::File::open(file).double_attribute(name);
 }
 
 double crossing_time(const std::vector<double>& t, const std::vector<double>& y, std::size_t k) {

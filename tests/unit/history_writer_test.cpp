@@ -11,13 +11,17 @@ TEST(HistoryWriter, RowsUnitsAndAttributesReadBack) {
   const auto file = dir / "history.h5";
   {
     app::RootAttributes a{"test", "[run]\nduration = 1.0\n", 1e-3, 2, 0};
-    app::HistoryWriter w(file, a, {{"/time", "s", {}}, {"/particles/position", "m", {2, 3}}}, {4, 9});
+    app::HistoryWriter w;
+    const app::SeriesId time = w.add({"/time", "s", {}});
+    const app::SeriesId position = w.add({"/particles/position", "m", {2, 3}});
+    w.add_fixed("/particles/id", "1", std::vector<std::int64_t>{4, 9});
+    w.create(file, a);
     for (int r = 0; r < 2500; ++r) {
       const double t = 1e-3 * (r + 1);
       double pos[6];
       for (int k = 0; k < 6; ++k) pos[k] = r * 10.0 + k;
-      w.append(0, &t);
-      w.append(1, pos);
+      w.append(time, &t);
+      w.append(position, pos);
       w.end_sample();
       if (r == 1000) w.flush();
     }

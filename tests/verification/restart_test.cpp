@@ -6,7 +6,6 @@
 // accumulators. Identity, not a tolerance: the restarted run must do exactly the same arithmetic.
 #include <gtest/gtest.h>
 
-#include <hdf5.h>
 #include <sys/wait.h>
 
 #include <csignal>
@@ -17,6 +16,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "brash/app/output/h5.h"
 #include "brash_test_support.h"
 
 using namespace brash;
@@ -220,16 +220,12 @@ namespace {
 // Multiplies the checkpoint's dt (/state/clock/dt) by `factor`: a checkpoint as another build,
 // whose time-step estimate converged elsewhere, would have written it.
 void scale_checkpoint_dt(const std::filesystem::path& file, double factor) {
-  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  ASSERT_GE(f, 0) << file;
-  const hid_t d = H5Dopen2(f, "/state/clock/dt", H5P_DEFAULT);
-  ASSERT_GE(d, 0);
-  double dt = 0.0;
-  ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &dt), 0);
-  dt *= factor;
-  ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &dt), 0);
-  H5Dclose(d);
-  H5Fclose(f);
+  h5::File f = h5::File::open(file, h5::File::Mode::read_write);
+  h5::Dataset d = f.dataset("/state/clock/dt");
+  std::vector<double> dt = d.read_doubles();
+  ASSERT_EQ(dt.size(), 1u);
+  dt[0] *= factor;
+  d.write(dt.data());
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 #include "brash/app/analysis/history_statistics.h"
 
-#include <hdf5.h>
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -11,35 +10,23 @@
 #include <vector>
 
 #include "brash/app/errors.h"
+#include "brash/app/output/h5.h"
 
 namespace brash::app {
 namespace {
 
-std::vector<double> read_series(hid_t f, const std::string& file, const char* name) {
-  if (H5Lexists(f, "/ice_load", H5P_DEFAULT) <= 0 && std::string(name).rfind("/ice_load", 0) == 0) {
-    throw InputError(file + ": no /ice_load datasets (the run had no structure)");
-  }
-  const hid_t ds = H5Dopen2(f, name, H5P_DEFAULT);
-  if (ds < 0) throw InputError(file + ": no dataset " + name);
-  const hid_t sp = H5Dget_space(ds);
-  std::vector<double> v(std::size_t(H5Sget_simple_extent_npoints(sp)));
-  if (!v.empty()) H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Sclose(sp);
-  H5Dclose(ds);
-  return v;
+std::vector<double> read_series(const h5::File& f, const char* name) {
+  if (!f.exists("/ice_load") && std::string(name).rfind("/ice_load", 0) == 0)
+    throw InputError(f.file_name() + ": no /ice_load datasets (the run had no structure)");
+  if (!f.exists(name)) throw InputError(f.file_name() + ": no dataset " + name);
+  return f.dataset(name).read_doubles();
 }
 
 // The resolved scene stored in the root attribute `scene` (empty table if absent or unreadable).
-toml::table stored_scene(hid_t f) {
-  if (H5Aexists(f, "scene") <= 0) return {};
-  const hid_t a = H5Aopen(f, "scene", H5P_DEFAULT);
-  const hid_t type = H5Aget_type(a);
-  std::string text(H5Tget_size(type), '\0');
-  H5Aread(a, type, text.data());
-  H5Tclose(type);
-  H5Aclose(a);
+toml::table stored_scene(const h5::File& f) {
+  if (!f.has_attribute("scene")) return {};
   try {
-    return toml::parse(text.c_str());
+    return toml::parse(f.string_attribute("scene"));
   } catch (const toml::parse_error&) {
     return {};
   }
@@ -78,32 +65,24 @@ double coefficient_scale(const toml::table& scene, double stored_diameter, std::
 RunLoadStatistics history_load_statistics(const std::filesystem::path& history, std::optional<double> from,
                                           std::optional<double> to) {
   const std::string file = history.string();
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw InputError(file + ": cannot open as an HDF5 history file");
   std::vector<double> t, avg, mx;
   RunLoadStatistics out;
   try {
-    t = read_series(f, file, "/time");
-    avg = read_series(f, file, "/ice_load/force");
-    mx = read_series(f, file, "/ice_load/force_max");
+    const h5::File f = h5::File::open(history);
+    t = read_series(f, "/time");
+    avg = read_series(f, "/ice_load/force");
+    mx = read_series(f, "/ice_load/force_max");
     const toml::table scene = stored_scene(f);
     out.from = from ? *from : scene["output"]["spin_up"].value_or(0.0);
     out.to = to ? *to : std::numeric_limits<double>::infinity();
     if (!(out.to > out.from))
       throw InputError(file + ": the analysis window needs --to > --from (or output.spin_up)");
-    double diameter = 0.0;
-    if (H5Aexists(f, "structure_outer_diameter") > 0) {
-      const hid_t a = H5Aopen(f, "structure_outer_diameter", H5P_DEFAULT);
-      H5Aread(a, H5T_NATIVE_DOUBLE, &diameter);
-      H5Aclose(a);
-    }
+    const double diameter =
+        f.has_attribute("structure_outer_diameter") ? f.double_attribute("structure_outer_diameter") : 0.0;
     out.coefficient_scale = coefficient_scale(scene, diameter, out.coefficient_basis);
-  } catch (...) {
-    H5Fclose(f);
-    throw;
+  } catch (const h5::Error& e) {
+    throw InputError(std::string(e.what()) + " (not a readable brash history?)");
   }
-  H5Fclose(f);
   const std::size_t rows = std::min({t.size(), avg.size() / 3, mx.size() / 3});
   out.history_interval = rows > 1 ? t[1] - t[0] : (rows ? t[0] : 0.0);
   t.resize(rows);

@@ -36,7 +36,7 @@ int check_command(const CommonOptions& options) {
     const fem::ShellModel& m = *sm.model;
     std::printf(
         "structure:\n  model %s, %zu nodes, %zu triangles, %d DOF (%d free), moments about z = %.6g m\n",
-        scene.structure.model.c_str(), m.mesh().nodes.size(), m.mesh().triangles.size(), m.n_dof(),
+        to_string(scene.structure.model), m.mesh().nodes.size(), m.mesh().triangles.size(), m.n_dof(),
         m.n_free(), sm.base_z);
     const double dd =
         scene.structure.thickness / (scene.structure.cylinder ? scene.structure.cylinder_diameter : 1.0);
@@ -44,7 +44,7 @@ int check_command(const CommonOptions& options) {
       std::printf(
           "  warning: thickness/diameter = %.3g > 1/10: thin-shell (Kirchhoff) theory loses accuracy\n", dd);
     }
-    if (scene.structure.model != "rigid") {
+    if (scene.structure.model != StructureKind::rigid) {
       const ModalResult r = structure_modes(scene, m);
       std::printf("  %6s %16s %12s\n", "mode", "frequency (Hz)", "damping");
       for (int k = 0; k < r.frequency.size(); ++k)

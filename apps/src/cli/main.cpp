@@ -111,6 +111,9 @@ int main(int argc, char** argv) {
   } catch (const InstabilityError& e) {
     std::cerr << "brash: " << e.what() << "\n";
     return 3;
+  } catch (const OutputError& e) {
+    std::cerr << "brash: error: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "brash: internal error: " << e.what() << "\n";
     return 1;

@@ -1,35 +1,14 @@
 // `brash modal`: natural frequencies and mode shapes of the structure (docs/design/INTERFACE.md).
-#include <hdf5.h>
-
 #include <cstdio>
 #include <iostream>
 
 #include "brash/app/cli/commands.h"
 #include "brash/app/errors.h"
+#include "brash/app/output/h5.h"
 #include "brash/app/output/vtk_writer.h"
 #include "brash/app/setup/structure_builder.h"
 
 namespace brash::app {
-namespace {
-
-void write_array(hid_t file, const char* name, const std::vector<hsize_t>& dims, const double* data,
-                 const char* units) {
-  const hid_t space = H5Screate_simple(int(dims.size()), dims.data(), nullptr);
-  const hid_t ds = H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, std::string(units).size());
-  const hid_t as = H5Screate(H5S_SCALAR);
-  const hid_t at = H5Acreate2(ds, "units", type, as, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(at, type, units);
-  H5Aclose(at);
-  H5Sclose(as);
-  H5Tclose(type);
-  H5Dclose(ds);
-  H5Sclose(space);
-}
-
-}  // namespace
 
 int modal_command(const CommonOptions& options) {
   // 1. Scene and structure.
@@ -46,8 +25,8 @@ int modal_command(const CommonOptions& options) {
   const int n = int(r.frequency.size());
   std::printf("structure: %zu nodes, %zu triangles, %d DOF (%d free), model %s, mass %s\n",
               m.mesh().nodes.size(), m.mesh().triangles.size(), m.n_dof(), m.n_free(),
-              scene.structure.model.c_str(), scene.structure.mass.c_str());
-  if (scene.structure.model != "modal") {
+              to_string(scene.structure.model), scene.structure.mass.c_str());
+  if (scene.structure.model != StructureKind::modal) {
     std::printf("damping: Rayleigh, ζ = %.4g at %.6g Hz and %.6g Hz (C = %.6g·M + %.6g·K)\n",
                 scene.structure.damping_ratio, r.f_a, r.f_b, r.rayleigh.mass_factor,
                 r.rayleigh.stiffness_factor);
@@ -72,16 +51,22 @@ int modal_command(const CommonOptions& options) {
     for (std::size_t d = 0; d < nn * 6; ++d) shapes[std::size_t(k) * nn * 6 + d] = full(Eigen::Index(d));
   }
   const auto h5 = scene.output.dir / "modes.h5";
-  const hid_t f = H5Fcreate(h5.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw InputError(h5.string() + ": cannot create the file");
-  write_array(f, "/frequency", {hsize_t(n)}, r.frequency.data(), "Hz");
-  write_array(f, "/damping_ratio", {hsize_t(n)}, r.damping_ratio.data(), "1");
-  write_array(f, "/shapes", {hsize_t(n), hsize_t(nn), 6}, shapes.data(),
-              "mass-normalized (u, v, w in m·kg^-1/2; rotations in rad·kg^-1/2)");
-  std::vector<double> xyz;
-  for (const auto& p : m.mesh().nodes) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
-  write_array(f, "/nodes", {hsize_t(nn), 3}, xyz.data(), "m");
-  H5Fclose(f);
+  try {
+    h5::File f = h5::File::create(h5);
+    auto write = [&](const char* name, const std::vector<hsize_t>& dims, const double* data, const char* units) {
+      f.write(name, dims, data).set_attribute("units", std::string(units));
+    };
+    write("/frequency", {hsize_t(n)}, r.frequency.data(), "Hz");
+    write("/damping_ratio", {hsize_t(n)}, r.damping_ratio.data(), "1");
+    write("/shapes", {hsize_t(n), hsize_t(nn), 6}, shapes.data(),
+          "mass-normalized (u, v, w in m·kg^-1/2; rotations in rad·kg^-1/2)");
+    std::vector<double> xyz;
+    for (const auto& p : m.mesh().nodes) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
+    write("/nodes", {hsize_t(nn), 3}, xyz.data(), "m");
+    f.close();
+  } catch (const h5::Error& e) {
+    throw OutputError(e.what());
+  }
   std::vector<std::pair<double, std::string>> series;
   for (int k = 0; k < n; ++k) {
     PointArray disp{"displacement", 3, {}}, rot{"rotation", 3, {}};

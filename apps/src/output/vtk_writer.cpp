@@ -29,12 +29,13 @@ void add_arrays(vtkDataSetAttributes* attr, const std::vector<PointArray>& array
 }
 
 void write_grid(const std::filesystem::path& file, vtkUnstructuredGrid* grid) {
+  vtkObject::GlobalWarningDisplayOff();  // a failed write is reported once, by the exception below
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetFileName(file.string().c_str());
   writer->SetInputData(grid);
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw InputError(file.string() + ": cannot write the VTK file");
+  if (writer->Write() != 1) throw OutputError(file.string() + ": cannot write the VTK file");
 }
 
 }  // namespace
@@ -79,13 +80,15 @@ void write_points_vtu(const std::filesystem::path& file, const std::vector<doubl
 void write_pvd(const std::filesystem::path& file,
                const std::vector<std::pair<double, std::string>>& entries) {
   std::ofstream out(file);
-  if (!out) throw InputError(file.string() + ": cannot write the VTK collection");
+  if (!out) throw OutputError(file.string() + ": cannot write the VTK collection");
   out.precision(17);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
          "  <Collection>\n";
   for (const auto& [t, f] : entries)
     out << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
   out << "  </Collection>\n</VTKFile>\n";
+  out.close();
+  if (out.fail()) throw OutputError(file.string() + ": writing the VTK collection failed");
 }
 
 void write_lines_vtu(const std::filesystem::path& file, const std::vector<double>& xyz,

@@ -11,6 +11,19 @@
 #include "brash/dem/contact_law_registry.h"
 
 namespace brash::app {
+
+const std::vector<std::pair<std::string, StructureKind>>& structure_kinds() {
+  static const std::vector<std::pair<std::string, StructureKind>> kinds = {
+      {"rigid", StructureKind::rigid}, {"modal", StructureKind::modal}, {"shell", StructureKind::shell}};
+  return kinds;
+}
+
+const char* to_string(StructureKind k) {
+  for (const auto& [word, kind] : structure_kinds())
+    if (kind == k) return word.c_str();
+  return "?";
+}
+
 namespace {
 
 toml::table& child_table(toml::table& parent, const std::string& key) {
@@ -401,7 +414,7 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
                  "hht_alpha",     "two_sided",
                  "monitor",       "waterline"});
   st.where = r.where("model");
-  st.model = r.string("model", "rigid", {"rigid", "modal", "shell"});
+  st.model = r.choice("model", "rigid", structure_kinds());
   const toml::node* cyl = t->get("cylinder");
   const toml::node* mesh = t->get("mesh");
   if (cyl && mesh) r.fail("mesh", "`cylinder` and `mesh` exclude each other; give one");
@@ -517,7 +530,10 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
   st.modes = int(r.integer("modes", 12, 1, 10000));
   st.static_correction = r.boolean("static_correction", true);
   st.substeps = int(r.integer("substeps", 10, 1, 1000000));
-  st.integrator = r.string("integrator", "newmark", {"newmark", "hht", "central"});
+  st.integrator = r.choice<coupling::Integrator>(
+      "integrator", "newmark",
+      {{"newmark", coupling::Integrator::newmark}, {"hht", coupling::Integrator::hht},
+       {"central", coupling::Integrator::central}});
   st.hht_alpha = r.number("hht_alpha", -0.05, {-1.0 / 3.0, 0.0, false, false});
   st.two_sided = r.boolean("two_sided", false);
   toml::table mon_out;
@@ -564,12 +580,12 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     wr.finish(scene.unused_keys);
   }
   // Keys that do not apply to the chosen model (listed as unused, not errors).
-  if (st.model == "rigid") {
+  if (st.model == StructureKind::rigid) {
     for (const char* k :
          {"regions", "clamp", "springs", "point_masses", "added_mass", "mass", "damping_ratio",
           "damping_frequencies", "static_correction", "substeps", "integrator", "hht_alpha"})
       if (t->contains(k)) scene.unused_keys.push_back(std::string("structure.") + k + " (model = \"rigid\")");
-  } else if (st.model == "modal") {
+  } else if (st.model == StructureKind::modal) {
     for (const char* k : {"integrator", "hht_alpha"})
       if (t->contains(k)) scene.unused_keys.push_back(std::string("structure.") + k + " (model = \"modal\")");
   } else {

@@ -43,6 +43,7 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
   obstacles.walls = scene.walls;
   if (scene.structure.present) {
     sim.structure = std::make_unique<CoupledStructure>();
+    sim.structure->kind = scene.structure.model;
     sim.structure->built = build_structure(scene);
     const fem::ShellModel& m = *sim.structure->built.model;
     double t_max = 0.0;
@@ -208,17 +209,17 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
   // The modal model without static correction moves a node only through its modes: to an impulse
   // it responds as the node's modal mass 1/Σ_i φ_i², not as the lumped mass (docs/physics-choices.md §32).
   std::optional<ModalResult> modes;
-  if (sim.structure && scene.structure.model != "rigid")
+  if (sim.structure && scene.structure.model != StructureKind::rigid)
     modes = structure_modes(scene, *sim.structure->built.model);
   if (sim.structure) {
-    const bool modal_only = scene.structure.model == "modal" && !scene.structure.static_correction;
+    const bool modal_only = scene.structure.model == StructureKind::modal && !scene.structure.static_correction;
     sim.structure->modal_coupling_limit = modal_only;
     sim.structure->coupling_limit = coupling::coupling_step_limit(
         modal_only ? coupling::modal_nodal_mass(*sim.structure->built.model, modes->modes)
                    : sim.structure->built.model->lumped_nodal_mass(),
         sim.system->particles(), sim.system->pair_table(), scene.contact, scene.structure.material,
         sim.impact_speed, modal_only ? coupling::kModalStepsPerContact : 0);
-    if (scene.structure.model != "rigid" && !scene.run.dt && sim.dt > sim.structure->coupling_limit) {
+    if (scene.structure.model != StructureKind::rigid && !scene.run.dt && sim.dt > sim.structure->coupling_limit) {
       sim.dt = sim.structure->coupling_limit;
       sim.dt_auto = sim.dt;
     }
@@ -237,7 +238,7 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
     const StructureSpec& st = scene.structure;
     cs.substeps_requested = st.substeps;
     cs.substeps = st.substeps;
-    if (st.model != "rigid") {
+    if (st.model != StructureKind::rigid) {
       // An adopted step may exceed this build's estimate of the limit by the tolerance.
       if (sim.dt > cs.coupling_limit * (adopted ? 1.0 + kRestartDtTolerance : 1.0)) {
         std::ostringstream os;
@@ -250,20 +251,17 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
     }
     const double dts = cs.substeps * sim.dt;
     const int n_nodes = int(m.mesh().nodes.size());
-    if (st.model == "rigid") {
+    if (st.model == StructureKind::rigid) {
       cs.model = coupling::make_rigid_structure(n_nodes);
     } else {
       cs.frequencies.assign(modes->frequency.data(), modes->frequency.data() + modes->frequency.size());
       cs.rayleigh = modes->rayleigh;
       try {
-        if (st.model == "modal") {
+        if (st.model == StructureKind::modal) {
           cs.model = coupling::make_modal_structure(m, modes->modes, modes->damping_ratio, dts,
                                                     st.static_correction);
         } else {
-          const coupling::Integrator integ = st.integrator == "hht"       ? coupling::Integrator::hht
-                                             : st.integrator == "central" ? coupling::Integrator::central
-                                                                          : coupling::Integrator::newmark;
-          cs.model = coupling::make_shell_structure(m, modes->rayleigh, dts, integ, st.hht_alpha);
+          cs.model = coupling::make_shell_structure(m, modes->rayleigh, dts, st.integrator, st.hht_alpha);
         }
       } catch (const std::invalid_argument& e) {
         throw InputError(st.where + ": structure.integrator: " + e.what());

@@ -53,7 +53,7 @@ StructureModel build_structure(const Scene& scene) {
     throw InputError(std::string("structure.") + (st.cylinder ? "cylinder" : "mesh") + ": " + e.what());
   }
   // A rigid structure needs no FEM: its material may be rigid; the mesh carries the contact surface.
-  const bool rigid = st.model == "rigid";
+  const bool rigid = st.model == StructureKind::rigid;
   const fem::ShellMaterial mat = rigid && scene.materials[st.material].rigid
                                      ? fem::ShellMaterial{1.0, 0.0, scene.materials[st.material].density}
                                      : shell_material(scene, st.material, "structure.material");
@@ -137,7 +137,7 @@ ModalResult structure_modes(const Scene& scene, const fem::ShellModel& m) {
   }
   r.frequency = r.modes.frequency();
   r.damping_ratio = Eigen::VectorXd::Constant(n, st.damping_ratio);
-  if (st.model == "shell" || st.model == "rigid") {
+  if (st.model == StructureKind::shell || st.model == StructureKind::rigid) {
     if (st.damping_frequencies) {
       r.f_a = (*st.damping_frequencies)[0];
       r.f_b = (*st.damping_frequencies)[1];

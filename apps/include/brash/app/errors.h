@@ -1,5 +1,5 @@
 #pragma once
-// The program's two error classes (docs/design/INTERFACE.md "Exit codes").
+// The program's error classes (docs/design/INTERFACE.md "Exit codes").
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +14,12 @@ struct InputError : std::runtime_error {
 // The simulation became unstable (NaN, dt above the critical step, …): exit 3. The message names
 // the time, step and culprit.
 struct InstabilityError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// An output could not be written (disk full, permission, a directory removed): exit 4. The message
+// is one line naming the file, the time reached and what is kept.
+struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 

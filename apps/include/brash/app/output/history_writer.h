@@ -1,14 +1,16 @@
 #pragma once
-// history.h5 (docs/design/INTERFACE.md "Outputs"): float64 series that grow by one row per sample, each with a
-// `units` attribute, written in SWMR mode; rows are buffered and flushed at most every 0.5 s of wall
-// time (and at close), so a reader can follow the run and a killed run leaves a readable file.
-#include <hdf5.h>
-
+// history.h5 (docs/design/INTERFACE.md "Outputs"): float64 series that grow by one row per sample,
+// each with a `units` attribute, written in SWMR mode; rows are buffered and flushed at most every
+// 0.5 s of wall time (and at close), so a reader can follow the run and a killed run leaves a
+// readable file. Series are declared first (each subsystem its own, history_sections.h) and
+// appended by the handle their declaration returned.
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "brash/app/output/h5.h"
 
 namespace brash::app {
 
@@ -21,6 +23,11 @@ struct RootAttributes {
   double structure_diameter = 0.0;  // m, outer diameter of the structure (0: none)
 };
 
+// The handle of one declared series.
+struct SeriesId {
+  std::size_t index = 0;
+};
+
 class HistoryWriter {
  public:
   // A series: dataset path, units, and the shape of one row (empty for a scalar series).
@@ -30,45 +37,60 @@ class HistoryWriter {
     std::vector<hsize_t> row_shape;
   };
 
-  // A fixed one-dimensional float64 dataset written once (e.g. /waterline/sector_angle).
-  struct Fixed {
-    std::string path, units;
-    std::vector<double> values;
-  };
-  HistoryWriter(const std::filesystem::path& file, const RootAttributes& attrs, std::vector<Series> series,
-                const std::vector<std::int64_t>& monitor_ids,
-                const std::vector<std::string>& monitor_names = {}, const std::vector<Fixed>& fixed = {});
-  // Restart: reopens an existing history.h5 whose series are `series`, cuts each back to
-  // `rows[k]` rows (the checkpoint's), and continues appending.
-  HistoryWriter(const std::filesystem::path& file, std::vector<Series> series,
-                const std::vector<std::int64_t>& rows);
-  ~HistoryWriter();
+  HistoryWriter() = default;
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;
+  // Flushes what is buffered (errors ignored: a failed write has been reported already).
+  ~HistoryWriter();
 
-  // Appends one row to series `index`; values has the row's size.
-  void append(std::size_t index, const double* values);
+  // Declares a series (before create or reopen).
+  SeriesId add(Series s);
+  // Fixed one-dimensional datasets written once at creation (e.g. /waterline/sector_angle).
+  void add_fixed(std::string path, std::string units, std::vector<double> values);
+  void add_fixed(std::string path, std::string units, std::vector<std::int64_t> values);
+  void add_fixed(std::string path, std::vector<std::string> values);
+
+  // A new history: the declared series, the fixed datasets and the root attributes.
+  void create(const std::filesystem::path& file, const RootAttributes& attrs);
+  // Restart: reopens an existing history.h5 whose series are the declared ones, cuts each back to
+  // `rows[k]` rows (the checkpoint's), and continues appending.
+  void reopen(const std::filesystem::path& file, const std::vector<std::int64_t>& rows);
+
+  // Appends one row; values has the row's size.
+  void append(SeriesId s, const double* values);
   // Ends a sample: flushes when 0.5 s of wall time have passed since the last flush.
   void end_sample();
   void flush();
-  std::size_t n_series() const { return sets_.size(); }
-  // Rows of each series so far (written and buffered).
+  // Rows appended since the last flush.
+  bool buffered() const;
+  // Rows of each series so far (written and buffered), in declaration order.
   std::vector<std::int64_t> rows() const;
   // Flushes, closes, and records the wall time in the root attributes.
   void close(double wall_time);
+  const std::filesystem::path& path() const { return path_; }
 
  private:
-  struct Dataset {
-    hid_t id = -1;
+  void reserve(std::uint64_t bytes);
+  struct Set {
+    Series series;
     std::size_t row_size = 1;
-    std::vector<hsize_t> row_shape;
+    h5::Dataset dataset;
     std::vector<double> buffer;
     hsize_t rows_written = 0;
   };
+  struct Fixed {
+    std::string path, units;
+    std::vector<double> values;
+    std::vector<std::int64_t> integers;
+    std::vector<std::string> strings;
+    int kind = 0;  // 0 doubles, 1 integers, 2 strings
+  };
   std::filesystem::path path_;
-  hid_t file_ = -1;
-  std::vector<Dataset> sets_;
+  h5::File file_;
+  std::vector<Set> sets_;  // after file_: closed before it
+  std::vector<Fixed> fixed_;
   std::chrono::steady_clock::time_point last_flush_;
+  std::uint64_t reserved_ = 0;  // bytes of the file known to be allocated on disk
 };
 
 }  // namespace brash::app

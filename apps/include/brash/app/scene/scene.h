@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "brash/coupling/integrator.h"
 #include "brash/dem/contact_params.h"
 #include "brash/dem/material.h"
 #include "brash/dem/types.h"
@@ -97,9 +99,14 @@ struct WaterSpec {
   double added_mass_coefficient = 0.0;
 };
 
+// The structure models (docs/design/ARCHITECTURE.md "Extension points"), by their scene word.
+enum class StructureKind { rigid, modal, shell };
+const char* to_string(StructureKind k);
+const std::vector<std::pair<std::string, StructureKind>>& structure_kinds();
+
 struct StructureSpec {
   bool present = false;
-  std::string model = "rigid";  // rigid | modal | shell
+  StructureKind model = StructureKind::rigid;
   bool cylinder = false;        // generated mesh (else `mesh`)
   double cylinder_diameter = 0.0, cylinder_height = 0.0, cylinder_base_z = 0.0;
   int cylinder_elements = 0;
@@ -131,7 +138,7 @@ struct StructureSpec {
   int modes = 12;
   bool static_correction = true;
   int substeps = 10;
-  std::string integrator = "newmark";
+  coupling::Integrator integrator = coupling::Integrator::newmark;
   double hht_alpha = -0.05;
   bool two_sided = false;
   std::vector<std::pair<std::string, dem::Vec3>> monitor;

@@ -38,6 +38,17 @@ class TableReader {
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, std::optional<std::string> fallback,
                      const std::vector<std::string>& choices = {});
+  // One of `choices` (the scene's word → the enum), read as a string.
+  template <class E>
+  E choice(const std::string& key, const std::string& fallback,
+           const std::vector<std::pair<std::string, E>>& choices) {
+    std::vector<std::string> words;
+    for (const auto& c : choices) words.push_back(c.first);
+    const std::string w = string(key, fallback, words);
+    for (const auto& c : choices)
+      if (c.first == w) return c.second;
+    fail(key, "one of the listed words");
+  }
   dem::Vec3 vec3(const std::string& key, std::optional<dem::Vec3> fallback);
   // A required array of two finite numbers; `what` says what they are, for the message.
   std::array<double, 2> number_pair(const std::string& key, const std::string& what);

@@ -16,6 +16,7 @@
 namespace brash::app {
 
 struct CoupledStructure {
+  StructureKind kind = StructureKind::rigid;
   StructureModel built;  // the assembled ShellModel and the moment reference
   std::unique_ptr<coupling::StructureSurface> surface;
   std::unique_ptr<coupling::StructureContacts> contacts;
