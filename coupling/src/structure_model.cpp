@@ -144,8 +144,9 @@ std::unique_ptr<StructureModel> make_shell_structure(const fem::ShellModel& mode
 std::array<double, 6> support_reaction(const fem::ShellModel& shell, const StructureModel& model,
                                        const Eigen::VectorXd& loads, const fem::Rayleigh& damping,
                                        const Eigen::Vector3d& origin) {
-  const Eigen::VectorXd r = shell.support_reactions(model.displacement(), model.velocity(), model.acceleration(),
-                                                    loads, damping.mass_factor, damping.stiffness_factor);
+  const Eigen::VectorXd r =
+      shell.support_reactions(model.displacement(), model.velocity(), model.acceleration(), loads,
+                              damping.mass_factor, damping.stiffness_factor);
   Eigen::Vector3d rf = Eigen::Vector3d::Zero(), rm = Eigen::Vector3d::Zero();
   for (int node = 0; node < int(shell.mesh().nodes.size()); ++node) {
     const Eigen::Vector3d fn = r.segment<3>(6 * node), mn = r.segment<3>(6 * node + 3);

@@ -108,11 +108,10 @@ TEST(OutputFailure, RemovedOutputDirectoryStopsWithExit4) {
   const auto file = test::write_file(dir / "s.toml", scene(0.01));
   const auto out = dir / "out";
   // Start the run, wait for its first VTK frames, remove the VTK directory.
-  const std::string cmd = "(" + std::string(BRASH_EXECUTABLE) + " run " + file.string() + " -o " +
-                          out.string() + " & pid=$!; for i in $(seq 1 600); do [ -f " +
-                          (out / "vtk" / "particles_00002.vtu").string() +
-                          " ] && break; sleep 0.05; done; rm -rf " + (out / "vtk").string() +
-                          "; wait $pid; echo EXIT=$?) 2>&1";
+  const std::string cmd =
+      "(" + std::string(BRASH_EXECUTABLE) + " run " + file.string() + " -o " + out.string() +
+      " & pid=$!; for i in $(seq 1 600); do [ -f " + (out / "vtk" / "particles_00002.vtu").string() +
+      " ] && break; sleep 0.05; done; rm -rf " + (out / "vtk").string() + "; wait $pid; echo EXIT=$?) 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string output;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "brash/app/cli/commands.h"
@@ -17,48 +18,31 @@
 
 namespace brash::app {
 
-int check_command(const CommonOptions& options) {
-  // 1. Scene.
-  Scene scene = read_scene(options.scene, options.overrides);
-  if (options.output_dir) scene.output.dir = *options.output_dir;
-  const int threads = options.threads >= 0 ? options.threads : scene.run.threads;
-  if (threads > 0) omp_set_num_threads(threads);
-  std::printf("# brash %s check of %s\n# resolved scene (every default filled in):\n%s\n\n", kVersion,
-              scene.file.string().c_str(), scene.resolved_toml.c_str());
-  if (!scene.unused_keys.empty()) {
-    std::printf("unused keys (they do not apply to this scene):\n");
-    for (const std::string& k : scene.unused_keys) std::printf("  %s\n", k.c_str());
-  }
+namespace {
 
-  // 2. The structure, if any: counts, frequencies and the damping ratio of each mode.
-  if (scene.structure.present) {
-    const StructureModel sm = build_structure(scene);
-    const fem::ShellModel& m = *sm.model;
-    std::printf(
-        "structure:\n  model %s, %zu nodes, %zu triangles, %d DOF (%d free), moments about z = %.6g m\n",
-        to_string(scene.structure.model), m.mesh().nodes.size(), m.mesh().triangles.size(), m.n_dof(),
-        m.n_free(), sm.base_z);
-    const double dd =
-        scene.structure.thickness / (scene.structure.cylinder ? scene.structure.cylinder_diameter : 1.0);
-    if (scene.structure.cylinder && dd > 0.1) {
-      std::printf(
-          "  warning: thickness/diameter = %.3g > 1/10: thin-shell (Kirchhoff) theory loses accuracy\n", dd);
-    }
-    if (scene.structure.model != StructureKind::rigid) {
-      const ModalResult r = structure_modes(scene, m);
-      std::printf("  %6s %16s %12s\n", "mode", "frequency (Hz)", "damping");
-      for (int k = 0; k < r.frequency.size(); ++k)
-        std::printf("  %6d %16.8g %12.6g\n", k + 1, r.frequency(k), r.damping_ratio(k));
-    }
+// The structure: counts, frequencies and the damping ratio of each mode (`modes`: none for the
+// rigid model).
+void print_structure(const Scene& scene, const BuiltStructure& sm, const std::optional<ModalResult>& modes) {
+  const fem::ShellModel& m = *sm.model;
+  std::printf(
+      "structure:\n  model %s, %zu nodes, %zu triangles, %d DOF (%d free), moments about z = %.6g m\n",
+      to_string(scene.structure.model), m.mesh().nodes.size(), m.mesh().triangles.size(), m.n_dof(),
+      m.n_free(), sm.base_z);
+  const double dd =
+      scene.structure.thickness / (scene.structure.cylinder ? scene.structure.cylinder_diameter : 1.0);
+  if (scene.structure.cylinder && dd > 0.1) {
+    std::printf("  warning: thickness/diameter = %.3g > 1/10: thin-shell (Kirchhoff) theory loses accuracy\n",
+                dd);
   }
-  if (scene.ice.empty()) {
-    std::printf("no particles: a structure-only scene (for `brash modal`)\ncheck: ok\n");
-    return 0;
+  if (modes) {
+    const ModalResult& r = *modes;
+    std::printf("  %6s %16s %12s\n", "mode", "frequency (Hz)", "damping");
+    for (int k = 0; k < r.frequency.size(); ++k)
+      std::printf("  %6d %16.8g %12.6g\n", k + 1, r.frequency(k), r.damping_ratio(k));
   }
+}
 
-  // 3. System and time steps.
-  Simulation sim = prepare_simulation(scene, options.force_dt);
-  const dem::TimeStepEstimate& e = sim.estimate;
+void print_counts(const Scene& scene, const Simulation& sim) {
   std::printf(
       "counts:\n  particles %zu\n  walls %zu\n  bonds %zu\n  materials %zu\n  neighbour pairs %zu (skin %.4g m)\n",
       sim.system->particles().size(), scene.walls.size(), sim.system->bonds().size(), scene.materials.size(),
@@ -76,6 +60,10 @@ int check_command(const CommonOptions& options) {
         r.ice_fraction, r.polygon_fraction,
         scene.ice[b].recycle ? "; recycled (one strip of new ice waits upstream)" : "");
   }
+}
+
+void print_time_step(const Scene& scene, const Simulation& sim) {
+  const dem::TimeStepEstimate& e = sim.estimate;
   std::printf("time step (docs/design/PHYSICS.md §1.4):\n");
   std::printf("  impact speed      %.6g m/s (%s)\n", sim.impact_speed,
               sim.impact_speed_auto ? "auto: 2 × largest speed, ≥ 0.1" : "run.impact_speed");
@@ -109,9 +97,11 @@ int check_command(const CommonOptions& options) {
   std::printf("  steps             %lld for %.6g s; a history sample every %lld steps (%.6g s)\n",
               (long long)sim.n_steps, scene.run.duration, (long long)sim.history_every,
               sim.history_every * sim.dt);
+}
 
-  // 4. Restitution realized at the chosen dt, per material pair in use, by one impact at the
-  //    impact speed through the stepping code path.
+// Restitution realized at the chosen dt, per material pair in use, by one impact at the impact
+// speed through the stepping code path.
+void print_restitution(const Scene& scene, const Simulation& sim) {
   std::map<int, std::pair<double, int>> radius_sum;  // material → (Σ radius, count)
   {
     const dem::ParticleStore& P = sim.system->particles();
@@ -139,8 +129,10 @@ int check_command(const CommonOptions& options) {
       if (b >= a) report(a, b, false);
   for (auto& [a, ra] : radius_sum)
     for (int w : wall_mats) report(a, w, true);
+}
 
-  // 5. Memory and a run-time estimate from a few measured steps.
+// Memory and a run-time estimate from a few measured steps.
+void print_memory_and_estimate(const Scene& scene, Simulation& sim) {
   const double n = double(sim.system->particles().size());
   const double pairs = double(sim.system->neighbor_list().n_pairs());
   // Bytes per particle and per neighbour pair of DemSystem's arrays (docs/performance.md).
@@ -170,6 +162,41 @@ int check_command(const CommonOptions& options) {
       "run-time estimate: %lld steps × %.3g s/step (measured over %d steps, %d threads) ≈ %.3g s (%.3g particle-steps/s)\n",
       (long long)sim.n_steps, per_step, probe_steps, omp_get_max_threads(), per_step * double(sim.n_steps),
       per_step > 0.0 ? n / per_step : 0.0);
+}
+
+}  // namespace
+
+int check_command(const CommonOptions& options) {
+  // 1. Scene.
+  Scene scene = read_scene(options.scene, options.overrides);
+  if (options.output_dir) scene.output.dir = *options.output_dir;
+  const int threads = options.threads >= 0 ? options.threads : scene.run.threads;
+  if (threads > 0) omp_set_num_threads(threads);
+  std::printf("# brash %s check of %s\n# resolved scene (every default filled in):\n%s\n\n", kVersion,
+              scene.file.string().c_str(), scene.resolved_toml.c_str());
+  if (!scene.unused_keys.empty()) {
+    std::printf("unused keys (they do not apply to this scene):\n");
+    for (const std::string& k : scene.unused_keys) std::printf("  %s\n", k.c_str());
+  }
+  // 2. A structure-only scene (for `brash modal`): the structure and its modes.
+  if (scene.ice.empty()) {
+    if (scene.structure.present) {
+      const BuiltStructure sm = assemble_structure(scene);
+      std::optional<ModalResult> modes;
+      if (scene.structure.model != StructureKind::rigid) modes = structure_modes(scene, *sm.model);
+      print_structure(scene, sm, modes);
+    }
+    std::printf("no particles: a structure-only scene (for `brash modal`)\ncheck: ok\n");
+    return 0;
+  }
+  // 3. The system as a run builds it (the structure's modes solved once, there), its time steps,
+  //    the restitution realized, memory and a run-time estimate.
+  Simulation sim = prepare_simulation(scene, options.force_dt);
+  if (sim.structure) print_structure(scene, sim.structure->built, sim.structure->modes);
+  print_counts(scene, sim);
+  print_time_step(scene, sim);
+  print_restitution(scene, sim);
+  print_memory_and_estimate(scene, sim);
   std::printf("check: ok\n");
   return 0;
 }

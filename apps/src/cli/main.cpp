@@ -8,103 +8,126 @@
 
 namespace brash::app {
 const char* const kVersion = "0.1.0";
+
+namespace {
+
+// Every command's options, filled by CLI11.
+struct Commands {
+  CommonOptions run, check, modal;
+  std::string run_dir, restart_file, modal_dir, study_dir;
+  StudyOptions study;
+  StatsOptions stats;
+  MeshCylinderOptions cylinder;
+  CLI::App *run_cmd = nullptr, *check_cmd = nullptr, *modal_cmd = nullptr, *study_cmd = nullptr,
+           *stats_cmd = nullptr, *cylinder_cmd = nullptr;
+};
+
+void add_common(CLI::App* cmd, CommonOptions& o, bool scene_required = true) {
+  CLI::Option* scene = cmd->add_option("scene", o.scene, "scene file (TOML)");
+  if (scene_required) scene->required();
+  cmd->add_option("--set", o.overrides, "override a scene key: KEY=VALUE (value as in TOML)")
+      ->allow_extra_args(false);
+  cmd->add_option("--threads", o.threads, "OpenMP threads (default: run.threads; 0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--force-dt", o.force_dt, "accept a dt above the critical step estimate");
 }
+
+void add_run_check_modal(CLI::App& app, Commands& c) {
+  c.run_cmd = app.add_subcommand("run", "run a scene; writes DIR/history.h5 and DIR/summary.json");
+  add_common(c.run_cmd, c.run, false);
+  c.run_cmd->add_option("-o,--output", c.run_dir, "output directory (overrides output.dir)");
+  c.run_cmd->add_option("--restart", c.restart_file,
+                        "continue from DIR/checkpoint.h5 (no scene: the checkpoint names it)");
+  c.run_cmd->add_option("--interrupt-at-step", c.run.interrupt_at_step,
+                        "testing: behave as if SIGINT arrived after step N (checkpoint, exit 130)");
+  c.check_cmd = app.add_subcommand("check", "validate a scene and print counts, time steps and estimates");
+  add_common(c.check_cmd, c.check);
+  c.modal_cmd =
+      app.add_subcommand("modal", "natural frequencies and mode shapes: DIR/modes.h5, DIR/vtk/modes.pvd");
+  add_common(c.modal_cmd, c.modal);
+  c.modal_cmd->add_option("-o,--output", c.modal_dir, "output directory (overrides output.dir)");
+}
+
+void add_study_stats(CLI::App& app, Commands& c) {
+  c.study_cmd = app.add_subcommand(
+      "study", "run a scene over a grid of settings and seeds; DIR/study.csv with 95 % intervals");
+  add_common(c.study_cmd, c.study.common);
+  c.study_cmd->add_option("-o,--output", c.study_dir, "study directory (default: output.dir/study)");
+  c.study_cmd
+      ->add_option("--vary", c.study.vary,
+                   "KEY=V1,V2,... (several make a grid; values split at top-level commas)")
+      ->allow_extra_args(false);
+  c.study_cmd->add_option("--seeds", c.study.seeds, "runs per setting, run.seed = the scene's + 0 … N−1")
+      ->check(CLI::PositiveNumber);
+  c.study_cmd->add_flag("--keep-vtk", c.study.keep_vtk,
+                        "keep the scene's VTK output in each run (default: none)");
+  c.study_cmd->add_flag(
+      "--resume", c.study.resume,
+      "continue the study in DIR: keep the runs DIR/runs.csv holds, continue a run from its "
+      "checkpoint, run the rest (also: more --seeds for a finished study)");
+  c.stats_cmd =
+      app.add_subcommand("stats", "ice-load statistics of a finished run (mean, significant, maximum)");
+  c.stats_cmd->add_option("history", c.stats.history, "DIR/history.h5")->required();
+  c.stats_cmd->add_option("--from", c.stats.from,
+                          "start of the analysis window, s (default: output.spin_up)");
+  c.stats_cmd->add_option("--to", c.stats.to, "end of the analysis window, s (default: the end of the run)");
+}
+
+void add_mesh(CLI::App& app, Commands& c) {
+  CLI::App* mesh = app.add_subcommand("mesh", "make structure meshes through gmsh");
+  mesh->require_subcommand(1);
+  MeshCylinderOptions& cyl = c.cylinder;
+  c.cylinder_cmd =
+      mesh->add_subcommand("cylinder", "a cylinder mid-surface mesh (axis along z, groups base, top, wall)");
+  CLI::App* m = c.cylinder_cmd;
+  m->add_option("--outer-diameter", cyl.outer_diameter, "outer diameter D, m")->required();
+  m->add_option("--thickness", cyl.thickness,
+                "wall thickness T, m (the mesh is the mid-surface, D − T across)")
+      ->required();
+  m->add_option("--height", cyl.height, "height H, m")->required();
+  m->add_option("--base-z", cyl.base_z, "z of the base, m")->required();
+  m->add_option("--elements", cyl.elements, "about this many triangles")->required();
+  m->add_option("--waterline-band", cyl.waterline_band, "height of a refined band (group waterline), m");
+  m->add_option("--waterline-z", cyl.waterline_z, "centre of the waterline band, m");
+  m->add_option("-o,--output", cyl.output, "output .msh file")->required();
+}
+
+int dispatch(Commands& c) {
+  if (!c.run_dir.empty()) c.run.output_dir = c.run_dir;
+  if (!c.restart_file.empty()) c.run.restart = c.restart_file;
+  if (!c.modal_dir.empty()) c.modal.output_dir = c.modal_dir;
+  if (!c.study_dir.empty()) c.study.common.output_dir = c.study_dir;
+  if (*c.run_cmd) return run_command(c.run);
+  if (*c.check_cmd) return check_command(c.check);
+  if (*c.cylinder_cmd) return mesh_cylinder_command(c.cylinder);
+  if (*c.modal_cmd) return modal_command(c.modal);
+  if (*c.stats_cmd) return stats_command(c.stats);
+  if (*c.study_cmd) return study_command(c.study);
+  return 0;
+}
+
+}  // namespace
+}  // namespace brash::app
 
 int main(int argc, char** argv) {
   using namespace brash::app;
+  // 1. The command line.
   CLI::App app{"brash: DEM ice acting on cylindrical offshore structures"};
   app.set_version_flag("--version", std::string(kVersion));
   app.require_subcommand(1);
-
-  auto add_common = [](CLI::App* cmd, CommonOptions& o, bool scene_required = true) {
-    CLI::Option* scene = cmd->add_option("scene", o.scene, "scene file (TOML)");
-    if (scene_required) scene->required();
-    cmd->add_option("--set", o.overrides, "override a scene key: KEY=VALUE (value as in TOML)")
-        ->allow_extra_args(false);
-    cmd->add_option("--threads", o.threads, "OpenMP threads (default: run.threads; 0 = all cores)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_flag("--force-dt", o.force_dt, "accept a dt above the critical step estimate");
-  };
-  CommonOptions run_opts, check_opts, modal_opts;
-  std::string out_dir;
-  CLI::App* run = app.add_subcommand("run", "run a scene; writes DIR/history.h5 and DIR/summary.json");
-  add_common(run, run_opts, false);
-  run->add_option("-o,--output", out_dir, "output directory (overrides output.dir)");
-  std::string restart_file;
-  run->add_option("--restart", restart_file,
-                  "continue from DIR/checkpoint.h5 (no scene: the checkpoint names it)");
-  run->add_option("--interrupt-at-step", run_opts.interrupt_at_step,
-                  "testing: behave as if SIGINT arrived after step N (checkpoint, exit 130)");
-  CLI::App* check =
-      app.add_subcommand("check", "validate a scene and print counts, time steps and estimates");
-  add_common(check, check_opts);
-
-  CLI::App* modal =
-      app.add_subcommand("modal", "natural frequencies and mode shapes: DIR/modes.h5, DIR/vtk/modes.pvd");
-  add_common(modal, modal_opts);
-  std::string modal_dir;
-  modal->add_option("-o,--output", modal_dir, "output directory (overrides output.dir)");
-  StudyOptions study_opts;
-  CLI::App* study = app.add_subcommand(
-      "study", "run a scene over a grid of settings and seeds; DIR/study.csv with 95 % intervals");
-  add_common(study, study_opts.common);
-  std::string study_dir;
-  study->add_option("-o,--output", study_dir, "study directory (default: output.dir/study)");
-  study
-      ->add_option("--vary", study_opts.vary,
-                   "KEY=V1,V2,... (several make a grid; values split at top-level commas)")
-      ->allow_extra_args(false);
-  study->add_option("--seeds", study_opts.seeds, "runs per setting, run.seed = the scene's + 0 … N−1")
-      ->check(CLI::PositiveNumber);
-  study->add_flag("--keep-vtk", study_opts.keep_vtk,
-                  "keep the scene's VTK output in each run (default: none)");
-  study->add_flag(
-      "--resume", study_opts.resume,
-      "continue the study in DIR: keep the runs DIR/runs.csv holds, continue a run from its checkpoint, "
-      "run the rest (also: more --seeds for a finished study)");
-  StatsOptions stats_opts;
-  CLI::App* stats =
-      app.add_subcommand("stats", "ice-load statistics of a finished run (mean, significant, maximum)");
-  stats->add_option("history", stats_opts.history, "DIR/history.h5")->required();
-  stats->add_option("--from", stats_opts.from, "start of the analysis window, s (default: output.spin_up)");
-  stats->add_option("--to", stats_opts.to, "end of the analysis window, s (default: the end of the run)");
-  CLI::App* mesh = app.add_subcommand("mesh", "make structure meshes through gmsh");
-  mesh->require_subcommand(1);
-  MeshCylinderOptions cyl;
-  CLI::App* cylinder =
-      mesh->add_subcommand("cylinder", "a cylinder mid-surface mesh (axis along z, groups base, top, wall)");
-  cylinder->add_option("--outer-diameter", cyl.outer_diameter, "outer diameter D, m")->required();
-  cylinder
-      ->add_option("--thickness", cyl.thickness,
-                   "wall thickness T, m (the mesh is the mid-surface, D − T across)")
-      ->required();
-  cylinder->add_option("--height", cyl.height, "height H, m")->required();
-  cylinder->add_option("--base-z", cyl.base_z, "z of the base, m")->required();
-  cylinder->add_option("--elements", cyl.elements, "about this many triangles")->required();
-  cylinder->add_option("--waterline-band", cyl.waterline_band,
-                       "height of a refined band (group waterline), m");
-  cylinder->add_option("--waterline-z", cyl.waterline_z, "centre of the waterline band, m");
-  cylinder->add_option("-o,--output", cyl.output, "output .msh file")->required();
-
+  Commands c;
+  add_run_check_modal(app, c);
+  add_study_stats(app, c);
+  add_mesh(app, c);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  // 2. The command, its errors mapped to the exit codes of docs/design/INTERFACE.md.
   try {
-    if (!out_dir.empty()) run_opts.output_dir = out_dir;
-    if (!restart_file.empty()) run_opts.restart = restart_file;
-    if (!modal_dir.empty()) modal_opts.output_dir = modal_dir;
-    if (*run) return run_command(run_opts);
-    if (*check) return check_command(check_opts);
-    if (*cylinder) return mesh_cylinder_command(cyl);
-    if (*modal) return modal_command(modal_opts);
-    if (*stats) return stats_command(stats_opts);
-    if (*study) {
-      if (!study_dir.empty()) study_opts.common.output_dir = study_dir;
-      return study_command(study_opts);
-    }
+    return dispatch(c);
   } catch (const InputError& e) {
     std::cerr << "brash: error: " << e.what() << "\n";
     return 2;
@@ -118,5 +141,4 @@ int main(int argc, char** argv) {
     std::cerr << "brash: internal error: " << e.what() << "\n";
     return 1;
   }
-  return 0;
 }

@@ -17,7 +17,7 @@ int modal_command(const CommonOptions& options) {
   for (const std::string& k : scene.unused_keys) std::cerr << "brash: warning: unused key " << k << "\n";
   if (!scene.structure.present)
     throw InputError(scene.file.string() + ": [structure]: missing; `brash modal` needs a structure");
-  const StructureModel sm = build_structure(scene);
+  const BuiltStructure sm = assemble_structure(scene);
   const fem::ShellModel& m = *sm.model;
 
   // 2. Modes.
@@ -53,7 +53,8 @@ int modal_command(const CommonOptions& options) {
   const auto h5 = scene.output.dir / "modes.h5";
   try {
     h5::File f = h5::File::create(h5);
-    auto write = [&](const char* name, const std::vector<hsize_t>& dims, const double* data, const char* units) {
+    auto write = [&](const char* name, const std::vector<hsize_t>& dims, const double* data,
+                     const char* units) {
       f.write(name, dims, data).set_attribute("units", std::string(units));
     };
     write("/frequency", {hsize_t(n)}, r.frequency.data(), "Hz");

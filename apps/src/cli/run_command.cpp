@@ -42,8 +42,9 @@ RunStart resolve_start(const CommonOptions& given) {
   if (o.restart) {
     r.restart = read_checkpoint(*o.restart, r.saved);
     if (!o.scene.empty() || !o.overrides.empty() || o.output_dir) {
-      throw InputError("run --restart " + o.restart->string() +
-                       ": takes no scene, --set or -o (the checkpoint records them: " + r.saved.scene.string() + ")");
+      throw InputError(
+          "run --restart " + o.restart->string() +
+          ": takes no scene, --set or -o (the checkpoint records them: " + r.saved.scene.string() + ")");
     }
     o.scene = r.saved.scene;
     o.overrides = r.saved.overrides;
@@ -54,7 +55,8 @@ RunStart resolve_start(const CommonOptions& given) {
     std::error_code ec;
     if (!std::filesystem::equivalent(here, r.saved.output_dir, ec)) {
       std::cerr << "brash: note: continuing in " << here.string()
-                << ", the checkpoint's directory (the run started in " << r.saved.output_dir.string() << ")\n";
+                << ", the checkpoint's directory (the run started in " << r.saved.output_dir.string()
+                << ")\n";
     }
     o.output_dir = here;
     o.force_dt = o.force_dt || r.saved.force_dt;
@@ -70,9 +72,10 @@ RunStart resolve_start(const CommonOptions& given) {
   r.scene = read_scene(o.scene, o.overrides);
   if (o.output_dir) r.scene.output.dir = *o.output_dir;
   if (r.restart && r.scene.resolved_toml != r.saved.resolved_scene) {
-    throw InputError(o.restart->string() + ": the scene " + r.saved.scene.string() +
-                     " (with its --set overrides) has changed since the checkpoint was written; restore it to "
-                     "continue");
+    throw InputError(
+        o.restart->string() + ": the scene " + r.saved.scene.string() +
+        " (with its --set overrides) has changed since the checkpoint was written; restore it to "
+        "continue");
   }
   for (const std::string& k : r.scene.unused_keys) std::cerr << "brash: warning: unused key " << k << "\n";
   const int threads = o.threads >= 0 ? o.threads : r.scene.run.threads;
@@ -82,9 +85,9 @@ RunStart resolve_start(const CommonOptions& given) {
 
 void print_setup(const Scene& scene, const Simulation& sim) {
   const dem::DemSystem& sys = *sim.system;
-  std::cerr << "brash: " << sys.particles().size() << " particles, " << sys.bonds().size() << " bonds, dt = " << sim.dt
-            << " s (dt_crit = " << sim.estimate.dt_crit << " s, t_c = " << sim.estimate.contact_time << " s), "
-            << sim.n_steps << " steps\n";
+  std::cerr << "brash: " << sys.particles().size() << " particles, " << sys.bonds().size()
+            << " bonds, dt = " << sim.dt << " s (dt_crit = " << sim.estimate.dt_crit
+            << " s, t_c = " << sim.estimate.contact_time << " s), " << sim.n_steps << " steps\n";
   if (const CoupledStructure* cs = sim.structure.get()) {
     std::cerr << "brash: structure " << to_string(scene.structure.model) << ", "
               << cs->built.model->mesh().triangles.size() << " triangles, " << cs->substeps
@@ -123,7 +126,8 @@ void create_output_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
-    throw InputError(dir.string() + ": output.dir: cannot create the output directory (" + ec.message() + ")");
+    throw InputError(dir.string() + ": output.dir: cannot create the output directory (" + ec.message() +
+                     ")");
   }
 }
 
@@ -131,15 +135,16 @@ void print_calibration(const CalibrationResult& c) {
   const bool bending = c.test == "bending";
   std::cout.precision(4);
   std::cout << "calibration (" << (bending ? "three-point bending" : "uniaxial compression") << "): specimen "
-            << (bending ? c.span : c.gauge) << " m " << (bending ? "span" : "gauge") << ", " << c.width << " m x "
-            << (bending ? c.height : c.depth) << " m section\n"
+            << (bending ? c.span : c.gauge) << " m " << (bending ? "span" : "gauge") << ", " << c.width
+            << " m x " << (bending ? c.height : c.depth) << " m section\n"
             << "  Young's modulus      " << c.youngs_modulus / 1e9 << " GPa\n"
             << "  " << (bending ? "flexural strength    " : "compressive strength ") << c.strength / 1e6
             << " MPa at strain " << c.strain_at_peak << (c.failed ? "" : " (no failure: the peak so far)")
             << "\n  bonds broken         " << c.bonds_broken << "\n";
 }
 
-RunReport make_report(const Simulation& sim, const RunTimes& times, const std::optional<RunLoadStatistics>& loads,
+RunReport make_report(const Simulation& sim, const RunTimes& times,
+                      const std::optional<RunLoadStatistics>& loads,
                       const std::optional<CalibrationResult>& calib) {
   const dem::DemSystem& sys = *sim.system;
   RunReport rep;
@@ -219,14 +224,14 @@ int run_command(const CommonOptions& given, RunReport* report) {
   try {
     out = std::make_unique<RunOutput>(scene, sim, start.restart ? &*start.restart : nullptr);
     if (!start.restart && out->frame_due(0)) out->write_frame();
-    RunLoopSettings settings{checkpoint_file,
-                             RunIdentity{std::filesystem::absolute(start.options.scene), start.options.overrides,
-                                         std::filesystem::absolute(scene.output.dir), scene.resolved_toml,
-                                         start.options.force_dt},
-                             wall_before,
-                             scene.output.checkpoint_interval,
-                             start.options.interrupt_at_step,
-                             t0};
+    RunLoopSettings settings{
+        checkpoint_file,
+        RunIdentity{std::filesystem::absolute(start.options.scene), start.options.overrides,
+                    std::filesystem::absolute(scene.output.dir), scene.resolved_toml, start.options.force_dt},
+        wall_before,
+        scene.output.checkpoint_interval,
+        start.options.interrupt_at_step,
+        t0};
     RunLoop loop(sim, *out, settings, start.restart ? &*start.restart : nullptr);
     start.restart.reset();
     if (const int sig = loop.run()) {

@@ -65,14 +65,16 @@ std::optional<std::string> RunLoop::state_problem(const dem::EnergyReport& e) co
   const dem::ParticleId bad = non_finite_particle(sim_.system->particles());
   if (!finite || bad >= 0) {
     std::ostringstream os;
-    if (bad >= 0) os << "particle " << bad << " has a non-finite position or velocity";
-    else os << "the energy is not finite";
+    if (bad >= 0)
+      os << "particle " << bad << " has a non-finite position or velocity";
+    else
+      os << "the energy is not finite";
     return os.str();
   }
   const CoupledStructure* cs = sim_.structure.get();
   const double created = e.residual + (cs ? cs->model->energy() : 0.0);
-  const double budget = energy_in0_ + std::abs(e.water_work) + std::abs(e.external_work) + std::abs(e.dissipated) +
-                        std::abs(e.potential - potential0_) + std::abs(e.elastic);
+  const double budget = energy_in0_ + std::abs(e.water_work) + std::abs(e.external_work) +
+                        std::abs(e.dissipated) + std::abs(e.potential - potential0_) + std::abs(e.elastic);
   if (created > 0.5 * budget + 1e-9) {
     std::ostringstream os;
     os << "the energy balance has run away: " << created << " J created against " << budget
@@ -89,8 +91,9 @@ std::optional<std::string> RunLoop::time_step_problem() {
   dem::DemSystem& sys = *sim_.system;
   if (sys.n_rebuilds() == rebuilds_) return std::nullopt;
   rebuilds_ = sys.n_rebuilds();
-  const double v_imp =
-      sim_.impact_speed_auto ? std::max(impact_speed0_, default_impact_speed(sys.max_speed())) : impact_speed0_;
+  const double v_imp = sim_.impact_speed_auto
+                           ? std::max(impact_speed0_, default_impact_speed(sys.max_speed()))
+                           : impact_speed0_;
   const dem::TimeStepEstimate est = sys.estimate_time_step(v_imp, 10);
   if (sim_.dt > 1.1 * est.dt_crit && !sim_.force_dt) {
     std::ostringstream os;
@@ -131,7 +134,8 @@ void RunLoop::fail(const std::string& what) {
   os << "unstable at t = " << sys.time() << " s, step " << sys.step_count() << ": " << what;
   try {
     write_checkpoint(settings_.checkpoint_file, last_good_id_, last_good_);
-    os << "; the last good state (t = " << last_good_id_.time << " s) is in " << settings_.checkpoint_file.string();
+    os << "; the last good state (t = " << last_good_id_.time << " s) is in "
+       << settings_.checkpoint_file.string();
   } catch (const std::exception& e) {
     os << "; no checkpoint written (" << e.what() << ")";
   }
@@ -146,7 +150,8 @@ int RunLoop::run() {
     sim_.step();
     if (cs && cs->contacts->behind_skin() >= 0) {
       std::ostringstream os;
-      os << "particle " << cs->contacts->behind_skin() << " is behind the structure's skin (it went through the "
+      os << "particle " << cs->contacts->behind_skin()
+         << " is behind the structure's skin (it went through the "
          << "structure); lower run.dt or structure.substeps";
       fail(os.str());
     }
@@ -168,7 +173,8 @@ int RunLoop::run() {
       progress.finish();
       return sig;
     }
-    if (settings_.checkpoint_interval > 0.0 && seconds_since(last_checkpoint_) >= settings_.checkpoint_interval)
+    if (settings_.checkpoint_interval > 0.0 &&
+        seconds_since(last_checkpoint_) >= settings_.checkpoint_interval)
       checkpoint_now();
     if (sim_.calibration && sim_.calibration->done()) {
       std::cerr << "brash: the specimen failed at t = " << sys.time() << " s; calibration test complete\n";

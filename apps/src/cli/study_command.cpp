@@ -70,14 +70,8 @@ std::vector<std::pair<std::string, double>> quantities(const RunReport& r) {
   return q;
 }
 
-}  // namespace
-
-int study_command(const StudyOptions& o) {
-  if (o.vary.empty()) throw InputError("study: expected at least one --vary KEY=V1,V2,...");
-  if (o.seeds < 1) throw InputError("study: --seeds: expected 1 or more");
-  std::vector<Vary> vary;
-  for (const std::string& v : o.vary) vary.push_back(parse_vary(v));
-  // The grid, last key fastest; every setting is read (and so validated) before anything runs.
+// The grid of settings, last key fastest.
+std::vector<std::vector<std::string>> setting_grid(const std::vector<Vary>& vary) {
   std::vector<std::vector<std::string>> grid{{}};
   for (const Vary& v : vary) {
     std::vector<std::vector<std::string>> next;
@@ -88,158 +82,231 @@ int study_command(const StudyOptions& o) {
       }
     grid.swap(next);
   }
-  const Scene base = read_scene(o.common.scene, o.common.overrides);
-  const std::filesystem::path dir = o.common.output_dir ? *o.common.output_dir : base.output.dir / "study";
-  std::error_code ec;
-  std::filesystem::create_directories(dir / "runs", ec);
-  if (ec) throw InputError(dir.string() + ": cannot create the study directory (" + ec.message() + ")");
-  auto overrides_of = [&](std::size_t g, int seed) {
-    std::vector<std::string> ov = o.common.overrides;
-    for (std::size_t k = 0; k < vary.size(); ++k) ov.push_back(vary[k].key + "=" + grid[g][k]);
-    ov.push_back("run.seed=" + std::to_string(base.run.seed + seed));
-    if (!o.keep_vtk) ov.push_back("output.vtk_interval=0.0");
-    return ov;
-  };
-  for (std::size_t g = 0; g < grid.size(); ++g) (void)read_scene(o.common.scene, overrides_of(g, 0));
+  return grid;
+}
 
+// One study: its settings, its runs so far, its two tables.
+class Study {
+ public:
+  explicit Study(const StudyOptions& o);
   // --resume: the runs runs.csv already holds are kept (written back first, unchanged).
-  FinishedRuns finished;
-  if (o.resume && std::filesystem::exists(dir / "runs.csv")) {
+  void resume();
+  // Runs every setting and seed not kept; returns 130/143 when interrupted, else 0.
+  int run_all();
+  // study.csv: per setting, mean and 95 % half-width over the seeds (Student's t). Returns the
+  // number of failed runs.
+  int write_study_csv();
+
+ private:
+  std::vector<std::string> overrides_of(std::size_t g, int seed) const;
+  void write_header();
+  // Returns the exit code of an interrupted run (130/143), else 0.
+  int run_one(std::size_t g, int seed, std::size_t run_no);
+  CommonOptions continuation(CommonOptions c, std::size_t run_no) const;
+  void record(std::size_t g, std::int64_t run_seed, const RunReport& r);
+
+  const StudyOptions& o_;
+  std::vector<Vary> vary_;
+  std::vector<std::vector<std::string>> grid_;
+  Scene base_;
+  std::filesystem::path dir_;
+  FinishedRuns finished_;
+  std::ofstream runs_csv_;
+  std::vector<std::string> columns_;                      // quantity names, from the first run
+  std::vector<std::vector<std::vector<double>>> values_;  // [setting][quantity][seed]
+  std::vector<int> failed_;
+};
+
+Study::Study(const StudyOptions& o) : o_(o) {
+  if (o.vary.empty()) throw InputError("study: expected at least one --vary KEY=V1,V2,...");
+  if (o.seeds < 1) throw InputError("study: --seeds: expected 1 or more");
+  for (const std::string& v : o.vary) vary_.push_back(parse_vary(v));
+  grid_ = setting_grid(vary_);
+  base_ = read_scene(o.common.scene, o.common.overrides);
+  dir_ = o.common.output_dir ? *o.common.output_dir : base_.output.dir / "study";
+  std::error_code ec;
+  std::filesystem::create_directories(dir_ / "runs", ec);
+  if (ec) throw InputError(dir_.string() + ": cannot create the study directory (" + ec.message() + ")");
+  // Every setting is read (and so validated) before anything runs.
+  for (std::size_t g = 0; g < grid_.size(); ++g) (void)read_scene(o.common.scene, overrides_of(g, 0));
+  values_.resize(grid_.size());
+  failed_.assign(grid_.size(), 0);
+}
+
+std::vector<std::string> Study::overrides_of(std::size_t g, int seed) const {
+  std::vector<std::string> ov = o_.common.overrides;
+  for (std::size_t k = 0; k < vary_.size(); ++k) ov.push_back(vary_[k].key + "=" + grid_[g][k]);
+  ov.push_back("run.seed=" + std::to_string(base_.run.seed + seed));
+  if (!o_.keep_vtk) ov.push_back("output.vtk_interval=0.0");
+  return ov;
+}
+
+void Study::resume() {
+  const std::filesystem::path file = dir_ / "runs.csv";
+  if (o_.resume && std::filesystem::exists(file)) {
     std::vector<std::string> keys;
-    for (const Vary& v : vary) keys.push_back(v.key);
-    finished = read_runs_csv(dir / "runs.csv", keys);
+    for (const Vary& v : vary_) keys.push_back(v.key);
+    finished_ = read_runs_csv(file, keys);
     // The columns a run of this scene reports (loads with a structure, the calibration's results).
     RunReport probe;
-    probe.has_loads = base.structure.present;
-    probe.has_calibration = base.calibration.present;
+    probe.has_loads = base_.structure.present;
+    probe.has_calibration = base_.calibration.present;
     std::vector<std::string> expected;
     for (const auto& [n, v] : quantities(probe)) expected.push_back(n);
-    if (!finished.columns.empty() && finished.columns != expected) {
-      throw InputError((dir / "runs.csv").string() +
-                       ": its columns are not those of this scene's runs; resume into "
-                       "the directory of a study of the same scene");
+    if (!finished_.columns.empty() && finished_.columns != expected) {
+      throw InputError(
+          file.string() +
+          ": its columns are not those of this scene's runs; resume into the directory of a study "
+          "of the same scene");
     }
-    for (const FinishedRun& f : finished.runs) {
-      if (f.setting >= grid.size() || f.values != grid[f.setting]) {
+    for (const FinishedRun& f : finished_.runs) {
+      if (f.setting >= grid_.size() || f.values != grid_[f.setting]) {
         throw InputError(
-            (dir / "runs.csv").string() + ": a run of setting " + std::to_string(f.setting) +
-            " whose values are not this study's; resume with the same --vary values, in the same order");
+            file.string() + ": a run of setting " + std::to_string(f.setting) +
+            " whose values are not this study's; resume with the same --vary values, in the same "
+            "order");
       }
     }
   }
-  std::ofstream runs_csv(dir / "runs.csv");
-  if (!runs_csv) throw InputError((dir / "runs.csv").string() + ": cannot write");
-  std::vector<std::string> columns = finished.columns;  // quantity names, from the first run
-  auto write_header = [&] {
-    runs_csv << "setting";
-    for (const Vary& v : vary) runs_csv << "," << csv_field(v.key);
-    runs_csv << ",seed";
-    for (const std::string& n : columns) runs_csv << "," << n;
-    runs_csv << "\n";
-  };
-  if (!columns.empty()) {
+  runs_csv_.open(file);
+  if (!runs_csv_) throw OutputError(file.string() + ": cannot write");
+  columns_ = finished_.columns;
+  if (!columns_.empty()) {
     write_header();
-    for (const FinishedRun& f : finished.runs) runs_csv << f.line << "\n";
-    runs_csv.flush();
+    for (const FinishedRun& f : finished_.runs) runs_csv_ << f.line << "\n";
+    runs_csv_.flush();
   }
-  std::vector<std::vector<std::vector<double>>> values(grid.size());  // [setting][quantity][seed]
-  std::vector<int> failed(grid.size(), 0);
-  const std::size_t n_runs = grid.size() * std::size_t(o.seeds);
-  std::size_t run_no = 0;
-  for (std::size_t g = 0; g < grid.size(); ++g) {
-    for (int seed = 0; seed < o.seeds; ++seed) {
-      ++run_no;
-      std::ostringstream label;
-      for (std::size_t k = 0; k < vary.size(); ++k)
-        label << (k ? ", " : "") << vary[k].key << " = " << grid[g][k];
-      std::cerr << "study: run " << run_no << " of " << n_runs << ": " << label.str() << ", seed "
-                << base.run.seed + seed << "\n";
-      const std::int64_t run_seed = base.run.seed + seed;
-      const auto kept = std::find_if(finished.runs.begin(), finished.runs.end(), [&](const FinishedRun& f) {
-        return f.setting == g && f.seed == run_seed;
-      });
-      if (kept != finished.runs.end()) {
-        std::cerr << "study: run " << run_no << " kept from " << (dir / "runs.csv").string() << "\n";
-        values[g].resize(columns.size());
-        for (std::size_t k = 0; k < columns.size(); ++k) values[g][k].push_back(kept->quantities[k]);
-        continue;
-      }
-      CommonOptions c = o.common;
-      c.overrides = overrides_of(g, seed);
-      char name[64];
-      std::snprintf(name, sizeof name, "%03zu_seed%lld", g, static_cast<long long>(run_seed));
-      c.output_dir = dir / "runs" / name;
-      const std::filesystem::path checkpoint = *c.output_dir / "checkpoint.h5";
-      if (o.resume && std::filesystem::exists(checkpoint)) {
-        // An interrupted run continues from its checkpoint, which must be this run's.
-        const RunIdentity id = read_checkpoint_identity(checkpoint);
-        if (id.scene != std::filesystem::absolute(o.common.scene) || id.overrides != c.overrides) {
-          throw InputError(checkpoint.string() +
-                           ": the checkpoint is of another scene or other --set values than "
-                           "this study's run " +
-                           std::to_string(run_no) + "; remove it to run the run afresh");
-        }
-        std::cerr << "study: run " << run_no << " continues from " << checkpoint.string() << "\n";
-        CommonOptions cont;
-        cont.restart = checkpoint;
-        cont.threads = o.common.threads;
-        cont.force_dt = o.common.force_dt;
-        c = cont;
-      }
-      RunReport r;
-      int code = 0;
-      try {
-        code = run_command(c, &r);
-      } catch (const InstabilityError& e) {
-        std::cerr << "study: run " << run_no << " became unstable: " << e.what() << "\n";
-        code = 3;
-      }
-      if (code == 130 || code == 143) return code;  // interrupted: stop the study
-      if (code != 0) {
-        ++failed[g];
-        continue;
-      }
-      const auto q = quantities(r);  // the columns of a resumed runs.csv were checked to be these
-      if (columns.empty()) {
-        for (const auto& [n, v] : q) columns.push_back(n);
-        write_header();
-      }
-      values[g].resize(columns.size());
-      for (std::size_t k = 0; k < columns.size() && k < q.size(); ++k) values[g][k].push_back(q[k].second);
-      runs_csv << g;
-      for (const std::string& v : grid[g]) runs_csv << "," << csv_field(v);
-      runs_csv << "," << run_seed;
-      for (const auto& [n, v] : q) runs_csv << "," << num(v);
-      runs_csv << "\n";
-      runs_csv.flush();
-    }
-  }
+}
 
-  // study.csv: per setting, mean and 95 % half-width over the seeds (Student's t).
-  std::ofstream out(dir / "study.csv");
-  if (!out) throw InputError((dir / "study.csv").string() + ": cannot write");
+void Study::write_header() {
+  runs_csv_ << "setting";
+  for (const Vary& v : vary_) runs_csv_ << "," << csv_field(v.key);
+  runs_csv_ << ",seed";
+  for (const std::string& n : columns_) runs_csv_ << "," << n;
+  runs_csv_ << "\n";
+}
+
+int Study::run_all() {
+  std::size_t run_no = 0;
+  for (std::size_t g = 0; g < grid_.size(); ++g)
+    for (int seed = 0; seed < o_.seeds; ++seed)
+      if (const int code = run_one(g, seed, ++run_no)) return code;
+  return 0;
+}
+
+// An interrupted run continues from its checkpoint, which must be this run's.
+CommonOptions Study::continuation(CommonOptions c, std::size_t run_no) const {
+  const std::filesystem::path checkpoint = *c.output_dir / "checkpoint.h5";
+  if (!o_.resume || !std::filesystem::exists(checkpoint)) return c;
+  const RunIdentity id = read_checkpoint_identity(checkpoint);
+  if (id.scene != std::filesystem::absolute(o_.common.scene) || id.overrides != c.overrides) {
+    throw InputError(checkpoint.string() +
+                     ": the checkpoint is of another scene or other --set values than this study's run " +
+                     std::to_string(run_no) + "; remove it to run the run afresh");
+  }
+  std::cerr << "study: run " << run_no << " continues from " << checkpoint.string() << "\n";
+  CommonOptions cont;
+  cont.restart = checkpoint;
+  cont.threads = o_.common.threads;
+  cont.force_dt = o_.common.force_dt;
+  return cont;
+}
+
+int Study::run_one(std::size_t g, int seed, std::size_t run_no) {
+  const std::int64_t run_seed = base_.run.seed + seed;
+  std::ostringstream label;
+  for (std::size_t k = 0; k < vary_.size(); ++k)
+    label << (k ? ", " : "") << vary_[k].key << " = " << grid_[g][k];
+  std::cerr << "study: run " << run_no << " of " << grid_.size() * std::size_t(o_.seeds) << ": "
+            << label.str() << ", seed " << run_seed << "\n";
+  const auto kept = std::find_if(finished_.runs.begin(), finished_.runs.end(),
+                                 [&](const FinishedRun& f) { return f.setting == g && f.seed == run_seed; });
+  if (kept != finished_.runs.end()) {
+    std::cerr << "study: run " << run_no << " kept from " << (dir_ / "runs.csv").string() << "\n";
+    values_[g].resize(columns_.size());
+    for (std::size_t k = 0; k < columns_.size(); ++k) values_[g][k].push_back(kept->quantities[k]);
+    return 0;
+  }
+  CommonOptions c = o_.common;
+  c.overrides = overrides_of(g, seed);
+  char name[64];
+  std::snprintf(name, sizeof name, "%03zu_seed%lld", g, static_cast<long long>(run_seed));
+  c.output_dir = dir_ / "runs" / name;
+  c = continuation(c, run_no);
+  RunReport r;
+  int code = 0;
+  try {
+    code = run_command(c, &r);
+  } catch (const InstabilityError& e) {
+    std::cerr << "study: run " << run_no << " became unstable: " << e.what() << "\n";
+    code = 3;
+  } catch (const InputError& e) {
+    // Every setting was read before the study began: what is refused now is refused by the run
+    // (a generator refusing an upstream strip mid-run): the run failed, the study goes on.
+    std::cerr << "study: run " << run_no << " failed: " << e.what() << "\n";
+    code = 2;
+  }
+  if (code == 130 || code == 143) return code;  // interrupted: stop the study
+  if (code != 0) {
+    ++failed_[g];
+    return 0;
+  }
+  record(g, run_seed, r);
+  return 0;
+}
+
+void Study::record(std::size_t g, std::int64_t run_seed, const RunReport& r) {
+  const auto q = quantities(r);  // the columns of a resumed runs.csv were checked to be these
+  if (columns_.empty()) {
+    for (const auto& [n, v] : q) columns_.push_back(n);
+    write_header();
+  }
+  values_[g].resize(columns_.size());
+  for (std::size_t k = 0; k < columns_.size() && k < q.size(); ++k) values_[g][k].push_back(q[k].second);
+  runs_csv_ << g;
+  for (const std::string& v : grid_[g]) runs_csv_ << "," << csv_field(v);
+  runs_csv_ << "," << run_seed;
+  for (const auto& [n, v] : q) runs_csv_ << "," << num(v);
+  runs_csv_ << "\n";
+  runs_csv_.flush();
+}
+
+int Study::write_study_csv() {
+  std::ofstream out(dir_ / "study.csv");
+  if (!out) throw OutputError((dir_ / "study.csv").string() + ": cannot write");
   std::ostringstream head;
-  for (std::size_t k = 0; k < vary.size(); ++k) head << (k ? "," : "") << csv_field(vary[k].key);
+  for (std::size_t k = 0; k < vary_.size(); ++k) head << (k ? "," : "") << csv_field(vary_[k].key);
   head << ",seeds,failed";
-  for (const std::string& n : columns) head << "," << n << "," << n << "_ci95";
+  for (const std::string& n : columns_) head << "," << n << "," << n << "_ci95";
   out << head.str() << "\n";
   std::printf("%s\n", head.str().c_str());
-  for (std::size_t g = 0; g < grid.size(); ++g) {
+  for (std::size_t g = 0; g < grid_.size(); ++g) {
     std::ostringstream row;
-    for (std::size_t k = 0; k < vary.size(); ++k) row << (k ? "," : "") << csv_field(grid[g][k]);
-    row << "," << o.seeds << "," << failed[g];
-    for (std::size_t k = 0; k < columns.size(); ++k) {
-      const MeanInterval m = values[g].size() > k ? mean_interval(values[g][k]) : MeanInterval{NAN, NAN, 0};
+    for (std::size_t k = 0; k < vary_.size(); ++k) row << (k ? "," : "") << csv_field(grid_[g][k]);
+    row << "," << o_.seeds << "," << failed_[g];
+    for (std::size_t k = 0; k < columns_.size(); ++k) {
+      const MeanInterval m = values_[g].size() > k ? mean_interval(values_[g][k]) : MeanInterval{NAN, NAN, 0};
       row << "," << num(m.mean) << "," << num(m.half_width);
     }
     out << row.str() << "\n";
     std::printf("%s\n", row.str().c_str());
   }
-  std::cerr << "study: wrote " << (dir / "study.csv").string() << " and " << (dir / "runs.csv").string()
+  std::cerr << "study: wrote " << (dir_ / "study.csv").string() << " and " << (dir_ / "runs.csv").string()
             << "\n";
   int n_failed = 0;
-  for (int f : failed) n_failed += f;
-  return n_failed == 0 ? 0 : 3;
+  for (int f : failed_) n_failed += f;
+  return n_failed;
+}
+
+}  // namespace
+
+int study_command(const StudyOptions& o) {
+  // 1. The settings, every one read and validated; 2. the runs kept from an earlier part;
+  // 3. the runs; 4. the table.
+  Study study(o);
+  study.resume();
+  if (const int code = study.run_all()) return code;
+  return study.write_study_csv() == 0 ? 0 : 3;
 }
 
 }  // namespace brash::app

@@ -56,7 +56,8 @@ void write_checkpoint(const std::filesystem::path& file, const RunIdentity& id, 
     for (const auto& [name, v] : state.integers_) f.write("/state/" + name, v);
     f.close();
   } catch (const h5::Error& e) {
-    throw OutputError(std::string(e.what()) + " (writing the checkpoint; the previous one, if any, is intact)");
+    throw OutputError(std::string(e.what()) +
+                      " (writing the checkpoint; the previous one, if any, is intact)");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
@@ -113,8 +114,10 @@ MemoryArchive read_checkpoint(const std::filesystem::path& file, RunIdentity& id
     if (!f.exists("/state")) throw std::runtime_error("group /state missing");
     for (const std::string& name : f.datasets("/state")) {
       const h5::Dataset d = f.dataset("/state/" + name);
-      if (d.is_float()) a.doubles_[name] = d.read_doubles();
-      else a.integers_[name] = d.read_integers();
+      if (d.is_float())
+        a.doubles_[name] = d.read_doubles();
+      else
+        a.integers_[name] = d.read_integers();
     }
   } catch (const std::exception& e) {
     throw InputError(file.string() + ": not a brash checkpoint (" + e.what() + ")");

@@ -174,7 +174,8 @@ std::vector<std::string> Dataset::read_strings() const {
     fail("not a fixed-length string dataset");
   const std::size_t len = H5Tget_size(type.get()), n = size();
   std::vector<char> buf(len * n + 1, '\0');
-  if (n > 0 && H5Dread(id(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0) fail("reading failed");
+  if (n > 0 && H5Dread(id(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+    fail("reading failed");
   std::vector<std::string> out;
   for (std::size_t k = 0; k < n; ++k) {
     std::string s(buf.data() + k * len, len);
@@ -250,7 +251,8 @@ Dataset File::dataset(const std::string& path) const {
 Dataset File::create_series(const std::string& path, const std::vector<hsize_t>& row_shape) {
   std::size_t row_size = 1;
   for (hsize_t e : row_shape) row_size *= std::size_t(e);
-  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{std::max<hsize_t>(1, 4096 / std::max<std::size_t>(1, row_size))};
+  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED},
+      chunk{std::max<hsize_t>(1, 4096 / std::max<std::size_t>(1, row_size))};
   for (hsize_t e : row_shape) {
     dims.push_back(e);
     maxdims.push_back(e);
@@ -271,7 +273,8 @@ Id create_fixed(hid_t file, const std::string& name, const std::string& path, hi
                 hid_t memory_type, const void* data) {
   Id space = space_id(H5Screate_simple(1, &n, nullptr));
   Id lcpl = intermediate_groups();
-  Id d(H5Dcreate2(file, path.c_str(), file_type, space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  Id d(H5Dcreate2(file, path.c_str(), file_type, space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT),
+       H5Dclose);
   if (!d.valid()) throw Error(name, "creating " + path + " failed");
   if (n > 0 && H5Dwrite(d.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     throw Error(name, path + ": writing failed");
@@ -280,13 +283,15 @@ Id create_fixed(hid_t file, const std::string& name, const std::string& path, hi
 }  // namespace
 
 Dataset File::write(const std::string& path, const std::vector<double>& values) {
-  return Dataset(create_fixed(id(), file_, path, H5T_IEEE_F64LE, values.size(), H5T_NATIVE_DOUBLE, values.data()),
-                 file_, path);
+  return Dataset(
+      create_fixed(id(), file_, path, H5T_IEEE_F64LE, values.size(), H5T_NATIVE_DOUBLE, values.data()), file_,
+      path);
 }
 
 Dataset File::write(const std::string& path, const std::vector<std::int64_t>& values) {
-  return Dataset(create_fixed(id(), file_, path, H5T_STD_I64LE, values.size(), H5T_NATIVE_INT64, values.data()),
-                 file_, path);
+  return Dataset(
+      create_fixed(id(), file_, path, H5T_STD_I64LE, values.size(), H5T_NATIVE_INT64, values.data()), file_,
+      path);
 }
 
 Dataset File::write(const std::string& path, const std::vector<std::string>& values) {
@@ -296,7 +301,8 @@ Dataset File::write(const std::string& path, const std::vector<std::string>& val
   for (std::size_t k = 0; k < values.size(); ++k)
     std::copy(values[k].begin(), values[k].end(), buf.begin() + std::ptrdiff_t(k * len));
   Id type = string_type(len);
-  return Dataset(create_fixed(id(), file_, path, type.get(), values.size(), type.get(), buf.data()), file_, path);
+  return Dataset(create_fixed(id(), file_, path, type.get(), values.size(), type.get(), buf.data()), file_,
+                 path);
 }
 
 Dataset File::write(const std::string& path, const std::vector<hsize_t>& dims, const double* values) {

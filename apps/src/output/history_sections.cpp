@@ -46,7 +46,8 @@ class BondSection final : public HistorySection {
     const auto& events = sys_.bond_events();
     for (; written_ < events.size(); ++written_) {
       const dem::BondEvent& ev = events[written_];
-      const double row[5] = {ev.time, ev.position.x(), ev.position.y(), ev.position.z(), double(int(ev.mode))};
+      const double row[5] = {ev.time, ev.position.x(), ev.position.y(), ev.position.z(),
+                             double(int(ev.mode))};
       w.append(events_, row);
     }
   }
@@ -65,7 +66,8 @@ class BondSection final : public HistorySection {
 // /particles/*: the monitored particles (output.monitor_particles).
 class ParticleSection final : public HistorySection {
  public:
-  ParticleSection(const dem::DemSystem& sys, std::vector<std::int64_t> ids) : sys_(sys), ids_(std::move(ids)) {}
+  ParticleSection(const dem::DemSystem& sys, std::vector<std::int64_t> ids)
+      : sys_(sys), ids_(std::move(ids)) {}
   void declare(HistoryWriter& w) override {
     const hsize_t k = ids_.size();
     w.add_fixed("/particles/id", "1", ids_);
@@ -114,7 +116,8 @@ class IceLoadSection final : public HistorySection {
   void sample(HistoryWriter& w, const SampleState&) override {
     const coupling::StructureContacts::IceLoad load = cs_.contacts->take_ice_load();
     const dem::Vec3 f = load.duration > 0 ? dem::Vec3(load.force_impulse / load.duration) : dem::Vec3::Zero();
-    const dem::Vec3 mo = load.duration > 0 ? dem::Vec3(load.moment_impulse / load.duration) : dem::Vec3::Zero();
+    const dem::Vec3 mo =
+        load.duration > 0 ? dem::Vec3(load.moment_impulse / load.duration) : dem::Vec3::Zero();
     w.append(force_, f.data());
     w.append(moment_, mo.data());
     w.append(force_max_, load.force_max.data());
@@ -129,8 +132,8 @@ class IceLoadSection final : public HistorySection {
         reaction[std::size_t(3 + c)] = -mo[c];
       }
     } else {
-      reaction = coupling::support_reaction(*cs_.built.model, *cs_.model, cs_.stepper->last_loads(), cs_.rayleigh,
-                                            dem::Vec3(0, 0, cs_.built.base_z));
+      reaction = coupling::support_reaction(*cs_.built.model, *cs_.model, cs_.stepper->last_loads(),
+                                            cs_.rayleigh, dem::Vec3(0, 0, cs_.built.base_z));
     }
     w.append(reaction_, reaction.data());
   }

@@ -44,7 +44,8 @@ void HistoryWriter::create(const std::filesystem::path& file, const RootAttribut
   file_.set_attribute("dt", attrs.dt);
   file_.set_attribute("n_particles", attrs.n_particles);
   file_.set_attribute("n_bonds", attrs.n_bonds);
-  if (attrs.structure_diameter > 0.0) file_.set_attribute("structure_outer_diameter", attrs.structure_diameter);
+  if (attrs.structure_diameter > 0.0)
+    file_.set_attribute("structure_outer_diameter", attrs.structure_diameter);
   file_.set_attribute("wall_time", 0.0);
   for (Set& s : sets_) {
     s.dataset = file_.create_series(s.series.path, s.series.row_shape);
@@ -67,10 +68,11 @@ void HistoryWriter::reopen(const std::filesystem::path& file, const std::vector<
   try {
     file_ = h5::File::open(file, h5::File::Mode::read_write, true);
   } catch (const h5::Error&) {
-    throw InputError(file.string() +
-                     ": cannot reopen the history file to continue it (missing, or left open by a killed run: "
-                     "`h5clear -s -i " +
-                     file.string() + "` clears the mark and restores the end of the file)");
+    throw InputError(
+        file.string() +
+        ": cannot reopen the history file to continue it (missing, or left open by a killed run: "
+        "`h5clear -s -i " +
+        file.string() + "` clears the mark and restores the end of the file)");
   }
   for (std::size_t k = 0; k < sets_.size(); ++k) {
     Set& s = sets_[k];
@@ -86,10 +88,11 @@ void HistoryWriter::reopen(const std::filesystem::path& file, const std::vector<
     try {
       s.dataset.set_rows(hsize_t(rows[k]));  // cut back to the checkpoint
     } catch (const h5::Error&) {
-      throw InputError(file.string() + ": " + s.series.path +
-                       ": cutting it back to the checkpoint failed; a run killed while writing leaves the file's "
-                       "recorded end short of its data, and `h5clear -s -i " +
-                       file.string() + "` restores it");
+      throw InputError(
+          file.string() + ": " + s.series.path +
+          ": cutting it back to the checkpoint failed; a run killed while writing leaves the file's "
+          "recorded end short of its data, and `h5clear -s -i " +
+          file.string() + "` restores it");
     }
     s.rows_written = hsize_t(rows[k]);
   }
@@ -134,13 +137,14 @@ void HistoryWriter::reserve(std::uint64_t bytes) {
   const std::uint64_t end = std::max<std::uint64_t>(eoa, ec ? 0 : eof);
   if (end + bytes <= reserved_) return;
   const int fd = ::open(path_.string().c_str(), O_WRONLY);
-  if (fd < 0) throw h5::Error(path_.string(), std::string("cannot open to extend it: ") + std::strerror(errno));
+  if (fd < 0)
+    throw h5::Error(path_.string(), std::string("cannot open to extend it: ") + std::strerror(errno));
   const std::uint64_t target = end + 2 * bytes;  // ahead, so most flushes need no reservation
   const int err = posix_fallocate(fd, 0, off_t(target));
   ::close(fd);
   if (err != 0) {
-    throw h5::Error(path_.string(), "no room for " + std::to_string(bytes) + " more bytes (" + std::strerror(err) +
-                                        ": disk full or file-size limit)");
+    throw h5::Error(path_.string(), "no room for " + std::to_string(bytes) + " more bytes (" +
+                                        std::strerror(err) + ": disk full or file-size limit)");
   }
   reserved_ = target;
 }

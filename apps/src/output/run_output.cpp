@@ -12,8 +12,9 @@ RunOutput::RunOutput(const Scene& scene, Simulation& sim, dem::StateArchive* res
   sections_ = history_sections(sim, scene.output.monitor_particles);
   for (auto& s : sections_) s->declare(history_);
   const std::int64_t vtk_every =
-      scene.output.vtk_interval > 0.0 ? std::max<std::int64_t>(1, std::llround(scene.output.vtk_interval / sim.dt))
-                                      : 0;
+      scene.output.vtk_interval > 0.0
+          ? std::max<std::int64_t>(1, std::llround(scene.output.vtk_interval / sim.dt))
+          : 0;
   frames_ = std::make_unique<VtkFrames>(sim, scene.output.dir / "vtk", vtk_every);
   const std::filesystem::path file = scene.output.dir / "history.h5";
   last_sample_time_ = flushed_time_ = sys.time();
@@ -23,8 +24,9 @@ RunOutput::RunOutput(const Scene& scene, Simulation& sim, dem::StateArchive* res
     history_.reopen(file, rows);
     archive_state(*restart);
   } else {
-    history_.create(file, RootAttributes{kVersion, scene.resolved_toml, sim.dt, std::int64_t(sys.particles().size()),
-                                         std::int64_t(sys.bonds().size()), cs ? 2.0 * cs->outer_radius : 0.0});
+    history_.create(
+        file, RootAttributes{kVersion, scene.resolved_toml, sim.dt, std::int64_t(sys.particles().size()),
+                             std::int64_t(sys.bonds().size()), cs ? 2.0 * cs->outer_radius : 0.0});
   }
 }
 

@@ -14,7 +14,8 @@ Json load_statistics_json(const RunLoadStatistics& r) {
   const char* names[3] = {"x", "y", "z"};
   for (std::size_t d = 0; d < 3; ++d) {
     const LoadStatistics& st = r.direction[d];
-    j[names[d]] = {{"mean", st.mean}, {"significant", st.significant}, {"maximum", st.maximum}, {"peaks", st.n_peaks}};
+    j[names[d]] = {
+        {"mean", st.mean}, {"significant", st.significant}, {"maximum", st.maximum}, {"peaks", st.n_peaks}};
   }
   if (r.coefficient_scale > 0.0) {
     const LoadStatistics& x = r.direction[0];
@@ -28,7 +29,8 @@ Json load_statistics_json(const RunLoadStatistics& r) {
 }
 
 Json run_summary(const Scene& scene, const Simulation& sim, const RunTimes& times,
-                 const std::optional<RunLoadStatistics>& loads, const std::optional<CalibrationResult>& calibration) {
+                 const std::optional<RunLoadStatistics>& loads,
+                 const std::optional<CalibrationResult>& calibration) {
   const dem::DemSystem& sys = *sim.system;
   const std::int64_t steps = sys.step_count();
   const double n = double(sys.particles().size());

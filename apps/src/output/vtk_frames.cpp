@@ -92,7 +92,8 @@ void VtkFrames::write_particles(const char* name) {
 void VtkFrames::write_bonds(const char* name) {
   const dem::DemSystem& sys = *sim_.system;
   std::vector<std::array<int, 2>> lines;
-  PointArray sigma{"sigma_max", 1, {}}, tau{"tau_max", 1, {}}, fn{"normal_force", 1, {}}, broken{"broken", 1, {}};
+  PointArray sigma{"sigma_max", 1, {}}, tau{"tau_max", 1, {}}, fn{"normal_force", 1, {}},
+      broken{"broken", 1, {}};
   const auto& bonds = sys.bonds();
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     lines.push_back({sys.bond_index_a(k), sys.bond_index_b(k)});
@@ -129,7 +130,8 @@ void VtkFrames::write_structure(const char* name) {
     if (cs.kind != StructureKind::rigid) {
       Eigen::Matrix<double, 18, 1> ue;
       for (int a = 0; a < 3; ++a) ue.segment<6>(6 * a) = u.segment<6>(6 * tri[a]);
-      const fem::ShellResultants r = fem::shell_resultants(corners, m.thickness(int(t)), m.material(int(t)), ue);
+      const fem::ShellResultants r =
+          fem::shell_resultants(corners, m.thickness(int(t)), m.material(int(t)), ue);
       for (int c = 0; c < 3; ++c) {
         membrane.values.push_back(r.membrane[c]);
         bending.values.push_back(r.bending[c]);

@@ -366,16 +366,16 @@ void read_water(Scene& scene, const toml::table& root, toml::table& resolved, co
   TableReader r(*t, file, "water", child_table(resolved, "water"),
                 {"density", "level", "current", "drag_coefficient", "rotational_drag_coefficient",
                  "form_drag_coefficient", "skin_drag_coefficient", "added_mass_coefficient"});
-  WaterSpec& w = scene.water;
-  w.present = true;
+  scene.water.present = true;
+  dem::WaterSettings& w = scene.water.settings;
   w.density = r.number("density", 1025.0, positive());
   w.level = r.number("level", 0.0, any_number());
   w.current = r.vec3("current", dem::Vec3::Zero());
-  w.drag_coefficient = r.number("drag_coefficient", 0.5, non_negative());
-  w.rotational_drag_coefficient = r.number("rotational_drag_coefficient", 0.0, non_negative());
-  w.form_drag_coefficient = r.number("form_drag_coefficient", 1.0, non_negative());
-  w.skin_drag_coefficient = r.number("skin_drag_coefficient", 0.005, non_negative());
-  w.added_mass_coefficient = r.number("added_mass_coefficient", 0.0, non_negative());
+  w.drag = r.number("drag_coefficient", 0.5, non_negative());
+  w.rotational_drag = r.number("rotational_drag_coefficient", 0.0, non_negative());
+  w.form_drag = r.number("form_drag_coefficient", 1.0, non_negative());
+  w.skin_drag = r.number("skin_drag_coefficient", 0.005, non_negative());
+  w.added_mass = r.number("added_mass_coefficient", 0.0, non_negative());
   r.finish(scene.unused_keys);
 }
 
@@ -530,10 +530,10 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
   st.modes = int(r.integer("modes", 12, 1, 10000));
   st.static_correction = r.boolean("static_correction", true);
   st.substeps = int(r.integer("substeps", 10, 1, 1000000));
-  st.integrator = r.choice<coupling::Integrator>(
-      "integrator", "newmark",
-      {{"newmark", coupling::Integrator::newmark}, {"hht", coupling::Integrator::hht},
-       {"central", coupling::Integrator::central}});
+  st.integrator = r.choice<coupling::Integrator>("integrator", "newmark",
+                                                 {{"newmark", coupling::Integrator::newmark},
+                                                  {"hht", coupling::Integrator::hht},
+                                                  {"central", coupling::Integrator::central}});
   st.hht_alpha = r.number("hht_alpha", -0.05, {-1.0 / 3.0, 0.0, false, false});
   st.two_sided = r.boolean("two_sided", false);
   toml::table mon_out;
@@ -553,7 +553,7 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     TableReader wr(n ? *n->as_table() : empty, file, "structure.waterline",
                    child_table(r.resolved(), "waterline"),
                    {"z", "band", "sectors", "abrasion_law", "abrasion_coefficients"});
-    st.waterline_z = wr.number("z", scene.water.present ? scene.water.level : 0.0, any_number());
+    st.waterline_z = wr.number("z", scene.water.present ? scene.water.settings.level : 0.0, any_number());
     st.waterline_band = wr.number("band", 0.2, positive());
     st.waterline_sectors = int(wr.integer("sectors", 36, 1, 100000));
     st.abrasion_law = wr.string("abrasion_law", "none", {"none", "linear"});
@@ -672,7 +672,7 @@ Scene read_scene_text(const std::string& text, const std::filesystem::path& path
     if (!body.pusher_follows_current) continue;
     if (!scene.water.present)
       throw InputError(body.where + ": pusher velocity = \"current\" needs a [water] table with a current");
-    body.pusher = scene.water.current;
+    body.pusher = scene.water.settings.current;
   }
   read_structure(scene, root, resolved, file);
   read_calibration(scene, root, resolved, file);

@@ -43,13 +43,13 @@ dem::BondParams bond_params(const BondSpec& b) {
 
 dem::Vec3 body_velocity(const Scene& scene, const IceSpec& body) {
   if (body.velocity) return *body.velocity;
-  return scene.water.present ? scene.water.current : dem::Vec3::Zero();
+  return scene.water.present ? scene.water.settings.current : dem::Vec3::Zero();
 }
 
 double body_z_bottom(const Scene& scene, const IceSpec& body) {
   if (!scene.water.present) return -0.5 * body.thickness;
   const double rho_i = scene.materials[std::size_t(body.material)].density;
-  return scene.water.level - rho_i / scene.water.density * body.thickness;
+  return scene.water.settings.level - rho_i / scene.water.settings.density * body.thickness;
 }
 
 GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::Region2& region,

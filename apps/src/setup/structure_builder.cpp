@@ -32,10 +32,10 @@ const fem::PhysicalGroup& group_of(const Scene& scene, const fem::TriangleMesh& 
 
 }  // namespace
 
-StructureModel build_structure(const Scene& scene) {
-  const StructureSpec& st = scene.structure;
-  if (!st.present) throw InputError(scene.file.string() + ": [structure]: missing");
-  StructureModel out;
+namespace {
+
+// The mesh: generated through gmsh's API or read from the scene's file.
+fem::TriangleMesh structure_mesh(const StructureSpec& st) {
   fem::TriangleMesh mesh;
   try {
     if (st.cylinder) {
@@ -52,13 +52,12 @@ StructureModel build_structure(const Scene& scene) {
   } catch (const fem::MeshError& e) {
     throw InputError(std::string("structure.") + (st.cylinder ? "cylinder" : "mesh") + ": " + e.what());
   }
-  // A rigid structure needs no FEM: its material may be rigid; the mesh carries the contact surface.
-  const bool rigid = st.model == StructureKind::rigid;
-  const fem::ShellMaterial mat = rigid && scene.materials[st.material].rigid
-                                     ? fem::ShellMaterial{1.0, 0.0, scene.materials[st.material].density}
-                                     : shell_material(scene, st.material, "structure.material");
-  out.model = std::make_unique<fem::ShellModel>(mesh, st.thickness, mat);
-  fem::ShellModel& m = *out.model;
+  return mesh;
+}
+
+// Sections per group, clamps, and springs and point masses shared by the group's nodes.
+void apply_groups(const Scene& scene, fem::ShellModel& m) {
+  const StructureSpec& st = scene.structure;
   for (std::size_t k = 0; k < st.regions.size(); ++k) {
     const std::string key = "structure.regions." + std::to_string(k);
     const fem::PhysicalGroup& g = group_of(scene, m.mesh(), st.regions[k].group, key + ".group");
@@ -83,35 +82,58 @@ StructureModel build_structure(const Scene& scene) {
                             .nodes;
     for (int n : nodes) m.add_point_mass(n, st.point_masses[k].mass / double(nodes.size()));
   }
-  // Reference z for moments: base_z, the cylinder's base, or the lowest z of group `base`.
-  if (st.base_z) {
-    out.base_z = *st.base_z;
-  } else if (st.cylinder) {
-    out.base_z = st.cylinder_base_z;
-  } else if (const fem::PhysicalGroup* g = m.mesh().group("base")) {
-    out.base_z = 1e300;
-    for (int n : g->nodes) out.base_z = std::min(out.base_z, m.mesh().nodes[n].z());
-  } else {
-    throw InputError(st.where + ": structure.base_z: the mesh has no group \"base\"; give base_z");
+}
+
+// Reference z for moments: base_z, the cylinder's base, or the lowest z of group `base`.
+double moment_reference_z(const StructureSpec& st, const fem::ShellModel& m) {
+  if (st.base_z) return *st.base_z;
+  if (st.cylinder) return st.cylinder_base_z;
+  if (const fem::PhysicalGroup* g = m.mesh().group("base")) {
+    double z = 1e300;
+    for (int n : g->nodes) z = std::min(z, m.mesh().nodes[n].z());
+    return z;
   }
-  if (st.added_mass) {
-    // ρ_w·C_a·πr² per submerged length outside and ρ_w·πr² inside (entrained water of a hollow pile):
-    // per unit wall area ρ_w(C_a + 1)·r/2 with r the nodal radius, lumped on the horizontal DOF of
-    // the nodes below the still water level by their tributary area.
-    const double ca = scene.water.added_mass_coefficient > 0.0 ? scene.water.added_mass_coefficient : 1.0;
-    std::vector<double> area(m.mesh().nodes.size(), 0.0);
-    for (const auto& tri : m.mesh().triangles) {
-      const auto& p = m.mesh().nodes;
-      const double a = 0.5 * (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).norm();
-      for (int c : tri) area[c] += a / 3.0;
-    }
-    for (std::size_t n = 0; n < area.size(); ++n) {
-      const auto& p = m.mesh().nodes[n];
-      if (p.z() > scene.water.level) continue;
-      const double r = std::hypot(p.x(), p.y());
-      m.add_horizontal_mass(int(n), scene.water.density * (ca + 1.0) * 0.5 * r * area[n]);
-    }
+  throw InputError(st.where + ": structure.base_z: the mesh has no group \"base\"; give base_z");
+}
+
+// Hydrodynamic added mass: ρ_w·C_a·πr² per submerged length outside and ρ_w·πr² inside (entrained
+// water of a hollow pile): per unit wall area ρ_w(C_a + 1)·r/2 with r the nodal radius, lumped on
+// the horizontal DOF of the nodes below the still water level by their tributary area.
+void add_water_mass(const Scene& scene, fem::ShellModel& m) {
+  const double ca = scene.water.settings.added_mass > 0.0 ? scene.water.settings.added_mass : 1.0;
+  std::vector<double> area(m.mesh().nodes.size(), 0.0);
+  for (const auto& tri : m.mesh().triangles) {
+    const auto& p = m.mesh().nodes;
+    const double a = 0.5 * (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).norm();
+    for (int c : tri) area[c] += a / 3.0;
   }
+  for (std::size_t n = 0; n < area.size(); ++n) {
+    const auto& p = m.mesh().nodes[n];
+    if (p.z() > scene.water.settings.level) continue;
+    const double r = std::hypot(p.x(), p.y());
+    m.add_horizontal_mass(int(n), scene.water.settings.density * (ca + 1.0) * 0.5 * r * area[n]);
+  }
+}
+
+}  // namespace
+
+BuiltStructure assemble_structure(const Scene& scene) {
+  const StructureSpec& st = scene.structure;
+  if (!st.present) throw InputError(scene.file.string() + ": [structure]: missing");
+  // 1. The mesh and its material (a rigid structure needs no FEM: its material may be rigid; the
+  //    mesh carries the contact surface).
+  const fem::TriangleMesh mesh = structure_mesh(st);
+  const bool rigid = st.model == StructureKind::rigid;
+  const fem::ShellMaterial mat = rigid && scene.materials[st.material].rigid
+                                     ? fem::ShellMaterial{1.0, 0.0, scene.materials[st.material].density}
+                                     : shell_material(scene, st.material, "structure.material");
+  BuiltStructure out;
+  out.model = std::make_unique<fem::ShellModel>(mesh, st.thickness, mat);
+  fem::ShellModel& m = *out.model;
+  // 2. Groups, the moment reference, added mass; 3. assembled.
+  apply_groups(scene, m);
+  out.base_z = moment_reference_z(st, m);
+  if (st.added_mass) add_water_mass(scene, m);
   if (rigid && scene.materials[st.material].rigid) return out;
   m.assemble(st.mass == "lumped" ? fem::MassKind::lumped : fem::MassKind::consistent);
   if (m.n_free() == 0) throw InputError(st.where + ": structure.clamp: every DOF is held");

@@ -17,10 +17,10 @@ namespace brash::app {
 
 struct RunLoopSettings {
   std::filesystem::path checkpoint_file;
-  RunIdentity identity;           // how the run was started (the checkpoints record it)
-  double wall_before = 0.0;       // s, the earlier parts of a restarted run (NaN: unknown)
-  double checkpoint_interval = 0.0;  // s of wall time between periodic checkpoints (0: none)
-  std::int64_t interrupt_at_step = -1;  // tests: behave as if SIGINT arrived after this step
+  RunIdentity identity;                         // how the run was started (the checkpoints record it)
+  double wall_before = 0.0;                     // s, the earlier parts of a restarted run (NaN: unknown)
+  double checkpoint_interval = 0.0;             // s of wall time between periodic checkpoints (0: none)
+  std::int64_t interrupt_at_step = -1;          // tests: behave as if SIGINT arrived after this step
   std::chrono::steady_clock::time_point start;  // the process's start, for wall times
 };
 

@@ -61,7 +61,8 @@ class Object {
 
  protected:
   Object() = default;
-  Object(Id id, std::string file, std::string path) : id_(std::move(id)), file_(std::move(file)), path_(std::move(path)) {}
+  Object(Id id, std::string file, std::string path)
+      : id_(std::move(id)), file_(std::move(file)), path_(std::move(path)) {}
   [[noreturn]] void fail(const std::string& what) const;
   Id id_;
   std::string file_;  // the file's name, for messages
@@ -86,7 +87,8 @@ class Dataset : public Object {
 
  private:
   friend class File;
-  Dataset(Id id, std::string file, std::string path) : Object(std::move(id), std::move(file), std::move(path)) {}
+  Dataset(Id id, std::string file, std::string path)
+      : Object(std::move(id), std::move(file), std::move(path)) {}
 };
 
 class File : public Object {

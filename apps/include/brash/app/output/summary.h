@@ -26,7 +26,8 @@ struct RunTimes {
 // The summary of a finished run; `loads`: the statistics of a coupled run; `calibration`: a
 // calibration test's result.
 Json run_summary(const Scene& scene, const Simulation& sim, const RunTimes& times,
-                 const std::optional<RunLoadStatistics>& loads, const std::optional<CalibrationResult>& calibration);
+                 const std::optional<RunLoadStatistics>& loads,
+                 const std::optional<CalibrationResult>& calibration);
 
 // The statistics of one direction and the force coefficient, as summary.json and `stats` give them.
 Json load_statistics_json(const RunLoadStatistics& r);

@@ -12,6 +12,7 @@
 #include "brash/dem/contact_params.h"
 #include "brash/dem/material.h"
 #include "brash/dem/types.h"
+#include "brash/dem/water.h"
 
 namespace brash::app {
 
@@ -87,16 +88,10 @@ struct WallSpec {
   int material = 0;
 };
 
+// [water]: the DEM's own settings, filled by the reader (gravity from run.gravity).
 struct WaterSpec {
   bool present = false;
-  double density = 1025.0;
-  double level = 0.0;
-  dem::Vec3 current = dem::Vec3::Zero();
-  double drag_coefficient = 0.5;
-  double rotational_drag_coefficient = 0.0;
-  double form_drag_coefficient = 1.0;
-  double skin_drag_coefficient = 0.005;
-  double added_mass_coefficient = 0.0;
+  dem::WaterSettings settings;
 };
 
 // The structure models (docs/design/ARCHITECTURE.md "Extension points"), by their scene word.
@@ -107,7 +102,7 @@ const std::vector<std::pair<std::string, StructureKind>>& structure_kinds();
 struct StructureSpec {
   bool present = false;
   StructureKind model = StructureKind::rigid;
-  bool cylinder = false;        // generated mesh (else `mesh`)
+  bool cylinder = false;  // generated mesh (else `mesh`)
   double cylinder_diameter = 0.0, cylinder_height = 0.0, cylinder_base_z = 0.0;
   int cylinder_elements = 0;
   std::filesystem::path mesh;  // resolved against the scene's folder

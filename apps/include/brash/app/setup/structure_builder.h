@@ -9,14 +9,14 @@
 
 namespace brash::app {
 
-struct StructureModel {
+struct BuiltStructure {
   std::unique_ptr<fem::ShellModel> model;
   double base_z = 0.0;  // reference for moments
 };
 
 // Mesh (generated or read), sections per group, clamps, springs and point masses shared by the
 // group's nodes, optional hydrodynamic added mass; assembled. Throws InputError naming the key.
-StructureModel build_structure(const Scene& scene);
+BuiltStructure assemble_structure(const Scene& scene);
 
 // Modes and damping for `brash modal` and `check`: the lowest `structure.modes` modes, and the
 // damping ratio of each (Rayleigh matched at two frequencies for the shell model, `damping_ratio`
