@@ -35,6 +35,7 @@ add_library(brash_app STATIC
   src/output/vtk_writer.cpp
   src/scene/scene_overrides.cpp
   src/scene/scene_reader.cpp
+  src/scene/schema.cpp
   src/scene/table_reader.cpp
   src/setup/calibration.cpp
   src/setup/ice_builder.cpp

@@ -50,6 +50,7 @@ brash_test(verification_coupling verification
   verification/waterline_run_test.cpp)
 brash_test(unit_app unit
   unit/scene_reader_test.cpp
+  unit/scene_schema_test.cpp
   unit/history_writer_test.cpp
   unit/modal_command_test.cpp
   unit/coupled_run_test.cpp
@@ -83,3 +84,9 @@ brash_test(verification_ice verification
 # matplotlib (scripts/setup.sh installs it).
 add_test(NAME scripts.accuracy_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/accuracy_tables_test.py)
 set_tests_properties(scripts.accuracy_tables PROPERTIES LABELS scripts)
+
+# docs/scenes.md is generated from the scene schema (`brash schema`): the committed page must be it.
+add_test(NAME docs.scenes_md_is_generated
+         COMMAND ${CMAKE_COMMAND} -DBRASH=$<TARGET_FILE:brash> -DPAGE=${CMAKE_SOURCE_DIR}/docs/scenes.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_generated.cmake)
+set_tests_properties(docs.scenes_md_is_generated PROPERTIES LABELS "cli;docs")

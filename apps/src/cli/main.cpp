@@ -5,6 +5,7 @@
 
 #include "brash/app/cli/commands.h"
 #include "brash/app/errors.h"
+#include "brash/app/scene/schema.h"
 
 namespace brash::app {
 const char* const kVersion = "0.1.0";
@@ -19,7 +20,7 @@ struct Commands {
   StatsOptions stats;
   MeshCylinderOptions cylinder;
   CLI::App *run_cmd = nullptr, *check_cmd = nullptr, *modal_cmd = nullptr, *study_cmd = nullptr,
-           *stats_cmd = nullptr, *cylinder_cmd = nullptr;
+           *stats_cmd = nullptr, *cylinder_cmd = nullptr, *schema_cmd = nullptr;
 };
 
 void add_common(CLI::App* cmd, CommonOptions& o, bool scene_required = true) {
@@ -90,6 +91,8 @@ void add_mesh(CLI::App& app, Commands& c) {
   m->add_option("--waterline-band", cyl.waterline_band, "height of a refined band (group waterline), m");
   m->add_option("--waterline-z", cyl.waterline_z, "centre of the waterline band, m");
   m->add_option("-o,--output", cyl.output, "output .msh file")->required();
+  c.schema_cmd =
+      app.add_subcommand("schema", "print every scene key (docs/scenes.md, generated from the schema)");
 }
 
 int dispatch(Commands& c) {
@@ -103,6 +106,10 @@ int dispatch(Commands& c) {
   if (*c.modal_cmd) return modal_command(c.modal);
   if (*c.stats_cmd) return stats_command(c.stats);
   if (*c.study_cmd) return study_command(c.study);
+  if (*c.schema_cmd) {
+    std::cout << schema::markdown();
+    return 0;
+  }
   return 0;
 }
 

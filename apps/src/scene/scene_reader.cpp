@@ -7,6 +7,7 @@
 #include "brash/app/errors.h"
 #include "brash/app/scene/scene.h"
 #include "brash/app/scene/scene_overrides.h"
+#include "brash/app/scene/schema.h"
 #include "brash/app/scene/table_reader.h"
 #include "brash/dem/contact_law_registry.h"
 
@@ -58,7 +59,7 @@ const toml::array* array_of_tables(const toml::node* n, const std::string& file,
 int material_index(const Scene& scene, TableReader& r, const std::string& key) {
   std::vector<std::string> names;
   for (const dem::Material& m : scene.materials) names.push_back(m.name);
-  const std::string name = r.string(key, std::nullopt);
+  const std::string name = r.string(key);
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return int(i);
   std::string msg = "no material named \"" + name + "\" in [materials]";
@@ -74,23 +75,21 @@ void read_materials(Scene& scene, const toml::table& root, toml::table& resolved
   for (auto&& [k, v] : *mats) {
     const std::string name(k.str());
     if (!v.is_table()) throw InputError(file + ": materials." + name + ": expected a table");
-    TableReader r(
-        *v.as_table(), file, "materials." + name, child_table(out, name),
-        {"density", "youngs_modulus", "poisson_ratio", "restitution", "friction", "temperature", "rigid"});
+    TableReader r(*v.as_table(), file, "materials." + name, child_table(out, name),
+                  schema::section("materials.NAME"));
     dem::Material m;
     m.name = name;
-    m.rigid = r.boolean("rigid", false);
-    m.density = r.number("density", std::nullopt, positive());
+    m.rigid = r.boolean("rigid");
+    m.density = r.number("density");
     if (m.rigid && !r.has("youngs_modulus")) {
       m.youngs_modulus = 0.0;
     } else {
-      m.youngs_modulus = r.number("youngs_modulus", std::nullopt, positive());
+      m.youngs_modulus = r.required_number("youngs_modulus");
     }
-    m.poisson_ratio = r.number("poisson_ratio", m.rigid ? std::optional<double>(0.0) : std::nullopt,
-                               {-1.0, 0.5, true, true});
-    m.restitution = r.number("restitution", std::nullopt, {0.0, 1.0, true, false});
-    m.friction = r.number("friction", std::nullopt, non_negative());
-    m.temperature = r.number("temperature", -5.0, {-273.15, 0.0, false, false});
+    m.poisson_ratio = m.rigid ? r.number("poisson_ratio", 0.0) : r.required_number("poisson_ratio");
+    m.restitution = r.number("restitution");
+    m.friction = r.number("friction");
+    m.temperature = r.number("temperature");
     r.finish(scene.unused_keys);
     scene.materials.push_back(m);
   }
@@ -99,25 +98,23 @@ void read_materials(Scene& scene, const toml::table& root, toml::table& resolved
 void read_contact(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
   static const toml::table empty;
   const toml::table* t = table_at(root, "contact", file);
-  TableReader r(
-      t ? *t : empty, file, "contact", child_table(resolved, "contact"),
-      {"law", "linear_stiffness", "tangential_ratio", "rolling_friction", "rolling_damping", "pair"});
-  const std::string law = r.string("law", "hertz", dem::law_keywords());
+  TableReader r(t ? *t : empty, file, "contact", child_table(resolved, "contact"),
+                schema::section("contact"));
+  const std::string law = r.string("law");
   scene.contact.law = *dem::law_from_keyword(law);
+  r.applies("law", law);
   if (scene.contact.law == dem::LawKind::linear) {
-    scene.contact.linear_stiffness = r.number("linear_stiffness", 0.0, non_negative());
-    scene.contact.tangential_ratio = r.number("tangential_ratio", 2.0 / 7.0, positive());
-  } else {
-    r.unused({"linear_stiffness", "tangential_ratio"});
+    scene.contact.linear_stiffness = r.number("linear_stiffness");
+    scene.contact.tangential_ratio = r.number("tangential_ratio");
   }
-  scene.contact.rolling_friction = r.number("rolling_friction", 0.0, non_negative());
-  scene.contact.rolling_damping = r.number("rolling_damping", 0.3, non_negative());
+  scene.contact.rolling_friction = r.number("rolling_friction");
+  scene.contact.rolling_damping = r.number("rolling_damping");
   toml::array pairs_out;
   if (const toml::array* pairs = array_of_tables(r.node("pair"), file, "contact.pair")) {
     for (std::size_t p = 0; p < pairs->size(); ++p) {
       const std::string path = "contact.pair." + std::to_string(p);
       TableReader pr(*pairs->get(p)->as_table(), file, path, push_table(pairs_out),
-                     {"materials", "friction", "restitution"});
+                     schema::section("contact.pair.N"));
       const toml::node* mats = pr.node("materials");
       const toml::array* ma = mats ? mats->as_array() : nullptr;
       if (!ma || ma->size() != 2 || !ma->get(0)->is_string() || !ma->get(1)->is_string()) {
@@ -134,8 +131,8 @@ void read_contact(Scene& scene, const toml::table& root, toml::table& resolved, 
       }
       pr.resolved().insert_or_assign(
           "materials", toml::array{ma->get(0)->as_string()->get(), ma->get(1)->as_string()->get()});
-      o.friction = pr.optional_number("friction", non_negative());
-      o.restitution = pr.optional_number("restitution", {0.0, 1.0, true, false});
+      o.friction = pr.optional_number("friction");
+      o.restitution = pr.optional_number("restitution");
       pr.finish(scene.unused_keys);
       scene.pairs.push_back(o);
     }
@@ -147,26 +144,24 @@ void read_contact(Scene& scene, const toml::table& root, toml::table& resolved, 
 void read_run(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
   static const toml::table empty;
   const toml::table* t = table_at(root, "run", file);
-  TableReader r(t ? *t : empty, file, "run", child_table(resolved, "run"),
-                {"duration", "dt", "dt_safety", "impact_speed", "force_dt", "seed", "gravity", "threads",
-                 "neighbor_skin"});
+  TableReader r(t ? *t : empty, file, "run", child_table(resolved, "run"), schema::section("run"));
   RunSpec& run = scene.run;
   // Required by `brash run` (checked there); a modal-analysis scene needs none.
-  run.duration = r.optional_number("duration", positive()).value_or(0.0);
+  run.duration = r.optional_number("duration").value_or(0.0);
   const toml::node* dt = r.node("dt");
   if (!dt || (dt->is_string() && dt->as_string()->get() == "auto")) {
     r.resolved().insert_or_assign("dt", "auto");
   } else {
-    run.dt = r.number("dt", std::nullopt, positive());
+    run.dt = r.required_number("dt");
   }
-  run.dt_safety = r.number("dt_safety", 0.2, {0.0, 1.0, true, false});
-  run.impact_speed = r.optional_number("impact_speed", positive());
+  run.dt_safety = r.number("dt_safety");
+  run.impact_speed = r.optional_number("impact_speed");
   if (!run.impact_speed) r.resolved().insert_or_assign("impact_speed", "auto");
-  run.force_dt = r.boolean("force_dt", false);
-  run.seed = r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max());
-  run.gravity = r.number("gravity", 9.81, any_number());
-  run.threads = int(r.integer("threads", 0, 0, 4096));
-  run.neighbor_skin = r.optional_number("neighbor_skin", positive());
+  run.force_dt = r.boolean("force_dt");
+  run.seed = r.integer("seed");
+  run.gravity = r.number("gravity");
+  run.threads = int(r.integer("threads"));
+  run.neighbor_skin = r.optional_number("neighbor_skin");
   if (!run.neighbor_skin) r.resolved().insert_or_assign("neighbor_skin", "auto");
   r.finish(scene.unused_keys);
 }
@@ -174,17 +169,15 @@ void read_run(Scene& scene, const toml::table& root, toml::table& resolved, cons
 void read_output(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
   static const toml::table empty;
   const toml::table* t = table_at(root, "output", file);
-  TableReader r(
-      t ? *t : empty, file, "output", child_table(resolved, "output"),
-      {"dir", "history_interval", "vtk_interval", "checkpoint_interval", "spin_up", "monitor_particles"});
+  TableReader r(t ? *t : empty, file, "output", child_table(resolved, "output"), schema::section("output"));
   OutputSpec& out = scene.output;
   const std::string dir = r.string("dir", "runs/" + scene.file.stem().string());
   out.dir =
       std::filesystem::path(dir).is_absolute() ? std::filesystem::path(dir) : scene.file.parent_path() / dir;
-  out.history_interval = r.number("history_interval", 1e-3, positive());
-  out.vtk_interval = r.number("vtk_interval", 0.0, non_negative());
-  out.checkpoint_interval = r.number("checkpoint_interval", 0.0, non_negative());
-  out.spin_up = r.number("spin_up", 0.0, non_negative());
+  out.history_interval = r.number("history_interval");
+  out.vtk_interval = r.number("vtk_interval");
+  out.checkpoint_interval = r.number("checkpoint_interval");
+  out.spin_up = r.number("spin_up");
   out.monitor_particles = r.integer_list("monitor_particles");
   r.finish(scene.unused_keys);
 }
@@ -197,7 +190,7 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
     const toml::node* n = r.node("region");
     if (!n || !n->is_table()) r.fail("region", "expected a table { x = [x0, x1], y = [y0, y1] } (m)");
     TableReader rr(*n->as_table(), r.file(), r.key_path("region"), child_table(r.resolved(), "region"),
-                   {"x", "y"});
+                   schema::section("ice.N.region"));
     for (const char* axis : {"x", "y"}) {
       const std::array<double, 2> v = rr.number_pair(axis, "two numbers [low, high] (m)");
       if (!(v[1] > v[0])) rr.fail(axis, "expected [low, high] with high > low");
@@ -208,10 +201,10 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
     std::vector<std::string> unused;
     rr.finish(unused);
   }
-  body.thickness = r.number("thickness", std::nullopt, positive());
-  body.layers = int(r.integer("layers", 2, 1, 1000));
+  body.thickness = r.number("thickness");
+  body.layers = int(r.integer("layers"));
   if (body.kind == "broken") {
-    body.concentration = r.number("concentration", std::nullopt, Range{0.0, 1.0, true, true});
+    body.concentration = r.number("concentration");
     const std::array<double, 2> d =
         r.number_pair("floe_size", "[d_min, d_max], floe equivalent-area diameters in m");
     body.floe_min = d[0];
@@ -223,25 +216,23 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
       r.fail("floe_size", "d_min = " + std::to_string(body.floe_min) +
                               " m is below two lattice cells (2 × thickness/layers = " +
                               std::to_string(2.0 * cell) + " m); raise it or use more layers");
-    body.floe_exponent = r.number("floe_size_exponent", 0.0, non_negative());
-  } else {
-    r.unused({"concentration", "floe_size", "floe_size_exponent"});
+    body.floe_exponent = r.number("floe_size_exponent");
   }
   if (const toml::node* n = r.node("velocity"); n && n->is_string()) {
     if (n->value<std::string>().value() != "current")
       r.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
     r.resolved().insert_or_assign("velocity", "current");
   } else if (n) {
-    body.velocity = r.vec3("velocity", std::nullopt);
+    body.velocity = r.vec3("velocity");
   } else {
     r.resolved().insert_or_assign("velocity", "current");
   }
-  body.recycle = r.boolean("recycle", false);
+  body.recycle = r.boolean("recycle");
   if (const toml::node* n = r.node("pusher")) {
     if (!n->is_table())
       r.fail("pusher", "expected a table { velocity = [vx, vy, vz] } or { velocity = \"current\" }");
     TableReader pr(*n->as_table(), r.file(), r.key_path("pusher"), child_table(r.resolved(), "pusher"),
-                   {"velocity"});
+                   schema::section("ice.N.pusher"));
     if (const toml::node* pv = pr.node("velocity"); pv && pv->is_string()) {
       if (pv->value<std::string>().value() != "current")
         pr.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
@@ -249,7 +240,7 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
       body.pusher_follows_current = true;
       pr.resolved().insert_or_assign("velocity", "current");
     } else {
-      body.pusher = pr.vec3("velocity", std::nullopt);
+      body.pusher = pr.vec3("velocity");
     }
     std::vector<std::string> unused;
     pr.finish(unused);
@@ -265,24 +256,21 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
   }
   if (b.enabled) {
     TableReader br(bn ? *bn->as_table() : empty, r.file(), r.key_path("bonds"),
-                   child_table(r.resolved(), "bonds"),
-                   {"tensile_strength", "cohesion", "compressive_strength", "friction_angle",
-                    "youngs_modulus", "poisson_ratio", "radius_ratio", "damping_ratio",
-                    "strain_rate_transition", "strain_rate_exponent", "brittle_ratio", "strain_rate_time"});
+                   child_table(r.resolved(), "bonds"), schema::section("ice.N.bonds"));
     const double inf = std::numeric_limits<double>::infinity();
-    b.youngs_modulus = br.number("youngs_modulus", mat.youngs_modulus, positive());
-    b.poisson_ratio = br.number("poisson_ratio", mat.poisson_ratio, Range{-1.0, 0.5, true, true});
-    b.tensile_strength = br.number("tensile_strength", inf, positive());  // inf: unlimited
-    b.cohesion = br.number("cohesion", inf, positive());
-    b.compressive_strength = br.number("compressive_strength", inf, positive());
-    b.friction_angle = br.number("friction_angle", 0.0, Range{0.0, 90.0, false, true});
-    b.radius_ratio = br.number("radius_ratio", 1.0, Range{0.0, 1.0, true, false});
-    b.damping_ratio = br.number("damping_ratio", 0.1, non_negative());
-    b.strain_rate_transition = br.number("strain_rate_transition", 0.0, non_negative());
+    b.youngs_modulus = br.number("youngs_modulus", mat.youngs_modulus);
+    b.poisson_ratio = br.number("poisson_ratio", mat.poisson_ratio);
+    b.tensile_strength = br.number("tensile_strength");  // inf: unlimited
+    b.cohesion = br.number("cohesion");
+    b.compressive_strength = br.number("compressive_strength");
+    b.friction_angle = br.number("friction_angle");
+    b.radius_ratio = br.number("radius_ratio");
+    b.damping_ratio = br.number("damping_ratio");
+    b.strain_rate_transition = br.number("strain_rate_transition");
     if (b.strain_rate_transition > 0.0) {
-      b.strain_rate_exponent = br.number("strain_rate_exponent", 0.22, Range{0.0, 1.0, true, true});
-      b.brittle_ratio = br.number("brittle_ratio", 0.5, Range{0.0, 1.0, false, true});
-      b.strain_rate_time = br.number("strain_rate_time", 0.01, positive());
+      b.strain_rate_exponent = br.number("strain_rate_exponent");
+      b.brittle_ratio = br.number("brittle_ratio");
+      b.strain_rate_time = br.number("strain_rate_time");
       if (!std::isfinite(b.cohesion) && !std::isfinite(b.compressive_strength))
         br.fail("strain_rate_transition", "scales cohesion and compressive_strength, and both are unlimited");
     } else {
@@ -298,22 +286,18 @@ void read_ice(Scene& scene, const toml::table& root, toml::table& resolved, cons
   if (bodies) {
     for (std::size_t b = 0; b < bodies->size(); ++b) {
       const std::string path = "ice." + std::to_string(b);
-      TableReader r(*bodies->get(b)->as_table(), file, path, push_table(ice_out),
-                    {"kind", "material", "region", "thickness", "layers", "concentration", "floe_size",
-                     "floe_size_exponent", "velocity", "recycle", "pusher", "bonds", "spheres"});
+      TableReader r(*bodies->get(b)->as_table(), file, path, push_table(ice_out), schema::section("ice.N"));
       IceSpec body;
       body.where = r.where("kind");
-      body.kind = r.string("kind", std::nullopt, {"broken", "level", "spheres"});
+      body.kind = r.string("kind");
+      r.applies("kind", body.kind);
       body.material = material_index(scene, r, "material");
       if (body.generated()) {
         read_generated_ice(scene, r, body);
-        r.unused({"spheres"});
         r.finish(scene.unused_keys);
         scene.ice.push_back(body);
         continue;
       }
-      r.unused({"region", "thickness", "layers", "concentration", "floe_size", "floe_size_exponent",
-                "velocity", "recycle", "pusher", "bonds"});
       toml::array spheres_out;
       const toml::array* spheres = array_of_tables(r.node("spheres"), file, path + ".spheres");
       if (!spheres || spheres->empty())
@@ -321,14 +305,14 @@ void read_ice(Scene& scene, const toml::table& root, toml::table& resolved, cons
       for (std::size_t s = 0; s < spheres->size(); ++s) {
         const std::string spath = path + ".spheres." + std::to_string(s);
         TableReader sr(*spheres->get(s)->as_table(), file, spath, push_table(spheres_out),
-                       {"position", "radius", "velocity", "angular_velocity", "fixed"});
+                       schema::section("ice.N.spheres.N"));
         SphereSpec sp;
         sp.where = sr.where("position");
-        sp.position = sr.vec3("position", std::nullopt);
-        sp.radius = sr.number("radius", std::nullopt, positive());
-        sp.velocity = sr.vec3("velocity", dem::Vec3::Zero());
-        sp.angular_velocity = sr.vec3("angular_velocity", dem::Vec3::Zero());
-        sp.fixed = sr.boolean("fixed", false);
+        sp.position = sr.vec3("position");
+        sp.radius = sr.number("radius");
+        sp.velocity = sr.vec3("velocity");
+        sp.angular_velocity = sr.vec3("angular_velocity");
+        sp.fixed = sr.boolean("fixed");
         sr.finish(scene.unused_keys);
         body.spheres.push_back(sp);
       }
@@ -345,11 +329,10 @@ void read_walls(Scene& scene, const toml::table& root, toml::table& resolved, co
   if (const toml::array* walls = array_of_tables(root.get("wall"), file, "wall")) {
     for (std::size_t w = 0; w < walls->size(); ++w) {
       const std::string path = "wall." + std::to_string(w);
-      TableReader r(*walls->get(w)->as_table(), file, path, push_table(walls_out),
-                    {"point", "normal", "material"});
+      TableReader r(*walls->get(w)->as_table(), file, path, push_table(walls_out), schema::section("wall.N"));
       WallSpec spec;
-      spec.point = r.vec3("point", std::nullopt);
-      const dem::Vec3 n = r.vec3("normal", std::nullopt);
+      spec.point = r.vec3("point");
+      const dem::Vec3 n = r.vec3("normal");
       if (!(n.norm() > 0.0)) r.fail("normal", "expected a non-zero vector");
       spec.normal = n.normalized();
       spec.material = material_index(scene, r, "material");
@@ -363,19 +346,17 @@ void read_walls(Scene& scene, const toml::table& root, toml::table& resolved, co
 void read_water(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
   const toml::table* t = table_at(root, "water", file);
   if (!t) return;
-  TableReader r(*t, file, "water", child_table(resolved, "water"),
-                {"density", "level", "current", "drag_coefficient", "rotational_drag_coefficient",
-                 "form_drag_coefficient", "skin_drag_coefficient", "added_mass_coefficient"});
+  TableReader r(*t, file, "water", child_table(resolved, "water"), schema::section("water"));
   scene.water.present = true;
   dem::WaterSettings& w = scene.water.settings;
-  w.density = r.number("density", 1025.0, positive());
-  w.level = r.number("level", 0.0, any_number());
-  w.current = r.vec3("current", dem::Vec3::Zero());
-  w.drag = r.number("drag_coefficient", 0.5, non_negative());
-  w.rotational_drag = r.number("rotational_drag_coefficient", 0.0, non_negative());
-  w.form_drag = r.number("form_drag_coefficient", 1.0, non_negative());
-  w.skin_drag = r.number("skin_drag_coefficient", 0.005, non_negative());
-  w.added_mass = r.number("added_mass_coefficient", 0.0, non_negative());
+  w.density = r.number("density");
+  w.level = r.number("level");
+  w.current = r.vec3("current");
+  w.drag = r.number("drag_coefficient");
+  w.rotational_drag = r.number("rotational_drag_coefficient");
+  w.form_drag = r.number("form_drag_coefficient");
+  w.skin_drag = r.number("skin_drag_coefficient");
+  w.added_mass = r.number("added_mass_coefficient");
   r.finish(scene.unused_keys);
 }
 
@@ -401,41 +382,31 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
   if (!t) return;
   StructureSpec& st = scene.structure;
   st.present = true;
-  TableReader r(*t, file, "structure", child_table(resolved, "structure"),
-                {"model",         "cylinder",
-                 "mesh",          "material",
-                 "thickness",     "regions",
-                 "clamp",         "springs",
-                 "point_masses",  "added_mass",
-                 "mass",          "base_z",
-                 "damping_ratio", "damping_frequencies",
-                 "modes",         "static_correction",
-                 "substeps",      "integrator",
-                 "hht_alpha",     "two_sided",
-                 "monitor",       "waterline"});
+  TableReader r(*t, file, "structure", child_table(resolved, "structure"), schema::section("structure"));
   st.where = r.where("model");
-  st.model = r.choice("model", "rigid", structure_kinds());
+  st.model = r.choice("model", structure_kinds());
+  r.applies("model", to_string(st.model));
   const toml::node* cyl = t->get("cylinder");
   const toml::node* mesh = t->get("mesh");
   if (cyl && mesh) r.fail("mesh", "`cylinder` and `mesh` exclude each other; give one");
   if (!cyl && !mesh)
     r.fail("cylinder", "missing; give `cylinder = { diameter, height, base_z, elements }` or `mesh`");
   st.material = material_index(scene, r, "material");
-  st.thickness = r.number("thickness", std::nullopt, positive());
+  st.thickness = r.number("thickness");
   if (cyl) {
     r.node("cylinder");
     if (!cyl->is_table()) r.fail("cylinder", "expected a table { diameter, height, base_z, elements }");
     TableReader cr(*cyl->as_table(), file, "structure.cylinder", child_table(r.resolved(), "cylinder"),
-                   {"diameter", "height", "base_z", "elements"});
+                   schema::section("structure.cylinder"));
     st.cylinder = true;
-    st.cylinder_diameter = cr.number("diameter", std::nullopt, positive());
-    st.cylinder_height = cr.number("height", std::nullopt, positive());
-    st.cylinder_base_z = cr.number("base_z", std::nullopt, any_number());
-    st.cylinder_elements = int(cr.integer("elements", std::nullopt, 16, 50000000));
+    st.cylinder_diameter = cr.number("diameter");
+    st.cylinder_height = cr.number("height");
+    st.cylinder_base_z = cr.number("base_z");
+    st.cylinder_elements = int(cr.integer("elements"));
     if (!(st.thickness < st.cylinder_diameter)) cr.fail("diameter", "expected more than structure.thickness");
     cr.finish(scene.unused_keys);
   } else {
-    const std::string m = r.string("mesh", std::nullopt);
+    const std::string m = r.string("mesh");
     st.mesh =
         std::filesystem::path(m).is_absolute() ? std::filesystem::path(m) : scene.file.parent_path() / m;
   }
@@ -446,10 +417,10 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     for (std::size_t k = 0; k < a->size(); ++k) {
       if (!a->get(k)->is_table()) r.fail("regions", "expected an array of { group, thickness, material }");
       TableReader rr(*a->get(k)->as_table(), file, "structure.regions." + std::to_string(k),
-                     push_table(regions_out), {"group", "thickness", "material"});
+                     push_table(regions_out), schema::section("structure.regions.N"));
       StructureSpec::Region reg;
-      reg.group = rr.string("group", std::nullopt);
-      reg.thickness = rr.number("thickness", st.thickness, positive());
+      reg.group = rr.string("group");
+      reg.thickness = rr.number("thickness", st.thickness);
       reg.material = rr.has("material") ? material_index(scene, rr, "material") : st.material;
       rr.finish(scene.unused_keys);
       st.regions.push_back(reg);
@@ -464,9 +435,9 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     for (std::size_t k = 0; k < a->size(); ++k) {
       if (!a->get(k)->is_table()) r.fail("springs", "expected an array of { group, stiffness }");
       TableReader sr(*a->get(k)->as_table(), file, "structure.springs." + std::to_string(k),
-                     push_table(springs_out), {"group", "stiffness"});
+                     push_table(springs_out), schema::section("structure.springs.N"));
       StructureSpec::Spring sp;
-      sp.group = sr.string("group", std::nullopt);
+      sp.group = sr.string("group");
       const toml::node* kn = sr.node("stiffness");
       const toml::array* ka = kn ? kn->as_array() : nullptr;
       if (!ka || ka->size() != 6)
@@ -494,21 +465,21 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     for (std::size_t k = 0; k < a->size(); ++k) {
       if (!a->get(k)->is_table()) r.fail("point_masses", "expected an array of { group, mass }");
       TableReader pr(*a->get(k)->as_table(), file, "structure.point_masses." + std::to_string(k),
-                     push_table(masses_out), {"group", "mass"});
+                     push_table(masses_out), schema::section("structure.point_masses.N"));
       StructureSpec::PointMass pm;
-      pm.group = pr.string("group", std::nullopt);
-      pm.mass = pr.number("mass", std::nullopt, non_negative());
+      pm.group = pr.string("group");
+      pm.mass = pr.number("mass");
       pr.finish(scene.unused_keys);
       st.point_masses.push_back(pm);
     }
   }
   r.resolved().insert_or_assign("point_masses", masses_out);
-  st.added_mass = r.boolean("added_mass", false);
+  st.added_mass = r.boolean("added_mass");
   if (st.added_mass && !scene.water.present)
     r.fail("added_mass", "needs a [water] table (its density and level)");
-  st.mass = r.string("mass", "consistent", {"consistent", "lumped"});
-  st.base_z = r.optional_number("base_z", any_number());
-  st.damping_ratio = r.number("damping_ratio", 0.0, {0.0, 1.0, false, true});
+  st.mass = r.string("mass");
+  st.base_z = r.optional_number("base_z");
+  st.damping_ratio = r.number("damping_ratio");
   if (const toml::node* n = r.node("damping_frequencies");
       n && !(n->is_string() && n->as_string()->get() == "auto")) {
     const toml::array* a = n->as_array();
@@ -527,22 +498,21 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
   } else {
     r.resolved().insert_or_assign("damping_frequencies", "auto");
   }
-  st.modes = int(r.integer("modes", 12, 1, 10000));
-  st.static_correction = r.boolean("static_correction", true);
-  st.substeps = int(r.integer("substeps", 10, 1, 1000000));
-  st.integrator = r.choice<coupling::Integrator>("integrator", "newmark",
-                                                 {{"newmark", coupling::Integrator::newmark},
-                                                  {"hht", coupling::Integrator::hht},
-                                                  {"central", coupling::Integrator::central}});
-  st.hht_alpha = r.number("hht_alpha", -0.05, {-1.0 / 3.0, 0.0, false, false});
-  st.two_sided = r.boolean("two_sided", false);
+  st.modes = int(r.integer("modes"));
+  st.static_correction = r.boolean("static_correction");
+  st.substeps = int(r.integer("substeps"));
+  st.integrator = r.choice<coupling::Integrator>("integrator", {{"newmark", coupling::Integrator::newmark},
+                                                                {"hht", coupling::Integrator::hht},
+                                                                {"central", coupling::Integrator::central}});
+  st.hht_alpha = r.number("hht_alpha");
+  st.two_sided = r.boolean("two_sided");
   toml::table mon_out;
   if (const toml::node* n = r.node("monitor")) {
     if (!n->is_table()) r.fail("monitor", "expected a table of name = [x, y, z]");
-    TableReader mr(*n->as_table(), file, "structure.monitor", mon_out, {});
+    TableReader mr(*n->as_table(), file, "structure.monitor", mon_out, schema::section("structure.monitor"));
     for (auto&& [k, v] : *n->as_table()) {
       const std::string name(k.str());
-      st.monitor.emplace_back(name, mr.vec3(name, std::nullopt));
+      st.monitor.emplace_back(name, mr.vec3(name));
     }
   }
   r.resolved().insert_or_assign("monitor", mon_out);
@@ -551,12 +521,11 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     const toml::node* n = r.node("waterline");
     if (n && !n->is_table()) r.fail("waterline", "expected a table { z, band, sectors, abrasion_law }");
     TableReader wr(n ? *n->as_table() : empty, file, "structure.waterline",
-                   child_table(r.resolved(), "waterline"),
-                   {"z", "band", "sectors", "abrasion_law", "abrasion_coefficients"});
-    st.waterline_z = wr.number("z", scene.water.present ? scene.water.settings.level : 0.0, any_number());
-    st.waterline_band = wr.number("band", 0.2, positive());
-    st.waterline_sectors = int(wr.integer("sectors", 36, 1, 100000));
-    st.abrasion_law = wr.string("abrasion_law", "none", {"none", "linear"});
+                   child_table(r.resolved(), "waterline"), schema::section("structure.waterline"));
+    st.waterline_z = wr.number("z", scene.water.present ? scene.water.settings.level : 0.0);
+    st.waterline_band = wr.number("band");
+    st.waterline_sectors = int(wr.integer("sectors"));
+    st.abrasion_law = wr.string("abrasion_law");
     if (st.abrasion_law == "linear") {
       const toml::node* c = wr.node("abrasion_coefficients");
       const toml::array* a = c ? c->as_array() : nullptr;
@@ -574,23 +543,9 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
         out.push_back(*v);
       }
       wr.resolved().insert_or_assign("abrasion_coefficients", out);
-    } else {
-      wr.unused({"abrasion_coefficients"});
     }
+    wr.applies("abrasion_law", st.abrasion_law);
     wr.finish(scene.unused_keys);
-  }
-  // Keys that do not apply to the chosen model (listed as unused, not errors).
-  if (st.model == StructureKind::rigid) {
-    for (const char* k :
-         {"regions", "clamp", "springs", "point_masses", "added_mass", "mass", "damping_ratio",
-          "damping_frequencies", "static_correction", "substeps", "integrator", "hht_alpha"})
-      if (t->contains(k)) scene.unused_keys.push_back(std::string("structure.") + k + " (model = \"rigid\")");
-  } else if (st.model == StructureKind::modal) {
-    for (const char* k : {"integrator", "hht_alpha"})
-      if (t->contains(k)) scene.unused_keys.push_back(std::string("structure.") + k + " (model = \"modal\")");
-  } else {
-    if (t->contains("static_correction"))
-      scene.unused_keys.push_back("structure.static_correction (model = \"shell\")");
   }
   r.finish(scene.unused_keys);
 }
@@ -599,18 +554,15 @@ void read_calibration(Scene& scene, const toml::table& root, toml::table& resolv
   const toml::table* t = table_at(root, "calibration", file);
   if (!t) return;
   TableReader r(*t, file, "calibration", child_table(resolved, "calibration"),
-                {"test", "rate", "ramp_time", "span"});
+                schema::section("calibration"));
   CalibrationSpec& c = scene.calibration;
   c.present = true;
   c.where = r.where("test");
-  c.test = r.string("test", std::nullopt, {"bending", "compression"});
-  c.rate = r.number("rate", std::nullopt, positive());
-  c.ramp_time = r.number("ramp_time", 0.1, non_negative());
-  if (c.test == "bending") {
-    c.span = r.number("span", std::nullopt, positive());
-  } else {
-    r.unused({"span"});
-  }
+  c.test = r.string("test");
+  c.rate = r.number("rate");
+  c.ramp_time = r.number("ramp_time");
+  r.applies("test", c.test);
+  if (c.test == "bending") c.span = r.number("span");
   r.finish(scene.unused_keys);
   if (scene.ice.size() != 1 || scene.ice[0].kind != "level") {
     throw InputError(c.where +
@@ -649,8 +601,7 @@ Scene read_scene_text(const std::string& text, const std::filesystem::path& path
   }
   for (const std::string& o : overrides) apply_override(root, o);
 
-  static const std::vector<std::string> top = {"run", "output", "water",     "materials",  "contact",
-                                               "ice", "wall",   "structure", "calibration"};
+  const std::vector<std::string> top = schema::section("").names();
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
     if (std::find(top.begin(), top.end(), key) == top.end()) {

@@ -9,18 +9,6 @@
 
 namespace brash::app {
 
-std::string Range::text() const {
-  std::ostringstream os;
-  os.precision(6);
-  if (lo <= -1e308 && hi >= 1e308) return "any number";
-  if (hi >= 1e308) {
-    os << (lo_open ? "> " : "≥ ") << lo;
-    return os.str();
-  }
-  os << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
-  return os.str();
-}
-
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
@@ -48,12 +36,31 @@ std::string nearest_key(const std::string& key, const std::vector<std::string>& 
 }
 
 TableReader::TableReader(const toml::table& table, std::string file, std::string path, toml::table& resolved,
-                         std::vector<std::string> known)
-    : table_(table),
-      file_(std::move(file)),
-      path_(std::move(path)),
-      resolved_(resolved),
-      known_(std::move(known)) {}
+                         const schema::Section& section)
+    : table_(table), file_(std::move(file)), path_(std::move(path)), resolved_(resolved), section_(section) {
+  if (section_.open) return;
+  for (auto&& [k, v] : table_) {
+    const std::string key(k.str());
+    if (section_.find(key)) continue;
+    std::string msg = "unknown key";
+    const std::string near = nearest_key(key, section_.names());
+    if (!near.empty()) msg += " (did you mean " + key_path(near) + "?)";
+    std::ostringstream os;
+    os << file_;
+    if (k.source().begin.line > 0)
+      os << ":" << k.source().begin.line;
+    else if (table_.source().begin.line > 0)
+      os << ":" << table_.source().begin.line;
+    os << ": " << key_path(key) << ": " << msg;
+    throw InputError(os.str());
+  }
+}
+
+const schema::Key& TableReader::row(const std::string& key) const {
+  if (const schema::Key* k = section_.find(key)) return *k;
+  if (section_.open && !section_.keys.empty()) return section_.keys.front();
+  throw std::logic_error("scene schema: " + section_.path + " has no key " + key);
+}
 
 std::string TableReader::where(const std::string& key) const {
   std::ostringstream os;
@@ -88,7 +95,8 @@ static std::string describe(const toml::node& n) {
   return os.str();
 }
 
-std::optional<double> TableReader::optional_number(const std::string& key, Range range) {
+std::optional<double> TableReader::optional_number(const std::string& key) {
+  const Range range = row(key).range;
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
   const auto v = as_number(*n);
@@ -102,49 +110,80 @@ std::optional<double> TableReader::optional_number(const std::string& key, Range
   return v;
 }
 
-double TableReader::number(const std::string& key, std::optional<double> fallback, Range range) {
-  if (auto v = optional_number(key, range)) return *v;
-  if (!fallback) fail(key, "missing; expected a number " + range.text());
-  resolved_.insert_or_assign(key, *fallback);
-  return *fallback;
+double TableReader::number(const std::string& key) {
+  if (auto v = optional_number(key)) return *v;
+  const schema::Key& k = row(key);
+  if (!std::holds_alternative<double>(k.def)) fail(key, "missing; expected a number " + k.range.text());
+  const double d = std::get<double>(k.def);
+  resolved_.insert_or_assign(key, d);
+  return d;
 }
 
-std::int64_t TableReader::integer(const std::string& key, std::optional<std::int64_t> fallback,
-                                  std::int64_t lo, std::int64_t hi) {
+double TableReader::required_number(const std::string& key) {
+  if (auto v = optional_number(key)) return *v;
+  fail(key, "missing; expected a number " + row(key).range.text());
+}
+
+double TableReader::number(const std::string& key, double fallback) {
+  if (auto v = optional_number(key)) return *v;
+  resolved_.insert_or_assign(key, fallback);
+  return fallback;
+}
+
+std::int64_t TableReader::integer(const std::string& key) {
+  const schema::Key& k = row(key);
   const toml::node* n = node(key);
   if (!n) {
-    if (!fallback) fail(key, "missing; expected an integer");
-    resolved_.insert_or_assign(key, *fallback);
-    return *fallback;
+    if (!std::holds_alternative<std::int64_t>(k.def)) fail(key, "missing; expected an integer");
+    const std::int64_t d = std::get<std::int64_t>(k.def);
+    resolved_.insert_or_assign(key, d);
+    return d;
   }
   if (!n->is_integer()) fail(key, "expected an integer, got a " + describe(*n));
   const std::int64_t v = n->as_integer()->get();
-  if (v < lo || v > hi) {
-    fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+  if (v < k.lo || v > k.hi) {
+    fail(key, "expected an integer in [" + std::to_string(k.lo) + ", " + std::to_string(k.hi) + "], got " +
                   std::to_string(v));
   }
   resolved_.insert_or_assign(key, v);
   return v;
 }
 
-bool TableReader::boolean(const std::string& key, bool fallback) {
+bool TableReader::boolean(const std::string& key) {
+  const schema::Key& k = row(key);
   const toml::node* n = node(key);
   if (!n) {
-    resolved_.insert_or_assign(key, fallback);
-    return fallback;
+    if (!std::holds_alternative<bool>(k.def)) fail(key, "missing; expected true or false");
+    const bool d = std::get<bool>(k.def);
+    resolved_.insert_or_assign(key, d);
+    return d;
   }
   if (!n->is_boolean()) fail(key, "expected true or false, got a " + describe(*n));
   resolved_.insert_or_assign(key, n->as_boolean()->get());
   return n->as_boolean()->get();
 }
 
-std::string TableReader::string(const std::string& key, std::optional<std::string> fallback,
-                                const std::vector<std::string>& choices) {
+std::string TableReader::string(const std::string& key, const std::string& fallback) {
+  if (!has(key)) {
+    node(key);
+    resolved_.insert_or_assign(key, fallback);
+    return fallback;
+  }
+  return string(key);
+}
+
+std::string TableReader::string(const std::string& key) {
+  const schema::Key& k = row(key);
+  const std::vector<std::string>& choices = k.choices;
   const toml::node* n = node(key);
   std::string v;
   if (!n) {
-    if (!fallback) fail(key, "missing; expected a string");
-    v = *fallback;
+    if (!std::holds_alternative<std::string>(k.def)) {
+      std::string list;
+      for (const std::string& c : choices) list += (list.empty() ? "; one of \"" : ", \"") + c + "\"";
+      fail(key, "missing; expected a string" + list);
+    }
+    v = std::get<std::string>(k.def);
   } else {
     if (!n->is_string()) fail(key, "expected a string, got a " + describe(*n));
     v = n->as_string()->get();
@@ -158,19 +197,20 @@ std::string TableReader::string(const std::string& key, std::optional<std::strin
   return v;
 }
 
-dem::Vec3 TableReader::vec3(const std::string& key, std::optional<dem::Vec3> fallback) {
+dem::Vec3 TableReader::vec3(const std::string& key) {
+  const schema::Key& k = row(key);
   const toml::node* n = node(key);
   dem::Vec3 v;
   if (!n) {
-    if (!fallback) fail(key, "missing; expected an array of three numbers");
-    v = *fallback;
+    if (!std::holds_alternative<dem::Vec3>(k.def)) fail(key, "missing; expected an array of three numbers");
+    v = std::get<dem::Vec3>(k.def);
   } else {
     const toml::array* a = n->as_array();
     if (!a || a->size() != 3) fail(key, "expected an array of three numbers");
-    for (int k = 0; k < 3; ++k) {
-      const auto x = as_number(*a->get(k));
+    for (int c = 0; c < 3; ++c) {
+      const auto x = as_number(*a->get(std::size_t(c)));
       if (!x || !std::isfinite(*x)) fail(key, "expected an array of three finite numbers");
-      v[k] = *x;
+      v[c] = *x;
     }
   }
   resolved_.insert_or_assign(key, toml::array{v.x(), v.y(), v.z()});
@@ -208,6 +248,20 @@ std::vector<std::int64_t> TableReader::integer_list(const std::string& key) {
   return out;
 }
 
+void TableReader::applies(const std::string& field, const std::string& value) {
+  const std::string prefix = field + " = ";
+  for (const schema::Key& k : section_.keys) {
+    if (k.applies.rfind(prefix, 0) != 0) continue;
+    std::istringstream values(k.applies.substr(prefix.size()));
+    bool applies = false;
+    for (std::string v; std::getline(values, v, ',');) {
+      v.erase(0, v.find_first_not_of(' '));
+      applies = applies || v == value;
+    }
+    if (!applies) not_applicable_.emplace_back(k.name, " (" + field + " = \"" + value + "\")");
+  }
+}
+
 void TableReader::unused(const std::vector<std::string>& keys) {
   for (const std::string& k : keys) unused_.push_back(k);
 }
@@ -215,27 +269,14 @@ void TableReader::unused(const std::vector<std::string>& keys) {
 void TableReader::finish(std::vector<std::string>& unused_out) {
   for (auto&& [k, v] : table_) {
     const std::string key(k.str());
+    const auto na = std::find_if(not_applicable_.begin(), not_applicable_.end(),
+                                 [&](const auto& p) { return p.first == key; });
+    if (na != not_applicable_.end()) {
+      unused_out.push_back(key_path(key) + na->second);
+      continue;
+    }
     if (std::find(read_.begin(), read_.end(), key) != read_.end()) continue;
-    if (std::find(unused_.begin(), unused_.end(), key) != unused_.end()) {
-      unused_out.push_back(key_path(key));
-      continue;
-    }
-    const bool is_known = std::find(known_.begin(), known_.end(), key) != known_.end();
-    if (is_known) {
-      unused_out.push_back(key_path(key));
-      continue;
-    }
-    std::string msg = "unknown key";
-    const std::string near = nearest_key(key, known_);
-    if (!near.empty()) msg += " (did you mean " + key_path(near) + "?)";
-    std::ostringstream os;
-    os << file_;
-    if (k.source().begin.line > 0)
-      os << ":" << k.source().begin.line;
-    else if (v.source().begin.line > 0)
-      os << ":" << v.source().begin.line;
-    os << ": " << key_path(key) << ": " << msg;
-    throw InputError(os.str());
+    unused_out.push_back(key_path(key));
   }
 }
 

@@ -1,63 +1,60 @@
 #pragma once
-// Typed, range-checked reading of one TOML table of a scene. Every value read (or defaulted) is
-// recorded in a "resolved" table, so `check` can print the scene with every default; every key
-// present but not read is reported at the end: unknown keys are errors (with the nearest valid key
-// suggested), known keys that do not apply are listed as unused.
+// Typed, range-checked reading of one TOML table of a scene against its schema section
+// (schema.h): defaults, ranges and choices come from the section's rows. Every value read (or
+// defaulted) is recorded in a "resolved" table, so `check` can print the scene with every default.
+// A key the section does not know is an error at once (before any missing key of the table), with
+// the nearest valid key suggested; a known key that was not read, or does not apply, is listed as
+// unused at the end.
 #include <toml++/toml.h>
 
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "brash/app/scene/schema.h"
 #include "brash/dem/types.h"
 
 namespace brash::app {
 
-struct Range {
-  double lo = -1e308, hi = 1e308;
-  bool lo_open = false, hi_open = false;
-  std::string text() const;
-  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
-};
-inline Range positive() { return {0.0, 1e308, true, false}; }
-inline Range non_negative() { return {0.0, 1e308, false, false}; }
-inline Range any_number() { return {}; }
-
 class TableReader {
  public:
-  // `path` is the dotted path of this table ("run", "ice.0", "materials.ice"); `known` lists every
-  // key valid in it (for unknown-key detection and suggestions).
+  // `path` is the dotted path of this table ("run", "ice.0", "materials.ice").
   TableReader(const toml::table& table, std::string file, std::string path, toml::table& resolved,
-              std::vector<std::string> known);
+              const schema::Section& section);
 
-  double number(const std::string& key, std::optional<double> fallback, Range range);
-  std::optional<double> optional_number(const std::string& key, Range range);
-  std::int64_t integer(const std::string& key, std::optional<std::int64_t> fallback, std::int64_t lo,
-                       std::int64_t hi);
-  bool boolean(const std::string& key, bool fallback);
-  std::string string(const std::string& key, std::optional<std::string> fallback,
-                     const std::vector<std::string>& choices = {});
-  // One of `choices` (the scene's word → the enum), read as a string.
+  // The key's value, else its schema default (an error where the key is required).
+  double number(const std::string& key);
+  // A default the caller works out (the schema row says how); the row's range applies.
+  double number(const std::string& key, double fallback);
+  std::optional<double> optional_number(const std::string& key);
+  // A number this scene requires though the schema gives a default elsewhere.
+  double required_number(const std::string& key);
+  std::int64_t integer(const std::string& key);
+  bool boolean(const std::string& key);
+  std::string string(const std::string& key);
+  std::string string(const std::string& key, const std::string& fallback);
+  dem::Vec3 vec3(const std::string& key);
+  // One of the row's choices, mapped to an enum.
   template <class E>
-  E choice(const std::string& key, const std::string& fallback,
-           const std::vector<std::pair<std::string, E>>& choices) {
-    std::vector<std::string> words;
-    for (const auto& c : choices) words.push_back(c.first);
-    const std::string w = string(key, fallback, words);
-    for (const auto& c : choices)
+  E choice(const std::string& key, const std::vector<std::pair<std::string, E>>& map) {
+    const std::string w = string(key);
+    for (const auto& c : map)
       if (c.first == w) return c.second;
     fail(key, "one of the listed words");
   }
-  dem::Vec3 vec3(const std::string& key, std::optional<dem::Vec3> fallback);
   // A required array of two finite numbers; `what` says what they are, for the message.
   std::array<double, 2> number_pair(const std::string& key, const std::string& what);
   std::vector<std::int64_t> integer_list(const std::string& key);
   bool has(const std::string& key) const { return table_.contains(key); }
   const toml::node* node(const std::string& key);  // marks the key as read
+  // The keys whose `applies` names `field` without `value` are listed as unused when present
+  // (read or not), as "path.key (field = "value")".
+  void applies(const std::string& field, const std::string& value);
   // Marks keys as "known but not applicable": they are reported as unused instead of read.
   void unused(const std::vector<std::string>& keys);
-  // Errors for keys neither read nor marked; unused ones appended to `unused_out`.
+  // Unused keys appended to `unused_out`.
   void finish(std::vector<std::string>& unused_out);
 
   std::string where(const std::string& key) const;  // "file:line: path.key"
@@ -68,13 +65,15 @@ class TableReader {
   toml::table& resolved() { return resolved_; }
 
  private:
+  const schema::Key& row(const std::string& key) const;
   const toml::table& table_;
   std::string file_;
   std::string path_;
   toml::table& resolved_;
-  std::vector<std::string> known_;
+  const schema::Section& section_;
   std::vector<std::string> read_;
   std::vector<std::string> unused_;
+  std::vector<std::pair<std::string, std::string>> not_applicable_;  // key, reason
 };
 
 std::string nearest_key(const std::string& key, const std::vector<std::string>& candidates);
