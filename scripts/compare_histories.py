@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Compares two brash history.h5 files (or two directories of runs) bit for bit.
 
-Usage: scripts/compare_histories.py A B
+Usage: scripts/compare_histories.py [--added NAME,...] A B
   A, B: two history.h5 files, or two directories; for directories every */history.h5 under A is
   compared with the file at the same relative path under B.
+  --added: root attributes B may have that A lacks (a version that records more); every
+  attribute A has must still be equal.
 
 Every dataset's shape, type and bytes, every dataset attribute and every root attribute except
 `wall_time` (the run's own wall clock) must be equal. Prints one line per file pair and exits 1 on
@@ -24,9 +26,12 @@ def items(f):
     return out
 
 
-def attrs_equal(a, b, skip=()):
+ADDED = set()
+
+
+def attrs_equal(a, b, skip=(), added=()):
     ka = set(a.keys()) - set(skip)
-    kb = set(b.keys()) - set(skip)
+    kb = set(b.keys()) - set(skip) - (set(added) - set(a.keys()))
     if ka != kb:
         return f"attributes differ: {sorted(ka ^ kb)}"
     for k in ka:
@@ -41,7 +46,7 @@ def attrs_equal(a, b, skip=()):
 
 def compare(fa, fb):
     with h5py.File(fa, "r") as a, h5py.File(fb, "r") as b:
-        problem = attrs_equal(a.attrs, b.attrs, SKIPPED_ROOT_ATTRIBUTES)
+        problem = attrs_equal(a.attrs, b.attrs, SKIPPED_ROOT_ATTRIBUTES, ADDED)
         if problem:
             return "root " + problem
         da, db = items(a), items(b)
@@ -63,10 +68,14 @@ def compare(fa, fb):
 
 
 def main():
-    if len(sys.argv) != 3:
+    args = sys.argv[1:]
+    if len(args) >= 2 and args[0] == "--added":
+        ADDED.update(args[1].split(","))
+        args = args[2:]
+    if len(args) != 2:
         print(__doc__, file=sys.stderr)
         return 2
-    a, b = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+    a, b = pathlib.Path(args[0]), pathlib.Path(args[1])
     pairs = [(a, b)] if a.is_file() else [(p, b / p.relative_to(a)) for p in sorted(a.rglob("history.h5"))]
     if not pairs:
         print(f"{a}: no history.h5 found", file=sys.stderr)

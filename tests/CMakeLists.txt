@@ -4,28 +4,36 @@ include(GoogleTest)
 set(BRASH_TEST_WORK_DIR ${CMAKE_BINARY_DIR}/test-work)
 file(MAKE_DIRECTORY ${BRASH_TEST_WORK_DIR})
 
-add_library(brash_test_support STATIC support/brash_test_support.cpp)
-target_include_directories(brash_test_support PUBLIC support)
-target_link_libraries(brash_test_support PUBLIC GTest::gtest GTest::gtest_main brash_h5)
-target_compile_definitions(brash_test_support PUBLIC
+# The test support: running the program, scratch files (brash_test_core, no HDF5 or VTK), and
+# reading histories back (brash_test_support, through brash_h5).
+add_library(brash_test_core STATIC support/brash_test_support.cpp)
+target_include_directories(brash_test_core PUBLIC support)
+target_link_libraries(brash_test_core PUBLIC GTest::gtest GTest::gtest_main)
+target_compile_definitions(brash_test_core PUBLIC
   BRASH_EXECUTABLE="$<TARGET_FILE:brash>"
   BRASH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   BRASH_TEST_WORK_DIR="${BRASH_TEST_WORK_DIR}")
-add_dependencies(brash_test_support brash)
+add_dependencies(brash_test_core brash)
+add_library(brash_test_support STATIC support/history_reading.cpp)
+target_link_libraries(brash_test_support PUBLIC brash_test_core brash_h5)
 
 set(BRASH_TEST_ENV "")
 if(BRASH_SANITIZE)
   set(BRASH_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitizers/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
 
-function(brash_test name label)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE brash_test_support brash_app)
+# brash_test(NAME LABELS l... LIBS lib... SOURCES file...): a test program linking only what it
+# tests. Labels: unit (fast; also run under the sanitizer build), verification, cli (the test
+# starts the `brash` program).
+function(brash_test name)
+  cmake_parse_arguments(T "" "" "LABELS;LIBS;SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   brash_target_defaults(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${BRASH_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "${BRASH_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-brash_test(unit_dem unit
+brash_test(unit_dem LABELS unit LIBS brash_dem SOURCES
   unit/restitution_map_test.cpp
   unit/contact_kernel_test.cpp
   unit/neighbor_list_test.cpp
@@ -35,46 +43,51 @@ brash_test(unit_dem unit
   unit/drift_test.cpp
   unit/bond_batch_test.cpp
   unit/block_schedule_test.cpp)
-brash_test(unit_fem unit
-  unit/shell_element_test.cpp
+brash_test(unit_fem LABELS unit LIBS brash_fem SOURCES
+  unit/shell_element_test.cpp)
+brash_test(unit_fem_mesh LABELS unit cli LIBS brash_fem brash_test_core SOURCES
   unit/gmsh_mesh_test.cpp)
-brash_test(verification_fem verification
+brash_test(verification_fem LABELS verification LIBS brash_fem SOURCES
   verification/shell_static_test.cpp
   verification/shell_dynamics_test.cpp)
-brash_test(unit_coupling unit
+brash_test(unit_coupling LABELS unit LIBS brash_coupling SOURCES
   unit/load_transfer_test.cpp
   unit/waterline_test.cpp
   unit/surface_candidates_test.cpp)
-brash_test(verification_coupling verification
-  verification/coupling_test.cpp
+brash_test(verification_coupling LABELS verification LIBS brash_coupling SOURCES
+  verification/coupling_test.cpp)
+brash_test(verification_coupling_run LABELS verification cli LIBS brash_app brash_test_support SOURCES
   verification/waterline_run_test.cpp)
-brash_test(unit_app unit
+brash_test(unit_app LABELS unit LIBS brash_app brash_test_support SOURCES
   unit/scene_reader_test.cpp
   unit/scene_schema_test.cpp
   unit/history_writer_test.cpp
+  unit/fuzz_regression_test.cpp
+  unit/progress_test.cpp)
+brash_test(unit_cli LABELS unit cli LIBS brash_app brash_test_support SOURCES
   unit/modal_command_test.cpp
   unit/coupled_run_test.cpp
   unit/statistics_test.cpp
   unit/exit_codes_test.cpp
   unit/error_classes_test.cpp
-  unit/fuzz_regression_test.cpp
-  unit/progress_test.cpp
   unit/output_failure_test.cpp)
-brash_test(verification_dem verification
-  verification/chung_ooi_test.cpp
+brash_test(verification_dem LABELS verification LIBS brash_dem SOURCES
   verification/restitution_test.cpp
   verification/tangential_test.cpp
-  verification/conservation_test.cpp
+  verification/conservation_test.cpp)
+brash_test(verification_dem_run LABELS verification cli LIBS brash_app brash_test_support SOURCES
+  verification/chung_ooi_test.cpp
   verification/threads_test.cpp
   verification/extremes/dem_core_test.cpp
   verification/extremes/dem_sweep_test.cpp
   verification/extremes/structure_sweep_test.cpp
   verification/extremes/ice_sweep_test.cpp)
-brash_test(verification_ice verification
+brash_test(verification_ice LABELS verification LIBS brash_app brash_test_support SOURCES
   verification/bonds_test.cpp
   verification/water_test.cpp
   verification/ice_field_test.cpp
-  verification/recycling_test.cpp
+  verification/recycling_test.cpp)
+brash_test(verification_ice_run LABELS verification cli LIBS brash_app brash_test_support SOURCES
   verification/calibration_test.cpp
   verification/restart_test.cpp
   verification/study_test.cpp
@@ -90,3 +103,8 @@ add_test(NAME docs.scenes_md_is_generated
          COMMAND ${CMAKE_COMMAND} -DBRASH=$<TARGET_FILE:brash> -DPAGE=${CMAKE_SOURCE_DIR}/docs/scenes.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_generated.cmake)
 set_tests_properties(docs.scenes_md_is_generated PROPERTIES LABELS "cli;docs")
+
+# The application layer reads as thin drivers: no function in apps/ over 80 lines.
+add_test(NAME style.apps_function_lengths
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/function_lengths.py --max 80 ${CMAKE_SOURCE_DIR}/apps)
+set_tests_properties(style.apps_function_lengths PROPERTIES LABELS style)

@@ -1,7 +1,5 @@
 #include "brash_test_support.h"
 
-#include "brash/app/output/h5.h"
-
 #include <sys/wait.h>
 #include <array>
 #include <cmath>
@@ -40,50 +38,9 @@ std::filesystem::path write_file(const std::filesystem::path& path, const std::s
 
 std::filesystem::path scenes_dir() { return std::filesystem::path(BRASH_SOURCE_DIR) / "apps" / "scenes"; }
 
-Dataset read_dataset(const std::filesystem::path& file, const std::string& name) {
-  const h5::File f = h5::File::open(file);
-  const h5::Dataset ds = f.dataset(name);
-  Dataset d;
-  for (hsize_t e : ds.shape()) d.dims.push_back(e);
-  d.values = ds.read_doubles();
-  if (ds.has_attribute("units")) d.units = ds.string_attribute("units");
-  return d;
-}
-
-bool is_float_dataset(const std::filesystem::path& file, const std::string& name) {
-  return h5::File::open(file).dataset(name).is_float();
-}
-
-bool has_dataset(const std::filesystem::path& file, const std::string& name) {
-  try {
-    return h5::File::open(file).exists(name);
-  } catch (const h5::Error&) {
-    return false;
-  }
-}
-
-std::vector<std::string> dataset_names(const std::filesystem::path& file) {
-  std::vector<std::string> names;
-  for (const std::string& n : h5::File::open(file).datasets("/")) names.push_back("/" + n);
-  return names;
-}
-
-double read_double_attribute(const std::filesystem::path& file, const std::string& name) {
-  return h5::File::open(file).double_attribute(name);
-}
-
 double crossing_time(const std::vector<double>& t, const std::vector<double>& y, std::size_t k) {
   const double s = y[k - 1] / (y[k - 1] - y[k]);
   return t[k - 1] + s * (t[k] - t[k - 1]);
-}
-
-std::string first_non_finite(const std::filesystem::path& h5) {
-  for (const std::string& name : dataset_names(h5)) {
-    if (!is_float_dataset(h5, name)) continue;
-    for (double v : read_dataset(h5, name).values)
-      if (!std::isfinite(v)) return name;
-  }
-  return "";
 }
 
 double printed_dt_crit(const std::string& out) {

@@ -65,9 +65,9 @@ TEST(SceneSchema, EveryStatedDefaultIsTheResolvedValue) {
   const toml::table root = toml::parse(s.resolved_toml);
   int checked = 0;
   const std::pair<const char*, const char*> tables[] = {
-      {"run", "run"},       {"output", "output"},       {"contact", "contact"},
-      {"water", "water"},   {"structure", "structure"}, {"structure.waterline", "structure.waterline"},
-      {"ice.N", "ice"},     {"ice.N.bonds", "ice.bonds"}, {"materials.NAME", "materials.ice"}};
+      {"run", "run"},     {"output", "output"},         {"contact", "contact"},
+      {"water", "water"}, {"structure", "structure"},   {"structure.waterline", "structure.waterline"},
+      {"ice.N", "ice"},   {"ice.N.bonds", "ice.bonds"}, {"materials.NAME", "materials.ice"}};
   for (const auto& [section, path] : tables) {
     const app::schema::Section& sec = app::schema::section(section);
     for (const app::schema::Key& k : sec.keys) {
@@ -79,7 +79,8 @@ TEST(SceneSchema, EveryStatedDefaultIsTheResolvedValue) {
         ++checked;
       } else if (std::holds_alternative<std::int64_t>(k.def)) {
         ASSERT_NE(n, nullptr) << path << "." << k.name;
-        EXPECT_EQ(n->value<std::int64_t>().value_or(-1), std::get<std::int64_t>(k.def)) << path << "." << k.name;
+        EXPECT_EQ(n->value<std::int64_t>().value_or(-1), std::get<std::int64_t>(k.def))
+            << path << "." << k.name;
         ++checked;
       } else if (std::holds_alternative<bool>(k.def)) {
         ASSERT_NE(n, nullptr) << path << "." << k.name;
@@ -87,7 +88,8 @@ TEST(SceneSchema, EveryStatedDefaultIsTheResolvedValue) {
         ++checked;
       } else if (std::holds_alternative<std::string>(k.def)) {
         ASSERT_NE(n, nullptr) << path << "." << k.name;
-        EXPECT_EQ(n->value<std::string>().value_or("?"), std::get<std::string>(k.def)) << path << "." << k.name;
+        EXPECT_EQ(n->value<std::string>().value_or("?"), std::get<std::string>(k.def))
+            << path << "." << k.name;
         ++checked;
       }
     }

@@ -1,7 +1,5 @@
 #include "brash/app/analysis/history_statistics.h"
 
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -22,40 +20,15 @@ std::vector<double> read_series(const h5::File& f, const char* name) {
   return f.dataset(name).read_doubles();
 }
 
-// The resolved scene stored in the root attribute `scene` (empty table if absent or unreadable).
-toml::table stored_scene(const h5::File& f) {
-  if (!f.has_attribute("scene")) return {};
-  try {
-    return toml::parse(f.string_attribute("scene"));
-  } catch (const toml::parse_error&) {
-    return {};
-  }
-}
-
-double norm_of(const toml::node_view<const toml::node> v) {
-  const toml::array* a = v.as_array();
-  if (!a || a->size() != 3) return -1.0;
-  double s = 0.0;
-  for (std::size_t k = 0; k < 3; ++k) s += std::pow(a->get(k)->value_or(0.0), 2);
-  return std::sqrt(s);
-}
-
-// ρ_i·v²·D·h of the stored scene (see RunLoadStatistics), or 0.
-double coefficient_scale(const toml::table& scene, double stored_diameter, std::string& basis) {
-  const auto ice = scene["ice"][0];
-  const double h = ice["thickness"].value_or(0.0);
-  const std::string material = ice["material"].value_or(std::string());
-  const double rho = scene["materials"][material]["density"].value_or(0.0);
-  const double D =
-      stored_diameter > 0.0 ? stored_diameter : scene["structure"]["cylinder"]["diameter"].value_or(0.0);
-  double v = norm_of(ice["pusher"]["velocity"]);
-  std::string from = "pusher velocity";
-  if (v < 0.0) v = norm_of(ice["velocity"]), from = "ice velocity";
-  if (v < 0.0) v = norm_of(scene["water"]["current"]), from = "current";
+// ρ_i·v²·D·h from the history's typed attributes (see RunLoadStatistics), or 0.
+double coefficient_scale(const h5::File& f, std::string& basis) {
+  auto attribute = [&](const char* name) { return f.has_attribute(name) ? f.double_attribute(name) : 0.0; };
+  const double h = attribute("ice_thickness"), rho = attribute("ice_density"), v = attribute("drive_speed");
+  const double D = attribute("structure_outer_diameter");
   if (!(h > 0.0 && rho > 0.0 && D > 0.0 && v > 0.0)) return 0.0;
   std::ostringstream os;
-  os << "rho_i = " << rho << " kg/m3, v = " << v << " m/s (" << from << "), D = " << D << " m, h = " << h
-     << " m";
+  os << "rho_i = " << rho << " kg/m3, v = " << v << " m/s (" << f.string_attribute("drive_basis")
+     << "), D = " << D << " m, h = " << h << " m";
   basis = os.str();
   return rho * v * v * D * h;
 }
@@ -72,14 +45,12 @@ RunLoadStatistics history_load_statistics(const std::filesystem::path& history, 
     t = read_series(f, "/time");
     avg = read_series(f, "/ice_load/force");
     mx = read_series(f, "/ice_load/force_max");
-    const toml::table scene = stored_scene(f);
-    out.from = from ? *from : scene["output"]["spin_up"].value_or(0.0);
+    // Histories of brash before these attributes existed start the window at 0 unless --from.
+    out.from = from ? *from : (f.has_attribute("spin_up") ? f.double_attribute("spin_up") : 0.0);
     out.to = to ? *to : std::numeric_limits<double>::infinity();
     if (!(out.to > out.from))
       throw InputError(file + ": the analysis window needs --to > --from (or output.spin_up)");
-    const double diameter =
-        f.has_attribute("structure_outer_diameter") ? f.double_attribute("structure_outer_diameter") : 0.0;
-    out.coefficient_scale = coefficient_scale(scene, diameter, out.coefficient_basis);
+    out.coefficient_scale = coefficient_scale(f, out.coefficient_basis);
   } catch (const h5::Error& e) {
     throw InputError(std::string(e.what()) + " (not a readable brash history?)");
   }

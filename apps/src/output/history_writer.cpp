@@ -47,6 +47,11 @@ void HistoryWriter::create(const std::filesystem::path& file, const RootAttribut
   if (attrs.structure_diameter > 0.0)
     file_.set_attribute("structure_outer_diameter", attrs.structure_diameter);
   file_.set_attribute("wall_time", 0.0);
+  file_.set_attribute("spin_up", attrs.spin_up);
+  file_.set_attribute("ice_density", attrs.ice_density);
+  file_.set_attribute("ice_thickness", attrs.ice_thickness);
+  file_.set_attribute("drive_speed", attrs.drive_speed);
+  file_.set_attribute("drive_basis", attrs.drive_basis);
   for (Set& s : sets_) {
     s.dataset = file_.create_series(s.series.path, s.series.row_shape);
     s.dataset.set_attribute("units", s.series.units);

@@ -6,9 +6,39 @@
 
 namespace brash::app {
 
-RunOutput::RunOutput(const Scene& scene, Simulation& sim, dem::StateArchive* restart) : sys_(*sim.system) {
+namespace {
+
+RootAttributes root_attributes(const Scene& scene, const Simulation& sim) {
   const dem::DemSystem& sys = *sim.system;
   const CoupledStructure* cs = sim.structure.get();
+  RootAttributes attrs;
+  attrs.version = kVersion;
+  attrs.scene = scene.resolved_toml;
+  attrs.dt = sim.dt;
+  attrs.n_particles = std::int64_t(sys.particles().size());
+  attrs.n_bonds = std::int64_t(sys.bonds().size());
+  attrs.structure_diameter = cs ? 2.0 * cs->outer_radius : 0.0;
+  attrs.spin_up = scene.output.spin_up;
+  if (!scene.ice.empty() && scene.ice.front().generated()) {
+    const IceSpec& ice = scene.ice.front();
+    attrs.ice_density = scene.materials[std::size_t(ice.material)].density;
+    attrs.ice_thickness = ice.thickness;
+    // The drive: a pusher's velocity, else the body's own, else the current.
+    if (ice.pusher && !ice.pusher_follows_current) {
+      attrs.drive_speed = ice.pusher->norm(), attrs.drive_basis = "pusher velocity";
+    } else if (ice.velocity) {
+      attrs.drive_speed = ice.velocity->norm(), attrs.drive_basis = "ice velocity";
+    } else if (scene.water.present) {
+      attrs.drive_speed = scene.water.settings.current.norm(), attrs.drive_basis = "current";
+    }
+  }
+  return attrs;
+}
+
+}  // namespace
+
+RunOutput::RunOutput(const Scene& scene, Simulation& sim, dem::StateArchive* restart) : sys_(*sim.system) {
+  const dem::DemSystem& sys = *sim.system;
   sections_ = history_sections(sim, scene.output.monitor_particles);
   for (auto& s : sections_) s->declare(history_);
   const std::int64_t vtk_every =
@@ -24,9 +54,7 @@ RunOutput::RunOutput(const Scene& scene, Simulation& sim, dem::StateArchive* res
     history_.reopen(file, rows);
     archive_state(*restart);
   } else {
-    history_.create(
-        file, RootAttributes{kVersion, scene.resolved_toml, sim.dt, std::int64_t(sys.particles().size()),
-                             std::int64_t(sys.bonds().size()), cs ? 2.0 * cs->outer_radius : 0.0});
+    history_.create(file, root_attributes(scene, sim));
   }
 }
 

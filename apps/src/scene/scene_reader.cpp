@@ -182,25 +182,86 @@ void read_output(Scene& scene, const toml::table& root, toml::table& resolved, c
   r.finish(scene.unused_keys);
 }
 
-// The keys of a generated body (`kind` = "broken" | "level"; docs/design/INTERFACE.md [[ice]], docs/design/PHYSICS.md §1.2).
-void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
-  const dem::Material& mat = scene.materials[body.material];
-  static const toml::table empty;
-  {
-    const toml::node* n = r.node("region");
-    if (!n || !n->is_table()) r.fail("region", "expected a table { x = [x0, x1], y = [y0, y1] } (m)");
-    TableReader rr(*n->as_table(), r.file(), r.key_path("region"), child_table(r.resolved(), "region"),
-                   schema::section("ice.N.region"));
-    for (const char* axis : {"x", "y"}) {
-      const std::array<double, 2> v = rr.number_pair(axis, "two numbers [low, high] (m)");
-      if (!(v[1] > v[0])) rr.fail(axis, "expected [low, high] with high > low");
-      double* out = axis[0] == 'x' ? body.region_x : body.region_y;
-      out[0] = v[0];
-      out[1] = v[1];
+// ice.N.region: { x = [x0, x1], y = [y0, y1] }.
+void read_region(TableReader& r, IceSpec& body) {
+  const toml::node* n = r.node("region");
+  if (!n || !n->is_table()) r.fail("region", "expected a table { x = [x0, x1], y = [y0, y1] } (m)");
+  TableReader rr(*n->as_table(), r.file(), r.key_path("region"), child_table(r.resolved(), "region"),
+                 schema::section("ice.N.region"));
+  for (const char* axis : {"x", "y"}) {
+    const std::array<double, 2> v = rr.number_pair(axis, "two numbers [low, high] (m)");
+    if (!(v[1] > v[0])) rr.fail(axis, "expected [low, high] with high > low");
+    double* out = axis[0] == 'x' ? body.region_x : body.region_y;
+    out[0] = v[0];
+    out[1] = v[1];
+  }
+  std::vector<std::string> unused;
+  rr.finish(unused);
+}
+
+// ice.N.pusher: { velocity = [vx, vy, vz] or "current" }.
+void read_pusher(TableReader& r, IceSpec& body) {
+  if (const toml::node* n = r.node("pusher")) {
+    if (!n->is_table())
+      r.fail("pusher", "expected a table { velocity = [vx, vy, vz] } or { velocity = \"current\" }");
+    TableReader pr(*n->as_table(), r.file(), r.key_path("pusher"), child_table(r.resolved(), "pusher"),
+                   schema::section("ice.N.pusher"));
+    if (const toml::node* pv = pr.node("velocity"); pv && pv->is_string()) {
+      if (pv->value<std::string>().value() != "current")
+        pr.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
+      body.pusher = dem::Vec3::Zero();  // the current, once [water] is read (read_scene)
+      body.pusher_follows_current = true;
+      pr.resolved().insert_or_assign("velocity", "current");
+    } else {
+      body.pusher = pr.vec3("velocity");
     }
     std::vector<std::string> unused;
-    rr.finish(unused);
+    pr.finish(unused);
   }
+}
+
+// ice.N.bonds: a table, or false for a loose lattice.
+void read_bonds(Scene& scene, TableReader& r, IceSpec& body) {
+  const dem::Material& mat = scene.materials[body.material];
+  static const toml::table empty;
+  BondSpec& b = body.bonds;
+  const toml::node* bn = r.node("bonds");
+  if (bn && bn->is_boolean()) {
+    b.enabled = bn->value<bool>().value();
+    if (b.enabled) bn = nullptr;  // `bonds = true`: the defaults
+    r.resolved().insert_or_assign("bonds", b.enabled);
+  } else if (bn && !bn->is_table()) {
+    r.fail("bonds", "expected a table [ice.bonds] or bonds = false");
+  }
+  if (b.enabled) {
+    TableReader br(bn ? *bn->as_table() : empty, r.file(), r.key_path("bonds"),
+                   child_table(r.resolved(), "bonds"), schema::section("ice.N.bonds"));
+    b.youngs_modulus = br.number("youngs_modulus", mat.youngs_modulus);
+    b.poisson_ratio = br.number("poisson_ratio", mat.poisson_ratio);
+    b.tensile_strength = br.number("tensile_strength");  // inf: unlimited
+    b.cohesion = br.number("cohesion");
+    b.compressive_strength = br.number("compressive_strength");
+    b.friction_angle = br.number("friction_angle");
+    b.radius_ratio = br.number("radius_ratio");
+    b.damping_ratio = br.number("damping_ratio");
+    b.strain_rate_transition = br.number("strain_rate_transition");
+    if (b.strain_rate_transition > 0.0) {
+      b.strain_rate_exponent = br.number("strain_rate_exponent");
+      b.brittle_ratio = br.number("brittle_ratio");
+      b.strain_rate_time = br.number("strain_rate_time");
+      if (!std::isfinite(b.cohesion) && !std::isfinite(b.compressive_strength))
+        br.fail("strain_rate_transition", "scales cohesion and compressive_strength, and both are unlimited");
+    } else {
+      br.unused({"strain_rate_exponent", "brittle_ratio", "strain_rate_time"});
+    }
+    br.finish(scene.unused_keys);
+  }
+}
+
+// The keys of a generated body (`kind` = "broken" | "level"; docs/design/INTERFACE.md [[ice]],
+// docs/design/PHYSICS.md §1.2).
+void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
+  read_region(r, body);
   body.thickness = r.number("thickness");
   body.layers = int(r.integer("layers"));
   if (body.kind == "broken") {
@@ -228,56 +289,8 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
     r.resolved().insert_or_assign("velocity", "current");
   }
   body.recycle = r.boolean("recycle");
-  if (const toml::node* n = r.node("pusher")) {
-    if (!n->is_table())
-      r.fail("pusher", "expected a table { velocity = [vx, vy, vz] } or { velocity = \"current\" }");
-    TableReader pr(*n->as_table(), r.file(), r.key_path("pusher"), child_table(r.resolved(), "pusher"),
-                   schema::section("ice.N.pusher"));
-    if (const toml::node* pv = pr.node("velocity"); pv && pv->is_string()) {
-      if (pv->value<std::string>().value() != "current")
-        pr.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
-      body.pusher = dem::Vec3::Zero();  // the current, once [water] is read (read_scene)
-      body.pusher_follows_current = true;
-      pr.resolved().insert_or_assign("velocity", "current");
-    } else {
-      body.pusher = pr.vec3("velocity");
-    }
-    std::vector<std::string> unused;
-    pr.finish(unused);
-  }
-  BondSpec& b = body.bonds;
-  const toml::node* bn = r.node("bonds");
-  if (bn && bn->is_boolean()) {
-    b.enabled = bn->value<bool>().value();
-    if (b.enabled) bn = nullptr;  // `bonds = true`: the defaults
-    r.resolved().insert_or_assign("bonds", b.enabled);
-  } else if (bn && !bn->is_table()) {
-    r.fail("bonds", "expected a table [ice.bonds] or bonds = false");
-  }
-  if (b.enabled) {
-    TableReader br(bn ? *bn->as_table() : empty, r.file(), r.key_path("bonds"),
-                   child_table(r.resolved(), "bonds"), schema::section("ice.N.bonds"));
-    const double inf = std::numeric_limits<double>::infinity();
-    b.youngs_modulus = br.number("youngs_modulus", mat.youngs_modulus);
-    b.poisson_ratio = br.number("poisson_ratio", mat.poisson_ratio);
-    b.tensile_strength = br.number("tensile_strength");  // inf: unlimited
-    b.cohesion = br.number("cohesion");
-    b.compressive_strength = br.number("compressive_strength");
-    b.friction_angle = br.number("friction_angle");
-    b.radius_ratio = br.number("radius_ratio");
-    b.damping_ratio = br.number("damping_ratio");
-    b.strain_rate_transition = br.number("strain_rate_transition");
-    if (b.strain_rate_transition > 0.0) {
-      b.strain_rate_exponent = br.number("strain_rate_exponent");
-      b.brittle_ratio = br.number("brittle_ratio");
-      b.strain_rate_time = br.number("strain_rate_time");
-      if (!std::isfinite(b.cohesion) && !std::isfinite(b.compressive_strength))
-        br.fail("strain_rate_transition", "scales cohesion and compressive_strength, and both are unlimited");
-    } else {
-      br.unused({"strain_rate_exponent", "brittle_ratio", "strain_rate_time"});
-    }
-    br.finish(scene.unused_keys);
-  }
+  read_pusher(r, body);
+  read_bonds(scene, r, body);
 }
 
 void read_ice(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
@@ -377,22 +390,9 @@ std::vector<std::string> string_list(TableReader& r, const std::string& key) {
   return out;
 }
 
-void read_structure(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
-  const toml::table* t = table_at(root, "structure", file);
-  if (!t) return;
+// structure.cylinder or structure.mesh.
+void read_structure_geometry(Scene& scene, TableReader& r, const toml::node* cyl, const std::string& file) {
   StructureSpec& st = scene.structure;
-  st.present = true;
-  TableReader r(*t, file, "structure", child_table(resolved, "structure"), schema::section("structure"));
-  st.where = r.where("model");
-  st.model = r.choice("model", structure_kinds());
-  r.applies("model", to_string(st.model));
-  const toml::node* cyl = t->get("cylinder");
-  const toml::node* mesh = t->get("mesh");
-  if (cyl && mesh) r.fail("mesh", "`cylinder` and `mesh` exclude each other; give one");
-  if (!cyl && !mesh)
-    r.fail("cylinder", "missing; give `cylinder = { diameter, height, base_z, elements }` or `mesh`");
-  st.material = material_index(scene, r, "material");
-  st.thickness = r.number("thickness");
   if (cyl) {
     r.node("cylinder");
     if (!cyl->is_table()) r.fail("cylinder", "expected a table { diameter, height, base_z, elements }");
@@ -410,6 +410,11 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     st.mesh =
         std::filesystem::path(m).is_absolute() ? std::filesystem::path(m) : scene.file.parent_path() / m;
   }
+}
+
+// structure.regions, clamp, springs, point_masses.
+void read_structure_groups(Scene& scene, TableReader& r, const std::string& file) {
+  StructureSpec& st = scene.structure;
   toml::array regions_out;
   if (const toml::node* n = r.node("regions")) {
     const toml::array* a = n->as_array();
@@ -474,6 +479,11 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     }
   }
   r.resolved().insert_or_assign("point_masses", masses_out);
+}
+
+// The mass, damping, modes, substeps and integrator.
+void read_structure_dynamics(Scene& scene, TableReader& r) {
+  StructureSpec& st = scene.structure;
   st.added_mass = r.boolean("added_mass");
   if (st.added_mass && !scene.water.present)
     r.fail("added_mass", "needs a [water] table (its density and level)");
@@ -506,6 +516,11 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
                                                                 {"central", coupling::Integrator::central}});
   st.hht_alpha = r.number("hht_alpha");
   st.two_sided = r.boolean("two_sided");
+}
+
+// structure.monitor: name = [x, y, z].
+void read_structure_monitor(Scene& scene, TableReader& r, const std::string& file) {
+  StructureSpec& st = scene.structure;
   toml::table mon_out;
   if (const toml::node* n = r.node("monitor")) {
     if (!n->is_table()) r.fail("monitor", "expected a table of name = [x, y, z]");
@@ -516,37 +531,63 @@ void read_structure(Scene& scene, const toml::table& root, toml::table& resolved
     }
   }
   r.resolved().insert_or_assign("monitor", mon_out);
-  {
-    static const toml::table empty;
-    const toml::node* n = r.node("waterline");
-    if (n && !n->is_table()) r.fail("waterline", "expected a table { z, band, sectors, abrasion_law }");
-    TableReader wr(n ? *n->as_table() : empty, file, "structure.waterline",
-                   child_table(r.resolved(), "waterline"), schema::section("structure.waterline"));
-    st.waterline_z = wr.number("z", scene.water.present ? scene.water.settings.level : 0.0);
-    st.waterline_band = wr.number("band");
-    st.waterline_sectors = int(wr.integer("sectors"));
-    st.abrasion_law = wr.string("abrasion_law");
-    if (st.abrasion_law == "linear") {
-      const toml::node* c = wr.node("abrasion_coefficients");
-      const toml::array* a = c ? c->as_array() : nullptr;
-      if (!a || a->size() != 3) {
-        wr.fail("abrasion_coefficients",
-                "expected [a, b, c]: rate = a + b·p + c·T in mm of abrasion per km of ice "
-                "sliding, p in MPa, T in °C (abrasion_law = \"linear\")");
-      }
-      toml::array out;
-      for (std::size_t k = 0; k < 3; ++k) {
-        const std::optional<double> v = a->get(k)->value<double>();
-        if (!v || !std::isfinite(*v))
-          wr.fail("abrasion_coefficients", "expected three finite numbers [a, b, c]");
-        st.abrasion_coefficients[k] = *v;
-        out.push_back(*v);
-      }
-      wr.resolved().insert_or_assign("abrasion_coefficients", out);
+}
+
+// structure.waterline: the /waterline/* band and the abrasion law.
+void read_structure_waterline(Scene& scene, TableReader& r, const std::string& file) {
+  StructureSpec& st = scene.structure;
+  static const toml::table empty;
+  const toml::node* n = r.node("waterline");
+  if (n && !n->is_table()) r.fail("waterline", "expected a table { z, band, sectors, abrasion_law }");
+  TableReader wr(n ? *n->as_table() : empty, file, "structure.waterline",
+                 child_table(r.resolved(), "waterline"), schema::section("structure.waterline"));
+  st.waterline_z = wr.number("z", scene.water.present ? scene.water.settings.level : 0.0);
+  st.waterline_band = wr.number("band");
+  st.waterline_sectors = int(wr.integer("sectors"));
+  st.abrasion_law = wr.string("abrasion_law");
+  if (st.abrasion_law == "linear") {
+    const toml::node* c = wr.node("abrasion_coefficients");
+    const toml::array* a = c ? c->as_array() : nullptr;
+    if (!a || a->size() != 3) {
+      wr.fail("abrasion_coefficients",
+              "expected [a, b, c]: rate = a + b·p + c·T in mm of abrasion per km of ice "
+              "sliding, p in MPa, T in °C (abrasion_law = \"linear\")");
     }
-    wr.applies("abrasion_law", st.abrasion_law);
-    wr.finish(scene.unused_keys);
+    toml::array out;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::optional<double> v = a->get(k)->value<double>();
+      if (!v || !std::isfinite(*v))
+        wr.fail("abrasion_coefficients", "expected three finite numbers [a, b, c]");
+      st.abrasion_coefficients[k] = *v;
+      out.push_back(*v);
+    }
+    wr.resolved().insert_or_assign("abrasion_coefficients", out);
   }
+  wr.applies("abrasion_law", st.abrasion_law);
+  wr.finish(scene.unused_keys);
+}
+
+void read_structure(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  const toml::table* t = table_at(root, "structure", file);
+  if (!t) return;
+  StructureSpec& st = scene.structure;
+  st.present = true;
+  TableReader r(*t, file, "structure", child_table(resolved, "structure"), schema::section("structure"));
+  st.where = r.where("model");
+  st.model = r.choice("model", structure_kinds());
+  r.applies("model", to_string(st.model));
+  const toml::node* cyl = t->get("cylinder");
+  const toml::node* mesh = t->get("mesh");
+  if (cyl && mesh) r.fail("mesh", "`cylinder` and `mesh` exclude each other; give one");
+  if (!cyl && !mesh)
+    r.fail("cylinder", "missing; give `cylinder = { diameter, height, base_z, elements }` or `mesh`");
+  st.material = material_index(scene, r, "material");
+  st.thickness = r.number("thickness");
+  read_structure_geometry(scene, r, cyl, file);
+  read_structure_groups(scene, r, file);
+  read_structure_dynamics(scene, r);
+  read_structure_monitor(scene, r, file);
+  read_structure_waterline(scene, r, file);
   r.finish(scene.unused_keys);
 }
 

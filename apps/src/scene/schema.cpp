@@ -42,7 +42,8 @@ Key flag(std::string name, bool def, std::string doc, std::string applies = "") 
 }
 Key word(std::string name, Default def, std::vector<std::string> choices, std::string doc,
          std::string applies = "") {
-  Key k{std::move(name), "string", std::move(def), {}, {}, {}, std::move(choices), std::move(applies), std::move(doc)};
+  Key k{std::move(name),    "string",           std::move(def), {}, {}, {},
+        std::move(choices), std::move(applies), std::move(doc)};
   return k;
 }
 Key other(std::string name, std::string type, Default def, std::string doc, std::string applies = "") {
@@ -50,238 +51,343 @@ Key other(std::string name, std::string type, Default def, std::string doc, std:
   return k;
 }
 
+void add_top_and_run(std::vector<Section>& s) {
+  s.push_back(
+      {"",
+       "The tables of a scene",
+       "",
+       {
+           other("run", "table", Computed{"all defaults"}, "duration, time step, seed, threads"),
+           other("output", "table", Computed{"all defaults"}, "where and how often the run writes"),
+           other("materials", "table of tables", Required{}, "one `[materials.NAME]` per material"),
+           other("contact", "table", Computed{"all defaults"}, "the contact law and per-pair overrides"),
+           other("ice", "array of tables", Computed{"none"}, "the ice bodies, `[[ice]]`, in scene order"),
+           other("wall", "array of tables", Computed{"none"}, "immovable planes, `[[wall]]`"),
+           other("water", "table", Computed{"none: no water"}, "buoyancy, drag and the current"),
+           other("structure", "table", Computed{"none: no structure"}, "the structure the ice acts on"),
+           other("calibration", "table", Computed{"none"}, "turns a level body into a test specimen"),
+       }});
+  s.push_back({"run",
+               "`[run]`",
+               "",
+               {
+                   num("duration", Computed{"required by `brash run`"}, positive(), "s of simulated time"),
+                   num("dt", Computed{"\"auto\""}, positive(),
+                       "s, or \"auto\" = min(dt_safety × dt_crit, t_c/20) (docs/design/PHYSICS.md §1.4)"),
+                   num("dt_safety", 0.2, {0.0, 1.0, true, false}, "the fraction of dt_crit \"auto\" takes"),
+                   num("impact_speed", Computed{"auto: 2 × largest initial speed, ≥ 0.1 m/s"}, positive(),
+                       "m/s; sets the contact stiffness of the time-step estimate"),
+                   flag("force_dt", false, "accept a dt above dt_crit (also `--force-dt`)"),
+                   integer("seed", std::int64_t(1), 0, std::numeric_limits<std::int64_t>::max(),
+                           "the generators' random seed"),
+                   num("gravity", 9.81, any_number(), "m/s² along −z; verification scenes set 0"),
+                   integer("threads", std::int64_t(0), 0, 4096, "0 = all cores (`--threads` overrides)"),
+                   num("neighbor_skin", Computed{"auto: 0.2 × largest radius"}, positive(),
+                       "m, the Verlet list's skin"),
+               }});
+  s.push_back(
+      {"output",
+       "`[output]`",
+       "The run writes DIR/history.h5, DIR/summary.json, DIR/vtk/ and DIR/checkpoint.h5 "
+       "(docs/commands.md).",
+       {
+           other("dir", "string", Computed{"runs/<scene name>"},
+                 "relative to the scene file's folder; `-o DIR` overrides"),
+           num("history_interval", 1e-3, positive(),
+               "s between history samples (rounded to whole steps; `check` prints the result)"),
+           num("vtk_interval", 0.0, non_negative(),
+               "s between VTK frames in DIR/vtk/ (particles, bonds, structure, contacts); 0: none"),
+           num("checkpoint_interval", 0.0, non_negative(),
+               "s of wall time between checkpoints DIR/checkpoint.h5; 0: only on signals and instabilities"),
+           num("spin_up", 0.0, non_negative(), "s excluded from the ice-load statistics"),
+           other("monitor_particles", "[integer]", Computed{"[]"},
+                 "particle ids recorded in /particles/*; an id that does not exist is an error"),
+       }});
+}
+
+void add_materials_contact(std::vector<Section>& s) {
+  s.push_back(
+      {"materials.NAME",
+       "`[materials.NAME]` (any number)",
+       "",
+       {
+           num("density", Required{}, positive(), "kg/m³"),
+           num("youngs_modulus", Computed{"required (none for `rigid`)"}, positive(), "Pa"),
+           num("poisson_ratio", Computed{"required (0 for `rigid`)"}, {-1.0, 0.5, true, true}, ""),
+           num("restitution", Required{}, {0.0, 1.0, true, false}, "normal coefficient of restitution"),
+           num("friction", Required{}, non_negative(), "Coulomb friction coefficient"),
+           num("temperature", -5.0, {-273.15, 0.0, false, false}, "°C (the abrasion law's T)"),
+           flag("rigid", false, "no compliance in contacts; only walls may be rigid"),
+       }});
+  s.push_back(
+      {"contact",
+       "`[contact]`",
+       "",
+       {
+           word("law", std::string("hertz"), dem::law_keywords(), "the normal and tangential contact law"),
+           num("linear_stiffness", 0.0, non_negative(), "N/m; 0 = E*·R*", "law = linear"),
+           num("tangential_ratio", 2.0 / 7.0, positive(), "k_t/k_n", "law = linear"),
+           num("rolling_friction", 0.0, non_negative(), "μ_r of Ai et al. (2011) model C; 0 = off"),
+           num("rolling_damping", 0.3, non_negative(), "η_r"),
+           other("pair", "array of tables", Computed{"[]"}, "per-pair overrides, `[[contact.pair]]` below"),
+       }});
+  s.push_back(
+      {"contact.pair.N",
+       "`[[contact.pair]]`",
+       "",
+       {
+           other("materials", "[string, string]", Required{}, "the two material names"),
+           num("friction", Computed{"the geometric mean of the materials'"}, non_negative(), ""),
+           num("restitution", Computed{"the geometric mean of the materials'"}, {0.0, 1.0, true, false}, ""),
+       }});
+}
+
+void add_ice(std::vector<Section>& s) {
+  s.push_back(
+      {"ice.N",
+       "`[[ice]]`",
+       "Ice bodies, any number, in scene order; `kind` decides which keys apply (the others are listed "
+       "as unused). Particle ids are 0, 1, … in scene order: listed spheres in list order, generated "
+       "spheres in generation order (floes, cells, layers bottom up); recycled ice gets ids above all "
+       "earlier ones. A listed sphere has mass ρ·4/3·πR³ and inertia 2/5·m·R²; a generated sphere "
+       "stands for a lattice cell (2R)³ (docs/design/PHYSICS.md §1), mass ρ·(2R)³, inertia 2/3·m·R². "
+       "Generated fields are Voronoi tessellations of dart-thrown seeds, shrunk to the concentration; "
+       "cells that would overlap the structure or a wall are left out. With `[water]` the ice starts "
+       "at its floating equilibrium (bottom at z_w − (ρ_i/ρ_w)·h), without it at mid-thickness z = 0.",
+       {
+           word("kind", Required{}, {"broken", "level", "spheres"},
+                "a floe field, a level sheet, or listed spheres"),
+           other("material", "string", Required{}, "a name from [materials]"),
+           other("region", "table", Required{},
+                 "{ x = [x0, x1], y = [y0, y1] } (m); the lattice is anchored at (x0, y0)", kGenerated),
+           num("thickness", Required{}, positive(), "m; R = thickness / (2 × layers)", kGenerated),
+           integer("layers", std::int64_t(2), 1, 1000, "spheres through the thickness", kGenerated),
+           num("concentration", Required{}, {0.0, 1.0, true, true},
+               "lattice cell area / region area; `check` prints it and the floe-polygon fraction",
+               "kind = broken"),
+           other("floe_size", "[d_min, d_max]", Required{},
+                 "floe equivalent-area diameters (m); d_min ≥ two lattice cells", "kind = broken"),
+           num("floe_size_exponent", 0.0, non_negative(),
+               "0: diameters uniform on [d_min, d_max]; > 0: N(>d) ∝ d^−exponent", "kind = broken"),
+           other("velocity", "[vx, vy, vz] or \"current\"", Computed{"\"current\""},
+                 "m/s; \"current\" is zero without [water]", kGenerated),
+           flag("recycle", false,
+                "a window: ice leaving downstream (along x) comes back upstream as new floes of the same "
+                "statistics; excludes `pusher`",
+                kGenerated),
+           other("pusher", "table", Computed{"none"},
+                 "{ velocity = [vx, vy, vz] or \"current\" }: the upstream column of cells moves at it "
+                 "(its work is /energy/external_work)",
+                 kGenerated),
+           other("bonds", "table or false", Computed{"bonded, the [ice.bonds] defaults"},
+                 "`false`: a loose lattice; bonds join the six face neighbours of each floe's cells",
+                 kGenerated),
+           other("spheres", "array of tables", Required{}, "the listed spheres, `[[ice.spheres]]`",
+                 "kind = spheres"),
+       }});
+  s.push_back({"ice.N.region",
+               "`[ice.region]`",
+               "",
+               {
+                   other("x", "[x0, x1]", Required{}, "m, x0 < x1"),
+                   other("y", "[y0, y1]", Required{}, "m, y0 < y1"),
+               }});
+  s.push_back(
+      {"ice.N.pusher",
+       "`[ice.pusher]`",
+       "",
+       {
+           other("velocity", "[vx, vy, vz] or \"current\"", Required{},
+                 "m/s; \"current\": the water current (one `--set water.current=…` drives ice and pusher)"),
+       }});
+}
+
+void add_ice_details(std::vector<Section>& s) {
+  s.push_back(
+      {"ice.N.bonds",
+       "`[ice.bonds]`",
+       "Breakable parallel bonds (docs/design/PHYSICS.md §1.2); docs/calibration.md gives the "
+       "macroscopic modulus and strengths they produce. The strain-rate dependence "
+       "(docs/physics-choices.md §31) multiplies c and σ_c,b by (max(|ε̇|, 10⁻³ε̇_t)/ε̇_t)^m below ε̇_t "
+       "and by `brittle_ratio` above it.",
+       {
+           num("youngs_modulus", Computed{"the material's"}, positive(), "Pa"),
+           num("poisson_ratio", Computed{"the material's"}, {-1.0, 0.5, true, true}, ""),
+           num("tensile_strength", kInf, positive(), "Pa; inf = unlimited"),
+           num("cohesion", kInf, positive(), "Pa; inf = unlimited"),
+           num("compressive_strength", kInf, positive(),
+               "Pa; crushing of the bond (docs/physics-choices.md §29)"),
+           num("friction_angle", 0.0, {0.0, 90.0, false, true}, "degrees"),
+           num("radius_ratio", 1.0, {0.0, 1.0, true, false}, "bond radius / sphere radius"),
+           num("damping_ratio", 0.1, non_negative(), ""),
+           num("strain_rate_transition", 0.0, non_negative(),
+               "ε̇_t, 1/s; 0 = off; needs a finite cohesion or compressive_strength"),
+           num("strain_rate_exponent", 0.22, {0.0, 1.0, true, true}, "m", "strain_rate_transition > 0"),
+           num("brittle_ratio", 0.5, {0.0, 1.0, true, false}, "", "strain_rate_transition > 0"),
+           num("strain_rate_time", 0.01, positive(), "s, the filter of the bond's axial strain rate",
+               "strain_rate_transition > 0"),
+       }});
+  s.push_back({"ice.N.spheres.N",
+               "`[[ice.spheres]]`",
+               "",
+               {
+                   other("position", "[x, y, z]", Required{}, "m"),
+                   num("radius", Required{}, positive(), "m"),
+                   other("velocity", "[x, y, z]", dem::Vec3(dem::Vec3::Zero()), "m/s"),
+                   other("angular_velocity", "[x, y, z]", dem::Vec3(dem::Vec3::Zero()), "rad/s"),
+                   flag("fixed", false, "all six degrees of freedom held; the sphere moves at its velocity"),
+               }});
+  s.push_back({"wall.N",
+               "`[[wall]]`",
+               "Immovable plane half-spaces.",
+               {
+                   other("point", "[x, y, z]", Required{}, "m"),
+                   other("normal", "[x, y, z]", Required{}, "towards the particles' side; normalized"),
+                   other("material", "string", Required{}, "a name from [materials]"),
+               }});
+  s.push_back(
+      {"water",
+       "`[water]`",
+       "Buoyancy uses run.gravity. docs/design/PHYSICS.md §1.3 and docs/physics-choices.md §24–§28 "
+       "give the models; `brash modal` uses density, level and added_mass_coefficient for the "
+       "structure's added mass.",
+       {
+           num("density", 1025.0, positive(), "kg/m³"),
+           num("level", 0.0, any_number(), "m"),
+           other("current", "[x, y, z]", dem::Vec3(dem::Vec3::Zero()), "m/s"),
+           num("drag_coefficient", 0.5, non_negative(), "C_d, free spheres"),
+           num("rotational_drag_coefficient", 0.0, non_negative(), "C_ω"),
+           num("form_drag_coefficient", 1.0, non_negative(), "C_f, lattice spheres, exposed faces"),
+           num("skin_drag_coefficient", 0.005, non_negative(), "C_s, lattice spheres, exposed bottom faces"),
+           num("added_mass_coefficient", 0.0, non_negative(), "C_a on ρ_w·V_sub"),
+       }});
+}
+
+void add_structure(std::vector<Section>& s) {
+  s.push_back(
+      {"structure",
+       "`[structure]`",
+       "Read by `brash run`, `brash modal` and `brash check`. The model decides which keys apply "
+       "(docs/design/ARCHITECTURE.md \"Extension points\"): `rigid` carries loads only, `modal` a few "
+       "modes, `shell` the full mesh.",
+       {
+           word("model", std::string("rigid"), {"rigid", "modal", "shell"}, "the structure model"),
+           other("cylinder", "table", Computed{"— (give cylinder or mesh)"},
+                 "{ diameter (outer), height, base_z, elements }: a generated mid-surface mesh with groups "
+                 "base, top, wall"),
+           other("mesh", "string", Computed{"—"},
+                 "a gmsh .msh mid-surface mesh, relative to the scene; excludes cylinder"),
+           other("material", "string", Required{}, "a [materials] name; not rigid for the FEM"),
+           num("thickness", Required{}, positive(), "m"),
+           other("regions", "array of tables", Computed{"[]"},
+                 "{ group, thickness, material } per surface group", kFlexible),
+           other("clamp", "[string]", Computed{"[]"}, "groups whose nodes are held in all 6 DOF", kFlexible),
+           other("springs", "array of tables", Computed{"[]"},
+                 "{ group, stiffness = [kx, ky, kz, krx, kry, krz] }, totals shared by the group's nodes",
+                 kFlexible),
+           other("point_masses", "array of tables", Computed{"[]"},
+                 "{ group, mass }, total shared by the group's nodes", kFlexible),
+           flag("added_mass", false, "hydrodynamic added mass below water.level (needs [water])", kFlexible),
+           word("mass", std::string("consistent"), {"consistent", "lumped"}, "the mass matrix", kFlexible),
+           num("base_z", Computed{"the cylinder's base, or the lowest z of group base"}, any_number(),
+               "m, the reference for moments"),
+           num("damping_ratio", 0.0, {0.0, 1.0, false, true}, "", kFlexible),
+           other("damping_frequencies", "[f_a, f_b] or \"auto\"", Computed{"\"auto\""},
+                 "Hz; auto: f₁ and the first mode of another shape", kFlexible),
+           integer("modes", std::int64_t(12), 1, 10000, "modes of the modal model and of `brash modal`"),
+           flag("static_correction", true, "the modal model's static correction", "model = modal"),
+           integer(
+               "substeps", std::int64_t(10), 1, 1000000,
+               "DEM steps per structure step, lowered to the coupling limit (docs/physics-choices.md §30, §32)",
+               kFlexible),
+           word("integrator", std::string("newmark"), {"newmark", "hht", "central"}, "", "model = shell"),
+           num("hht_alpha", -0.05, {-1.0 / 3.0, 0.0, false, false}, "", "model = shell"),
+           flag("two_sided", false,
+                "contact on both skins; otherwise a particle behind the outer skin stops the run"),
+           other("monitor", "table", Computed{"{}"},
+                 "name = [x, y, z]: the nearest mesh nodes, recorded in /structure/*"),
+           other("waterline", "table", Computed{"z = water level, band 0.2, 36 sectors, no abrasion"},
+                 "the /waterline/* datasets (docs/design/PHYSICS.md §4), below"),
+       }});
+}
+
+void add_structure_parts(std::vector<Section>& s) {
+  s.push_back({"structure.cylinder",
+               "`[structure.cylinder]`",
+               "",
+               {
+                   num("diameter", Required{}, positive(), "m, outer; more than structure.thickness"),
+                   num("height", Required{}, positive(), "m"),
+                   num("base_z", Required{}, any_number(), "m"),
+                   integer("elements", Required{}, 16, 50000000, "about this many triangles"),
+               }});
+  s.push_back({"structure.regions.N",
+               "`structure.regions`",
+               "",
+               {
+                   other("group", "string", Required{}, "a surface group of the mesh"),
+                   num("thickness", Computed{"structure.thickness"}, positive(), "m"),
+                   other("material", "string", Computed{"structure.material"}, ""),
+               }});
+  s.push_back({"structure.springs.N",
+               "`structure.springs`",
+               "",
+               {
+                   other("group", "string", Required{}, "a group of the mesh"),
+                   other("stiffness", "[6 numbers ≥ 0]", Required{}, "N/m, N·m/rad"),
+               }});
+  s.push_back({"structure.point_masses.N",
+               "`structure.point_masses`",
+               "",
+               {
+                   other("group", "string", Required{}, "a group of the mesh"),
+                   num("mass", Required{}, non_negative(), "kg"),
+               }});
+  s.push_back({"structure.monitor",
+               "`[structure.monitor]`",
+               "",
+               {
+                   other("NAME", "[x, y, z]", Required{}, "m: the mesh node nearest the point is monitored"),
+               },
+               true});
+  s.push_back(
+      {"structure.waterline",
+       "`[structure.waterline]`",
+       "Per sector of equal angle (centres (k + ½)·360°/s from +x) of the outer skin within "
+       "|z − z_w| ≤ band/2: the interval-mean pressure, the accumulated excursion of ice sliding past "
+       "and the accumulated abrasion depth. abrasion_law = \"linear\": rate = a + b·p + c·T in mm of "
+       "concrete per km of ice sliding (p in MPa, T the first ice material's temperature), the form of "
+       "Møen et al. 2015 (Cold Reg. Sci. Technol. 110:202–214); the coefficients are the user's.",
+       {
+           num("z", Computed{"water.level (0 without [water])"}, any_number(), "m, the band's centre"),
+           num("band", 0.2, positive(), "m"),
+           integer("sectors", std::int64_t(36), 1, 100000, ""),
+           word("abrasion_law", std::string("none"), {"none", "linear"}, ""),
+           other("abrasion_coefficients", "[a, b, c]", Required{}, "", "abrasion_law = linear"),
+       }});
+  s.push_back(
+      {"calibration",
+       "`[calibration]` (calibration scenes only)",
+       "Turns the scene's single `kind = \"level\"` body into a test specimen (no [water], [structure] "
+       "or pusher; set run.gravity = 0). The run writes /calibration/* and stops once the load has "
+       "fallen below half its peak after a bond broke; see docs/calibration.md.",
+       {
+           word("test", Required{}, {"bending", "compression"},
+                "three-point bending along x, or uniaxial compression (bottom layer held, top moved)"),
+           num("rate", Required{}, positive(), "m/s, the loader's speed"),
+           num("ramp_time", 0.1, non_negative(), "s, a smooth (1 − cos) start"),
+           num("span", Required{}, positive(), "m", "test = bending"),
+       }});
+}
+
 std::vector<Section> make_sections() {
   std::vector<Section> s;
-  s.push_back({"", "The tables of a scene", "", {
-      other("run", "table", Computed{"all defaults"}, "duration, time step, seed, threads"),
-      other("output", "table", Computed{"all defaults"}, "where and how often the run writes"),
-      other("materials", "table of tables", Required{}, "one `[materials.NAME]` per material"),
-      other("contact", "table", Computed{"all defaults"}, "the contact law and per-pair overrides"),
-      other("ice", "array of tables", Computed{"none"}, "the ice bodies, `[[ice]]`, in scene order"),
-      other("wall", "array of tables", Computed{"none"}, "immovable planes, `[[wall]]`"),
-      other("water", "table", Computed{"none: no water"}, "buoyancy, drag and the current"),
-      other("structure", "table", Computed{"none: no structure"}, "the structure the ice acts on"),
-      other("calibration", "table", Computed{"none"}, "turns a level body into a test specimen"),
-  }});
-  s.push_back({"run", "`[run]`", "", {
-      num("duration", Computed{"required by `brash run`"}, positive(), "s of simulated time"),
-      num("dt", Computed{"\"auto\""}, positive(),
-          "s, or \"auto\" = min(dt_safety × dt_crit, t_c/20) (docs/design/PHYSICS.md §1.4)"),
-      num("dt_safety", 0.2, {0.0, 1.0, true, false}, "the fraction of dt_crit \"auto\" takes"),
-      num("impact_speed", Computed{"auto: 2 × largest initial speed, ≥ 0.1 m/s"}, positive(),
-          "m/s; sets the contact stiffness of the time-step estimate"),
-      flag("force_dt", false, "accept a dt above dt_crit (also `--force-dt`)"),
-      integer("seed", std::int64_t(1), 0, std::numeric_limits<std::int64_t>::max(),
-              "the generators' random seed"),
-      num("gravity", 9.81, any_number(), "m/s² along −z; verification scenes set 0"),
-      integer("threads", std::int64_t(0), 0, 4096, "0 = all cores (`--threads` overrides)"),
-      num("neighbor_skin", Computed{"auto: 0.2 × largest radius"}, positive(), "m, the Verlet list's skin"),
-  }});
-  s.push_back({"output", "`[output]`",
-      "The run writes DIR/history.h5, DIR/summary.json, DIR/vtk/ and DIR/checkpoint.h5 "
-      "(docs/commands.md).", {
-      other("dir", "string", Computed{"runs/<scene name>"}, "relative to the scene file's folder; `-o DIR` overrides"),
-      num("history_interval", 1e-3, positive(),
-          "s between history samples (rounded to whole steps; `check` prints the result)"),
-      num("vtk_interval", 0.0, non_negative(),
-          "s between VTK frames in DIR/vtk/ (particles, bonds, structure, contacts); 0: none"),
-      num("checkpoint_interval", 0.0, non_negative(),
-          "s of wall time between checkpoints DIR/checkpoint.h5; 0: only on signals and instabilities"),
-      num("spin_up", 0.0, non_negative(), "s excluded from the ice-load statistics"),
-      other("monitor_particles", "[integer]", Computed{"[]"},
-            "particle ids recorded in /particles/*; an id that does not exist is an error"),
-  }});
-  s.push_back({"materials.NAME", "`[materials.NAME]` (any number)", "", {
-      num("density", Required{}, positive(), "kg/m³"),
-      num("youngs_modulus", Computed{"required (none for `rigid`)"}, positive(), "Pa"),
-      num("poisson_ratio", Computed{"required (0 for `rigid`)"}, {-1.0, 0.5, true, true}, ""),
-      num("restitution", Required{}, {0.0, 1.0, true, false}, "normal coefficient of restitution"),
-      num("friction", Required{}, non_negative(), "Coulomb friction coefficient"),
-      num("temperature", -5.0, {-273.15, 0.0, false, false}, "°C (the abrasion law's T)"),
-      flag("rigid", false, "no compliance in contacts; only walls may be rigid"),
-  }});
-  s.push_back({"contact", "`[contact]`", "", {
-      word("law", std::string("hertz"), dem::law_keywords(), "the normal and tangential contact law"),
-      num("linear_stiffness", 0.0, non_negative(), "N/m; 0 = E*·R*", "law = linear"),
-      num("tangential_ratio", 2.0 / 7.0, positive(), "k_t/k_n", "law = linear"),
-      num("rolling_friction", 0.0, non_negative(), "μ_r of Ai et al. (2011) model C; 0 = off"),
-      num("rolling_damping", 0.3, non_negative(), "η_r"),
-      other("pair", "array of tables", Computed{"[]"}, "per-pair overrides, `[[contact.pair]]` below"),
-  }});
-  s.push_back({"contact.pair.N", "`[[contact.pair]]`", "", {
-      other("materials", "[string, string]", Required{}, "the two material names"),
-      num("friction", Computed{"the geometric mean of the materials'"}, non_negative(), ""),
-      num("restitution", Computed{"the geometric mean of the materials'"}, {0.0, 1.0, true, false}, ""),
-  }});
-  s.push_back({"ice.N", "`[[ice]]`",
-      "Ice bodies, any number, in scene order; `kind` decides which keys apply (the others are listed "
-      "as unused). Particle ids are 0, 1, … in scene order: listed spheres in list order, generated "
-      "spheres in generation order (floes, cells, layers bottom up); recycled ice gets ids above all "
-      "earlier ones. A listed sphere has mass ρ·4/3·πR³ and inertia 2/5·m·R²; a generated sphere "
-      "stands for a lattice cell (2R)³ (docs/design/PHYSICS.md §1), mass ρ·(2R)³, inertia 2/3·m·R². "
-      "Generated fields are Voronoi tessellations of dart-thrown seeds, shrunk to the concentration; "
-      "cells that would overlap the structure or a wall are left out. With `[water]` the ice starts "
-      "at its floating equilibrium (bottom at z_w − (ρ_i/ρ_w)·h), without it at mid-thickness z = 0.", {
-      word("kind", Required{}, {"broken", "level", "spheres"},
-           "a floe field, a level sheet, or listed spheres"),
-      other("material", "string", Required{}, "a name from [materials]"),
-      other("region", "table", Required{}, "{ x = [x0, x1], y = [y0, y1] } (m); the lattice is anchored at (x0, y0)",
-            kGenerated),
-      num("thickness", Required{}, positive(), "m; R = thickness / (2 × layers)", kGenerated),
-      integer("layers", std::int64_t(2), 1, 1000, "spheres through the thickness", kGenerated),
-      num("concentration", Required{}, {0.0, 1.0, true, true},
-          "lattice cell area / region area; `check` prints it and the floe-polygon fraction", "kind = broken"),
-      other("floe_size", "[d_min, d_max]", Required{},
-            "floe equivalent-area diameters (m); d_min ≥ two lattice cells", "kind = broken"),
-      num("floe_size_exponent", 0.0, non_negative(),
-          "0: diameters uniform on [d_min, d_max]; > 0: N(>d) ∝ d^−exponent", "kind = broken"),
-      other("velocity", "[vx, vy, vz] or \"current\"", Computed{"\"current\""},
-            "m/s; \"current\" is zero without [water]", kGenerated),
-      flag("recycle", false,
-           "a window: ice leaving downstream (along x) comes back upstream as new floes of the same "
-           "statistics; excludes `pusher`",
-           kGenerated),
-      other("pusher", "table", Computed{"none"},
-            "{ velocity = [vx, vy, vz] or \"current\" }: the upstream column of cells moves at it "
-            "(its work is /energy/external_work)",
-            kGenerated),
-      other("bonds", "table or false", Computed{"bonded, the [ice.bonds] defaults"},
-            "`false`: a loose lattice; bonds join the six face neighbours of each floe's cells", kGenerated),
-      other("spheres", "array of tables", Required{}, "the listed spheres, `[[ice.spheres]]`", "kind = spheres"),
-  }});
-  s.push_back({"ice.N.region", "`[ice.region]`", "", {
-      other("x", "[x0, x1]", Required{}, "m, x0 < x1"),
-      other("y", "[y0, y1]", Required{}, "m, y0 < y1"),
-  }});
-  s.push_back({"ice.N.pusher", "`[ice.pusher]`", "", {
-      other("velocity", "[vx, vy, vz] or \"current\"", Required{},
-            "m/s; \"current\": the water current (one `--set water.current=…` drives ice and pusher)"),
-  }});
-  s.push_back({"ice.N.bonds", "`[ice.bonds]`",
-      "Breakable parallel bonds (docs/design/PHYSICS.md §1.2); docs/calibration.md gives the "
-      "macroscopic modulus and strengths they produce. The strain-rate dependence "
-      "(docs/physics-choices.md §31) multiplies c and σ_c,b by (max(|ε̇|, 10⁻³ε̇_t)/ε̇_t)^m below ε̇_t "
-      "and by `brittle_ratio` above it.", {
-      num("youngs_modulus", Computed{"the material's"}, positive(), "Pa"),
-      num("poisson_ratio", Computed{"the material's"}, {-1.0, 0.5, true, true}, ""),
-      num("tensile_strength", kInf, positive(), "Pa; inf = unlimited"),
-      num("cohesion", kInf, positive(), "Pa; inf = unlimited"),
-      num("compressive_strength", kInf, positive(), "Pa; crushing of the bond (docs/physics-choices.md §29)"),
-      num("friction_angle", 0.0, {0.0, 90.0, false, true}, "degrees"),
-      num("radius_ratio", 1.0, {0.0, 1.0, true, false}, "bond radius / sphere radius"),
-      num("damping_ratio", 0.1, non_negative(), ""),
-      num("strain_rate_transition", 0.0, non_negative(),
-          "ε̇_t, 1/s; 0 = off; needs a finite cohesion or compressive_strength"),
-      num("strain_rate_exponent", 0.22, {0.0, 1.0, true, true}, "m", "strain_rate_transition > 0"),
-      num("brittle_ratio", 0.5, {0.0, 1.0, true, false}, "", "strain_rate_transition > 0"),
-      num("strain_rate_time", 0.01, positive(), "s, the filter of the bond's axial strain rate",
-          "strain_rate_transition > 0"),
-  }});
-  s.push_back({"ice.N.spheres.N", "`[[ice.spheres]]`", "", {
-      other("position", "[x, y, z]", Required{}, "m"),
-      num("radius", Required{}, positive(), "m"),
-      other("velocity", "[x, y, z]", dem::Vec3(dem::Vec3::Zero()), "m/s"),
-      other("angular_velocity", "[x, y, z]", dem::Vec3(dem::Vec3::Zero()), "rad/s"),
-      flag("fixed", false, "all six degrees of freedom held; the sphere moves at its velocity"),
-  }});
-  s.push_back({"wall.N", "`[[wall]]`", "Immovable plane half-spaces.", {
-      other("point", "[x, y, z]", Required{}, "m"),
-      other("normal", "[x, y, z]", Required{}, "towards the particles' side; normalized"),
-      other("material", "string", Required{}, "a name from [materials]"),
-  }});
-  s.push_back({"water", "`[water]`",
-      "Buoyancy uses run.gravity. docs/design/PHYSICS.md §1.3 and docs/physics-choices.md §24–§28 "
-      "give the models; `brash modal` uses density, level and added_mass_coefficient for the "
-      "structure's added mass.", {
-      num("density", 1025.0, positive(), "kg/m³"),
-      num("level", 0.0, any_number(), "m"),
-      other("current", "[x, y, z]", dem::Vec3(dem::Vec3::Zero()), "m/s"),
-      num("drag_coefficient", 0.5, non_negative(), "C_d, free spheres"),
-      num("rotational_drag_coefficient", 0.0, non_negative(), "C_ω"),
-      num("form_drag_coefficient", 1.0, non_negative(), "C_f, lattice spheres, exposed faces"),
-      num("skin_drag_coefficient", 0.005, non_negative(), "C_s, lattice spheres, exposed bottom faces"),
-      num("added_mass_coefficient", 0.0, non_negative(), "C_a on ρ_w·V_sub"),
-  }});
-  s.push_back({"structure", "`[structure]`",
-      "Read by `brash run`, `brash modal` and `brash check`. The model decides which keys apply "
-      "(docs/design/ARCHITECTURE.md \"Extension points\"): `rigid` carries loads only, `modal` a few "
-      "modes, `shell` the full mesh.", {
-      word("model", std::string("rigid"), {"rigid", "modal", "shell"}, "the structure model"),
-      other("cylinder", "table", Computed{"— (give cylinder or mesh)"},
-            "{ diameter (outer), height, base_z, elements }: a generated mid-surface mesh with groups "
-            "base, top, wall"),
-      other("mesh", "string", Computed{"—"}, "a gmsh .msh mid-surface mesh, relative to the scene; excludes cylinder"),
-      other("material", "string", Required{}, "a [materials] name; not rigid for the FEM"),
-      num("thickness", Required{}, positive(), "m"),
-      other("regions", "array of tables", Computed{"[]"}, "{ group, thickness, material } per surface group", kFlexible),
-      other("clamp", "[string]", Computed{"[]"}, "groups whose nodes are held in all 6 DOF", kFlexible),
-      other("springs", "array of tables", Computed{"[]"},
-            "{ group, stiffness = [kx, ky, kz, krx, kry, krz] }, totals shared by the group's nodes", kFlexible),
-      other("point_masses", "array of tables", Computed{"[]"}, "{ group, mass }, total shared by the group's nodes",
-            kFlexible),
-      flag("added_mass", false, "hydrodynamic added mass below water.level (needs [water])", kFlexible),
-      word("mass", std::string("consistent"), {"consistent", "lumped"}, "the mass matrix", kFlexible),
-      num("base_z", Computed{"the cylinder's base, or the lowest z of group base"}, any_number(),
-          "m, the reference for moments"),
-      num("damping_ratio", 0.0, {0.0, 1.0, false, true}, "", kFlexible),
-      other("damping_frequencies", "[f_a, f_b] or \"auto\"", Computed{"\"auto\""},
-            "Hz; auto: f₁ and the first mode of another shape", kFlexible),
-      integer("modes", std::int64_t(12), 1, 10000, "modes of the modal model and of `brash modal`"),
-      flag("static_correction", true, "the modal model's static correction", "model = modal"),
-      integer("substeps", std::int64_t(10), 1, 1000000,
-              "DEM steps per structure step, lowered to the coupling limit (docs/physics-choices.md §30, §32)",
-              kFlexible),
-      word("integrator", std::string("newmark"), {"newmark", "hht", "central"}, "", "model = shell"),
-      num("hht_alpha", -0.05, {-1.0 / 3.0, 0.0, false, false}, "", "model = shell"),
-      flag("two_sided", false, "contact on both skins; otherwise a particle behind the outer skin stops the run"),
-      other("monitor", "table", Computed{"{}"}, "name = [x, y, z]: the nearest mesh nodes, recorded in /structure/*"),
-      other("waterline", "table", Computed{"z = water level, band 0.2, 36 sectors, no abrasion"},
-            "the /waterline/* datasets (docs/design/PHYSICS.md §4), below"),
-  }});
-  s.push_back({"structure.cylinder", "`[structure.cylinder]`", "", {
-      num("diameter", Required{}, positive(), "m, outer; more than structure.thickness"),
-      num("height", Required{}, positive(), "m"),
-      num("base_z", Required{}, any_number(), "m"),
-      integer("elements", Required{}, 16, 50000000, "about this many triangles"),
-  }});
-  s.push_back({"structure.regions.N", "`structure.regions`", "", {
-      other("group", "string", Required{}, "a surface group of the mesh"),
-      num("thickness", Computed{"structure.thickness"}, positive(), "m"),
-      other("material", "string", Computed{"structure.material"}, ""),
-  }});
-  s.push_back({"structure.springs.N", "`structure.springs`", "", {
-      other("group", "string", Required{}, "a group of the mesh"),
-      other("stiffness", "[6 numbers ≥ 0]", Required{}, "N/m, N·m/rad"),
-  }});
-  s.push_back({"structure.point_masses.N", "`structure.point_masses`", "", {
-      other("group", "string", Required{}, "a group of the mesh"),
-      num("mass", Required{}, non_negative(), "kg"),
-  }});
-  s.push_back({"structure.monitor", "`[structure.monitor]`", "", {
-      other("NAME", "[x, y, z]", Required{}, "m: the mesh node nearest the point is monitored"),
-  }, true});
-  s.push_back({"structure.waterline", "`[structure.waterline]`",
-      "Per sector of equal angle (centres (k + ½)·360°/s from +x) of the outer skin within "
-      "|z − z_w| ≤ band/2: the interval-mean pressure, the accumulated excursion of ice sliding past "
-      "and the accumulated abrasion depth. abrasion_law = \"linear\": rate = a + b·p + c·T in mm of "
-      "concrete per km of ice sliding (p in MPa, T the first ice material's temperature), the form of "
-      "Møen et al. 2015 (Cold Reg. Sci. Technol. 110:202–214); the coefficients are the user's.", {
-      num("z", Computed{"water.level (0 without [water])"}, any_number(), "m, the band's centre"),
-      num("band", 0.2, positive(), "m"),
-      integer("sectors", std::int64_t(36), 1, 100000, ""),
-      word("abrasion_law", std::string("none"), {"none", "linear"}, ""),
-      other("abrasion_coefficients", "[a, b, c]", Required{}, "", "abrasion_law = linear"),
-  }});
-  s.push_back({"calibration", "`[calibration]` (calibration scenes only)",
-      "Turns the scene's single `kind = \"level\"` body into a test specimen (no [water], [structure] "
-      "or pusher; set run.gravity = 0). The run writes /calibration/* and stops once the load has "
-      "fallen below half its peak after a bond broke; see docs/calibration.md.", {
-      word("test", Required{}, {"bending", "compression"},
-           "three-point bending along x, or uniaxial compression (bottom layer held, top moved)"),
-      num("rate", Required{}, positive(), "m/s, the loader's speed"),
-      num("ramp_time", 0.1, non_negative(), "s, a smooth (1 − cos) start"),
-      num("span", Required{}, positive(), "m", "test = bending"),
-  }});
+  add_top_and_run(s);
+  add_materials_contact(s);
+  add_ice(s);
+  add_ice_details(s);
+  add_structure(s);
+  add_structure_parts(s);
   return s;
 }
 
@@ -372,8 +478,8 @@ std::string markdown() {
     os << "| key | type | default | range | applies to | meaning |\n|---|---|---|---|---|---|\n";
     for (const Key& k : s.keys) {
       os << "| `" << k.name << "` | " << cell(k.type) << " | " << cell(default_text(k.def)) << " | "
-         << cell(range_text(k)) << " | " << cell(k.applies.empty() ? "all" : k.applies) << " | " << cell(k.doc)
-         << " |\n";
+         << cell(range_text(k)) << " | " << cell(k.applies.empty() ? "all" : k.applies) << " | "
+         << cell(k.doc) << " |\n";
     }
   }
   return os.str();

@@ -15,14 +15,15 @@ struct RunLoadStatistics {
   double to = 0.0;                          // its end, s (infinity: the end of the run)
   double history_interval = 0.0;            // s (first interval)
   std::array<LoadStatistics, 3> direction;  // x, y, z
-  // Ice force coefficient C = F/(ρ_i·v²·D·h) (docs/design/PHYSICS.md §4): the scale ρ_i·v²·D·h in N from the stored
-  // scene (first [[ice]] body: its material's density and thickness; v its pusher's or own velocity,
-  // else the current; D the cylinder's outer diameter), 0 where the scene does not give all four.
+  // Ice force coefficient C = F/(ρ_i·v²·D·h) (docs/design/PHYSICS.md §4): the scale ρ_i·v²·D·h in N
+  // from the history's typed root attributes (ice_density, ice_thickness and drive_speed of the
+  // first [[ice]] body: its pusher's or own velocity, else the current; structure_outer_diameter),
+  // 0 where the run does not give all four.
   double coefficient_scale = 0.0;
   std::string coefficient_basis;  // how the scale was made, for the reader
 };
 
-// `from` defaults to output.spin_up of the resolved scene stored in the file, `to` to the end of the
+// `from` defaults to the history's spin_up attribute (output.spin_up), `to` to the end of the
 // run. Throws InputError.
 RunLoadStatistics history_load_statistics(const std::filesystem::path& history, std::optional<double> from,
                                           std::optional<double> to = std::nullopt);
