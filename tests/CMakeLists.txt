@@ -63,7 +63,8 @@ brash_test(unit_app LABELS unit LIBS brash_app brash_test_support SOURCES
   unit/scene_schema_test.cpp
   unit/history_writer_test.cpp
   unit/fuzz_regression_test.cpp
-  unit/progress_test.cpp)
+  unit/progress_test.cpp
+  unit/reference_values_test.cpp)
 brash_test(unit_cli LABELS unit cli LIBS brash_app brash_test_support SOURCES
   unit/modal_command_test.cpp
   unit/coupled_run_test.cpp
