@@ -75,7 +75,8 @@ brash_test(unit_cli LABELS unit cli LIBS brash_app brash_test_support SOURCES
 brash_test(verification_dem LABELS verification LIBS brash_dem SOURCES
   verification/restitution_test.cpp
   verification/tangential_test.cpp
-  verification/conservation_test.cpp)
+  verification/conservation_test.cpp
+  verification/cone_law_test.cpp)
 brash_test(verification_dem_run LABELS verification cli LIBS brash_app brash_test_support SOURCES
   verification/chung_ooi_test.cpp
   verification/threads_test.cpp

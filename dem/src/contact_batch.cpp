@@ -66,12 +66,11 @@ BRASH_SIMD_CLONES void pair_geometry(ContactBatch& B) {
   }
 }
 
-BRASH_SIMD_CLONES void batch_contact_forces(const HertzMindlinLaw& law, ContactBatch& b, double dt) {
-  forces(law, b, dt);
-}
-
-BRASH_SIMD_CLONES void batch_contact_forces(const LinearSpringLaw& law, ContactBatch& b, double dt) {
-  forces(law, b, dt);
-}
+#define BRASH_LAW_BATCH_DEFINITION(Type, kind)                                               \
+  BRASH_SIMD_CLONES void batch_contact_forces(const Type& law, ContactBatch& b, double dt) { \
+    forces(law, b, dt);                                                                      \
+  }
+BRASH_CONTACT_LAWS(BRASH_LAW_BATCH_DEFINITION, )
+#undef BRASH_LAW_BATCH_DEFINITION
 
 }  // namespace brash::dem

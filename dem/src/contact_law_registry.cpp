@@ -9,16 +9,25 @@ struct LawEntry {
   std::string_view keyword;
   LawKind kind;
   ContactLaw (*make)(const ContactSettings&);
+  std::span<const LawParameter> parameters;
+  RestitutionForce restitution_force;
 };
 
-const std::array<LawEntry, 2> kLaws{{
-    {HertzMindlinLaw::keyword, LawKind::hertz,
-     [](const ContactSettings&) -> ContactLaw { return HertzMindlinLaw{}; }},
-    {LinearSpringLaw::keyword, LawKind::linear,
-     [](const ContactSettings& s) -> ContactLaw {
-       return LinearSpringLaw{s.linear_stiffness, s.tangential_ratio};
-     }},
-}};
+template <class Law>
+ContactLaw make_law(const ContactSettings& s) {
+  return Law::make(s);
+}
+
+#define BRASH_LAW_TABLE_ENTRY(Type, kind) \
+  LawEntry { Type::keyword, LawKind::kind, &make_law<Type>, Type::parameters, &Type::restitution_force }
+const std::array kLaws{BRASH_CONTACT_LAWS(BRASH_LAW_TABLE_ENTRY, BRASH_LAW_COMMA)};
+#undef BRASH_LAW_TABLE_ENTRY
+
+const LawEntry& entry(LawKind kind) {
+  for (const LawEntry& e : kLaws)
+    if (e.kind == kind) return e;
+  return kLaws.front();
+}
 
 }  // namespace
 
@@ -28,11 +37,7 @@ std::optional<LawKind> law_from_keyword(std::string_view keyword) {
   return std::nullopt;
 }
 
-std::string_view law_keyword(LawKind kind) {
-  for (const LawEntry& e : kLaws)
-    if (e.kind == kind) return e.keyword;
-  return "?";
-}
+std::string_view law_keyword(LawKind kind) { return entry(kind).keyword; }
 
 std::vector<std::string> law_keywords() {
   std::vector<std::string> out;
@@ -40,10 +45,10 @@ std::vector<std::string> law_keywords() {
   return out;
 }
 
-ContactLaw make_contact_law(const ContactSettings& settings) {
-  for (const LawEntry& e : kLaws)
-    if (e.kind == settings.law) return e.make(settings);
-  return HertzMindlinLaw{};
-}
+std::span<const LawParameter> law_parameters(LawKind kind) { return entry(kind).parameters; }
+
+ContactLaw make_contact_law(const ContactSettings& settings) { return entry(settings.law).make(settings); }
+
+RestitutionForce restitution_force(LawKind kind) { return entry(kind).restitution_force; }
 
 }  // namespace brash::dem

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "brash/dem/contact_law_registry.h"
 #include "brash/dem/restitution_map.h"
 
 namespace brash::dem {
@@ -11,6 +12,7 @@ namespace brash::dem {
 PairTable::PairTable(const std::vector<Material>& materials, const ContactSettings& settings,
                      const std::vector<PairOverride>& overrides)
     : n_(static_cast<int>(materials.size())), table_(materials.size() * materials.size()) {
+  const ContactLaw law = make_contact_law(settings);
   for (int a = 0; a < n_; ++a) {
     for (int b = 0; b < n_; ++b) {
       const Material& ma = materials[a];
@@ -36,8 +38,8 @@ PairTable::PairTable(const std::vector<Material>& materials, const ContactSettin
       p.gamma = damping_for_restitution(settings.law, p.restitution);
       p.rolling_friction = settings.rolling_friction;
       p.rolling_damping = settings.rolling_damping;
-      p.tangential_damping_scale = settings.law == LawKind::hertz ? std::sqrt(4.0 * p.g_star / p.e_star)
-                                                                  : std::sqrt(settings.tangential_ratio);
+      p.tangential_damping_scale =
+          std::visit([&](const auto& l) { return l.tangential_damping_scale(p.e_star, p.g_star); }, law);
       table_[a * n_ + b] = p;
     }
   }

@@ -4,6 +4,8 @@
 // 71:239 (the δ^{1/4} damping of the Hertz law, whose restitution is independent of impact speed).
 #include "brash/dem/restitution_map.h"
 
+#include "brash/dem/contact_law_registry.h"
+
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -12,22 +14,14 @@
 #include <utility>
 
 namespace brash::dem {
-namespace {
-
-// Dimensionless total contact force (before clipping) at overlap x and overlap rate v.
-double force(LawKind law, double gamma, double x, double v) {
-  const double xp = x > 0.0 ? x : 0.0;
-  if (law == LawKind::linear) return xp + 2.0 * gamma * v;
-  return xp * std::sqrt(xp) + std::sqrt(5.0) * gamma * std::sqrt(std::sqrt(xp)) * v;
-}
-
-}  // namespace
 
 double clipped_restitution(LawKind law, double gamma) {
   if (gamma < 0.0) throw std::invalid_argument("clipped_restitution: negative damping ratio");
   // RK4 on (x, v) with x'' = −f(x, x'). The step is fine enough for 1e-9 in e (see the unit test,
   // which compares against the closed form for the linear law and halves the step for Hertz).
   const double h = gamma > 2.0 ? 2.0e-5 / gamma : 2.0e-5;
+  const RestitutionForce f_law = restitution_force(law);
+  auto force = [&](LawKind, double g, double x_, double v_) { return f_law(g, x_, v_); };
   double x = 0.0, v = 1.0, f_prev = force(law, gamma, x, v);
   for (long step = 0; step < 100000000L; ++step) {
     const double k1x = v, k1v = -force(law, gamma, x, v);
@@ -99,8 +93,7 @@ double damping_for_restitution(LawKind law, double e) {
     hi *= 2.0;
     if (hi > 1.0e4) {
       throw std::invalid_argument("restitution " + std::to_string(e) + " is below what the " +
-                                  std::string(law == LawKind::hertz ? "hertz" : "linear") +
-                                  " law can realize");
+                                  std::string(law_keyword(law)) + " law can realize");
     }
     e_hi = clipped_restitution(law, hi);
   }

@@ -27,11 +27,7 @@ SpringLaw spring_law_at_impact(const Law& law, const PairParams& pp, double m_st
   const NormalElastic el = spring_at_impact(law, pp, m_star, r_star, v);
   s.k_n = el.normal_stiffness;
   s.k_t = el.tangential_stiffness;
-  if constexpr (Law::kind == LawKind::hertz) {
-    s.contact_time = 2.87 * std::pow(m_star * m_star / (r_star * pp.e_star * pp.e_star * v), 0.2);
-  } else {
-    s.contact_time = M_PI * std::sqrt(m_star / s.k_n);
-  }
+  s.contact_time = law.contact_time(pp.e_star, r_star, m_star, v, s.k_n);
   s.zeta = pp.gamma * Law::damping_factor;
   return s;
 }

@@ -27,8 +27,8 @@ Material linear_material() {
 TEST(TimeStep, PowerIterationOnAChain) {
   DemSettings s;
   s.contact.law = LawKind::linear;
-  s.contact.linear_stiffness = 1e5;
-  s.contact.tangential_ratio = 2.0 / 7.0;
+  s.contact.parameters["linear_stiffness"] = 1e5;
+  s.contact.parameters["tangential_ratio"] = 2.0 / 7.0;
   s.gravity = Vec3::Zero();
   DemSystem sys({linear_material()}, s);
   const int n = 40;

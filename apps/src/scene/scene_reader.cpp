@@ -103,9 +103,9 @@ void read_contact(Scene& scene, const toml::table& root, toml::table& resolved, 
   const std::string law = r.string("law");
   scene.contact.law = *dem::law_from_keyword(law);
   r.applies("law", law);
-  if (scene.contact.law == dem::LawKind::linear) {
-    scene.contact.linear_stiffness = r.number("linear_stiffness");
-    scene.contact.tangential_ratio = r.number("tangential_ratio");
+  for (const dem::LawParameter& p : dem::law_parameters(scene.contact.law)) {
+    const std::string key(p.name);
+    scene.contact.parameters[key] = std::isnan(p.fallback) ? r.required_number(key) : r.number(key);
   }
   scene.contact.rolling_friction = r.number("rolling_friction");
   scene.contact.rolling_damping = r.number("rolling_damping");

@@ -105,6 +105,23 @@ void add_top_and_run(std::vector<Section>& s) {
        }});
 }
 
+// The parameters of every contact law (laws/law_list.h), each where its laws apply.
+void add_law_parameters(Section& contact) {
+  for (const std::string& word : dem::law_keywords()) {
+    for (const dem::LawParameter& p : dem::law_parameters(*dem::law_from_keyword(word))) {
+      const std::string name(p.name);
+      if (Key* k = const_cast<Key*>(contact.find(name))) {
+        k->applies += ", " + word;
+        continue;
+      }
+      const Default def = std::isnan(p.fallback) ? Default(Required{}) : Default(p.fallback);
+      contact.keys.push_back(
+          num(name, def, Range{p.lower, std::isinf(p.upper) ? 1e308 : p.upper, p.lower_open, p.upper_open},
+              std::string(p.doc), "law = " + word));
+    }
+  }
+}
+
 void add_materials_contact(std::vector<Section>& s) {
   s.push_back(
       {"materials.NAME",
@@ -125,12 +142,11 @@ void add_materials_contact(std::vector<Section>& s) {
        "",
        {
            word("law", std::string("hertz"), dem::law_keywords(), "the normal and tangential contact law"),
-           num("linear_stiffness", 0.0, non_negative(), "N/m; 0 = E*·R*", "law = linear"),
-           num("tangential_ratio", 2.0 / 7.0, positive(), "k_t/k_n", "law = linear"),
            num("rolling_friction", 0.0, non_negative(), "μ_r of Ai et al. (2011) model C; 0 = off"),
            num("rolling_damping", 0.3, non_negative(), "η_r"),
            other("pair", "array of tables", Computed{"[]"}, "per-pair overrides, `[[contact.pair]]` below"),
        }});
+  add_law_parameters(s.back());
   s.push_back(
       {"contact.pair.N",
        "`[[contact.pair]]`",

@@ -94,8 +94,10 @@ struct ContactBatch {
 // Pair batches: from centres, radii and inverse masses to normal, overlap, levers, m* and R*, as
 // the pair loop forms them (n = d/|d|, δ = R_i + R_j − |d|, ℓ = R − δ/2, m* = 1/(1/m_i + 1/m_j)).
 void pair_geometry(ContactBatch& b);
-// contact_core for every contact of the batch.
-void batch_contact_forces(const HertzMindlinLaw& law, ContactBatch& b, double dt);
-void batch_contact_forces(const LinearSpringLaw& law, ContactBatch& b, double dt);
+// contact_core for every contact of the batch, one entry point per law (laws/law_list.h).
+#define BRASH_LAW_BATCH_DECLARATION(Type, kind) \
+  void batch_contact_forces(const Type& law, ContactBatch& b, double dt);
+BRASH_CONTACT_LAWS(BRASH_LAW_BATCH_DECLARATION, )
+#undef BRASH_LAW_BATCH_DECLARATION
 
 }  // namespace brash::dem

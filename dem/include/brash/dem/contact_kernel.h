@@ -195,9 +195,4 @@ template <class Law>
     add_rolling_resistance(p, g.normal, k.w_i, k.w_j, b, r.normal_stiffness, dt, h.rolling, out);
 }
 
-// Hertz overlap and stiffness at the peak of an impact at relative speed v (for the time step).
-inline double hertz_impact_overlap(double e_star, double r_star, double m_star, double v) {
-  return std::pow(15.0 * m_star * v * v / (16.0 * e_star * std::sqrt(r_star)), 0.4);
-}
-
 }  // namespace brash::dem

@@ -1,8 +1,9 @@
 #pragma once
 // The one registry that maps a scene keyword to a typed contact law, once, at scene load
-// (docs/design/ARCHITECTURE.md "Extension points"). Adding a law: a new *_law struct in contact_law.h (or its own
-// header), a row in the table of contact_law_registry.cpp, and an alternative in ContactLaw.
+// (docs/design/ARCHITECTURE.md "Extension points"). The variant and the table come from the list
+// of laws (laws/law_list.h): a new law is its header and its line there.
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -14,19 +15,25 @@
 
 namespace brash::dem {
 
-using ContactLaw = std::variant<HertzMindlinLaw, LinearSpringLaw>;
+#define BRASH_LAW_TYPE_ENTRY(Type, kind) Type
+using ContactLaw = std::variant<BRASH_CONTACT_LAWS(BRASH_LAW_TYPE_ENTRY, BRASH_LAW_COMMA)>;
+#undef BRASH_LAW_TYPE_ENTRY
 
 std::optional<LawKind> law_from_keyword(std::string_view keyword);
 std::string_view law_keyword(LawKind kind);
 std::vector<std::string> law_keywords();
+// The law's scene parameters ([contact] keys that apply with it).
+std::span<const LawParameter> law_parameters(LawKind kind);
 ContactLaw make_contact_law(const ContactSettings& settings);
+// The dimensionless force of the law's restitution mapping at overlap x and rate v (PHYSICS.md §1.1).
+using RestitutionForce = double (*)(double gamma, double x, double v);
+RestitutionForce restitution_force(LawKind kind);
 
-// The springs of a contact at the peak of an impact at relative speed v (Hertz: at the overlap
-// δmax of docs/design/PHYSICS.md §1.4; linear: the law's constant stiffness), for time-step and coupling limits.
+// The springs of a contact at the peak of an impact at relative speed v (the law's impact overlap
+// of docs/design/PHYSICS.md §1.4), for time-step and coupling limits.
 template <class Law>
 NormalElastic spring_at_impact(const Law& law, const PairParams& pp, double m_star, double r_star, double v) {
-  double overlap = 1.0;
-  if constexpr (Law::kind == LawKind::hertz) overlap = hertz_impact_overlap(pp.e_star, r_star, m_star, v);
+  const double overlap = law.impact_overlap(pp.e_star, r_star, m_star, v);
   return law.normal(pp.e_star, pp.g_star, r_star, overlap);
 }
 inline NormalElastic spring_at_impact(const ContactLaw& law, const PairParams& pp, double m_star,

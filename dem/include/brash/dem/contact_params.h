@@ -10,14 +10,6 @@
 
 namespace brash::dem {
 
-struct ContactSettings {
-  LawKind law = LawKind::hertz;
-  double linear_stiffness = 0.0;        // N/m, "linear" only; 0 → E*·R*
-  double tangential_ratio = 2.0 / 7.0;  // k_t/k_n, "linear" only
-  double rolling_friction = 0.0;        // μ_r (Ai et al. 2011, model C); 0 = off
-  double rolling_damping = 0.3;         // η_r
-};
-
 struct PairOverride {
   int material_a = -1;
   int material_b = -1;
