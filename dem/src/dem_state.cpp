@@ -67,7 +67,7 @@ void DemSystem::archive_state(StateArchive& ar) {
   std::vector<double> rec;
   constexpr int kWidth = 21;
   if (!ar.loading()) {
-    for (const Bond& b : bonds_) {
+    for (const Bond& b : net_.bonds) {
       ends.insert(ends.end(), {b.a, b.b, b.params});
       flags.push_back(b.broken ? 1 : 0);
       rec.insert(rec.end(), {b.length0,
@@ -96,11 +96,11 @@ void DemSystem::archive_state(StateArchive& ar) {
   ar.integers("bonds/ends", ends);
   ar.integers("bonds/broken", flags);
   ar.doubles("bonds/state", rec);
-  ar.array("bonds/face_a", bond_face_a_);
+  ar.array("bonds/face_a", net_.face_a);
   if (ar.loading()) {
-    bonds_.resize(flags.size());
-    for (std::size_t k = 0; k < bonds_.size(); ++k) {
-      Bond& b = bonds_[k];
+    net_.bonds.resize(flags.size());
+    for (std::size_t k = 0; k < net_.bonds.size(); ++k) {
+      Bond& b = net_.bonds[k];
       b.a = ends[3 * k], b.b = ends[3 * k + 1], b.params = int(ends[3 * k + 2]);
       b.broken = flags[k] != 0;
       const double* r = &rec[k * kWidth];
@@ -117,22 +117,22 @@ void DemSystem::archive_state(StateArchive& ar) {
   std::vector<double> ev;
   std::vector<std::int64_t> ev_ids;
   if (!ar.loading())
-    for (const BondEvent& e : bond_events_) {
+    for (const BondEvent& e : net_.events) {
       ev.insert(ev.end(), {e.time, e.position.x(), e.position.y(), e.position.z(), double(int(e.mode))});
       ev_ids.insert(ev_ids.end(), {e.a, e.b});
     }
   ar.doubles("bonds/events", ev);
   ar.integers("bonds/event_ends", ev_ids);
   if (ar.loading()) {
-    bond_events_.resize(ev.size() / 5);
-    for (std::size_t k = 0; k < bond_events_.size(); ++k) {
+    net_.events.resize(ev.size() / 5);
+    for (std::size_t k = 0; k < net_.events.size(); ++k) {
       const double* r = &ev[5 * k];
-      bond_events_[k] =
+      net_.events[k] =
           BondEvent{r[0], Vec3(r[1], r[2], r[3]), BondFailure(int(r[4])), ev_ids[2 * k], ev_ids[2 * k + 1]};
     }
   }
-  ar.value("bonds/n_broken", broken_);
-  ar.value("bonds/n_broken_total", broken_total_);
+  ar.value("bonds/n_broken", net_.broken);
+  ar.value("bonds/n_broken_total", net_.broken_total);
 
   // Clock, counters and energy accounts.
   ar.value("clock/dt", settings_.dt);
@@ -148,14 +148,14 @@ void DemSystem::archive_state(StateArchive& ar) {
   if (ar.loading()) {
     const std::size_t n = P.size();
     if (P.x.size() != n || v_pred_.size() != n || x_ref_.size() != n || list_.row_start.size() != n + 1 ||
-        pair_touch_.size() != list_.n_pairs() || ends.size() != 3 * bonds_.size() ||
-        rec.size() != kWidth * bonds_.size())
+        pair_touch_.size() != list_.n_pairs() || ends.size() != 3 * net_.bonds.size() ||
+        rec.size() != kWidth * net_.bonds.size())
       throw std::runtime_error("checkpoint: inconsistent DEM state (array sizes differ)");
     ParticleId id_max = -1;
     for (ParticleId id : P.id) id_max = std::max(id_max, id);
     index_of_id_.assign(std::size_t(id_max + 1), -1);
     for (std::size_t i = 0; i < n; ++i) index_of_id_[std::size_t(P.id[i])] = int(i);
-    pending_bonds_.clear();
+    net_.pending.clear();
     index_list();
   }
 }

@@ -46,9 +46,9 @@ DemSystem::DemSystem(std::vector<Material> materials, DemSettings settings,
       rolling_(settings.contact.rolling_friction > 0.0) {}
 
 int DemSystem::add_bond_params(const BondParams& p) {
-  bond_params_.push_back(p);
-  bond_constants_.push_back(bond_constants(p));
-  return int(bond_params_.size()) - 1;
+  net_.params.push_back(p);
+  net_.constants.push_back(bond_constants(p));
+  return int(net_.params.size()) - 1;
 }
 
 void DemSystem::set_applied_force(ParticleId id, const Vec3& force) {
@@ -103,22 +103,22 @@ void DemSystem::initialize() {
 }
 
 void DemSystem::make_pending_bonds() {
-  if (pending_bonds_.empty()) return;
+  if (net_.pending.empty()) return;
   const ParticleStore& P = particles_;
-  for (const BondRequest& r : pending_bonds_) {
+  for (const BondRequest& r : net_.pending) {
     const int ia = index_of(r.a), ib = index_of(r.b);
     if (ia < 0 || ib < 0 || ia == ib)
       throw std::invalid_argument("bond between unknown or identical particles");
-    if (r.params < 0 || r.params >= int(bond_params_.size()))
+    if (r.params < 0 || r.params >= int(net_.params.size()))
       throw std::invalid_argument("bond with unknown parameters");
-    bonds_.push_back(
-        make_bond(r.a, r.b, r.params, bond_params_[r.params], P.radius[ia], P.radius[ib], P.x[ia], P.x[ib]));
+    net_.bonds.push_back(
+        make_bond(r.a, r.b, r.params, net_.params[r.params], P.radius[ia], P.radius[ib], P.x[ia], P.x[ib]));
     const int face = face_of_direction(P.q[ia].conjugate() * (P.x[ib] - P.x[ia]));
-    bond_face_a_.push_back(std::uint8_t(face));
+    net_.face_a.push_back(std::uint8_t(face));
     particles_.faces[ia] |= std::uint8_t(1u << face);
     particles_.faces[ib] |= std::uint8_t(1u << opposite_face(face));
   }
-  pending_bonds_.clear();
+  net_.pending.clear();
   index_list();
 }
 
@@ -150,8 +150,8 @@ void DemSystem::index_cross_pairs() {
 }
 
 void DemSystem::index_bonds() {
-  const std::size_t n = particles_.size(), nb = bonds_.size();
-  bond_block_size_ = block_size(nb);
+  const std::size_t n = particles_.size(), nb = net_.bonds.size();
+  net_.block_size = block_size(nb);
   // Bonds in the order of the lower index of their particles (stable: ties keep their order), so
   // that the pass's blocks follow the particles' blocks. Bonds are made floe by floe while the
   // particles are sorted by space; in creation order a thread's bonds join particles of every
@@ -161,7 +161,7 @@ void DemSystem::index_bonds() {
     std::vector<std::pair<int, int>> key(nb);
     bool sorted = true;
     for (std::size_t k = 0; k < nb; ++k) {
-      key[k] = {std::min(index_of(bonds_[k].a), index_of(bonds_[k].b)), int(k)};
+      key[k] = {std::min(index_of(net_.bonds[k].a), index_of(net_.bonds[k].b)), int(k)};
       sorted = sorted && (k == 0 || key[k - 1].first <= key[k].first);
     }
     if (!sorted) {
@@ -169,48 +169,48 @@ void DemSystem::index_bonds() {
       std::vector<Bond> bonds(nb);
       std::vector<std::uint8_t> faces(nb);
       for (std::size_t k = 0; k < nb; ++k) {
-        bonds[k] = bonds_[std::size_t(key[k].second)];
-        faces[k] = bond_face_a_[std::size_t(key[k].second)];
+        bonds[k] = net_.bonds[std::size_t(key[k].second)];
+        faces[k] = net_.face_a[std::size_t(key[k].second)];
       }
-      bonds_.swap(bonds);
-      bond_face_a_.swap(faces);
+      net_.bonds.swap(bonds);
+      net_.face_a.swap(faces);
     }
   }
-  bond_ia_.resize(nb);
-  bond_ib_.resize(nb);
-  bond_slot_.assign(nb, -1);
-  bond_dampers_.resize(nb);
-  bond_forces_.assign(nb, BondForces{});
-  bond_failure_.assign(nb, BondFailure::none);
-  pair_bonded_.assign(list_.n_pairs(), 0);
-  bond_offsets_.assign(n + 1, 0);
+  net_.ia.resize(nb);
+  net_.ib.resize(nb);
+  net_.slot.assign(nb, -1);
+  net_.dampers.resize(nb);
+  net_.forces.assign(nb, BondForces{});
+  net_.failure.assign(nb, BondFailure::none);
+  net_.pair_bonded.assign(list_.n_pairs(), 0);
+  net_.offsets.assign(n + 1, 0);
   for (std::size_t k = 0; k < nb; ++k) {
-    bond_ia_[k] = index_of(bonds_[k].a);
-    bond_ib_[k] = index_of(bonds_[k].b);
+    net_.ia[k] = index_of(net_.bonds[k].a);
+    net_.ib[k] = index_of(net_.bonds[k].b);
     const ParticleStore& P = particles_;
-    if (bond_ia_[k] >= 0 && bond_ib_[k] >= 0)
-      bond_dampers_[k] =
-          bond_dampers(bonds_[k], bond_params_[bonds_[k].params], P.inv_mass[bond_ia_[k]],
-                       P.inv_mass[bond_ib_[k]], P.inv_inertia[bond_ia_[k]], P.inv_inertia[bond_ib_[k]]);
-    if (bonds_[k].broken) continue;
-    ++bond_offsets_[bond_ia_[k] + 1];
-    ++bond_offsets_[bond_ib_[k] + 1];
+    if (net_.ia[k] >= 0 && net_.ib[k] >= 0)
+      net_.dampers[k] =
+          bond_dampers(net_.bonds[k], net_.params[net_.bonds[k].params], P.inv_mass[net_.ia[k]],
+                       P.inv_mass[net_.ib[k]], P.inv_inertia[net_.ia[k]], P.inv_inertia[net_.ib[k]]);
+    if (net_.bonds[k].broken) continue;
+    ++net_.offsets[net_.ia[k] + 1];
+    ++net_.offsets[net_.ib[k] + 1];
     // The pair's slot in the list (row of the smaller index), so contact skips it while bonded.
-    const int lo = std::min(bond_ia_[k], bond_ib_[k]), hi = std::max(bond_ia_[k], bond_ib_[k]);
+    const int lo = std::min(net_.ia[k], net_.ib[k]), hi = std::max(net_.ia[k], net_.ib[k]);
     for (int p = list_.row_start[lo]; p < list_.row_start[lo + 1]; ++p)
       if (list_.second[p] == hi) {
-        bond_slot_[k] = p;
-        pair_bonded_[p] = 1;
+        net_.slot[k] = p;
+        net_.pair_bonded[p] = 1;
         break;
       }
   }
-  for (std::size_t i = 0; i < n; ++i) bond_offsets_[i + 1] += bond_offsets_[i];
-  bond_entries_.assign(std::size_t(bond_offsets_[n]), 0);
-  std::vector<int> fill(bond_offsets_.begin(), bond_offsets_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) net_.offsets[i + 1] += net_.offsets[i];
+  net_.entries.assign(std::size_t(net_.offsets[n]), 0);
+  std::vector<int> fill(net_.offsets.begin(), net_.offsets.end() - 1);
   for (std::size_t k = 0; k < nb; ++k) {  // bond order within each particle: deterministic
-    if (bonds_[k].broken) continue;
-    bond_entries_[fill[bond_ia_[k]]++] = int(2 * k);
-    bond_entries_[fill[bond_ib_[k]]++] = int(2 * k + 1);
+    if (net_.bonds[k].broken) continue;
+    net_.entries[fill[net_.ia[k]]++] = int(2 * k);
+    net_.entries[fill[net_.ib[k]]++] = int(2 * k + 1);
   }
 }
 
@@ -314,20 +314,20 @@ void DemSystem::remove_particles(const std::vector<std::uint8_t>& remove) {
   std::vector<Bond> bonds;
   std::vector<std::uint8_t> faces;
   std::int64_t broken = 0;
-  for (std::size_t k = 0; k < bonds_.size(); ++k) {
-    if (remove[bond_ia_[k]] || remove[bond_ib_[k]]) {
-      external_work_ -= bond_energy(bonds_[k]);
-      if (!bonds_[k].broken)
-        clear_bond_faces(k, !remove[bond_ia_[k]], !remove[bond_ib_[k]]);  // the survivor's face
+  for (std::size_t k = 0; k < net_.bonds.size(); ++k) {
+    if (remove[net_.ia[k]] || remove[net_.ib[k]]) {
+      external_work_ -= bond_energy(net_.bonds[k]);
+      if (!net_.bonds[k].broken)
+        clear_bond_faces(k, !remove[net_.ia[k]], !remove[net_.ib[k]]);  // the survivor's face
       continue;
     }
-    bonds.push_back(bonds_[k]);
-    faces.push_back(bond_face_a_[k]);
-    broken += bonds_[k].broken ? 1 : 0;
+    bonds.push_back(net_.bonds[k]);
+    faces.push_back(net_.face_a[k]);
+    broken += net_.bonds[k].broken ? 1 : 0;
   }
-  bonds_.swap(bonds);
-  bond_face_a_.swap(faces);
-  broken_ = broken;
+  net_.bonds.swap(bonds);
+  net_.face_a.swap(faces);
+  net_.broken = broken;
   particles_.permute(keep);
   apply_permutation(v_pred_, keep);
   apply_permutation(w_pred_, keep);
@@ -354,7 +354,7 @@ void DemSystem::insert(const std::vector<SphereInit>& spheres, const std::vector
   }
   rebuild();
   for (const SphereInit& s : spheres) external_work_ += particle_energy(std::size_t(index_of(s.id)));
-  pending_bonds_ = bonds;
+  net_.pending = bonds;
   make_pending_bonds();
 }
 
@@ -487,7 +487,7 @@ EnergyReport DemSystem::energy() const {
     if (P.inv_inertia[i] > 0.0) r.rotational += 0.5 * P.w[i].squaredNorm() / P.inv_inertia[i];
   }
   r.elastic = std::visit([this](const auto& law) { return elastic_energy_with(law); }, law_);
-  for (const Bond& b : bonds_) r.elastic += bond_energy(b);
+  for (const Bond& b : net_.bonds) r.elastic += bond_energy(b);
   r.dissipated = dissipated_;
   r.water_work = water_work_;
   r.external_work = external_work_;

@@ -42,26 +42,26 @@ void DemSystem::compute_forces(double kick_h, double increment_dt) {
 }
 
 void DemSystem::clear_bond_faces(std::size_t k, bool on_a, bool on_b) {
-  if (on_a) particles_.faces[bond_ia_[k]] &= std::uint8_t(~(1u << bond_face_a_[k]));
-  if (on_b) particles_.faces[bond_ib_[k]] &= std::uint8_t(~(1u << opposite_face(bond_face_a_[k])));
+  if (on_a) particles_.faces[net_.ia[k]] &= std::uint8_t(~(1u << net_.face_a[k]));
+  if (on_b) particles_.faces[net_.ib[k]] &= std::uint8_t(~(1u << opposite_face(net_.face_a[k])));
 }
 
 void DemSystem::record_breaks(double time) {
   // In bond order, after the parallel pass, visiting only the blocks where bonds failed: the events
   // and the faces do not depend on threads.
-  for (std::size_t b = 0; b < bond_block_breaks_.size(); ++b) {
-    if (bond_block_breaks_[b] == 0) continue;
-    const std::size_t k_end = std::min(bonds_.size(), (b + 1) * std::size_t(bond_block_size_));
-    for (std::size_t k = b * bond_block_size_; k < k_end; ++k) {
-      if (bond_failure_[k] == BondFailure::none) continue;
-      const int ia = bond_ia_[k], ib = bond_ib_[k];
-      bond_events_.push_back(BondEvent{time, 0.5 * (particles_.x[ia] + particles_.x[ib]), bond_failure_[k],
-                                       bonds_[k].a, bonds_[k].b});
-      if (bond_slot_[k] >= 0) pair_bonded_[bond_slot_[k]] = 0;
+  for (std::size_t b = 0; b < net_.block_breaks.size(); ++b) {
+    if (net_.block_breaks[b] == 0) continue;
+    const std::size_t k_end = std::min(net_.bonds.size(), (b + 1) * std::size_t(net_.block_size));
+    for (std::size_t k = b * net_.block_size; k < k_end; ++k) {
+      if (net_.failure[k] == BondFailure::none) continue;
+      const int ia = net_.ia[k], ib = net_.ib[k];
+      net_.events.push_back(BondEvent{time, 0.5 * (particles_.x[ia] + particles_.x[ib]), net_.failure[k],
+                                      net_.bonds[k].a, net_.bonds[k].b});
+      if (net_.slot[k] >= 0) net_.pair_bonded[net_.slot[k]] = 0;
       clear_bond_faces(k, true, true);
-      bond_failure_[k] = BondFailure::none;
-      ++broken_;
-      ++broken_total_;
+      net_.failure[k] = BondFailure::none;
+      ++net_.broken;
+      ++net_.broken_total;
     }
   }
 }
@@ -73,10 +73,10 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
   s.n_pairs = std::int64_t(list_.n_pairs());
   s.block = block_;  // rows per fixed block (index_cross_pairs)
   s.blocks = (s.n + s.block - 1) / s.block;
-  s.n_bonds = std::int64_t(bonds_.size());
-  s.bond_block = bond_block_size_;  // bonds per fixed block (index_bonds)
+  s.n_bonds = std::int64_t(net_.bonds.size());
+  s.bond_block = net_.block_size;  // bonds per fixed block (index_bonds)
   const std::int64_t bond_blocks = (s.n_bonds + s.bond_block - 1) / s.bond_block;
-  s.any_bonded = !pair_bonded_.empty() && s.n_bonds > broken_;
+  s.any_bonded = !net_.pair_bonded.empty() && s.n_bonds > net_.broken;
   s.added_mass = kick_inv_mass_.size() == particles_.size();
   s.dt = settings_.dt;
   s.kick_h = kick_h;
@@ -85,7 +85,7 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
   block_water_.assign(std::size_t(s.blocks), 0.0);
   block_ext_.assign(std::size_t(s.blocks), 0.0);
   bond_block_.assign(std::size_t(bond_blocks), 0.0);
-  bond_block_breaks_.assign(std::size_t(bond_blocks), 0);
+  net_.block_breaks.assign(std::size_t(bond_blocks), 0);
   double applied_work = 0.0;
 
   // Each pass's blocks shared by their measured times (block_schedule.h): no result depends on it.
@@ -164,7 +164,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
   const Vec3* const vp = v_pred_.data();
   const Vec3* const wp = w_pred_.data();
   std::uint8_t* const touch = pair_touch_.data();
-  const std::uint8_t* const bonded = pair_bonded_.data();
+  const std::uint8_t* const bonded = net_.pair_bonded.data();
   Vec3* const xi = pair_xi_.data();
   Vec3* const roll = pair_roll_.data();
   const int* const cross_slot = cross_slot_.data();
@@ -278,19 +278,19 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
   int breaks = 0;
   const std::int64_t k_end = std::min(n_bonds, (b + 1) * bond_block);
   auto kinematics = [&](std::int64_t k) {
-    const int ia = bond_ia_[k], ib = bond_ib_[k];
+    const int ia = net_.ia[k], ib = net_.ib[k];
     return BondKinematics{P.x[ia],        P.x[ib],        P.v[ia],           P.w[ia],          P.v[ib],
                           P.w[ib],        v_pred_[ia],    w_pred_[ia],       v_pred_[ib],      w_pred_[ib],
                           P.inv_mass[ia], P.inv_mass[ib], P.inv_inertia[ia], P.inv_inertia[ib]};
   };
   auto one_by_one = [&](std::int64_t k) {
-    Bond& bond = bonds_[k];
-    const BondResult r = update_bond(bond, bond_params_[bond.params], bond_constants_[bond.params],
-                                     bond_dampers_[k], kinematics(k), increment_dt);
-    bond_forces_[k] = r.forces;
+    Bond& bond = net_.bonds[k];
+    const BondResult r = update_bond(bond, net_.params[bond.params], net_.constants[bond.params],
+                                     net_.dampers[k], kinematics(k), increment_dt);
+    net_.forces[k] = r.forces;
     diss += r.dissipated;
     if (r.failure != BondFailure::none) {
-      bond_failure_[k] = r.failure;
+      net_.failure[k] = r.failure;
       ++breaks;
     }
   };
@@ -303,9 +303,9 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
         one_by_one(k);
         continue;
       }
-      BB.store(c, bonds_[k]);
+      BB.store(c, net_.bonds[k]);
       const BondResult r = BB.result(c);
-      bond_forces_[k] = r.forces;
+      net_.forces[k] = r.forces;
       diss += r.dissipated;
     }
     BB.size = 0;
@@ -315,23 +315,23 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
     // The bond kBondAhead on (200 B, four or five cache lines): the loop reads a bond's
     // lines for the first time at its `broken` flag, which took a fifth of the pass's samples.
     if (k + kBondAhead < n_bonds) {
-      const char* ahead = reinterpret_cast<const char*>(&bonds_[k + kBondAhead]);
+      const char* ahead = reinterpret_cast<const char*>(&net_.bonds[k + kBondAhead]);
       for (std::size_t o = 0; o < sizeof(Bond); o += 64) __builtin_prefetch(ahead + o);
       __builtin_prefetch(ahead + sizeof(Bond) - 1);
     }
-    const Bond& bond = bonds_[k];
+    const Bond& bond = net_.bonds[k];
     if (bond.broken) continue;  // its forces stay zero from the step it broke (update_bond)
     if (!(increment_dt > 0.0)) {
       one_by_one(k);
       continue;
     }
     if (BB.full()) flush();
-    BB.push(int(k), bond, bond_params_[bond.params], bond_constants_[bond.params], bond_dampers_[k],
-            bond_ia_[k], bond_ib_[k], increment_dt);
+    BB.push(int(k), bond, net_.params[bond.params], net_.constants[bond.params], net_.dampers[k], net_.ia[k],
+            net_.ib[k], increment_dt);
   }
   flush();
   bond_block_[b] = diss;
-  bond_block_breaks_[b] = breaks;
+  net_.block_breaks[b] = breaks;
 }
 
 // Pass 2 over block b: each particle adds, in pair order, the pairs where it is second, then walls
@@ -407,9 +407,9 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
   const int* const cross_offsets = cross_offsets_.data();
   const Vec3* const cross_force = cross_force_.data();
   const Vec3* const cross_torque = cross_torque_j_.data();
-  const int* const bond_offsets = bond_offsets_.data();
-  const int* const bond_entries = bond_entries_.data();
-  const BondForces* const bond_forces = bond_forces_.data();
+  const int* const bond_offsets = net_.offsets.data();
+  const int* const bond_entries = net_.entries.data();
+  const BondForces* const bond_forces = net_.forces.data();
   const std::uint64_t* const near_walls = near_walls_.data();
   for (std::int64_t i = b * block; i < i_end; ++i) {
     Vec3 F = f[i], T = t[i];

@@ -60,7 +60,7 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           const int i = list_.first[p], j = list_.second[p];
           const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
           if (inv_sum == 0.0) continue;
-          if (!pair_bonded_.empty() && pair_bonded_[p]) continue;  // a bond carries the pair (below)
+          if (!net_.pair_bonded.empty() && net_.pair_bonded[p]) continue;  // a bond carries the pair (below)
           const double r_star = P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]);
           const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[j]), 1.0 / inv_sum,
                                                     r_star, impact_speed);
@@ -71,17 +71,17 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           est.zeta = std::max(est.zeta, sl.zeta);
         }
         // Intact bonds in all their modes (docs/design/PHYSICS.md §1.4).
-        for (std::size_t k = 0; k < bonds_.size(); ++k) {
-          const Bond& b = bonds_[k];
+        for (std::size_t k = 0; k < net_.bonds.size(); ++k) {
+          const Bond& b = net_.bonds[k];
           if (b.broken) continue;
-          const int i = bond_ia_[k], j = bond_ib_[k];
+          const int i = net_.ia[k], j = net_.ib[k];
           if (P.inv_mass[i] + P.inv_mass[j] == 0.0) continue;
           const Vec3 d = P.x[j] - P.x[i];
           const double half = 0.5 * d.norm();
           Spring s{i, j, d.normalized(), half, half, b.k_n, b.k_s, std::max(b.k_b, b.k_t)};
           springs.push_back(s);
           lambda_pair = std::max(lambda_pair, bound(s));
-          est.zeta = std::max(est.zeta, bond_params_[b.params].damping_ratio);
+          est.zeta = std::max(est.zeta, net_.params[b.params].damping_ratio);
         }
         for (std::size_t i = 0; i < n; ++i) {
           if (P.inv_mass[i] == 0.0) continue;

@@ -13,6 +13,7 @@
 
 #include "brash/dem/block_schedule.h"
 #include "brash/dem/bond.h"
+#include "brash/dem/bond_network.h"
 #include "brash/dem/contact_kernel.h"
 #include "brash/dem/contact_law_registry.h"
 #include "brash/dem/contact_params.h"
@@ -39,19 +40,6 @@ struct DemSettings {
   WaterSettings water;  // buoyancy, drag, added mass (off by default)
 };
 
-// A bond to create between two particles (by id) with parameters `params` (add_bond_params).
-struct BondRequest {
-  ParticleId a = 0, b = 0;
-  int params = 0;
-};
-
-struct BondEvent {
-  double time = 0.0;
-  Vec3 position = Vec3::Zero();
-  BondFailure mode = BondFailure::none;
-  ParticleId a = 0, b = 0;
-};
-
 class DemSystem {
  public:
   DemSystem(std::vector<Material> materials, DemSettings settings, std::vector<PairOverride> overrides = {});
@@ -62,7 +50,7 @@ class DemSystem {
   // Bond parameters (index returned) and bonds; the bonds are made at initialize() from the positions
   // then (L₀ = the distance of the centres).
   int add_bond_params(const BondParams& p);
-  void add_bond(const BondRequest& b) { pending_bonds_.push_back(b); }
+  void add_bond(const BondRequest& b) { net_.pending.push_back(b); }
   // A constant force on a particle (by id), for load cases; replaces an earlier one.
   void set_applied_force(ParticleId id, const Vec3& force);
   // 2. Neighbour list, first forces, initial energy. Call once before step() and after adding.
@@ -108,14 +96,14 @@ class DemSystem {
   // Pairs of the list whose particles lie in different fixed blocks (each keeps a 48 B result slot).
   std::size_t n_cross_pairs() const { return cross_force_.size(); }
   std::int64_t n_contacts() const;
-  const std::vector<Bond>& bonds() const { return bonds_; }
-  const std::vector<BondParams>& bond_params() const { return bond_params_; }
-  std::int64_t n_bonds_intact() const { return std::int64_t(bonds_.size()) - broken_; }
-  std::int64_t n_bonds_broken() const { return broken_total_; }
-  const std::vector<BondEvent>& bond_events() const { return bond_events_; }
+  const std::vector<Bond>& bonds() const { return net_.bonds; }
+  const std::vector<BondParams>& bond_params() const { return net_.params; }
+  std::int64_t n_bonds_intact() const { return std::int64_t(net_.bonds.size()) - net_.broken; }
+  std::int64_t n_bonds_broken() const { return net_.broken_total; }
+  const std::vector<BondEvent>& bond_events() const { return net_.events; }
   // Current particle indices of bond k's two ends.
-  int bond_index_a(std::size_t k) const { return bond_ia_[k]; }
-  int bond_index_b(std::size_t k) const { return bond_ib_[k]; }
+  int bond_index_a(std::size_t k) const { return net_.ia[k]; }
+  int bond_index_b(std::size_t k) const { return net_.ib[k]; }
   const WaterSettings& water() const { return settings_.water; }
   // Index of a particle id in the current (sorted) order, or −1.
   int index_of(ParticleId id) const;
@@ -179,29 +167,12 @@ class DemSystem {
   std::vector<std::uint64_t> near_walls_;  // bit w: wall w within reach (first 64 walls)
   std::vector<Vec3> v_pred_, w_pred_;      // velocities at the force time (see gather_block)
   std::int64_t block_ = 1024;              // particles per fixed block (block_size, index_cross_pairs)
-  std::int64_t bond_block_size_ = 1024;    // bonds per fixed block (block_size, index_bonds)
   std::vector<double> block_sum_;          // fixed-block partial sums (determinism)
   std::vector<double> block_water_, block_ext_, bond_block_;
   // The threads' blocks in pass 1, the bond pass and pass 2, by measured time (speed only).
   BlockSchedule pair_schedule_, bond_schedule_, gather_schedule_;
 
-  // Bonds (docs/design/PHYSICS.md §1.2).
-  std::vector<BondParams> bond_params_;
-  std::vector<BondConstants> bond_constants_;  // bond_constants(bond_params_[k])
-  std::vector<BondDampers> bond_dampers_;      // per bond, from its spheres' masses (index_bonds)
-  std::vector<BondRequest> pending_bonds_;
-  std::vector<Bond> bonds_;
-  std::vector<std::uint8_t> bond_face_a_;         // face of a (its lattice frame) the bond covers
-  std::vector<int> bond_ia_, bond_ib_;            // current particle indices
-  std::vector<int> bond_slot_;                    // pair of the neighbour list, or −1
-  std::vector<BondForces> bond_forces_;           // of the current step (zero for broken bonds)
-  std::vector<BondFailure> bond_failure_;         // failure found in the current step's pass
-  std::vector<int> bond_block_breaks_;            // per fixed block of bonds: failures found in the pass
-  std::vector<int> bond_offsets_, bond_entries_;  // per particle: 2·bond + (0: is a, 1: is b)
-  std::vector<std::uint8_t> pair_bonded_;         // per pair of the list: joined by an intact bond
-  std::vector<BondEvent> bond_events_;
-  std::int64_t broken_ = 0;        // broken bonds still in bonds_
-  std::int64_t broken_total_ = 0;  // every break of the run
+  BondNetwork net_;  // the bonds (docs/design/PHYSICS.md §1.2)
   std::vector<std::pair<ParticleId, Vec3>> applied_;
   std::vector<double> kick_inv_mass_;  // 1/(m + m_a) with added mass; empty otherwise
   double water_work_ = 0.0, external_work_ = 0.0;

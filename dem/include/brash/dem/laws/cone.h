@@ -49,7 +49,9 @@ struct ConeLaw {
     const double xp = x > 0.0 ? x : 0.0;
     return xp * xp + 2.0 * std::sqrt(2.0) * gamma * std::sqrt(xp) * v;
   }
-  double tangential_damping_scale(double e_star, double g_star) const { return std::sqrt(4.0 * g_star / e_star); }
+  double tangential_damping_scale(double e_star, double g_star) const {
+    return std::sqrt(4.0 * g_star / e_star);
+  }
 };
 
 }  // namespace brash::dem

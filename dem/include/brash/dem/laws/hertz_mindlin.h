@@ -40,7 +40,9 @@ struct HertzMindlinLaw {
     return xp * std::sqrt(xp) + std::sqrt(5.0) * gamma * std::sqrt(std::sqrt(xp)) * v;
   }
   // √(k_t/S_n) for the tangential dashpot.
-  double tangential_damping_scale(double e_star, double g_star) const { return std::sqrt(4.0 * g_star / e_star); }
+  double tangential_damping_scale(double e_star, double g_star) const {
+    return std::sqrt(4.0 * g_star / e_star);
+  }
 };
 
 }  // namespace brash::dem

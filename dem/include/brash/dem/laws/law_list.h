@@ -5,7 +5,9 @@
 // header in laws/ (the struct, with its keyword, parameters, normal response, impact overlap,
 // contact time, restitution force and tangential damping scale), its line here and its include
 // below.
-#define BRASH_CONTACT_LAWS(X, SEP) X(HertzMindlinLaw, hertz) SEP X(LinearSpringLaw, linear) SEP X(ConeLaw, cone)
+#define BRASH_CONTACT_LAWS(X, SEP)                         \
+  X(HertzMindlinLaw, hertz) SEP X(LinearSpringLaw, linear) \
+  SEP X(ConeLaw, cone)
 
 #define BRASH_LAW_COMMA ,
 #define BRASH_LAW_KIND_ENTRY(Type, kind) kind
