@@ -129,8 +129,8 @@ strain_rate_transition = 0.06
       app::read_scene(test::write_file(dir / "scene.toml", level), {"water.current=[0.03, 0.0, 0.0]"});
   ASSERT_TRUE(sc.ice[0].pusher.has_value());
   EXPECT_EQ(sc.ice[0].pusher->x(), 0.03) << "the pusher takes the overridden current";
-  EXPECT_EQ(sc.ice[0].bonds.strain_rate_transition, 0.06);
-  EXPECT_EQ(sc.ice[0].bonds.strain_rate_exponent, 0.22);
+  EXPECT_EQ(sc.ice[0].bonds.rate_transition, 0.06);
+  EXPECT_EQ(sc.ice[0].bonds.rate_exponent, 0.22);
   EXPECT_EQ(sc.ice[0].bonds.brittle_ratio, 0.5);
   std::string e = error_of(level.substr(0, level.find("[water]")) + level.substr(level.find("[[ice]]")));
   EXPECT_NE(e.find("pusher velocity = \"current\" needs a [water] table"), std::string::npos) << e;

@@ -49,15 +49,15 @@ void print_counts(const Scene& scene, const Simulation& sim) {
       sim.system->neighbor_list().n_pairs(), sim.system->skin());
   for (std::size_t b = 0; b < sim.bodies.size(); ++b) {
     const Simulation::BodyReport& r = sim.bodies[b];
-    if (r.kind == "spheres") {
+    if (r.kind == IceKind::spheres) {
       std::printf("  ice.%zu: %lld listed spheres\n", b, (long long)r.spheres);
       continue;
     }
     std::printf(
         "  ice.%zu: %s, %lld floes, %lld spheres (R = %.4g m, bottom at z = %.4g m), %lld bonds; ice area fraction "
         "%.4f (lattice cells), %.4f (floe polygons)%s\n",
-        b, r.kind.c_str(), (long long)r.floes, (long long)r.spheres, r.radius, r.z_bottom, (long long)r.bonds,
-        r.ice_fraction, r.polygon_fraction,
+        b, to_string(r.kind), (long long)r.floes, (long long)r.spheres, r.radius, r.z_bottom,
+        (long long)r.bonds, r.ice_fraction, r.polygon_fraction,
         scene.ice[b].recycle ? "; recycled (one strip of new ice waits upstream)" : "");
   }
 }

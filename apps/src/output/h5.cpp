@@ -37,7 +37,6 @@ Id file_access(bool latest) {
 void quiet() {
   static std::once_flag once;
   std::call_once(once, [] {
-    H5dont_atexit();
     H5open();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   });

@@ -19,6 +19,18 @@ const std::vector<std::pair<std::string, StructureKind>>& structure_kinds() {
   return kinds;
 }
 
+const std::vector<std::pair<std::string, IceKind>>& ice_kinds() {
+  static const std::vector<std::pair<std::string, IceKind>> kinds = {
+      {"broken", IceKind::broken}, {"level", IceKind::level}, {"spheres", IceKind::spheres}};
+  return kinds;
+}
+
+const char* to_string(IceKind k) {
+  for (const auto& [word, kind] : ice_kinds())
+    if (kind == k) return word.c_str();
+  return "?";
+}
+
 const char* to_string(StructureKind k) {
   for (const auto& [word, kind] : structure_kinds())
     if (kind == k) return word.c_str();
@@ -224,31 +236,33 @@ void read_pusher(TableReader& r, IceSpec& body) {
 void read_bonds(Scene& scene, TableReader& r, IceSpec& body) {
   const dem::Material& mat = scene.materials[body.material];
   static const toml::table empty;
-  BondSpec& b = body.bonds;
+  dem::BondParams& b = body.bonds;
   const toml::node* bn = r.node("bonds");
   if (bn && bn->is_boolean()) {
-    b.enabled = bn->value<bool>().value();
-    if (b.enabled) bn = nullptr;  // `bonds = true`: the defaults
-    r.resolved().insert_or_assign("bonds", b.enabled);
+    body.bonded = bn->value<bool>().value();
+    if (body.bonded) bn = nullptr;  // `bonds = true`: the defaults
+    r.resolved().insert_or_assign("bonds", body.bonded);
   } else if (bn && !bn->is_table()) {
     r.fail("bonds", "expected a table [ice.bonds] or bonds = false");
   }
-  if (b.enabled) {
+  if (body.bonded) {
     TableReader br(bn ? *bn->as_table() : empty, r.file(), r.key_path("bonds"),
                    child_table(r.resolved(), "bonds"), schema::section("ice.N.bonds"));
+    // The DEM's own parameters: G from E and ν, the friction angle in radians.
     b.youngs_modulus = br.number("youngs_modulus", mat.youngs_modulus);
-    b.poisson_ratio = br.number("poisson_ratio", mat.poisson_ratio);
+    const double poisson_ratio = br.number("poisson_ratio", mat.poisson_ratio);
+    b.shear_modulus = b.youngs_modulus / (2.0 * (1.0 + poisson_ratio));
     b.tensile_strength = br.number("tensile_strength");  // inf: unlimited
     b.cohesion = br.number("cohesion");
     b.compressive_strength = br.number("compressive_strength");
-    b.friction_angle = br.number("friction_angle");
+    b.friction_angle = br.number("friction_angle") * M_PI / 180.0;
     b.radius_ratio = br.number("radius_ratio");
     b.damping_ratio = br.number("damping_ratio");
-    b.strain_rate_transition = br.number("strain_rate_transition");
-    if (b.strain_rate_transition > 0.0) {
-      b.strain_rate_exponent = br.number("strain_rate_exponent");
+    b.rate_transition = br.number("strain_rate_transition");
+    if (b.rate_transition > 0.0) {
+      b.rate_exponent = br.number("strain_rate_exponent");
       b.brittle_ratio = br.number("brittle_ratio");
-      b.strain_rate_time = br.number("strain_rate_time");
+      b.rate_time = br.number("strain_rate_time");
       if (!std::isfinite(b.cohesion) && !std::isfinite(b.compressive_strength))
         br.fail("strain_rate_transition", "scales cohesion and compressive_strength, and both are unlimited");
     } else {
@@ -264,7 +278,7 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
   read_region(r, body);
   body.thickness = r.number("thickness");
   body.layers = int(r.integer("layers"));
-  if (body.kind == "broken") {
+  if (body.kind == IceKind::broken) {
     body.concentration = r.number("concentration");
     const std::array<double, 2> d =
         r.number_pair("floe_size", "[d_min, d_max], floe equivalent-area diameters in m");
@@ -302,8 +316,8 @@ void read_ice(Scene& scene, const toml::table& root, toml::table& resolved, cons
       TableReader r(*bodies->get(b)->as_table(), file, path, push_table(ice_out), schema::section("ice.N"));
       IceSpec body;
       body.where = r.where("kind");
-      body.kind = r.string("kind");
-      r.applies("kind", body.kind);
+      body.kind = r.choice("kind", ice_kinds());
+      r.applies("kind", to_string(body.kind));
       body.material = material_index(scene, r, "material");
       if (body.generated()) {
         read_generated_ice(scene, r, body);
@@ -605,7 +619,7 @@ void read_calibration(Scene& scene, const toml::table& root, toml::table& resolv
   r.applies("test", c.test);
   if (c.test == "bending") c.span = r.number("span");
   r.finish(scene.unused_keys);
-  if (scene.ice.size() != 1 || scene.ice[0].kind != "level") {
+  if (scene.ice.size() != 1 || scene.ice[0].kind != IceKind::level) {
     throw InputError(c.where +
                      ": [calibration] needs exactly one [[ice]] body of kind = \"level\" (the specimen)");
   }

@@ -24,23 +24,6 @@ bool Obstacles::overlaps_shell(const dem::Vec3& c, double r) const {
          std::abs(std::hypot(c.x(), c.y()) - r_mid) < half_thickness + r * (1.0 - 1e-9);
 }
 
-dem::BondParams bond_params(const BondSpec& b) {
-  dem::BondParams p;
-  p.youngs_modulus = b.youngs_modulus;
-  p.shear_modulus = b.youngs_modulus / (2.0 * (1.0 + b.poisson_ratio));
-  p.radius_ratio = b.radius_ratio;
-  p.damping_ratio = b.damping_ratio;
-  p.tensile_strength = b.tensile_strength;
-  p.cohesion = b.cohesion;
-  p.compressive_strength = b.compressive_strength;
-  p.friction_angle = b.friction_angle * M_PI / 180.0;
-  p.rate_transition = b.strain_rate_transition;
-  p.rate_exponent = b.strain_rate_exponent;
-  p.brittle_ratio = b.brittle_ratio;
-  p.rate_time = b.strain_rate_time;
-  return p;
-}
-
 dem::Vec3 body_velocity(const Scene& scene, const IceSpec& body) {
   if (body.velocity) return *body.velocity;
   return scene.water.present ? scene.water.settings.current : dem::Vec3::Zero();
@@ -67,7 +50,7 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
     return false;
   };
   try {
-    if (body.kind == "level") {
+    if (body.kind == IceKind::level) {
       out.field = dem::generate_level_sheet(region, cell, blocked);
     } else {
       dem::FloeFieldSpec fs;
@@ -91,7 +74,7 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
   ls.density = scene.materials[std::size_t(body.material)].density;
   ls.material = body.material;
   ls.velocity = body_velocity(scene, body);
-  ls.bonded = body.bonds.enabled;
+  ls.bonded = body.bonded;
   ls.bond_params = bond_params_index;
   ls.first_id = first_id;
   ls.first_floe = first_floe;

@@ -26,7 +26,7 @@ IceRecycler::IceRecycler(const Scene& scene, int body, Obstacles obstacles, int 
                      ": recycle and pusher exclude each other (the pusher holds the upstream edge)");
   dir_ = drive > 0.0 ? 1.0 : -1.0;
   const double cell = b.thickness / b.layers;
-  strip_ = std::max(b.kind == "broken" ? 1.5 * b.floe_max : 0.0, 10.0 * cell);
+  strip_ = std::max(b.kind == IceKind::broken ? 1.5 * b.floe_max : 0.0, 10.0 * cell);
 }
 
 bool IceRecycler::apply(dem::DemSystem& sys, IdCounter& ids, std::vector<int>& floe_body) {

@@ -58,7 +58,7 @@ Obstacles build_structure(const Scene& scene, Simulation& sim) {
 void place_generated_body(const Scene& scene, std::size_t bi, const Obstacles& obstacles, Simulation& sim) {
   const IceSpec& body = scene.ice[bi];
   dem::ParticleId& next_id = sim.ids.next_id;
-  const int bp = sim.system->add_bond_params(bond_params(body.bonds));
+  const int bp = sim.system->add_bond_params(body.bonds);
   const dem::Region2 region{body.region_x[0], body.region_x[1], body.region_y[0], body.region_y[1]};
   const std::uint64_t seed = std::uint64_t(scene.run.seed) * 1000003ull + bi;
   GeneratedBody g = generate_body(scene, body, region, seed, obstacles, next_id, sim.ids.next_floe, bp);

@@ -30,17 +30,17 @@ struct BondNetwork {
   std::vector<BondDampers> dampers;      // per bond, from its spheres' masses (index_bonds)
   std::vector<BondRequest> pending;      // made at initialize() from the positions
   std::vector<Bond> bonds;
-  std::vector<std::uint8_t> face_a;      // face of a (its lattice frame) the bond covers
-  std::vector<int> ia, ib;               // current particle indices of the two ends
-  std::vector<int> slot;                 // pair of the neighbour list, or −1
-  std::vector<BondForces> forces;        // of the current step (zero for broken bonds)
-  std::vector<BondFailure> failure;      // failure found in the current step's pass
-  std::vector<int> block_breaks;         // per fixed block of bonds: failures found in the pass
-  std::vector<int> offsets, entries;     // per particle: 2·bond + (0: is a, 1: is b)
+  std::vector<std::uint8_t> face_a;       // face of a (its lattice frame) the bond covers
+  std::vector<int> ia, ib;                // current particle indices of the two ends
+  std::vector<int> slot;                  // pair of the neighbour list, or −1
+  std::vector<BondForces> forces;         // of the current step (zero for broken bonds)
+  std::vector<BondFailure> failure;       // failure found in the current step's pass
+  std::vector<int> block_breaks;          // per fixed block of bonds: failures found in the pass
+  std::vector<int> offsets, entries;      // per particle: 2·bond + (0: is a, 1: is b)
   std::vector<std::uint8_t> pair_bonded;  // per pair of the list: joined by an intact bond
   std::vector<BondEvent> events;
-  std::int64_t broken = 0;        // broken bonds still in `bonds`
-  std::int64_t broken_total = 0;  // every break of the run
+  std::int64_t broken = 0;         // broken bonds still in `bonds`
+  std::int64_t broken_total = 0;   // every break of the run
   std::int64_t block_size = 1024;  // bonds per fixed block (block_size, index_bonds)
 
   std::int64_t n_intact() const { return std::int64_t(bonds.size()) - broken; }

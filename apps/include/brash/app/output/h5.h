@@ -3,10 +3,9 @@
 // library (used by history.h5, checkpoints, modes.h5, the statistics and the tests).
 //
 // Every failing call throws h5::Error naming the file, the object and the operation; the library's
-// own error stack is never printed (it is switched off once, and the library's exit-time cleanup,
-// which prints "infinite loop closing library" when a file cannot be flushed, is not registered).
-// A file whose writes failed is closed without further writes, so what was flushed before stays
-// readable.
+// own error stack is never printed (it is switched off once). Writers make room on disk before the
+// library writes (HistoryWriter::reserve), so a full disk fails before HDF5 touches the file, which
+// then closes cleanly with what earlier flushes wrote.
 #include <hdf5.h>
 
 #include <cstdint>
@@ -119,8 +118,7 @@ class File : public Object {
   File(Id id, std::string file) : Object(std::move(id), std::move(file), "/") {}
 };
 
-// Switches off the library's error printing and exit-time cleanup (idempotent; the constructors
-// above call it).
+// Switches off the library's error printing (idempotent; File::create and File::open call it).
 void quiet();
 
 }  // namespace brash::h5

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "brash/coupling/integrator.h"
+#include "brash/dem/bond.h"
 #include "brash/dem/contact_params.h"
 #include "brash/dem/material.h"
 #include "brash/dem/types.h"
@@ -37,6 +38,11 @@ struct OutputSpec {
   std::vector<std::int64_t> monitor_particles;
 };
 
+// The kinds of ice body ([[ice]] kind): a broken floe field, a level sheet, listed spheres.
+enum class IceKind { broken, level, spheres };
+const char* to_string(IceKind k);
+const std::vector<std::pair<std::string, IceKind>>& ice_kinds();
+
 struct SphereSpec {
   dem::Vec3 position = dem::Vec3::Zero();
   dem::Vec3 velocity = dem::Vec3::Zero();
@@ -46,25 +52,8 @@ struct SphereSpec {
   std::string where;  // "file:line" for messages
 };
 
-struct BondSpec {
-  bool enabled = true;                // `bonds = false`: a loose lattice
-  double youngs_modulus = 0.0;        // Pa (default: the material's)
-  double poisson_ratio = 0.0;         // (default: the material's)
-  double tensile_strength = 0.0;      // Pa; infinity = unlimited
-  double cohesion = 0.0;              // Pa; infinity = unlimited
-  double compressive_strength = 0.0;  // Pa; infinity = unlimited (crushing of the bond)
-  double friction_angle = 0.0;        // degrees
-  double radius_ratio = 1.0;
-  double damping_ratio = 0.1;
-  // Strain-rate-dependent c and σ_c (docs/physics-choices.md §31); transition 0 = off.
-  double strain_rate_transition = 0.0;  // 1/s
-  double strain_rate_exponent = 0.22;
-  double brittle_ratio = 0.5;
-  double strain_rate_time = 0.01;  // s
-};
-
 struct IceSpec {
-  std::string kind;  // "broken" | "level" | "spheres"
+  IceKind kind = IceKind::spheres;
   int material = 0;
   std::vector<SphereSpec> spheres;  // kind = "spheres"
   // Generated ice (kind = "broken" | "level").
@@ -77,9 +66,10 @@ struct IceSpec {
   bool recycle = false;
   std::optional<dem::Vec3> pusher;      // prescribed velocity of the upstream edge
   bool pusher_follows_current = false;  // pusher = { velocity = "current" }: *pusher is the current
-  BondSpec bonds;
-  std::string where;  // file:line of the body
-  bool generated() const { return kind != "spheres"; }
+  bool bonded = true;                   // `bonds = false`: a loose lattice
+  dem::BondParams bonds;  // [ice.bonds], in the DEM's own terms (G from E and ν, the angle in rad)
+  std::string where;      // file:line of the body
+  bool generated() const { return kind != IceKind::spheres; }
 };
 
 struct WallSpec {

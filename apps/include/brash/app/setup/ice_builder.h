@@ -36,7 +36,6 @@ struct GeneratedBody {
   double z_bottom = 0.0;
 };
 
-dem::BondParams bond_params(const BondSpec& b);
 dem::Vec3 body_velocity(const Scene& scene, const IceSpec& body);
 // Bottom of the lattice: the floating equilibrium z_w − (ρ_i/ρ_w)·h with water, −h/2 without.
 double body_z_bottom(const Scene& scene, const IceSpec& body);

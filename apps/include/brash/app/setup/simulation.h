@@ -26,7 +26,7 @@ struct Simulation {
   std::unique_ptr<CoupledStructure> structure;  // null without [structure]
   // Generated ice: per body, what the generator made (counts, concentration) for `check` and the summary.
   struct BodyReport {
-    std::string kind;
+    IceKind kind = IceKind::spheres;
     std::int64_t spheres = 0, bonds = 0, floes = 0;
     double ice_fraction = 0.0, polygon_fraction = 0.0;
     double radius = 0.0, z_bottom = 0.0;
