@@ -36,8 +36,8 @@ position = [0.0, 0.0, 0.06]
 radius = 0.05
 )");
   const auto out = dir / "out";
-  const test::CommandResult r =
-      test::run_brash("run '" + file.string() + "' -o " + out.string());  // single quotes: the shell keeps the name
+  const test::CommandResult r = test::run_brash("run '" + file.string() + "' -o " +
+                                                out.string());  // single quotes: the shell keeps the name
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(out / "summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);  // throws on invalid JSON

@@ -555,13 +555,15 @@ void read_structure_waterline(Scene& scene, TableReader& r, const std::string& f
   if (n && !n->is_table()) r.fail("waterline", "expected a table { z, band, sectors, abrasion_law }");
   TableReader wr(n ? *n->as_table() : empty, file, "structure.waterline",
                  child_table(r.resolved(), "waterline"), schema::section("structure.waterline"));
-  st.waterline_z = wr.number("z", scene.water.present ? scene.water.settings.level : 0.0);
-  st.waterline_band = wr.number("band");
-  st.waterline_sectors = int(wr.integer("sectors"));
-  st.abrasion_law = wr.string("abrasion_law");
-  if (st.abrasion_law == "linear") {
-    const toml::node* c = wr.node("abrasion_coefficients");
-    const toml::array* a = c ? c->as_array() : nullptr;
+  coupling::WaterlineSettings& ws = st.waterline;
+  ws.z = wr.number("z", scene.water.present ? scene.water.settings.level : 0.0);
+  ws.band = wr.number("band");
+  ws.sectors = int(wr.integer("sectors"));
+  const std::string law = wr.string("abrasion_law");
+  if (law == "linear") {
+    std::array<double, 3> c{};
+    const toml::node* cn = wr.node("abrasion_coefficients");
+    const toml::array* a = cn ? cn->as_array() : nullptr;
     if (!a || a->size() != 3) {
       wr.fail("abrasion_coefficients",
               "expected [a, b, c]: rate = a + b·p + c·T in mm of abrasion per km of ice "
@@ -572,12 +574,15 @@ void read_structure_waterline(Scene& scene, TableReader& r, const std::string& f
       const std::optional<double> v = a->get(k)->value<double>();
       if (!v || !std::isfinite(*v))
         wr.fail("abrasion_coefficients", "expected three finite numbers [a, b, c]");
-      st.abrasion_coefficients[k] = *v;
+      c[k] = *v;
       out.push_back(*v);
     }
     wr.resolved().insert_or_assign("abrasion_coefficients", out);
+    // rate = a + b·p + c·T in mm of abrasion per km of ice sliding, p in MPa: mm/km → m/m.
+    ws.law = std::make_shared<coupling::AbrasionLaw>(coupling::AbrasionLaw{
+        "linear", [c](double p, double T) { return 1e-6 * (c[0] + c[1] * p / 1e6 + c[2] * T); }});
   }
-  wr.applies("abrasion_law", st.abrasion_law);
+  wr.applies("abrasion_law", law);
   wr.finish(scene.unused_keys);
 }
 

@@ -150,19 +150,10 @@ void build_surface(const Scene& scene, double outer_radius, Simulation& sim) {
                                                               scene.contact, scene.structure.material,
                                                               dem::Vec3(0, 0, cs.built.base_z));
   sim.system->set_external_contacts(cs.contacts.get());
-  coupling::WaterlineSettings ws;
-  ws.z = scene.structure.waterline_z;
-  ws.band = scene.structure.waterline_band;
-  ws.sectors = scene.structure.waterline_sectors;
+  coupling::WaterlineSettings ws = scene.structure.waterline;
   ws.outer_radius = outer_radius;
   cs.outer_radius = outer_radius;
   ws.ice_temperature = scene.materials[std::size_t(scene.ice.front().material)].temperature;
-  if (scene.structure.abrasion_law == "linear") {
-    const std::array<double, 3> c = scene.structure.abrasion_coefficients;
-    ws.law = std::make_shared<coupling::AbrasionLaw>(coupling::AbrasionLaw{
-        "linear",
-        [c](double p, double T) { return 1e-6 * (c[0] + c[1] * p / 1e6 + c[2] * T); }});  // mm/km → m/m
-  }
   cs.waterline = std::make_unique<coupling::WaterlineMonitor>(ws);
   for (const auto& [name, point] : scene.structure.monitor) {
     int best = 0;

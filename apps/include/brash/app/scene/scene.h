@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "brash/coupling/integrator.h"
+#include "brash/coupling/waterline_settings.h"
 #include "brash/dem/bond.h"
 #include "brash/dem/contact_params.h"
 #include "brash/dem/material.h"
@@ -127,11 +128,10 @@ struct StructureSpec {
   double hht_alpha = -0.05;
   bool two_sided = false;
   std::vector<std::pair<std::string, dem::Vec3>> monitor;
-  double waterline_z = 0.0, waterline_band = 0.2;
-  int waterline_sectors = 36;
-  std::string abrasion_law = "none";              // "none" | "linear"
-  std::array<double, 3> abrasion_coefficients{};  // linear: a (mm/km), b (mm/km per MPa), c (mm/km per °C)
-  std::string where;                              // file:line of [structure]
+  // [structure.waterline]: z, band, sectors and the abrasion law (null: none), filled by the reader;
+  // the outer radius and the ice temperature come from the mesh and the first ice body's material.
+  coupling::WaterlineSettings waterline;
+  std::string where;  // file:line of [structure]
 };
 
 // [calibration]: the scene's one `level` body becomes a virtual test specimen (brash/app/setup/calibration.h).
