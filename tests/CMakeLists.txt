@@ -22,18 +22,19 @@ if(BRASH_SANITIZE)
   set(BRASH_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitizers/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
 
-# brash_test(NAME LABELS l... LIBS lib... SOURCES file...): a test program linking only what it
-# tests. Labels: unit (fast; also run under the sanitizer build), verification, cli (the test
-# starts the `brash` program).
+# brash_test(NAME LABEL l LIBS lib... SOURCES file...): a test program linking only what it tests.
+# Labels (ctest -L takes a regular expression): unit (fast; also run under the sanitizer build),
+# verification, and unit_cli / verification_cli for those that start the `brash` program, so
+# -L unit, -L verification and -L cli each select what they name.
 function(brash_test name)
-  cmake_parse_arguments(T "" "" "LABELS;LIBS;SOURCES" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   brash_target_defaults(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "${BRASH_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} ENVIRONMENT "${BRASH_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-brash_test(unit_dem LABELS unit LIBS brash_dem SOURCES
+brash_test(unit_dem LABEL unit LIBS brash_dem SOURCES
   unit/restitution_map_test.cpp
   unit/contact_kernel_test.cpp
   unit/neighbor_list_test.cpp
@@ -43,29 +44,29 @@ brash_test(unit_dem LABELS unit LIBS brash_dem SOURCES
   unit/drift_test.cpp
   unit/bond_batch_test.cpp
   unit/block_schedule_test.cpp)
-brash_test(unit_fem LABELS unit LIBS brash_fem SOURCES
+brash_test(unit_fem LABEL unit LIBS brash_fem SOURCES
   unit/shell_element_test.cpp)
-brash_test(unit_fem_mesh LABELS unit cli LIBS brash_fem brash_test_core SOURCES
+brash_test(unit_fem_mesh LABEL unit_cli LIBS brash_fem brash_test_core SOURCES
   unit/gmsh_mesh_test.cpp)
-brash_test(verification_fem LABELS verification LIBS brash_fem SOURCES
+brash_test(verification_fem LABEL verification LIBS brash_fem SOURCES
   verification/shell_static_test.cpp
   verification/shell_dynamics_test.cpp)
-brash_test(unit_coupling LABELS unit LIBS brash_coupling SOURCES
+brash_test(unit_coupling LABEL unit LIBS brash_coupling SOURCES
   unit/load_transfer_test.cpp
   unit/waterline_test.cpp
   unit/surface_candidates_test.cpp)
-brash_test(verification_coupling LABELS verification LIBS brash_coupling SOURCES
+brash_test(verification_coupling LABEL verification LIBS brash_coupling SOURCES
   verification/coupling_test.cpp)
-brash_test(verification_coupling_run LABELS verification cli LIBS brash_app brash_test_support SOURCES
+brash_test(verification_coupling_run LABEL verification_cli LIBS brash_app brash_test_support SOURCES
   verification/waterline_run_test.cpp)
-brash_test(unit_app LABELS unit LIBS brash_app brash_test_support SOURCES
+brash_test(unit_app LABEL unit LIBS brash_app brash_test_support SOURCES
   unit/scene_reader_test.cpp
   unit/scene_schema_test.cpp
   unit/history_writer_test.cpp
   unit/fuzz_regression_test.cpp
   unit/progress_test.cpp
   unit/reference_values_test.cpp)
-brash_test(unit_cli LABELS unit cli LIBS brash_app brash_test_support SOURCES
+brash_test(unit_cli LABEL unit_cli LIBS brash_app brash_test_support SOURCES
   unit/modal_command_test.cpp
   unit/coupled_run_test.cpp
   unit/statistics_test.cpp
@@ -73,24 +74,24 @@ brash_test(unit_cli LABELS unit cli LIBS brash_app brash_test_support SOURCES
   unit/error_classes_test.cpp
   unit/output_failure_test.cpp
   unit/summary_json_test.cpp)
-brash_test(verification_dem LABELS verification LIBS brash_dem SOURCES
+brash_test(verification_dem LABEL verification LIBS brash_dem SOURCES
   verification/restitution_test.cpp
   verification/tangential_test.cpp
   verification/conservation_test.cpp
   verification/cone_law_test.cpp)
-brash_test(verification_dem_run LABELS verification cli LIBS brash_app brash_test_support SOURCES
+brash_test(verification_dem_run LABEL verification_cli LIBS brash_app brash_test_support SOURCES
   verification/chung_ooi_test.cpp
   verification/threads_test.cpp
   verification/extremes/dem_core_test.cpp
   verification/extremes/dem_sweep_test.cpp
   verification/extremes/structure_sweep_test.cpp
   verification/extremes/ice_sweep_test.cpp)
-brash_test(verification_ice LABELS verification LIBS brash_app brash_test_support SOURCES
+brash_test(verification_ice LABEL verification LIBS brash_app brash_test_support SOURCES
   verification/bonds_test.cpp
   verification/water_test.cpp
   verification/ice_field_test.cpp
   verification/recycling_test.cpp)
-brash_test(verification_ice_run LABELS verification cli LIBS brash_app brash_test_support SOURCES
+brash_test(verification_ice_run LABEL verification_cli LIBS brash_app brash_test_support SOURCES
   verification/calibration_test.cpp
   verification/restart_test.cpp
   verification/study_test.cpp
@@ -105,7 +106,7 @@ set_tests_properties(scripts.accuracy_tables PROPERTIES LABELS scripts)
 add_test(NAME docs.scenes_md_is_generated
          COMMAND ${CMAKE_COMMAND} -DBRASH=$<TARGET_FILE:brash> -DPAGE=${CMAKE_SOURCE_DIR}/docs/scenes.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_generated.cmake)
-set_tests_properties(docs.scenes_md_is_generated PROPERTIES LABELS "cli;docs")
+set_tests_properties(docs.scenes_md_is_generated PROPERTIES LABELS docs_cli)
 
 # The application layer reads as thin drivers: no function in apps/ over 80 lines.
 add_test(NAME style.apps_function_lengths
