@@ -20,10 +20,9 @@ namespace {
 
 // A sphere bouncing on a floor for long enough to fill any small limit; monitored, so each sample
 // is a few hundred bytes.
-std::string scene(double vtk_interval) {
+std::string scene(double vtk_interval, double duration) {
   std::ostringstream os;
-  os << R"([run]
-duration = 100.0
+  os << "[run]\nduration = " << duration << R"(
 dt = 1e-5
 gravity = 9.81
 [output]
@@ -78,7 +77,7 @@ void expect_readable_history(const std::filesystem::path& h5, const std::string&
 
 TEST(OutputFailure, FullDiskStopsWithExit4AndKeepsTheHistory) {
   const auto dir = test::fresh_dir("output_full_disk");
-  const auto file = test::write_file(dir / "s.toml", scene(0.0));
+  const auto file = test::write_file(dir / "s.toml", scene(0.0, 100.0));
   const auto out = dir / "out";
   // 4 MiB for every file the run writes; SIGXFSZ ignored so a write past it fails with EFBIG.
   const std::string cmd = "bash -c 'ulimit -f 4096; trap \"\" XFSZ; exec " + std::string(BRASH_EXECUTABLE) +
@@ -105,13 +104,15 @@ TEST(OutputFailure, FullDiskStopsWithExit4AndKeepsTheHistory) {
 
 TEST(OutputFailure, RemovedOutputDirectoryStopsWithExit4) {
   const auto dir = test::fresh_dir("output_removed_dir");
-  const auto file = test::write_file(dir / "s.toml", scene(0.01));
+  const auto file = test::write_file(dir / "s.toml", scene(0.01, 30.0));
   const auto out = dir / "out";
-  // Start the run, wait for its first VTK frames, remove the VTK directory.
-  const std::string cmd =
-      "(" + std::string(BRASH_EXECUTABLE) + " run " + file.string() + " -o " + out.string() +
-      " & pid=$!; for i in $(seq 1 600); do [ -f " + (out / "vtk" / "particles_00002.vtu").string() +
-      " ] && break; sleep 0.05; done; rm -rf " + (out / "vtk").string() + "; wait $pid; echo EXIT=$?) 2>&1";
+  // Start the run, wait for its first VTK frames, take the VTK directory away (a rename is atomic:
+  // `rm -rf` can lose the race with the frame being written), then delete it.
+  const std::string vtk = (out / "vtk").string();
+  const std::string cmd = "(" + std::string(BRASH_EXECUTABLE) + " run " + file.string() + " -o " +
+                          out.string() + " & pid=$!; for i in $(seq 1 600); do [ -f " + vtk +
+                          "/particles_00002.vtu ] && break; sleep 0.05; done; mv " + vtk + " " + vtk +
+                          ".gone; rm -rf " + vtk + ".gone; wait $pid; echo EXIT=$?) 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string output;
