@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace brash::test {
@@ -34,6 +35,31 @@ std::filesystem::path write_file(const std::filesystem::path& path, const std::s
   out << text;
   if (!out) throw std::runtime_error("cannot write " + path.string());
   return path;
+}
+
+std::string sphere_on_floor_scene(double duration, double history_interval, double vtk_interval,
+                                  double start_z) {
+  std::ostringstream os;
+  os << "[run]\nduration = " << duration << "\ndt = 1e-5\ngravity = 9.81\n"
+     << "[output]\nhistory_interval = " << history_interval
+     << "\nmonitor_particles = [0]\nvtk_interval = " << vtk_interval << "\n"
+     << R"([materials.ice]
+density = 910.0
+youngs_modulus = 1e8
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.3
+[[wall]]
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+material = "ice"
+[[ice]]
+kind = "spheres"
+material = "ice"
+[[ice.spheres]]
+position = [0.0, 0.0, )"
+     << start_z << "]\nradius = 0.05\n";
+  return os.str();
 }
 
 std::filesystem::path scenes_dir() { return std::filesystem::path(BRASH_SOURCE_DIR) / "apps" / "scenes"; }

@@ -22,6 +22,12 @@ std::filesystem::path fresh_dir(const std::string& name);
 // Writes text to a file, returning its path.
 std::filesystem::path write_file(const std::filesystem::path& path, const std::string& text);
 
+// A scene of one ice sphere (R = 0.05 m) dropped onto a floor from z = `start_z`, for tests of the
+// program's behaviour rather than of its physics: `duration` s at dt = 1e-5 s, history samples
+// every `history_interval` s with particle 0 monitored, VTK frames every `vtk_interval` s (0: none).
+std::string sphere_on_floor_scene(double duration, double history_interval = 1e-3, double vtk_interval = 0.0,
+                                  double start_z = 0.2);
+
 // The repository's apps/scenes directory.
 std::filesystem::path scenes_dir();
 

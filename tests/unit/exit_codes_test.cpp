@@ -11,31 +11,7 @@
 using namespace brash;
 
 namespace {
-const char* kLong = R"(
-[run]
-duration = 1000.0
-dt = 1e-5
-gravity = 9.81
-[output]
-history_interval = 1e-3
-monitor_particles = [0]
-[materials.ice]
-density = 910.0
-youngs_modulus = 1e8
-poisson_ratio = 0.33
-restitution = 0.3
-friction = 0.3
-[[wall]]
-point = [0.0, 0.0, 0.0]
-normal = [0.0, 0.0, 1.0]
-material = "ice"
-[[ice]]
-kind = "spheres"
-material = "ice"
-[[ice.spheres]]
-position = [0.0, 0.0, 0.2]
-radius = 0.05
-)";
+const std::string kLong = test::sphere_on_floor_scene(1000.0);
 }  // namespace
 
 TEST(ExitCodes, UnwritableOutputDirectoryIsBadInput) {

@@ -18,36 +18,9 @@ using namespace brash;
 
 namespace {
 
-// A sphere bouncing on a floor for long enough to fill any small limit; monitored, so each sample
-// is a few hundred bytes.
+// A sphere bouncing on a floor; monitored, so each sample is a few hundred bytes.
 std::string scene(double vtk_interval, double duration) {
-  std::ostringstream os;
-  os << "[run]\nduration = " << duration << R"(
-dt = 1e-5
-gravity = 9.81
-[output]
-history_interval = 1e-2
-monitor_particles = [0]
-vtk_interval = )"
-     << vtk_interval << R"(
-[materials.ice]
-density = 910.0
-youngs_modulus = 1e8
-poisson_ratio = 0.33
-restitution = 0.3
-friction = 0.3
-[[wall]]
-point = [0.0, 0.0, 0.0]
-normal = [0.0, 0.0, 1.0]
-material = "ice"
-[[ice]]
-kind = "spheres"
-material = "ice"
-[[ice.spheres]]
-position = [0.0, 0.0, 0.2]
-radius = 0.05
-)";
-  return os.str();
+  return test::sphere_on_floor_scene(duration, 1e-2, vtk_interval);
 }
 
 // The output's lines that are not progress reports.

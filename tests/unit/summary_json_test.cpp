@@ -14,27 +14,7 @@ using namespace brash;
 TEST(SummaryJson, ASceneNameWithQuotesAndNonAsciiGivesValidJson) {
   const auto dir = test::fresh_dir("summary_json");
   const std::string name = "floe \"Ålesund\" ü\\ice.toml";
-  const auto file = test::write_file(dir / name, R"(
-[run]
-duration = 0.01
-dt = 1e-5
-[materials.ice]
-density = 910.0
-youngs_modulus = 1e8
-poisson_ratio = 0.33
-restitution = 0.3
-friction = 0.3
-[[wall]]
-point = [0.0, 0.0, 0.0]
-normal = [0.0, 0.0, 1.0]
-material = "ice"
-[[ice]]
-kind = "spheres"
-material = "ice"
-[[ice.spheres]]
-position = [0.0, 0.0, 0.06]
-radius = 0.05
-)");
+  const auto file = test::write_file(dir / name, test::sphere_on_floor_scene(0.01, 1e-3, 0.0, 0.06));
   const auto out = dir / "out";
   const test::CommandResult r = test::run_brash("run '" + file.string() + "' -o " +
                                                 out.string());  // single quotes: the shell keeps the name
