@@ -20,17 +20,16 @@ double clipped_restitution(LawKind law, double gamma) {
   // RK4 on (x, v) with x'' = −f(x, x'). The step is fine enough for 1e-9 in e (see the unit test,
   // which compares against the closed form for the linear law and halves the step for Hertz).
   const double h = gamma > 2.0 ? 2.0e-5 / gamma : 2.0e-5;
-  const RestitutionForce f_law = restitution_force(law);
-  auto force = [&](LawKind, double g, double x_, double v_) { return f_law(g, x_, v_); };
-  double x = 0.0, v = 1.0, f_prev = force(law, gamma, x, v);
+  const RestitutionForce force = restitution_force(law);
+  double x = 0.0, v = 1.0, f_prev = force(gamma, x, v);
   for (long step = 0; step < 100000000L; ++step) {
-    const double k1x = v, k1v = -force(law, gamma, x, v);
-    const double k2x = v + 0.5 * h * k1v, k2v = -force(law, gamma, x + 0.5 * h * k1x, v + 0.5 * h * k1v);
-    const double k3x = v + 0.5 * h * k2v, k3v = -force(law, gamma, x + 0.5 * h * k2x, v + 0.5 * h * k2v);
-    const double k4x = v + h * k3v, k4v = -force(law, gamma, x + h * k3x, v + h * k3v);
+    const double k1x = v, k1v = -force(gamma, x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = -force(gamma, x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = -force(gamma, x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = -force(gamma, x + h * k3x, v + h * k3v);
     const double x_new = x + h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
     const double v_new = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-    const double f_new = force(law, gamma, x_new, v_new);
+    const double f_new = force(gamma, x_new, v_new);
     if (f_new <= 0.0 || x_new <= 0.0) {
       // End of contact between the two states: interpolate the rebound speed where the force (or,
       // without damping, the overlap) reaches zero.

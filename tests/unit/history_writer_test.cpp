@@ -10,7 +10,11 @@ TEST(HistoryWriter, RowsUnitsAndAttributesReadBack) {
   const auto dir = test::fresh_dir("history_writer");
   const auto file = dir / "history.h5";
   {
-    app::RootAttributes a{"test", "[run]\nduration = 1.0\n", 1e-3, 2, 0};
+    app::RootAttributes a;
+    a.version = "test";
+    a.scene = "[run]\nduration = 1.0\n";
+    a.dt = 1e-3;
+    a.n_particles = 2;
     app::HistoryWriter w;
     const app::SeriesId time = w.add({"/time", "s", {}});
     const app::SeriesId position = w.add({"/particles/position", "m", {2, 3}});

@@ -331,6 +331,12 @@ std::vector<std::string> File::datasets(const std::string& group) const {
   return names;
 }
 
+std::uint64_t File::size() const {
+  hsize_t n = 0;
+  if (H5Fget_filesize(id(), &n) < 0) fail("reading the file size failed");
+  return n;
+}
+
 void File::start_swmr() {
   if (H5Fstart_swmr_write(id()) < 0) fail("starting SWMR write mode failed");
 }

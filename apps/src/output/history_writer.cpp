@@ -133,10 +133,7 @@ void HistoryWriter::end_sample() {
 // lies beyond its data, which no reader opens. Failing here instead leaves the file as the last
 // flush wrote it, closed cleanly by the caller.
 void HistoryWriter::reserve(std::uint64_t bytes) {
-  const hsize_t eoa = [&] {
-    hsize_t size = 0;
-    return H5Fget_filesize(file_.id(), &size) < 0 ? hsize_t(0) : size;
-  }();
+  const std::uint64_t eoa = file_.size();
   std::error_code ec;
   const std::uint64_t eof = std::filesystem::file_size(path_, ec);
   const std::uint64_t end = std::max<std::uint64_t>(eoa, ec ? 0 : eof);

@@ -28,6 +28,14 @@ void add_arrays(vtkDataSetAttributes* attr, const std::vector<PointArray>& array
   }
 }
 
+// The grid's points from x, y, z triples.
+void set_points(vtkUnstructuredGrid* grid, const std::vector<double>& xyz) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) points->InsertNextPoint(xyz[k], xyz[k + 1], xyz[k + 2]);
+  grid->SetPoints(points);
+}
+
 void write_grid(const std::filesystem::path& file, vtkUnstructuredGrid* grid) {
   vtkObject::GlobalWarningDisplayOff();  // a failed write is reported once, by the exception below
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
@@ -66,11 +74,8 @@ void write_shell_vtu(const std::filesystem::path& file, const fem::TriangleMesh&
 void write_points_vtu(const std::filesystem::path& file, const std::vector<double>& xyz,
                       const std::vector<PointArray>& arrays) {
   const vtkIdType n = vtkIdType(xyz.size() / 3);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (vtkIdType k = 0; k < n; ++k) points->InsertNextPoint(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
   vtkNew<vtkUnstructuredGrid> grid;
-  grid->SetPoints(points);
+  set_points(grid, xyz);
   grid->Allocate(n);
   for (vtkIdType k = 0; k < n; ++k) grid->InsertNextCell(VTK_VERTEX, 1, &k);
   add_arrays(grid->GetPointData(), arrays, n);
@@ -94,12 +99,8 @@ void write_pvd(const std::filesystem::path& file,
 void write_lines_vtu(const std::filesystem::path& file, const std::vector<double>& xyz,
                      const std::vector<std::array<int, 2>>& lines,
                      const std::vector<PointArray>& cell_arrays) {
-  const vtkIdType n = vtkIdType(xyz.size() / 3);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (vtkIdType k = 0; k < n; ++k) points->InsertNextPoint(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
   vtkNew<vtkUnstructuredGrid> grid;
-  grid->SetPoints(points);
+  set_points(grid, xyz);
   grid->Allocate(vtkIdType(lines.size()));
   for (const auto& l : lines) {
     const vtkIdType ids[2] = {l[0], l[1]};

@@ -109,6 +109,8 @@ class File : public Object {
   Dataset write(const std::string& path, const std::vector<hsize_t>& dims, const double* values);
   // Every dataset under `group` (relative names), in name order.
   std::vector<std::string> datasets(const std::string& group = "/") const;
+  // The file's size as the library records it (its end of allocation), bytes.
+  std::uint64_t size() const;
   void start_swmr();
   void flush();
   // Closes the file; throws if the close (the final flush) fails.
