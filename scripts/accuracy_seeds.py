@@ -25,7 +25,11 @@ def main():
         groups.setdefault(r["setting"], []).append(r)
     print("| statistic | settings | runs | pooled s/m of one run | runs for ±%.0f %% (95 %%) |" % (100 * a.within))
     print("|---|---|---|---|---|")
-    for col, name in (("Fx_mean", "mean"), ("Fx_significant", "significant"), ("Fx_max", "maximum")):
+    # The statistics of docs/design/PHYSICS.md §4 as brash writes them now; runs.csv files of the
+    # earlier definition (docs/data/accuracy) carry the time mean and the up-crossing significant load.
+    stats = [("Fx_mean", "mean of peaks"), ("Fx_significant", "significant"), ("Fx_max", "maximum"),
+             ("Fx_time_mean", "time mean"), ("Fx_significant_upcrossing", "significant (up-crossing)")]
+    for col, name in [s for s in stats if runs and s[0] in runs[0]]:
         ss, dof, rel = 0.0, 0, []
         for rs in groups.values():
             x = [float(r[col]) for r in rs]

@@ -14,7 +14,7 @@
 # one substep and a substeps sweep of the shell would repeat one setting).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-brash="$root/build/apps/brash"
+brash="${BRASH:-$root/build/apps/brash}"  # BRASH=/path/to/brash runs another build
 scene="$root/apps/scenes/study_broken_ice.toml"
 out="${STUDY_DIR:-$root/apps/scenes/runs/accuracy_study}"
 duration="${DURATION:-80}"

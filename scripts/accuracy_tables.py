@@ -32,7 +32,11 @@ SWEEPS = {
     "substeps": ("structure.substeps", "min", "DEM steps per structure step"),
     "domain": ("ice.0.region.x", None, "domain"),
 }
-STATS = [("Fx_mean", "mean"), ("Fx_significant", "significant"), ("Fx_max", "maximum")]
+# These sweeps ran before the revised statistics of docs/design/PHYSICS.md §4: their columns are the
+# time mean (unchanged by the revision), the significant load of that time (the highest third of the
+# maxima between up-crossings of the time mean) and the maximum (unchanged).
+STATS = [("Fx_time_mean", "time mean"), ("Fx_significant_upcrossing", "significant (up-crossing)"),
+         ("Fx_max", "maximum")]
 COST = ("wall_time", "particle_steps_per_second")  # averaged over the runs that recorded them
 
 

@@ -7,7 +7,7 @@
 # Then: /usr/bin/python3 scripts/study_broken_ice.py STUDY_DIR docs/studies
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-brash="$root/build/apps/brash"
+brash="${BRASH:-$root/build/apps/brash}"  # BRASH=/path/to/brash runs another build
 scene="$root/apps/scenes/broken_ice_model_test.toml"
 out="${STUDY_DIR:-$root/apps/scenes/runs/study_broken_ice}"
 duration="${DURATION:-30}"

@@ -1,6 +1,9 @@
 """Helpers the study scripts share (scripts/accuracy_tables.py, scripts/study_*.py)."""
 import csv
+import json
 import math
+import os
+import subprocess
 
 # Student t(0.975, ν) for ν = 1 … 30 (Abramowitz & Stegun, Table 26.10), as
 # apps/src/analysis/study_statistics.cpp has it; beyond 30 the same Cornish–Fisher series.
@@ -32,6 +35,25 @@ def mean_ci(values):
         return m, float("nan")
     sd = math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
     return m, t975(len(x)) * sd / math.sqrt(len(x))
+
+
+def brash_binary():
+    """The brash program: $BRASH, else this checkout's build/apps/brash."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    return os.environ.get("BRASH") or os.path.join(here, "..", "build", "apps", "brash")
+
+
+def brash_stats(run_dir, t_from=None, t_to=None):
+    """`brash stats RUN/history.h5 --json` (docs/design/PHYSICS.md §4): the ice-load statistics of a run
+    as summary.json holds them, computed now from the stored history (so a study made before a
+    change of the statistics reads with today's definitions). Keys per direction: mean (of the peaks),
+    significant, maximum, time_mean, peaks, peaks_per_minute, loaded_fraction, threshold, window."""
+    cmd = [brash_binary(), "stats", os.path.join(run_dir, "history.h5"), "--json"]
+    if t_from is not None:
+        cmd += ["--from", str(t_from)]
+    if t_to is not None:
+        cmd += ["--to", str(t_to)]
+    return json.loads(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
 
 
 def save_log_x(fig, ax, xlabel, ylabel, path, legend_size=8):

@@ -3,7 +3,8 @@
 
     /usr/bin/python3 scripts/study_lighthouse.py STUDY_DIR [--figures docs/studies/figures]
 
-Per velocity run STUDY_DIR/v<v>/: the ice load statistics (summary.json) against ISO 19906's global
+Per velocity run STUDY_DIR/v<v>/: the ice load statistics (`brash stats --json`, docs/design/PHYSICS.md §4:
+mean of the load peaks, significant, maximum, time mean, loaded fraction) against ISO 19906's global
 crushing load for the 7.2 m lighthouse and 0.5 m ice (docs/design/VERIFICATION.md: F = p_G·w·h, plausibility
 band 0.3–1.5 × F), and the waterline datasets: the time-mean contact pressure per sector (after the
 spin-up), its largest interval mean, the sliding excursion and the abrasion depth per sector at the
@@ -11,14 +12,14 @@ end. Prints markdown tables and writes PNG figures.
 """
 import argparse
 import glob
-import subprocess
 import json
-import math
 import os
 
 import h5py
 import matplotlib
 import numpy as np
+
+from study_common import brash_stats
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -28,20 +29,6 @@ def iso19906(w, h, c_r=1.8e6):
     """ISO 19906 (2010) global crushing, docs/design/VERIFICATION.md: p_G = C_R (h/h1)^n (w/h)^m, h1 = 1 m."""
     n = -0.5 + h / 5.0 if h < 1.0 else -0.3
     return c_r * h ** n * (w / h) ** -0.16 * w * h
-
-
-def stats_from(run, t_from, t_to=None):
-    """F_x mean, significant, maximum (N) of `brash stats --from t_from [--to t_to]` (docs/design/PHYSICS.md §4)."""
-    brash = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "apps", "brash")
-    cmd = [brash, "stats", os.path.join(run, "history.h5"), "--from", str(t_from)]
-    if t_to is not None:
-        cmd += ["--to", str(t_to)]
-    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-    for line in out.splitlines():
-        f = line.split()
-        if f and f[0] == "x":
-            return float(f[1]), float(f[2]), float(f[3])
-    raise RuntimeError("no x row in brash stats output")
 
 
 def main():
@@ -61,8 +48,8 @@ def main():
     print("Three windows: after the scene's spin-up (output.spin_up); from 0.5 s (the crushing that "
           "starts at once from the indented state included); and the first crushing phase, from 0.5 s "
           "until the load falls below 5 % of its largest value so far for 0.5 s.\n")
-    print("| v (m/s) | window | F_x mean (MN) | F_x significant (MN) | F_x maximum (MN) | significant / ISO | in band | broken bonds | wall (s) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| v (m/s) | window | load peaks | F_x mean of peaks (MN) | F_x significant (MN) | F_x maximum (MN) | F_x time mean (MN) | loaded | significant / ISO | in band | broken bonds | wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     data = {}
     for r in runs:
         v = float(os.path.basename(r)[1:])
@@ -85,16 +72,13 @@ def main():
                 low_since = None
         windows = [(t_spin, None, "after spin-up"), (0.5, None, "from 0.5 s"), (0.5, t_end, "first crushing")]
         for t_from, t_to, label in windows:
-            mean, sig, mx = stats_from(r, t_from, t_to)
-            ratio = sig / F_iso
+            x = brash_stats(r, t_from, t_to)["x"]
+            ratio = x["significant"] / F_iso
             span = f"{t_from:g}–{(t_to if t_to else s['simulated_time']):.1f} s"
-            if sig == 0.0:  # no complete load cycle (up-crossing to up-crossing) in the window
-                sig_s, ratio_s, band = "— (no full cycle)", "—", "—"
-            else:
-                sig_s, ratio_s, band = f"{sig / 1e6:.3f}", f"{ratio:.2f}", "yes" if 0.3 <= ratio <= 1.5 else "no"
-            print(f"| {v} | {label}, {span} | {mean / 1e6:.3f} | {sig_s} | "
-                  f"{mx / 1e6:.3f} | {ratio_s} | {band} | "
-                  f"{s['n_bonds_broken']} | {s['wall_time']:.0f} |")
+            band = "yes" if 0.3 <= ratio <= 1.5 else "no"
+            print(f"| {v} | {label}, {span} | {x['peaks']} | {x['mean'] / 1e6:.3f} | {x['significant'] / 1e6:.3f} | "
+                  f"{x['maximum'] / 1e6:.3f} | {x['time_mean'] / 1e6:.3f} | {100 * x['loaded_fraction']:.0f} % | "
+                  f"{ratio:.2f} | {band} | {s['n_bonds_broken']} | {s['wall_time']:.0f} |")
         with h5py.File(os.path.join(r, "history.h5"), "r") as h:
             t = h["/time"][:]
             m = t > a.waterline_from

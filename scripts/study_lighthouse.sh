@@ -6,7 +6,7 @@
 # Then: /usr/bin/python3 scripts/study_lighthouse.py STUDY_DIR docs/studies
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-brash="$root/build/apps/brash"
+brash="${BRASH:-$root/build/apps/brash}"  # BRASH=/path/to/brash runs another build
 scene="$root/apps/scenes/level_ice_lighthouse.toml"
 out="${STUDY_DIR:-$root/apps/scenes/runs/study_lighthouse}"
 threads="${THREADS:-1}"

@@ -78,7 +78,7 @@ def main():
             runs[(model, float(v))] = load(r)
     f1 = next((d["f1"] for d in runs.values() if d["f1"]), None)
     print(f"first natural frequency f1 = {f1:.3f} Hz (modal analysis of the scene)\n")
-    print("| model | v (m/s) | F_x mean (kN) | F_x max (kN) | σ_u top (mm) | u top p-p/2 (mm) | load fundamental (Hz) | ÷ f₁ "
+    print("| model | v (m/s) | F_x time mean (kN) | F_x max (kN) | σ_u top (mm) | u top p-p/2 (mm) | load fundamental (Hz) | ÷ f₁ "
           "| f_resp (Hz) | 2π f₁ σ_u √2 / v | regime | broken bonds | wall (s) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     rows = {}

@@ -5,7 +5,7 @@
 # Then: /usr/bin/python3 scripts/study_vibration.py STUDY_DIR docs/studies
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-brash="$root/build/apps/brash"
+brash="${BRASH:-$root/build/apps/brash}"  # BRASH=/path/to/brash runs another build
 scene="$root/apps/scenes/ice_induced_vibration.toml"
 out="${STUDY_DIR:-$root/apps/scenes/runs/study_vibration}"
 threads="${THREADS:-1}"

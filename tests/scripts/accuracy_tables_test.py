@@ -11,7 +11,7 @@ import unittest
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 import accuracy_tables as at  # noqa: E402
 
-COLS = ["setting", "ice.0.layers", "seed", "Fx_mean", "Fx_significant", "Fx_max", "steps", "particles",
+COLS = ["setting", "ice.0.layers", "seed", "Fx_time_mean", "Fx_significant_upcrossing", "Fx_max", "steps", "particles",
         "wall_time", "particle_steps_per_second"]
 
 
@@ -33,11 +33,11 @@ class AccuracyTables(unittest.TestCase):
     def test_mean_and_half_width_are_student_t(self):
         one = self.rows[0]
         self.assertEqual(one["seeds"], "3")
-        self.assertAlmostEqual(float(one["Fx_mean"]), 75.0, places=12)
+        self.assertAlmostEqual(float(one["Fx_time_mean"]), 75.0, places=12)
         sd = math.sqrt(((70 - 75) ** 2 + (80 - 75) ** 2 + 0.0) / 2)
-        self.assertAlmostEqual(float(one["Fx_mean_ci95"]), 4.303 * sd / math.sqrt(3), places=12)
+        self.assertAlmostEqual(float(one["Fx_time_mean_ci95"]), 4.303 * sd / math.sqrt(3), places=12)
         two = self.rows[1]
-        self.assertAlmostEqual(float(two["Fx_mean_ci95"]), 12.706 * math.sqrt(50.0) / math.sqrt(2), places=12)
+        self.assertAlmostEqual(float(two["Fx_time_mean_ci95"]), 12.706 * math.sqrt(50.0) / math.sqrt(2), places=12)
 
     def test_cost_columns_average_the_runs_that_recorded_them(self):
         two = self.rows[1]
@@ -88,7 +88,7 @@ class AccuracyTables(unittest.TestCase):
         pooled = at.pool(row, runs[3:], "ice.0.layers")
         every = at.aggregate(runs, "ice.0.layers")[0]
         self.assertEqual(pooled["seeds"], "5")
-        for col in ("Fx_mean", "Fx_significant", "Fx_max"):
+        for col in ("Fx_time_mean", "Fx_significant_upcrossing", "Fx_max"):
             self.assertAlmostEqual(float(pooled[col]), float(every[col]), places=9)
             self.assertAlmostEqual(float(pooled[col + "_ci95"]), float(every[col + "_ci95"]), places=9)
         self.assertAlmostEqual(float(pooled["wall_time"]), (100 + 101 + 102 + 103) / 4.0, places=12)
@@ -99,14 +99,14 @@ class AccuracyTables(unittest.TestCase):
         later = [run(1, 4, 90.0, 1530.0, 4300.0, 100.0, 2e6), run(3, 1, 60.0, 1400.0, 3900.0, 500.0, 1e6)]
         rows, taken = at.merge(study, later, "ice.0.layers")
         self.assertEqual([r["seeds"] for r in rows], ["4", "1"])  # pooled; the new setting appended
-        self.assertAlmostEqual(float(rows[0]["Fx_mean"]), (70 + 80 + 75 + 90) / 4.0, places=9)
+        self.assertAlmostEqual(float(rows[0]["Fx_time_mean"]), (70 + 80 + 75 + 90) / 4.0, places=9)
         # Runs that repeat the row's seeds are not pooled (they would count twice): with more
         # seeds they replace the row, with as many or fewer the row stays.
         again = [run(1, k, 50.0, 1500.0, 4000.0, 100.0, 2e6) for k in (1, 2, 3, 4)]
         rows, _ = at.merge(study, again, "ice.0.layers")
-        self.assertEqual((rows[0]["seeds"], float(rows[0]["Fx_mean"])), ("4", 50.0))
+        self.assertEqual((rows[0]["seeds"], float(rows[0]["Fx_time_mean"])), ("4", 50.0))
         rows, _ = at.merge(study, again[:2], "ice.0.layers")
-        self.assertEqual((rows[0]["seeds"], float(rows[0]["Fx_mean"])), ("3", 75.0))
+        self.assertEqual((rows[0]["seeds"], float(rows[0]["Fx_time_mean"])), ("3", 75.0))
 
 
 if __name__ == "__main__":

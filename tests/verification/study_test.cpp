@@ -113,7 +113,10 @@ TEST(Study, GridOfTwoByTwoWithTwoSeeds) {
     const double mean = 0.5 * (x[0] + x[1]);
     const double hw = 12.706 * std::abs(x[0] - x[1]) / std::sqrt(2.0) / std::sqrt(2.0);
     EXPECT_NEAR(std::stod(study[g][c_mean]), mean, 1e-5 * std::abs(mean) + 1e-9);
-    EXPECT_NEAR(std::stod(study[g][c_ci]), hw, 1e-5 * hw + 1e-9);
+    // runs.csv and study.csv carry 6 significant digits: each run's value is off by up to 5e-6 of
+    // itself, which the half-width of two runs carries with t/2 = 6.353 (and its own rounding).
+    const double rounding = 6.353 * 5e-6 * (std::abs(x[0]) + std::abs(x[1])) + 5e-6 * hw + 1e-9;
+    EXPECT_NEAR(std::stod(study[g][c_ci]), hw, rounding);
     EXPECT_GT(std::stod(study[g][column(head, "particle_steps_per_second")]), 0.0);
     EXPECT_GT(mean, 0.0) << "the ice drifts in +x onto the pile";
   }

@@ -36,7 +36,7 @@ double coefficient_scale(const h5::File& f, std::string& basis) {
 }  // namespace
 
 RunLoadStatistics history_load_statistics(const std::filesystem::path& history, std::optional<double> from,
-                                          std::optional<double> to) {
+                                          std::optional<double> to, std::optional<double> threshold) {
   const std::string file = history.string();
   std::vector<double> t, avg, mx;
   RunLoadStatistics out;
@@ -51,6 +51,14 @@ RunLoadStatistics history_load_statistics(const std::filesystem::path& history, 
     if (!(out.to > out.from))
       throw InputError(file + ": the analysis window needs --to > --from (or output.spin_up)");
     out.coefficient_scale = coefficient_scale(f, out.coefficient_basis);
+    if (threshold) {
+      out.peak_threshold = *threshold;
+    } else if (f.has_attribute("peak_threshold")) {
+      out.peak_threshold = f.double_attribute("peak_threshold");
+    }
+    if (!(out.peak_threshold > 0.0 && out.peak_threshold < 1.0))
+      throw InputError(file + ": peak threshold " + std::to_string(out.peak_threshold) +
+                       ": expected a number in (0, 1), a fraction of the largest interval average");
   } catch (const h5::Error& e) {
     throw InputError(std::string(e.what()) + " (not a readable brash history?)");
   }
@@ -63,7 +71,7 @@ RunLoadStatistics history_load_statistics(const std::filesystem::path& history, 
       a[k] = avg[3 * k + std::size_t(d)];
       m[k] = mx[3 * k + std::size_t(d)];
     }
-    out.direction[std::size_t(d)] = load_statistics(t, a, m, out.from, out.to);
+    out.direction[std::size_t(d)] = load_statistics(t, a, m, out.from, out.to, out.peak_threshold);
   }
   return out;
 }

@@ -66,12 +66,16 @@ void add_study_stats(CLI::App& app, Commands& c) {
       "--resume", c.study.resume,
       "continue the study in DIR: keep the runs DIR/runs.csv holds, continue a run from its "
       "checkpoint, run the rest (also: more --seeds for a finished study)");
-  c.stats_cmd =
-      app.add_subcommand("stats", "ice-load statistics of a finished run (mean, significant, maximum)");
+  c.stats_cmd = app.add_subcommand(
+      "stats", "ice-load statistics of a finished run (mean of peaks, significant, maximum, time mean)");
   c.stats_cmd->add_option("history", c.stats.history, "DIR/history.h5")->required();
   c.stats_cmd->add_option("--from", c.stats.from,
                           "start of the analysis window, s (default: output.spin_up)");
   c.stats_cmd->add_option("--to", c.stats.to, "end of the analysis window, s (default: the end of the run)");
+  c.stats_cmd->add_option("--threshold", c.stats.threshold,
+                          "peak threshold, a fraction in (0, 1) of the largest interval average "
+                          "(default: the run's statistics.peak_threshold)");
+  c.stats_cmd->add_flag("--json", c.stats.json, "print the statistics as summary.json's ice_load_statistics");
 }
 
 void add_mesh(CLI::App& app, Commands& c) {

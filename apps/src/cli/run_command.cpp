@@ -158,10 +158,7 @@ RunReport make_report(const Simulation& sim, const RunTimes& times,
       times.wall > 0.0 ? double(rep.particles) * double(rep.steps - times.first_step) / times.wall : 0.0;
   if (loads) {
     rep.has_loads = true;
-    for (std::size_t d = 0; d < 3; ++d) {
-      const LoadStatistics& st = loads->direction[d];
-      rep.loads[d] = {st.mean, st.significant, st.maximum};
-    }
+    rep.loads = loads->direction;
   }
   if (calib) {
     rep.has_calibration = true;

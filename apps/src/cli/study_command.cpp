@@ -48,10 +48,19 @@ std::string num(double v) {
 std::vector<std::pair<std::string, double>> quantities(const RunReport& r) {
   std::vector<std::pair<std::string, double>> q;
   if (r.has_loads) {
-    const char* dir[3] = {"x", "y", "z"};
-    const char* stat[3] = {"mean", "significant", "max"};
-    for (int d = 0; d < 2; ++d)
-      for (int s = 0; s < 3; ++s) q.emplace_back(std::string("F") + dir[d] + "_" + stat[s], r.loads[d][s]);
+    // docs/design/PHYSICS.md §4: mean = mean of the peaks, significant = their highest third.
+    const char* dir[2] = {"x", "y"};
+    for (std::size_t d = 0; d < 2; ++d) {
+      const LoadStatistics& s = r.loads[d];
+      const std::string F = std::string("F") + dir[d] + "_";
+      q.emplace_back(F + "mean", s.mean);
+      q.emplace_back(F + "significant", s.significant);
+      q.emplace_back(F + "max", s.maximum);
+      q.emplace_back(F + "time_mean", s.time_mean);
+      q.emplace_back(F + "peaks", double(s.n_peaks));
+      q.emplace_back(F + "peaks_per_minute", s.window > 0.0 ? 60.0 * s.n_peaks / s.window : 0.0);
+      q.emplace_back(F + "loaded_fraction", s.loaded_fraction);
+    }
   }
   if (r.has_calibration) {
     q.emplace_back("youngs_modulus", r.calibration_modulus);

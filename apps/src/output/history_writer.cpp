@@ -48,6 +48,7 @@ void HistoryWriter::create(const std::filesystem::path& file, const RootAttribut
     file_.set_attribute("structure_outer_diameter", attrs.structure_diameter);
   file_.set_attribute("wall_time", 0.0);
   file_.set_attribute("spin_up", attrs.spin_up);
+  file_.set_attribute("peak_threshold", attrs.peak_threshold);
   file_.set_attribute("ice_density", attrs.ice_density);
   file_.set_attribute("ice_thickness", attrs.ice_thickness);
   file_.set_attribute("drive_speed", attrs.drive_speed);

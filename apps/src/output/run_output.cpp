@@ -19,6 +19,7 @@ RootAttributes root_attributes(const Scene& scene, const Simulation& sim) {
   attrs.n_bonds = std::int64_t(sys.bonds().size());
   attrs.structure_diameter = cs ? 2.0 * cs->outer_radius : 0.0;
   attrs.spin_up = scene.output.spin_up;
+  attrs.peak_threshold = scene.statistics.peak_threshold;
   if (!scene.ice.empty() && scene.ice.front().generated()) {
     const IceSpec& ice = scene.ice.front();
     attrs.ice_density = scene.materials[std::size_t(ice.material)].density;

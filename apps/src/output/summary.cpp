@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "brash/app/cli/commands.h"
@@ -10,18 +11,27 @@
 namespace brash::app {
 
 Json load_statistics_json(const RunLoadStatistics& r) {
-  Json j;
+  Json j = {{"from", r.from}, {"history_interval", r.history_interval}, {"peak_threshold", r.peak_threshold}};
+  if (std::isfinite(r.to)) j["to"] = r.to;
   const char* names[3] = {"x", "y", "z"};
   for (std::size_t d = 0; d < 3; ++d) {
     const LoadStatistics& st = r.direction[d];
-    j[names[d]] = {
-        {"mean", st.mean}, {"significant", st.significant}, {"maximum", st.maximum}, {"peaks", st.n_peaks}};
+    j[names[d]] = {{"mean", st.mean},
+                   {"significant", st.significant},
+                   {"maximum", st.maximum},
+                   {"time_mean", st.time_mean},
+                   {"peaks", st.n_peaks},
+                   {"peaks_per_minute", st.window > 0.0 ? 60.0 * st.n_peaks / st.window : 0.0},
+                   {"loaded_fraction", st.loaded_fraction},
+                   {"threshold", st.threshold},
+                   {"window", st.window}};
   }
   if (r.coefficient_scale > 0.0) {
     const LoadStatistics& x = r.direction[0];
     j["force_coefficient_x"] = {{"mean", x.mean / r.coefficient_scale},
                                 {"significant", x.significant / r.coefficient_scale},
                                 {"maximum", x.maximum / r.coefficient_scale},
+                                {"time_mean", x.time_mean / r.coefficient_scale},
                                 {"scale", r.coefficient_scale},
                                 {"basis", r.coefficient_basis}};
   }
@@ -62,11 +72,7 @@ Json run_summary(const Scene& scene, const Simulation& sim, const RunTimes& time
                       {"structure", t.structure},
                       {"structure_and_coupling_fraction", t.coupling_fraction()}};
   }
-  if (loads) {
-    Json s = {{"from", scene.output.spin_up}, {"history_interval", double(sim.history_every) * sim.dt}};
-    s.update(load_statistics_json(*loads));
-    j["ice_load_statistics"] = s;
-  }
+  if (loads) j["ice_load_statistics"] = load_statistics_json(*loads);
   if (calibration) {
     const CalibrationResult& c = *calibration;
     const bool bending = c.test == "bending";

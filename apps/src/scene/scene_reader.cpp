@@ -194,6 +194,15 @@ void read_output(Scene& scene, const toml::table& root, toml::table& resolved, c
   r.finish(scene.unused_keys);
 }
 
+void read_statistics(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  static const toml::table empty;
+  const toml::table* t = table_at(root, "statistics", file);
+  TableReader r(t ? *t : empty, file, "statistics", child_table(resolved, "statistics"),
+                schema::section("statistics"));
+  scene.statistics.peak_threshold = r.number("peak_threshold");
+  r.finish(scene.unused_keys);
+}
+
 // ice.N.region: { x = [x0, x1], y = [y0, y1] }.
 void read_region(TableReader& r, IceSpec& body) {
   const toml::node* n = r.node("region");
@@ -674,6 +683,7 @@ Scene read_scene_text(const std::string& text, const std::filesystem::path& path
   toml::table resolved;
   read_run(scene, root, resolved, file);
   read_output(scene, root, resolved, file);
+  read_statistics(scene, root, resolved, file);
   read_materials(scene, root, resolved, file);
   read_contact(scene, root, resolved, file);
   read_ice(scene, root, resolved, file);

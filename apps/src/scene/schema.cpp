@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "brash/app/analysis/statistics.h"
 #include "brash/dem/contact_law_registry.h"
 
 namespace brash::app {
@@ -59,6 +60,7 @@ void add_top_and_run(std::vector<Section>& s) {
        {
            other("run", "table", Computed{"all defaults"}, "duration, time step, seed, threads"),
            other("output", "table", Computed{"all defaults"}, "where and how often the run writes"),
+           other("statistics", "table", Computed{"all defaults"}, "how the ice-load statistics find peaks"),
            other("materials", "table of tables", Required{}, "one `[materials.NAME]` per material"),
            other("contact", "table", Computed{"all defaults"}, "the contact law and per-pair overrides"),
            other("ice", "array of tables", Computed{"none"}, "the ice bodies, `[[ice]]`, in scene order"),
@@ -102,6 +104,16 @@ void add_top_and_run(std::vector<Section>& s) {
            num("spin_up", 0.0, non_negative(), "s excluded from the ice-load statistics"),
            other("monitor_particles", "[integer]", Computed{"[]"},
                  "particle ids recorded in /particles/*; an id that does not exist is an error"),
+       }});
+  s.push_back(
+      {"statistics",
+       "`[statistics]`",
+       "The ice-load statistics of `summary.json`, `brash stats` and `brash study` (docs/design/PHYSICS.md "
+       "§4): peaks are the excursions of the interval-average load above the threshold; mean = mean "
+       "of the peaks, significant = mean of their highest third; time_mean = the time average.",
+       {
+           num("peak_threshold", kDefaultPeakThreshold, {0.0, 1.0, true, true},
+               "u as a fraction of the analysis window's largest interval average (per component)"),
        }});
 }
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "brash/app/analysis/statistics.h"
+
 namespace brash::app {
 
 struct CommonOptions {
@@ -29,8 +31,10 @@ struct MeshCylinderOptions {
 
 struct StatsOptions {
   std::filesystem::path history;
-  double from = -1.0;  // < 0: output.spin_up of the run
-  double to = -1.0;    // < 0: the end of the run
+  double from = -1.0;               // < 0: output.spin_up of the run
+  double to = -1.0;                 // < 0: the end of the run
+  std::optional<double> threshold;  // --threshold: statistics.peak_threshold of the run otherwise
+  bool json = false;                // --json: the summary.json block instead of the table
 };
 
 // What a finished run reports (for `study`).
@@ -39,7 +43,7 @@ struct RunReport {
   double wall_time_total = 0.0;  // all parts of a restarted run (NaN: an old checkpoint did not record it)
   std::int64_t steps = 0, particles = 0, bonds_broken = 0;
   bool has_loads = false;
-  std::array<std::array<double, 3>, 3> loads{};  // [x, y, z][mean, significant, maximum], N
+  std::array<LoadStatistics, 3> loads{};  // x, y, z
   bool has_calibration = false;
   double calibration_modulus = 0.0, calibration_strength = 0.0;  // Pa
 };

@@ -22,9 +22,10 @@ struct RootAttributes {
   std::int64_t n_bonds = 0;
   double structure_diameter = 0.0;  // m, outer diameter of the structure (0: none)
   // What the load statistics need (docs/design/PHYSICS.md §4), so `brash stats` reads typed
-  // attributes rather than the scene text: output.spin_up, and the first ice body's density and
+  // attributes rather than the scene text: output.spin_up, statistics.peak_threshold, and the first ice body's density and
   // thickness and its drive speed with where it came from (0 where the scene has none).
   double spin_up = 0.0;
+  double peak_threshold = 0.0;  // statistics.peak_threshold
   double ice_density = 0.0, ice_thickness = 0.0, drive_speed = 0.0;
   std::string drive_basis;
 };

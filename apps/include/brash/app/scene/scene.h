@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "brash/app/analysis/statistics.h"
 #include "brash/coupling/integrator.h"
 #include "brash/coupling/waterline_settings.h"
 #include "brash/dem/bond.h"
@@ -37,6 +38,11 @@ struct OutputSpec {
   double checkpoint_interval = 0.0;
   double spin_up = 0.0;
   std::vector<std::int64_t> monitor_particles;
+};
+
+// [statistics]: how the ice-load statistics find their peaks (docs/design/PHYSICS.md §4).
+struct StatisticsSpec {
+  double peak_threshold = kDefaultPeakThreshold;  // u / the window's largest interval average
 };
 
 // The kinds of ice body ([[ice]] kind): a broken floe field, a level sheet, listed spheres.
@@ -148,6 +154,7 @@ struct Scene {
   std::filesystem::path file;
   RunSpec run;
   OutputSpec output;
+  StatisticsSpec statistics;
   std::vector<dem::Material> materials;
   dem::ContactSettings contact;
   std::vector<dem::PairOverride> pairs;
