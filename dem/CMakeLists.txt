@@ -16,6 +16,7 @@ add_library(brash_dem
   src/particles.cpp
   src/restitution_map.cpp
   src/restitution_probe.cpp
+  src/rigid_body.cpp
   src/time_step.cpp
   src/water.cpp
 )
