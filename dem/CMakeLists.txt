@@ -17,6 +17,7 @@ add_library(brash_dem
   src/restitution_map.cpp
   src/restitution_probe.cpp
   src/rigid_body.cpp
+  src/rigid_floes.cpp
   src/time_step.cpp
   src/water.cpp
 )

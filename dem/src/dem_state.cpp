@@ -5,6 +5,60 @@
 
 namespace brash::dem {
 
+void DemSystem::archive_bodies(StateArchive& ar) {
+  ar.array("particles/rigid", particles_.rigid);
+  std::vector<std::int64_t> floe, counts, members;
+  std::vector<double> mass;
+  std::vector<Vec3> inertia, x, v, L, force, torque, offsets;
+  std::vector<Quat> q, member_q;
+  if (!ar.loading()) {
+    for (const RigidBody& b : bodies_) {
+      floe.push_back(b.floe);
+      counts.push_back(std::int64_t(b.members.size()));
+      mass.push_back(b.mass);
+      inertia.push_back(b.inertia), x.push_back(b.x), v.push_back(b.v), L.push_back(b.L);
+      force.push_back(b.force), torque.push_back(b.torque), q.push_back(b.q);
+      members.insert(members.end(), b.members.begin(), b.members.end());
+      offsets.insert(offsets.end(), b.offsets.begin(), b.offsets.end());
+      member_q.insert(member_q.end(), b.member_q.begin(), b.member_q.end());
+    }
+  }
+  ar.integers("bodies/floe", floe);
+  ar.integers("bodies/members_count", counts);
+  ar.integers("bodies/members", members);
+  ar.doubles("bodies/mass", mass);
+  ar.array("bodies/inertia", inertia);
+  ar.array("bodies/x", x);
+  ar.array("bodies/v", v);
+  ar.array("bodies/L", L);
+  ar.array("bodies/force", force);
+  ar.array("bodies/torque", torque);
+  ar.array("bodies/q", q);
+  ar.array("bodies/offsets", offsets);
+  ar.array("bodies/member_q", member_q);
+  if (!ar.loading()) return;
+  const std::size_t nb = floe.size();
+  std::int64_t total = 0;
+  for (std::int64_t c : counts) total += c;
+  if (counts.size() != nb || mass.size() != nb || inertia.size() != nb || x.size() != nb || v.size() != nb ||
+      L.size() != nb || force.size() != nb || torque.size() != nb || q.size() != nb ||
+      std::int64_t(members.size()) != total || std::int64_t(offsets.size()) != total ||
+      std::int64_t(member_q.size()) != total)
+    throw std::runtime_error("checkpoint: inconsistent rigid-body state (array sizes differ)");
+  bodies_.assign(nb, RigidBody{});
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < nb; ++k) {
+    RigidBody& b = bodies_[k];
+    b.floe = int(floe[k]), b.mass = mass[k], b.inertia = inertia[k], b.x = x[k], b.v = v[k], b.L = L[k];
+    b.force = force[k], b.torque = torque[k], b.q = q[k];
+    const std::size_t end = at + std::size_t(counts[k]);
+    b.members.assign(members.begin() + std::ptrdiff_t(at), members.begin() + std::ptrdiff_t(end));
+    b.offsets.assign(offsets.begin() + std::ptrdiff_t(at), offsets.begin() + std::ptrdiff_t(end));
+    b.member_q.assign(member_q.begin() + std::ptrdiff_t(at), member_q.begin() + std::ptrdiff_t(end));
+    at = end;
+  }
+}
+
 void DemSystem::archive_state(StateArchive& ar) {
   ParticleStore& P = particles_;
   ar.array("particles/id", P.id);
@@ -144,6 +198,12 @@ void DemSystem::archive_state(StateArchive& ar) {
   ar.value("energy/water_work", water_work_);
   ar.value("energy/external_work", external_work_);
   ar.value("energy/initial_total", initial_total_);
+  // Rigid floes: only in scenes that have them (a loading system is built from the same scene).
+  if (!bodies_.empty()) {
+    archive_bodies(ar);
+  } else if (ar.loading()) {
+    P.rigid.assign(P.id.size(), 0);
+  }
 
   if (ar.loading()) {
     const std::size_t n = P.size();

@@ -92,9 +92,12 @@ void DemSystem::initialize() {
   kick_inv_mass_.clear();
   if (settings_.water.enabled && settings_.water.added_mass > 0.0) kick_inv_mass_ = particles_.inv_mass;
   rebuild();
+  bodies_.clear();
+  make_bodies();
   make_pending_bonds();
   compute_forces(0.0, 0.0);
   if (external_) external_->add_forces(particles_, v_pred_, w_pred_, particles_.f, particles_.t, 0.0);
+  gather_bodies();
   dissipated_ = 0.0;
   water_work_ = 0.0;
   external_work_ = 0.0;
@@ -109,6 +112,13 @@ void DemSystem::make_pending_bonds() {
     const int ia = index_of(r.a), ib = index_of(r.b);
     if (ia < 0 || ib < 0 || ia == ib)
       throw std::invalid_argument("bond between unknown or identical particles");
+    if (P.rigid[ia] && P.rigid[ib] && P.floe[ia] == P.floe[ib]) {
+      // Within one rigid floe: no bond, the faces between the two are covered for good.
+      const int face = face_of_direction(P.q[ia].conjugate() * (P.x[ib] - P.x[ia]));
+      particles_.faces[ia] |= std::uint8_t(1u << face);
+      particles_.faces[ib] |= std::uint8_t(1u << opposite_face(face));
+      continue;
+    }
     if (r.params < 0 || r.params >= int(net_.params.size()))
       throw std::invalid_argument("bond with unknown parameters");
     net_.bonds.push_back(
@@ -258,7 +268,11 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
   if (kick_inv_mass_.size() == n) apply_permutation(kick_inv_mass_, order);
 
   // 3. Verlet list and history transfer.
-  list_.build(particles_.x, particles_.radius, skin_, &grid);  // the sort's grid: positions unchanged
+  const bool any_rigid =
+      std::find(particles_.rigid.begin(), particles_.rigid.end(), 1) != particles_.rigid.end();
+  const std::vector<int> groups = any_rigid ? body_groups() : std::vector<int>{};
+  // The sort's grid: positions unchanged. Spheres of one rigid floe make no pairs.
+  list_.build(particles_.x, particles_.radius, skin_, &grid, any_rigid ? &groups : nullptr);
   const std::size_t n_pairs = list_.n_pairs();
   pair_xi_.assign(n_pairs, Vec3::Zero());
   if (rolling_) pair_roll_.assign(n_pairs, Vec3::Zero());
@@ -337,6 +351,7 @@ void DemSystem::remove_particles(const std::vector<std::uint8_t>& remove) {
     apply_permutation(wall_touch_[w], keep);
   }
   rebuild_with(std::move(history));  // the power-iteration vectors restart: the size changed
+  if (!bodies_.empty()) remake_bodies();
 }
 
 void DemSystem::insert(const std::vector<SphereInit>& spheres, const std::vector<BondRequest>& bonds) {
@@ -353,6 +368,7 @@ void DemSystem::insert(const std::vector<SphereInit>& spheres, const std::vector
     }
   }
   rebuild();
+  make_bodies();
   for (const SphereInit& s : spheres) external_work_ += particle_energy(std::size_t(index_of(s.id)));
   net_.pending = bonds;
   make_pending_bonds();
@@ -403,6 +419,7 @@ void DemSystem::step() {
       need |= mine;
     }
   });
+  if (!bodies_.empty() && open_bodies(dt, limit2)) need = 1;
   if (need) rebuild();
   if (!external_) {
     compute_forces(h, dt);  // forces at t + dt, then the closing half kick
@@ -421,6 +438,7 @@ void DemSystem::step() {
       }
     });
   }
+  if (!bodies_.empty()) close_bodies(h);
   ++step_;
 }
 
@@ -478,7 +496,16 @@ double DemSystem::elastic_energy_with(const Law& law) const {
 EnergyReport DemSystem::energy() const {
   const ParticleStore& P = particles_;
   EnergyReport r;
+  for (const RigidBody& b : bodies_) {  // their spheres' kinetic energies sum to these two
+    r.kinetic += b.kinetic_translational();
+    r.rotational += b.kinetic_rotational();
+  }
   for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.rigid[i]) {
+      r.potential -= settings_.gravity.dot(P.x[i]) / P.inv_mass[i];
+      r.potential += buoyancy_potential(settings_.water, P.lattice[i] != 0, P.radius[i], P.x[i].z());
+      continue;
+    }
     if (P.inv_mass[i] > 0.0) {
       r.kinetic += 0.5 * P.v[i].squaredNorm() / P.inv_mass[i];
       r.potential -= settings_.gravity.dot(P.x[i]) / P.inv_mass[i];

@@ -306,10 +306,11 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
         s.material = spec.material;
         s.floe = spec.first_floe + int(f);
         s.lattice = true;
+        s.rigid = spec.rigid;
         body.spheres.push_back(s);
       }
     }
-    if (!spec.bonded) continue;
+    if (!spec.bonded && !spec.rigid) continue;
     // Lattice index (i, j) → the cell's place in generation order, for the face-neighbour bonds.
     std::vector<std::pair<std::array<int, 2>, int>> where(floe.cells.size());
     for (std::size_t n = 0; n < floe.cells.size(); ++n) where[n] = {floe.cells[n], int(n)};

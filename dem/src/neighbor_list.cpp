@@ -78,7 +78,7 @@ std::vector<int> spatial_order(const std::vector<Vec3>& x, const CellGrid& grid)
 }
 
 void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
-                         const CellGrid* fitted) {
+                         const CellGrid* fitted, const std::vector<int>* group) {
   const int n = int(x.size());
   if (fitted) {
     grid = *fitted;
@@ -121,6 +121,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
           for (int k = cell_start[c]; k < cell_start[c + 1]; ++k) {
             const int j = cell_members[k];
             if (j <= i) continue;
+            if (group && (*group)[i] >= 0 && (*group)[i] == (*group)[j]) continue;
             const double cut = radius[i] + radius[j] + skin;
             if ((x[j] - x[i]).squaredNorm() < cut * cut) emit(j);
           }

@@ -17,6 +17,7 @@ void ParticleStore::add(const SphereInit& s) {
   floe.push_back(s.floe);
   lattice.push_back(s.lattice ? 1 : 0);
   faces.push_back(0);
+  rigid.push_back(s.rigid ? 1 : 0);
 }
 
 void ParticleStore::permute(const std::vector<int>& order) {
@@ -34,6 +35,7 @@ void ParticleStore::permute(const std::vector<int>& order) {
   apply_permutation(floe, order);
   apply_permutation(lattice, order);
   apply_permutation(faces, order);
+  apply_permutation(rigid, order);
 }
 
 }  // namespace brash::dem

@@ -64,8 +64,8 @@ TEST(RigidBody, MassPropertiesOfSixSpheres) {
   EXPECT_NEAR(std::abs((body.q * Vec3::UnitX()).dot(kTurn * Vec3::UnitX())), 1.0, 1e-12);
   EXPECT_GT(body.q.toRotationMatrix().determinant(), 0.0);
   for (std::size_t k = 0; k < 6; ++k)
-    EXPECT_NEAR((body.member_position(k) - six_spheres(a, b, c, m, j, kTurn, Vec3(1, -2, 3))[k].x).norm(), 0.0,
-                1e-13);
+    EXPECT_NEAR((body.member_position(k) - six_spheres(a, b, c, m, j, kTurn, Vec3(1, -2, 3))[k].x).norm(),
+                0.0, 1e-13);
 }
 
 // A torque-free asymmetric body over 10⁵ steps: the angular momentum summed over the spheres stays

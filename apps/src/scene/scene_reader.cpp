@@ -301,6 +301,7 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
                               " m is below two lattice cells (2 × thickness/layers = " +
                               std::to_string(2.0 * cell) + " m); raise it or use more layers");
     body.floe_exponent = r.number("floe_size_exponent");
+    body.rigid_floes = r.string("floes") == "rigid";
   }
   if (const toml::node* n = r.node("velocity"); n && n->is_string()) {
     if (n->value<std::string>().value() != "current")
@@ -313,7 +314,12 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
   }
   body.recycle = r.boolean("recycle");
   read_pusher(r, body);
-  read_bonds(scene, r, body);
+  if (body.rigid_floes) {  // a rigid floe has no bonds
+    body.bonded = false;
+    r.unused({"bonds"});
+  } else {
+    read_bonds(scene, r, body);
+  }
 }
 
 void read_ice(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {

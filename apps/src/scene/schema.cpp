@@ -197,6 +197,10 @@ void add_ice(std::vector<Section>& s) {
                  "floe equivalent-area diameters (m); d_min ≥ two lattice cells", "kind = broken"),
            num("floe_size_exponent", 0.0, non_negative(),
                "0: diameters uniform on [d_min, d_max]; > 0: N(>d) ∝ d^−exponent", "kind = broken"),
+           word("floes", std::string("bonded"), {"bonded", "rigid"},
+                "\"bonded\": floes of bonded spheres that can break; \"rigid\": each floe one rigid body of "
+                "its spheres (no bonds, no pairs within a floe; docs/physics-choices.md)",
+                "kind = broken"),
            other("velocity", "[vx, vy, vz] or \"current\"", Computed{"\"current\""},
                  "m/s; \"current\" is zero without [water]", kGenerated),
            flag("recycle", false,

@@ -75,6 +75,7 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
   ls.material = body.material;
   ls.velocity = body_velocity(scene, body);
   ls.bonded = body.bonded;
+  ls.rigid = body.rigid_floes;
   ls.bond_params = bond_params_index;
   ls.first_id = first_id;
   ls.first_floe = first_floe;
@@ -90,8 +91,22 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
     for (dem::SphereInit& s : out.lattice.spheres) {
       if (std::abs(s.position[axis] - front) < 0.5 * cell) {  // the first column of cells
         s.fixed = true;
+        s.rigid = false;  // it pushes its rigid floe by contact
         s.velocity = v;
       }
+    }
+    if (body.rigid_floes) {  // the requests that only cover faces within a rigid floe stay
+      std::vector<char> rigid_id;
+      for (const dem::SphereInit& s : out.lattice.spheres) {
+        const std::size_t k = std::size_t(s.id - first_id);
+        if (rigid_id.size() <= k) rigid_id.resize(k + 1, 0);
+        rigid_id[k] = s.rigid ? 1 : 0;
+      }
+      auto rigid = [&](dem::ParticleId id) { return rigid_id[std::size_t(id - first_id)] != 0; };
+      std::vector<dem::BondRequest> kept;
+      for (const dem::BondRequest& b : out.lattice.bonds)
+        if (rigid(b.a) && rigid(b.b)) kept.push_back(b);
+      out.lattice.bonds.swap(kept);
     }
   }
   return out;

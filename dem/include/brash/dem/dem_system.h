@@ -22,6 +22,7 @@
 #include "brash/dem/material.h"
 #include "brash/dem/neighbor_list.h"
 #include "brash/dem/particles.h"
+#include "brash/dem/rigid_body.h"
 #include "brash/dem/state_archive.h"
 #include "brash/dem/time_step.h"
 #include "brash/dem/wall.h"
@@ -107,6 +108,12 @@ class DemSystem {
   const WaterSettings& water() const { return settings_.water; }
   // Index of a particle id in the current (sorted) order, or −1.
   int index_of(ParticleId id) const;
+  // Rigid floes: one body per floe id of the spheres added with `rigid`, made at initialize() and
+  // insert() (dem/rigid_body.h). Their spheres make no pairs with each other; a bond requested
+  // between two of them only covers their faces (water.h); each step sums the spheres' forces and
+  // torques onto the body, moves the body and sets the spheres' positions, orientations and
+  // velocities from it.
+  const std::vector<RigidBody>& bodies() const { return bodies_; }
 
  private:
   struct PairHistoryCopy {
@@ -137,6 +144,17 @@ class DemSystem {
   // Clears the face bits bond k covers, on end a and/or end b.
   void clear_bond_faces(std::size_t k, bool on_a, bool on_b);
   double particle_energy(std::size_t i) const;  // kinetic + rotational + gravity + buoyancy
+  // Rigid floes (rigid_floes.cpp).
+  void make_bodies();                          // a body for each rigid floe without one, by floe id
+  void remake_bodies();                        // after a removal: each body from its remaining spheres
+  std::vector<int> body_groups() const;        // per particle: its floe id if rigid, else −1
+  bool open_bodies(double dt, double limit2);  // half kick, drift, spheres placed; true: rebuild
+  void close_bodies(double h);                 // forces summed, half kick, spheres' velocities
+  void gather_bodies();                        // each body's force and torque from its spheres
+  void archive_bodies(StateArchive& ar);       // the bodies and the spheres' rigid flags (dem_state.cpp)
+  // Sphere positions and orientations (with `place`) and velocities from body b; v_pred and w_pred
+  // from the velocity `vp` and angular momentum `Lp` predicted for the force time.
+  void move_members(const RigidBody& b, bool place, const Vec3& vp, const Vec3& Lp);
   const double* kick_inverse_mass() const {
     return kick_inv_mass_.size() == particles_.size() ? kick_inv_mass_.data() : particles_.inv_mass.data();
   }
@@ -172,7 +190,8 @@ class DemSystem {
   // The threads' blocks in pass 1, the bond pass and pass 2, by measured time (speed only).
   BlockSchedule pair_schedule_, bond_schedule_, gather_schedule_;
 
-  BondNetwork net_;  // the bonds (docs/design/PHYSICS.md §1.2)
+  BondNetwork net_;                // the bonds (docs/design/PHYSICS.md §1.2)
+  std::vector<RigidBody> bodies_;  // rigid floes, by floe id
   std::vector<std::pair<ParticleId, Vec3>> applied_;
   std::vector<double> kick_inv_mass_;  // 1/(m + m_a) with added mass; empty otherwise
   double water_work_ = 0.0, external_work_ = 0.0;

@@ -69,6 +69,9 @@ struct LatticeBodySpec {
   int material = 0;
   Vec3 velocity = Vec3::Zero();
   bool bonded = true;  // bond the six face neighbours within each floe
+  // Each floe one rigid body (its spheres `rigid`): the face neighbours are requested as bonds all
+  // the same, which the system turns into covered faces (DemSystem::bodies), whatever `bonded` says.
+  bool rigid = false;
   int bond_params = 0;
   ParticleId first_id = 0;
   int first_floe = 0;  // floe numbers continue across bodies

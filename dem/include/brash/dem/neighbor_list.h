@@ -37,9 +37,10 @@ class NeighborList {
   // Pairs (i < j) with |x_i − x_j| < R_i + R_j + skin, in an order that depends only on the input.
   // The particles should already be in spatial_order for cache locality (not needed for correctness).
   // `grid`: a grid already fitted to x with cells ≥ 2·R_max + skin (the one the spatial sort used);
-  // nullptr fits a new one.
+  // nullptr fits a new one. `group`: particles with the same group ≥ 0 make no pair (the spheres of
+  // one rigid body); nullptr or −1: no exclusion.
   void build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
-             const CellGrid* grid = nullptr);
+             const CellGrid* grid = nullptr, const std::vector<int>* group = nullptr);
 
   std::size_t n_pairs() const { return first.size(); }
   std::vector<int> first, second;  // the pair's two particle indices, first < second

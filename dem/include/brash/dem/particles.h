@@ -21,6 +21,7 @@ struct SphereInit {
   int floe = -1;         // -1: not part of a floe
   bool lattice = false;  // stands for one cell of a simple-cubic lattice (buoyancy and drag of the cell)
   bool fixed = false;    // all 6 DOF held (inverse mass and inertia zero); moves at `velocity`
+  bool rigid = false;    // a sphere of a rigid floe (floe ≥ 0): moves with its floe's rigid body
 };
 
 class ParticleStore {
@@ -38,6 +39,7 @@ class ParticleStore {
   std::vector<int> material, floe;
   std::vector<std::uint8_t> lattice;  // 1: a lattice cell (docs/design/PHYSICS.md §1, "Represented volume")
   std::vector<std::uint8_t> faces;    // lattice cells: bit k set = face k has an intact bond (water.h)
+  std::vector<std::uint8_t> rigid;    // 1: a sphere of a rigid floe (dem/rigid_body.h)
 };
 
 // Reorders any per-particle array as ParticleStore::permute does; `order` may also select a subset

@@ -25,14 +25,14 @@ struct MemberState {
 };
 
 struct RigidBody {
-  int floe = -1;                 // the floe id its spheres carry
-  double mass = 0.0;             // kg
-  Vec3 inertia = Vec3::Ones();   // principal moments I₁ ≤ I₂ ≤ I₃, kg·m²
-  Vec3 x = Vec3::Zero();         // centre of mass
-  Vec3 v = Vec3::Zero();         // its velocity
-  Quat q = Quat::Identity();     // principal frame → space
-  Vec3 L = Vec3::Zero();         // angular momentum about the centre, space frame
-  Vec3 force = Vec3::Zero();     // the current step's force and torque about the centre
+  int floe = -1;                // the floe id its spheres carry
+  double mass = 0.0;            // kg
+  Vec3 inertia = Vec3::Ones();  // principal moments I₁ ≤ I₂ ≤ I₃, kg·m²
+  Vec3 x = Vec3::Zero();        // centre of mass
+  Vec3 v = Vec3::Zero();        // its velocity
+  Quat q = Quat::Identity();    // principal frame → space
+  Vec3 L = Vec3::Zero();        // angular momentum about the centre, space frame
+  Vec3 force = Vec3::Zero();    // the current step's force and torque about the centre
   Vec3 torque = Vec3::Zero();
   std::vector<ParticleId> members;  // in the order the sums run
   std::vector<Vec3> offsets;        // member centres in the body frame

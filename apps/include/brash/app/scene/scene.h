@@ -74,6 +74,7 @@ struct IceSpec {
   std::optional<dem::Vec3> pusher;      // prescribed velocity of the upstream edge
   bool pusher_follows_current = false;  // pusher = { velocity = "current" }: *pusher is the current
   bool bonded = true;                   // `bonds = false`: a loose lattice
+  bool rigid_floes = false;             // floes = "rigid": each floe one rigid body (no bonds)
   dem::BondParams bonds;  // [ice.bonds], in the DEM's own terms (G from E and ν, the angle in rad)
   std::string where;      // file:line of the body
   bool generated() const { return kind != IceKind::spheres; }

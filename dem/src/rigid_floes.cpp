@@ -1,0 +1,136 @@
+// DemSystem's rigid floes (see dem_system.h, bodies()): one rigid body per floe of rigid spheres.
+// The spheres' own kick and drift run as for any sphere and are then overwritten from the body, so
+// the hot loops need no test; the bodies run serially in floe order (each sum over its spheres in
+// member order), so a run gives the same bits at any thread count.
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "brash/dem/dem_system.h"
+
+namespace brash::dem {
+
+std::vector<int> DemSystem::body_groups() const {
+  const ParticleStore& P = particles_;
+  std::vector<int> g(P.size(), -1);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.rigid[i]) g[i] = P.floe[i];
+  return g;
+}
+
+namespace {
+
+MemberState member_state(const ParticleStore& P, int i) {
+  MemberState m;
+  m.id = P.id[i];
+  m.mass = P.inv_mass[i] > 0.0 ? 1.0 / P.inv_mass[i] : 0.0;
+  m.inertia = P.inv_inertia[i] > 0.0 ? 1.0 / P.inv_inertia[i] : 0.0;
+  m.x = P.x[i], m.v = P.v[i], m.w = P.w[i], m.q = P.q[i];
+  return m;
+}
+
+}  // namespace
+
+void DemSystem::make_bodies() {
+  const ParticleStore& P = particles_;
+  std::map<int, std::vector<MemberState>> floes;  // floe id → its rigid spheres, in id order
+  for (const RigidBody& b : bodies_) floes[b.floe];
+  std::vector<int> have;
+  for (const auto& [floe, unused] : floes) have.push_back(floe);
+  std::vector<int> by_id(P.size());
+  for (std::size_t k = 0; k < P.size(); ++k) by_id[k] = int(k);
+  std::sort(by_id.begin(), by_id.end(), [&](int a, int b) { return P.id[a] < P.id[b]; });
+  for (int i : by_id) {
+    if (!P.rigid[i]) continue;
+    if (P.floe[i] < 0) throw std::invalid_argument("a rigid sphere (id " + std::to_string(P.id[i]) + ") without a floe");
+    if (std::binary_search(have.begin(), have.end(), P.floe[i])) continue;
+    if (P.inv_mass[i] == 0.0) throw std::invalid_argument("a rigid floe's sphere is fixed or has no mass");
+    floes[P.floe[i]].push_back(member_state(P, i));
+  }
+  std::size_t before = bodies_.size();
+  for (auto& [floe, members] : floes)
+    if (!members.empty()) bodies_.push_back(make_rigid_body(members, floe));
+  if (bodies_.size() == before) return;
+  std::sort(bodies_.begin(), bodies_.end(), [](const RigidBody& a, const RigidBody& b) { return a.floe < b.floe; });
+  // The new bodies' spheres move rigidly from now on (velocities projected on the rigid motion).
+  for (const RigidBody& b : bodies_) move_members(b, true, b.v, b.L);
+}
+
+void DemSystem::remake_bodies() {
+  std::vector<RigidBody> kept;
+  for (const RigidBody& b : bodies_) {
+    std::vector<MemberState> members;
+    for (ParticleId id : b.members) {
+      const int i = index_of(id);
+      if (i >= 0) members.push_back(member_state(particles_, i));
+    }
+    if (members.size() == b.members.size()) {
+      kept.push_back(b);
+    } else if (!members.empty()) {
+      RigidBody nb = make_rigid_body(members, b.floe);
+      nb.force = Vec3::Zero(), nb.torque = Vec3::Zero();
+      kept.push_back(nb);
+    }
+  }
+  bodies_.swap(kept);
+  gather_bodies();
+}
+
+void DemSystem::move_members(const RigidBody& b, bool place, const Vec3& vp, const Vec3& Lp) {
+  ParticleStore& P = particles_;
+  const Vec3 w = b.omega(), wp = b.omega_of(Lp);
+  for (std::size_t k = 0; k < b.members.size(); ++k) {
+    const int i = index_of(b.members[k]);
+    const Vec3 r = b.q * b.offsets[k];
+    if (place) {
+      P.x[i] = b.x + r;
+      P.q[i] = (b.q * b.member_q[k]).normalized();
+    }
+    P.v[i] = b.v + w.cross(r);
+    P.w[i] = w;
+    if (v_pred_.size() == P.size()) {
+      v_pred_[i] = vp + wp.cross(r);
+      w_pred_[i] = wp;
+    }
+  }
+}
+
+void DemSystem::gather_bodies() {
+  const ParticleStore& P = particles_;
+  for (RigidBody& b : bodies_) {
+    Vec3 F = Vec3::Zero(), T = Vec3::Zero();
+    for (ParticleId id : b.members) {
+      const int i = index_of(id);
+      F += P.f[i];
+      T += (P.x[i] - b.x).cross(P.f[i]) + P.t[i];
+    }
+    b.force = F;
+    b.torque = T;
+  }
+}
+
+bool DemSystem::open_bodies(double dt, double limit2) {
+  const double h = 0.5 * dt;
+  bool need = false;
+  for (RigidBody& b : bodies_) {
+    b.kick(h);
+    b.drift(dt);
+    move_members(b, true, b.v + (h / b.mass) * b.force, b.L + h * b.torque);
+    for (ParticleId id : b.members) {
+      const int i = index_of(id);
+      if ((particles_.x[i] - x_ref_[i]).squaredNorm() > limit2) need = true;
+    }
+  }
+  return need;
+}
+
+void DemSystem::close_bodies(double h) {
+  gather_bodies();
+  for (RigidBody& b : bodies_) {
+    b.kick(h);
+    move_members(b, false, b.v, b.L);
+  }
+}
+
+}  // namespace brash::dem
