@@ -79,7 +79,8 @@ brash_test(verification_dem LABEL verification LIBS brash_dem SOURCES
   verification/tangential_test.cpp
   verification/conservation_test.cpp
   verification/cone_law_test.cpp
-  verification/rigid_body_test.cpp)
+  verification/rigid_body_test.cpp
+  verification/rigid_floe_test.cpp)
 brash_test(verification_dem_run LABEL verification_cli LIBS brash_app brash_test_support SOURCES
   verification/chung_ooi_test.cpp
   verification/threads_test.cpp
@@ -95,6 +96,7 @@ brash_test(verification_ice LABEL verification LIBS brash_app brash_test_support
 brash_test(verification_ice_run LABEL verification_cli LIBS brash_app brash_test_support SOURCES
   verification/calibration_test.cpp
   verification/restart_test.cpp
+  verification/rigid_floe_run_test.cpp
   verification/study_test.cpp
   verification/vtk_bonds_test.cpp)
 

@@ -43,7 +43,8 @@ void DemSystem::make_bodies() {
   std::sort(by_id.begin(), by_id.end(), [&](int a, int b) { return P.id[a] < P.id[b]; });
   for (int i : by_id) {
     if (!P.rigid[i]) continue;
-    if (P.floe[i] < 0) throw std::invalid_argument("a rigid sphere (id " + std::to_string(P.id[i]) + ") without a floe");
+    if (P.floe[i] < 0)
+      throw std::invalid_argument("a rigid sphere (id " + std::to_string(P.id[i]) + ") without a floe");
     if (std::binary_search(have.begin(), have.end(), P.floe[i])) continue;
     if (P.inv_mass[i] == 0.0) throw std::invalid_argument("a rigid floe's sphere is fixed or has no mass");
     floes[P.floe[i]].push_back(member_state(P, i));
@@ -52,7 +53,8 @@ void DemSystem::make_bodies() {
   for (auto& [floe, members] : floes)
     if (!members.empty()) bodies_.push_back(make_rigid_body(members, floe));
   if (bodies_.size() == before) return;
-  std::sort(bodies_.begin(), bodies_.end(), [](const RigidBody& a, const RigidBody& b) { return a.floe < b.floe; });
+  std::sort(bodies_.begin(), bodies_.end(),
+            [](const RigidBody& a, const RigidBody& b) { return a.floe < b.floe; });
   // The new bodies' spheres move rigidly from now on (velocities projected on the rigid motion).
   for (const RigidBody& b : bodies_) move_members(b, true, b.v, b.L);
 }

@@ -301,8 +301,8 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
                               " m is below two lattice cells (2 × thickness/layers = " +
                               std::to_string(2.0 * cell) + " m); raise it or use more layers");
     body.floe_exponent = r.number("floe_size_exponent");
-    body.rigid_floes = r.string("floes") == "rigid";
   }
+  if (body.kind == IceKind::broken) body.rigid_floes = r.string("floes") == "rigid";
   if (const toml::node* n = r.node("velocity"); n && n->is_string()) {
     if (n->value<std::string>().value() != "current")
       r.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
@@ -340,6 +340,7 @@ void read_ice(Scene& scene, const toml::table& root, toml::table& resolved, cons
         scene.ice.push_back(body);
         continue;
       }
+      body.rigid_floes = r.string("floes") == "rigid";
       toml::array spheres_out;
       const toml::array* spheres = array_of_tables(r.node("spheres"), file, path + ".spheres");
       if (!spheres || spheres->empty())

@@ -199,8 +199,9 @@ void add_ice(std::vector<Section>& s) {
                "0: diameters uniform on [d_min, d_max]; > 0: N(>d) ∝ d^−exponent", "kind = broken"),
            word("floes", std::string("bonded"), {"bonded", "rigid"},
                 "\"bonded\": floes of bonded spheres that can break; \"rigid\": each floe one rigid body of "
-                "its spheres (no bonds, no pairs within a floe; docs/physics-choices.md)",
-                "kind = broken"),
+                "its spheres (no bonds, no pairs within a floe; docs/physics-choices.md); listed spheres: "
+                "\"rigid\" makes the block's spheres one rigid body (they may overlap)",
+                "kind = broken, spheres"),
            other("velocity", "[vx, vy, vz] or \"current\"", Computed{"\"current\""},
                  "m/s; \"current\" is zero without [water]", kGenerated),
            flag("recycle", false,

@@ -93,6 +93,12 @@ void place_listed_spheres(const Scene& scene, const IceSpec& body, const Obstacl
   rep.kind = body.kind;
   rep.spheres = std::int64_t(body.spheres.size());
   sim.bodies.push_back(rep);
+  // floes = "rigid": the block's free spheres are one rigid body, a floe of their own.
+  const int floe = body.rigid_floes ? sim.ids.next_floe : -1;
+  if (body.rigid_floes) {
+    ++sim.ids.next_floe;
+    sim.floe_body.push_back(int(sim.bodies.size()) - 1);
+  }
   for (const SphereSpec& s : body.spheres) {
     dem::SphereInit init;
     init.id = sim.ids.next_id++;
@@ -104,6 +110,8 @@ void place_listed_spheres(const Scene& scene, const IceSpec& body, const Obstacl
     init.inertia = 0.4 * init.mass * s.radius * s.radius;  // free sphere: 2/5·m·R²
     init.material = body.material;
     init.fixed = s.fixed;
+    init.floe = s.fixed ? -1 : floe;
+    init.rigid = body.rigid_floes && !s.fixed;
     // One inside a hollow pile is allowed: with a one-sided skin the run then stops when it
     // reaches the wall from behind.
     if (obstacles.overlaps_shell(s.position, s.radius)) {

@@ -1,0 +1,229 @@
+// Rigid floes through `brash run`: a rigid body of four overlapping spheres striking the rigid
+// 0.55 m pile exchanges exactly the momentum and angular momentum the history records as the ice
+// load's impulse, and gains no energy without damping; rigid floes restart bit for bit and give
+// the same bits at one and two threads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "brash_test_support.h"
+
+using namespace brash;
+
+namespace {
+
+const char* const kClump = R"(
+[run]
+duration = 0.5
+dt = 1e-5
+gravity = 0.0
+[output]
+history_interval = 1e-3
+monitor_particles = [0, 1, 2, 3]
+[materials.ice]
+density = 910.0
+youngs_modulus = 1e8
+poisson_ratio = 0.33
+restitution = 1.0
+friction = 0.0
+[materials.steel]
+density = 7850.0
+youngs_modulus = 2.1e11
+poisson_ratio = 0.3
+restitution = 1.0
+friction = 0.0
+[structure]
+model = "rigid"
+cylinder = { diameter = 0.55, height = 2.0, base_z = -1.0, elements = 1400 }
+material = "steel"
+thickness = 0.01
+[[ice]]
+kind = "spheres"
+material = "ice"
+floes = "rigid"
+[[ice.spheres]]
+position = [-0.45, 0.10, 0.0]
+radius = 0.08
+velocity = [1.0, 0.0, 0.0]
+[[ice.spheres]]
+position = [-0.60, 0.10, 0.05]
+radius = 0.08
+velocity = [1.0, 0.0, 0.0]
+[[ice.spheres]]
+position = [-0.52, 0.25, -0.03]
+radius = 0.08
+velocity = [1.0, 0.0, 0.0]
+angular_velocity = [0.0, 0.0, 2.0]
+[[ice.spheres]]
+position = [-0.55, 0.2, 0.12]
+radius = 0.06
+velocity = [1.0, 0.0, 0.0]
+)";
+
+using V3 = std::array<double, 3>;
+V3 cross(const V3& a, const V3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double norm(const V3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+
+void expect_identical_histories(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const auto names = test::dataset_names(a / "history.h5");
+  ASSERT_GE(names.size(), 10u);
+  for (const std::string& name : names) {
+    if (!test::is_float_dataset(a / "history.h5", name)) continue;
+    const test::Dataset x = test::read_dataset(a / "history.h5", name), y = test::read_dataset(b / "history.h5", name);
+    ASSERT_EQ(x.values.size(), y.values.size()) << name;
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < x.values.size(); ++k)
+      differ += std::memcmp(&x.values[k], &y.values[k], sizeof(double)) != 0;
+    EXPECT_EQ(differ, 0u) << name;
+  }
+}
+
+}  // namespace
+
+// Between the first sample (before contact) and the last (after it), the body's momentum and its
+// angular momentum about (0, 0, base_z), summed over its spheres (m_i·v_i; m_i·(x_i − o) × v_i +
+// I_i·ω_i), change by minus the impulse of /ice_load/force and /ice_load/moment (interval averages ×
+// intervals): within 1e-9 relative. Restitution 1 and no friction: no energy gained (nor lost beyond
+// the integration's 1e-6).
+TEST(RigidFloeRun, ImpactOnThePileExchangesTheRecordedImpulse) {
+  const auto dir = test::fresh_dir("rigid_clump");
+  const auto out = dir / "out";
+  const test::CommandResult r =
+      test::run_brash("run " + test::write_file(dir / "clump.toml", kClump).string() + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto h = out / "history.h5";
+  const test::Dataset t = test::read_dataset(h, "/time"), F = test::read_dataset(h, "/ice_load/force"),
+                      M = test::read_dataset(h, "/ice_load/moment"), x = test::read_dataset(h, "/particles/position"),
+                      v = test::read_dataset(h, "/particles/velocity"),
+                      w = test::read_dataset(h, "/particles/angular_velocity");
+  const std::size_t n = t.values.size(), k = 4;
+  const double radius[4] = {0.08, 0.08, 0.08, 0.06};
+  auto momenta = [&](std::size_t s, V3& P, V3& L) {
+    P = {0, 0, 0}, L = {0, 0, 0};
+    for (std::size_t i = 0; i < k; ++i) {
+      const double m = 910.0 * 4.0 / 3.0 * M_PI * std::pow(radius[i], 3), I = 0.4 * m * radius[i] * radius[i];
+      const std::size_t at = 3 * (s * k + i);
+      const V3 xi{x.values[at], x.values[at + 1], x.values[at + 2] + 1.0};  // about (0, 0, −1)
+      const V3 vi{v.values[at], v.values[at + 1], v.values[at + 2]};
+      const V3 c = cross(xi, vi);
+      for (int d = 0; d < 3; ++d) {
+        P[d] += m * vi[d];
+        L[d] += m * c[d] + I * w.values[at + d];
+      }
+    }
+  };
+  V3 P0, L0, P1, L1, J{0, 0, 0}, K{0, 0, 0};
+  momenta(0, P0, L0);
+  momenta(n - 1, P1, L1);
+  for (std::size_t s = 1; s < n; ++s)
+    for (int d = 0; d < 3; ++d) {
+      J[d] += F.values[3 * s + d] * (t.values[s] - t.values[s - 1]);
+      K[d] += M.values[3 * s + d] * (t.values[s] - t.values[s - 1]);
+    }
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(F.values[d], 0.0) << "no contact in the first interval";
+  ASSERT_GT(norm(J), 1.0) << "the clump struck the pile";
+  V3 dP, dL;
+  for (int d = 0; d < 3; ++d) dP[d] = P1[d] - P0[d] + J[d], dL[d] = L1[d] - L0[d] + K[d];
+  EXPECT_LT(norm(dP), 1e-9 * norm(J));
+  EXPECT_LT(norm(dL), 1e-9 * norm(K));
+  const test::Dataset kin = test::read_dataset(h, "/energy/kinetic"), rot = test::read_dataset(h, "/energy/rotational");
+  const double e0 = kin.values.front() + rot.values.front(), e1 = kin.values.back() + rot.values.back();
+  EXPECT_LT(e1, e0 * (1.0 + 1e-6));
+  EXPECT_GT(e1, e0 * (1.0 - 1e-6));
+  EXPECT_GT(rot.values.back(), 10.0 * rot.values.front()) << "the off-centre blow set it turning";
+}
+
+void check_restart(const std::string& name, const std::filesystem::path& scene, const std::string& sets, int at) {
+  const std::string run = "run " + scene.string() + " " + sets + " -o ";
+  const auto full = test::fresh_dir(name + "_full"), cut = test::fresh_dir(name + "_cut");
+  test::CommandResult r = test::run_brash(run + full.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = test::run_brash(run + cut.string() + " --interrupt-at-step " + std::to_string(at));
+  ASSERT_EQ(r.exit_code, 130) << r.output;
+  r = test::run_brash("run --restart " + (cut / "checkpoint.h5").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_identical_histories(full, cut);
+}
+
+// The main example with rigid floes, cut inside a structure step and a history interval.
+TEST(RigidFloeRun, RestartIsBitIdentical) {
+  check_restart("rigid_restart", test::scenes_dir() / "broken_ice_pile.toml",
+                "--set 'ice.0.floes=\"rigid\"' --set run.duration=0.4", 1337);
+}
+
+// A recycled window of rigid floes in a 1 m/s current for 3 s: floes leave downstream, new rigid
+// floes come in upstream (bodies removed and made during the run), and the run restarts bit for bit
+// from a cut after the first recycling.
+TEST(RigidFloeRun, RecycledWindowRestartIsBitIdentical) {
+  const auto dir = test::fresh_dir("rigid_window_scene");
+  const auto scene = test::write_file(dir / "window.toml", R"(
+[run]
+duration = 3.0
+[output]
+history_interval = 0.01
+[water]
+current = [1.0, 0.0, 0.0]
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e7
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.3
+[[ice]]
+kind = "broken"
+material = "ice"
+floes = "rigid"
+region = { x = [-3.0, 3.0], y = [-2.0, 2.0] }
+thickness = 0.2
+layers = 1
+concentration = 0.6
+floe_size = [0.4, 0.7]
+recycle = true
+)");
+  check_restart("rigid_window", scene, "", 3001);
+  // Recycling happened: the ice that left and came in booked its energy as external work (nothing
+  // else works on this scene from outside).
+  const test::Dataset w =
+      test::read_dataset(dir.parent_path() / "rigid_window_full" / "history.h5", "/energy/external_work");
+  EXPECT_NE(w.values.back(), 0.0);
+}
+
+// A rigid field of 3,000-odd spheres (above the size that runs threaded) in a current: one and two
+// threads give the same bits.
+TEST(RigidFloeRun, OneAndTwoThreadsGiveIdenticalHistories) {
+  const auto dir = test::fresh_dir("rigid_threads");
+  const auto scene = test::write_file(dir / "field.toml", R"(
+[run]
+duration = 0.15
+[output]
+history_interval = 0.01
+[water]
+current = [0.5, 0.0, 0.0]
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e8
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.3
+[[ice]]
+kind = "broken"
+material = "ice"
+floes = "rigid"
+region = { x = [-3.0, 3.0], y = [-2.0, 2.0] }
+thickness = 0.2
+layers = 2
+concentration = 0.7
+floe_size = [0.4, 0.8]
+velocity = [0.5, 0.0, 0.0]
+)");
+  for (int threads : {1, 2}) {
+    const test::CommandResult r = test::run_brash("run " + scene.string() + " --threads " + std::to_string(threads) +
+                                                  " -o " + (dir / std::to_string(threads)).string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  expect_identical_histories(dir / "1", dir / "2");
+}
