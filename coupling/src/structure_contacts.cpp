@@ -58,15 +58,17 @@ StructureContacts::IceLoad StructureContacts::take_ice_load() {
   return out;
 }
 
-double StructureContacts::omega2_bound(const dem::ParticleStore& P, double v) const {
+double StructureContacts::omega2_bound(const dem::ParticleStore& P, const std::vector<double>& inv_mass,
+                                       double v) const {
   double best = 0.0;
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.inv_mass[i] == 0.0) continue;
+    if (inv_mass[i] == 0.0) continue;
     const double r = P.radius[i];
     const dem::NormalElastic el =
-        dem::spring_at_impact(law_, pairs_(P.material[i], material_), 1.0 / P.inv_mass[i], r, v);
-    best = std::max(best, std::max(el.normal_stiffness * P.inv_mass[i],
-                                   el.tangential_stiffness * (P.inv_mass[i] + r * r * P.inv_inertia[i])));
+        dem::spring_at_impact(law_, pairs_(P.material[i], material_), 1.0 / inv_mass[i], r, v);
+    // A rigid floe's sphere: inv_mass is its body's largest, rotation included; a free sphere turns too.
+    const double tangential = P.rigid[i] ? inv_mass[i] : inv_mass[i] + r * r * P.inv_inertia[i];
+    best = std::max(best, std::max(el.normal_stiffness * inv_mass[i], el.tangential_stiffness * tangential));
   }
   return best;
 }

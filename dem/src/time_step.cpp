@@ -1,6 +1,11 @@
 // Time-step estimate of the spring network (docs/design/PHYSICS.md §1.4): ω_max² = λ_max(M⁻¹K) by matrix-free
 // power iteration on M^{-1/2} K M^{-1/2} over translational and rotational DOFs, with a 10 % margin,
-// never below the largest single-spring bound k·(1/m_i + 1/m_j + ℓ_i²/I_i + ℓ_j²/I_j).
+// never below the largest single-spring bound k·(1/m_i + 1/m_j + ℓ_i²/I_i + ℓ_j²/I_j). A contact
+// touching a rigid floe takes, on that side, the body's inverse mass at the contact point along the
+// contact normal, 1/m_eff = 1/M + (r×n)·I⁻¹·(r×n) (r from the body's centre), for its stiffness at
+// impact, its duration and its bound k_n·(w_i + w_j); its tangential bound and the walls, the
+// structure and the like-contact bound take the largest such value over the sphere,
+// w_max = 1/M + (|x_i − X| + R_i)²/I₁ (docs/physics-choices.md, "Rigid floes: the time step").
 #include <algorithm>
 #include <cmath>
 
@@ -32,11 +37,31 @@ SpringLaw spring_law_at_impact(const Law& law, const PairParams& pp, double m_st
   return s;
 }
 
+// The inverse mass body b shows at `point` along unit `n`.
+double effective_inverse_mass(const RigidBody& b, const Vec3& point, const Vec3& n) {
+  const Vec3 rn = b.q.conjugate() * (point - b.x).cross(n);  // in the principal frame
+  return 1.0 / b.mass + rn.x() * rn.x() / b.inertia.x() + rn.y() * rn.y() / b.inertia.y() +
+         rn.z() * rn.z() / b.inertia.z();
+}
+
 }  // namespace
 
 TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iterations) {
   const ParticleStore& P = particles_;
   const std::size_t n = P.size();
+  // Rigid floes: each member's body and its largest inverse mass w_max; others their own 1/m.
+  std::vector<int> body_of(bodies_.empty() ? 0 : n, -1);
+  std::vector<double> w_max = P.inv_mass;
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    const RigidBody& b = bodies_[k];
+    for (ParticleId id : b.members) {
+      const int i = index_of(id);
+      body_of[std::size_t(i)] = int(k);
+      const double arm = (P.x[std::size_t(i)] - b.x).norm() + P.radius[std::size_t(i)];
+      w_max[std::size_t(i)] = 1.0 / b.mass + arm * arm / b.inertia.x();
+    }
+  }
+  auto member = [&](int i) { return !body_of.empty() && body_of[std::size_t(i)] >= 0; };
   TimeStepEstimate est;
   est.impact_speed = impact_speed;
   est.contact_time = 1.0e300;
@@ -62,6 +87,29 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           if (inv_sum == 0.0) continue;
           if (!net_.pair_bonded.empty() && net_.pair_bonded[p]) continue;  // a bond carries the pair (below)
           const double r_star = P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]);
+          if (member(i) || member(j)) {  // a contact between bodies: their effective masses
+            const Vec3 nij = (P.x[j] - P.x[i]).normalized();
+            const double wi = member(i)
+                                  ? effective_inverse_mass(bodies_[std::size_t(body_of[std::size_t(i)])],
+                                                           P.x[i] + P.radius[i] * nij, nij)
+                                  : P.inv_mass[i];
+            const double wj = member(j)
+                                  ? effective_inverse_mass(bodies_[std::size_t(body_of[std::size_t(j)])],
+                                                           P.x[j] - P.radius[j] * nij, nij)
+                                  : P.inv_mass[j];
+            const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[j]),
+                                                      1.0 / (wi + wj), r_star, impact_speed);
+            const double ti = member(i) ? w_max[std::size_t(i)]
+                                        : P.inv_mass[i] + P.radius[i] * P.radius[i] * P.inv_inertia[i];
+            const double tj = member(j) ? w_max[std::size_t(j)]
+                                        : P.inv_mass[j] + P.radius[j] * P.radius[j] * P.inv_inertia[j];
+            // 1.21: the power iteration's 10 % margin on ω, as these contacts are not iterated.
+            lambda_pair = std::max(lambda_pair, 1.21 * std::max(sl.k_n * (wi + wj), sl.k_t * (ti + tj)));
+            est.contact_time = std::min(est.contact_time, sl.contact_time);
+            est.zeta = std::max(est.zeta, sl.zeta);
+            ++est.n_body_springs;
+            continue;
+          }
           const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[j]), 1.0 / inv_sum,
                                                     r_star, impact_speed);
           Spring s{i, j, (P.x[j] - P.x[i]).normalized(), P.radius[i], P.radius[j], sl.k_n, sl.k_t};
@@ -85,8 +133,31 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
         }
         for (std::size_t i = 0; i < n; ++i) {
           if (P.inv_mass[i] == 0.0) continue;
-          const double m = 1.0 / P.inv_mass[i];
           const double r = P.radius[i];
+          {
+            const Material& mat = materials_[P.material[i]];
+            const double nu = mat.poisson_ratio;
+            est.rayleigh = std::min(est.rayleigh, M_PI * r * std::sqrt(mat.density / mat.shear_modulus()) /
+                                                      (0.1631 * nu + 0.8766));
+          }
+          if (member(int(i))) {  // walls and a like body, at the body's largest inverse mass
+            const double w = w_max[i];
+            for (const Wall& wall : walls_) {
+              if (wall.distance(P.x[i]) >= r + skin_) continue;
+              const SpringLaw sl =
+                  spring_law_at_impact(law, pairs_(P.material[i], wall.material), 1.0 / w, r, impact_speed);
+              lambda_pair = std::max(lambda_pair, std::max(sl.k_n, sl.k_t) * w);
+              est.contact_time = std::min(est.contact_time, sl.contact_time);
+              est.zeta = std::max(est.zeta, sl.zeta);
+            }
+            const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[i]), 0.5 / w,
+                                                      0.5 * r, impact_speed);
+            lambda_pair = std::max(lambda_pair, std::max(sl.k_n, sl.k_t) * 2.0 * w);
+            est.contact_time = std::min(est.contact_time, sl.contact_time);
+            est.zeta = std::max(est.zeta, sl.zeta);
+            continue;
+          }
+          const double m = 1.0 / P.inv_mass[i];
           // Walls within the skin.
           for (const Wall& w : walls_) {
             if (w.distance(P.x[i]) >= r + skin_) continue;
@@ -106,14 +177,10 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
                                                        sl.k_t * (2.0 * P.inv_mass[i] + 2.0 * r * r * ti)));
           est.contact_time = std::min(est.contact_time, sl.contact_time);
           est.zeta = std::max(est.zeta, sl.zeta);
-          const Material& mat = materials_[P.material[i]];
-          const double nu = mat.poisson_ratio;
-          est.rayleigh = std::min(
-              est.rayleigh, M_PI * r * std::sqrt(mat.density / mat.shear_modulus()) / (0.1631 * nu + 0.8766));
         }
       },
       law_);
-  if (external_) lambda_pair = std::max(lambda_pair, external_->omega2_bound(P, impact_speed));
+  if (external_) lambda_pair = std::max(lambda_pair, external_->omega2_bound(P, w_max, impact_speed));
   est.n_springs = long(springs.size());
 
   // Power iteration on A = M^{-1/2} K M^{-1/2}.

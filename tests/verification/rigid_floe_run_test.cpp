@@ -73,7 +73,8 @@ void expect_identical_histories(const std::filesystem::path& a, const std::files
   ASSERT_GE(names.size(), 10u);
   for (const std::string& name : names) {
     if (!test::is_float_dataset(a / "history.h5", name)) continue;
-    const test::Dataset x = test::read_dataset(a / "history.h5", name), y = test::read_dataset(b / "history.h5", name);
+    const test::Dataset x = test::read_dataset(a / "history.h5", name),
+                        y = test::read_dataset(b / "history.h5", name);
     ASSERT_EQ(x.values.size(), y.values.size()) << name;
     std::size_t differ = 0;
     for (std::size_t k = 0; k < x.values.size(); ++k)
@@ -97,7 +98,8 @@ TEST(RigidFloeRun, ImpactOnThePileExchangesTheRecordedImpulse) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto h = out / "history.h5";
   const test::Dataset t = test::read_dataset(h, "/time"), F = test::read_dataset(h, "/ice_load/force"),
-                      M = test::read_dataset(h, "/ice_load/moment"), x = test::read_dataset(h, "/particles/position"),
+                      M = test::read_dataset(h, "/ice_load/moment"),
+                      x = test::read_dataset(h, "/particles/position"),
                       v = test::read_dataset(h, "/particles/velocity"),
                       w = test::read_dataset(h, "/particles/angular_velocity");
   const std::size_t n = t.values.size(), k = 4;
@@ -130,14 +132,16 @@ TEST(RigidFloeRun, ImpactOnThePileExchangesTheRecordedImpulse) {
   for (int d = 0; d < 3; ++d) dP[d] = P1[d] - P0[d] + J[d], dL[d] = L1[d] - L0[d] + K[d];
   EXPECT_LT(norm(dP), 1e-9 * norm(J));
   EXPECT_LT(norm(dL), 1e-9 * norm(K));
-  const test::Dataset kin = test::read_dataset(h, "/energy/kinetic"), rot = test::read_dataset(h, "/energy/rotational");
+  const test::Dataset kin = test::read_dataset(h, "/energy/kinetic"),
+                      rot = test::read_dataset(h, "/energy/rotational");
   const double e0 = kin.values.front() + rot.values.front(), e1 = kin.values.back() + rot.values.back();
   EXPECT_LT(e1, e0 * (1.0 + 1e-6));
   EXPECT_GT(e1, e0 * (1.0 - 1e-6));
   EXPECT_GT(rot.values.back(), 10.0 * rot.values.front()) << "the off-centre blow set it turning";
 }
 
-void check_restart(const std::string& name, const std::filesystem::path& scene, const std::string& sets, int at) {
+void check_restart(const std::string& name, const std::filesystem::path& scene, const std::string& sets,
+                   int at) {
   const std::string run = "run " + scene.string() + " " + sets + " -o ";
   const auto full = test::fresh_dir(name + "_full"), cut = test::fresh_dir(name + "_cut");
   test::CommandResult r = test::run_brash(run + full.string());
@@ -221,8 +225,9 @@ floe_size = [0.4, 0.8]
 velocity = [0.5, 0.0, 0.0]
 )");
   for (int threads : {1, 2}) {
-    const test::CommandResult r = test::run_brash("run " + scene.string() + " --threads " + std::to_string(threads) +
-                                                  " -o " + (dir / std::to_string(threads)).string());
+    const test::CommandResult r =
+        test::run_brash("run " + scene.string() + " --threads " + std::to_string(threads) + " -o " +
+                        (dir / std::to_string(threads)).string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   expect_identical_histories(dir / "1", dir / "2");

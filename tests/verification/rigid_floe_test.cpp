@@ -144,7 +144,8 @@ TEST(RigidFloe, DriftsInACurrentAsItsFacesDrag) {
   w.current = Vec3(0.2, 0.0, 0.0);
   const double R = f.R, d = kRhoIce / kRhoWater * 2.0 * R, u = w.current.x();
   const double M = kRhoIce * std::pow(2.0 * R, 3) * f.nx * f.ny;
-  const double k = 0.5 * kRhoWater * (w.form_drag * f.ny * 2.0 * R * d + w.skin_drag * f.nx * f.ny * 4.0 * R * R);
+  const double k =
+      0.5 * kRhoWater * (w.form_drag * f.ny * 2.0 * R * d + w.skin_drag * f.nx * f.ny * 4.0 * R * R);
   DemSystem rigid = make_floe(f, w);
   f.rigid = false;
   DemSystem bonded = make_floe(f, w);

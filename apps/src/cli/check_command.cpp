@@ -47,6 +47,17 @@ void print_counts(const Scene& scene, const Simulation& sim) {
       "counts:\n  particles %zu\n  walls %zu\n  bonds %zu\n  materials %zu\n  neighbour pairs %zu (skin %.4g m)\n",
       sim.system->particles().size(), scene.walls.size(), sim.system->bonds().size(), scene.materials.size(),
       sim.system->neighbor_list().n_pairs(), sim.system->skin());
+  if (const auto& rb = sim.system->bodies(); !rb.empty()) {
+    std::size_t spheres = 0;
+    double m_min = rb.front().mass, m_max = m_min;
+    for (const dem::RigidBody& b : rb) {
+      spheres += b.members.size();
+      m_min = std::min(m_min, b.mass);
+      m_max = std::max(m_max, b.mass);
+    }
+    std::printf("  rigid bodies %zu (floes = \"rigid\"): %zu spheres, masses %.4g–%.4g kg\n", rb.size(),
+                spheres, m_min, m_max);
+  }
   for (std::size_t b = 0; b < sim.bodies.size(); ++b) {
     const Simulation::BodyReport& r = sim.bodies[b];
     if (r.kind == IceKind::spheres) {
@@ -54,10 +65,10 @@ void print_counts(const Scene& scene, const Simulation& sim) {
       continue;
     }
     std::printf(
-        "  ice.%zu: %s, %lld floes, %lld spheres (R = %.4g m, bottom at z = %.4g m), %lld bonds; ice area fraction "
+        "  ice.%zu: %s, %lld %sfloes, %lld spheres (R = %.4g m, bottom at z = %.4g m), %lld bonds; ice area fraction "
         "%.4f (lattice cells), %.4f (floe polygons)%s\n",
-        b, to_string(r.kind), (long long)r.floes, (long long)r.spheres, r.radius, r.z_bottom,
-        (long long)r.bonds, r.ice_fraction, r.polygon_fraction,
+        b, to_string(r.kind), (long long)r.floes, scene.ice[b].rigid_floes ? "rigid " : "",
+        (long long)r.spheres, r.radius, r.z_bottom, (long long)r.bonds, r.ice_fraction, r.polygon_fraction,
         scene.ice[b].recycle ? "; recycled (one strip of new ice waits upstream)" : "");
   }
 }
@@ -70,6 +81,11 @@ void print_time_step(const Scene& scene, const Simulation& sim) {
   std::printf(
       "  omega_max         %.6g rad/s (power iteration %.6g rad/s after %d iterations, +10 %%; pair bound %.6g rad/s; %ld springs)\n",
       e.omega_max, e.omega_power, e.power_iterations, e.omega_pair, e.n_springs);
+  if (!sim.system->bodies().empty())
+    std::printf(
+        "  rigid floes       %ld contacts at the bodies' effective masses 1/M + (r×n)·I⁻¹·(r×n) (pair bound, +10 %%; "
+        "docs/physics-choices.md)\n",
+        e.n_body_springs);
   std::printf("  damping ratio     %.6g\n", e.zeta);
   std::printf("  dt_crit           %.6g s\n", e.dt_crit);
   std::printf("  contact time t_c  %.6g s\n", e.contact_time);

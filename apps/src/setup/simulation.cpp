@@ -75,7 +75,7 @@ void place_generated_body(const Scene& scene, std::size_t bi, const Obstacles& o
   Simulation::BodyReport rep;
   rep.kind = body.kind;
   rep.spheres = std::int64_t(g.lattice.spheres.size());
-  rep.bonds = std::int64_t(g.lattice.bonds.size());
+  rep.bonds = body.rigid_floes ? 0 : std::int64_t(g.lattice.bonds.size());  // rigid: faces covered only
   rep.floes = std::int64_t(g.field.floes.size());
   rep.ice_fraction = g.field.ice_fraction;
   rep.polygon_fraction = g.field.polygon_fraction;

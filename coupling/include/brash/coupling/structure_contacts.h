@@ -42,7 +42,8 @@ class StructureContacts : public dem::ExternalContacts {
                   double dt) override;
   double elastic_energy() const override { return elastic_; }
   double dissipated() const override { return dissipated_; }
-  double omega2_bound(const dem::ParticleStore& particles, double impact_speed) const override;
+  double omega2_bound(const dem::ParticleStore& particles, const std::vector<double>& inv_mass,
+                      double impact_speed) const override;
 
   // Nodal impulse since the last take (6 per node: force·dt and moment·dt), for the structure step,
   // into `out` (of 6 per node; swapped, so that no vector is allocated or copied).

@@ -21,7 +21,9 @@ class ExternalContacts {
   virtual double dissipated() const = 0;
   // Largest single-spring bound k·(1/m + ℓ²/I) over particles that can touch the body at the given
   // impact speed (for the time-step estimate), rad²/s².
-  virtual double omega2_bound(const ParticleStore& particles, double impact_speed) const = 0;
+  // `inv_mass`: per particle the inverse mass to take (a rigid floe's sphere: its body's largest).
+  virtual double omega2_bound(const ParticleStore& particles, const std::vector<double>& inv_mass,
+                              double impact_speed) const = 0;
 };
 
 }  // namespace brash::dem

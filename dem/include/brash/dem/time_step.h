@@ -12,7 +12,8 @@ struct TimeStepEstimate {
   double rayleigh = 0.0;      // π R √(ρ/G) / (0.1631ν + 0.8766), smallest over the particles
   double impact_speed = 0.0;  // m/s used for the contact stiffnesses
   int power_iterations = 0;
-  long n_springs = 0;
+  long n_springs = 0;       // springs of the power iteration
+  long n_body_springs = 0;  // contacts touching a rigid floe (their effective masses; bounds only)
 };
 
 // Velocity Verlet's stability limit lowered for damping ratio ζ.
