@@ -89,6 +89,7 @@ void DemSystem::archive_state(StateArchive& ar) {
   ar.array("neighbors/row_start", list_.row_start);
   ar.array("neighbors/second_offsets", list_.second_offsets);
   ar.array("neighbors/second_pairs", list_.second_pairs);
+  if (settings_.periodic.any()) ar.array("neighbors/shift", list_.shift);  // the pairs' periodic images
   ar.value("neighbors/grid_origin", list_.grid.origin);
   ar.value("neighbors/grid_cell", list_.grid.cell);
   ar.value("neighbors/grid_nx", list_.grid.nx);

@@ -78,6 +78,18 @@ void DemSystem::initialize() {
   }
   for (ParticleId id : particles_.id)
     if (id < 0 || id >= (ParticleId(1) << 32)) throw std::invalid_argument("particle id out of range");
+  if (settings_.periodic.any() && !net_.pending.empty()) {
+    // Bond requests within rigid floes only cover faces; any other would be a bond that may span a face.
+    ParticleId id_max = 0;
+    for (ParticleId id : particles_.id) id_max = std::max(id_max, id);
+    std::vector<std::uint8_t> rigid_id(std::size_t(id_max) + 1, 0);
+    for (std::size_t k = 0; k < particles_.size(); ++k)
+      rigid_id[std::size_t(particles_.id[k])] = particles_.rigid[k];
+    auto is_rigid = [&](ParticleId id) { return id >= 0 && id <= id_max && rigid_id[std::size_t(id)] != 0; };
+    for (const BondRequest& r : net_.pending)
+      if (!is_rigid(r.a) || !is_rigid(r.b))
+        throw std::invalid_argument("periodic boundaries with bonds: use rigid floes or unbonded ice");
+  }
   double r_max = 0.0;
   for (double r : particles_.radius) r_max = std::max(r_max, r);
   skin_ = settings_.skin > 0.0 ? settings_.skin : 0.2 * r_max;
@@ -244,6 +256,8 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
   const std::vector<Vec3>& old_xi = history.xi;
   const std::vector<Vec3>& old_roll = history.roll;
 
+  // 1. Periodic axes: what left the box comes back in at the other face.
+  if (settings_.periodic.any()) wrap_periodic();
   // 2. Sort the particles spatially (ids travel with them).
   double r_max = 0.0;
   for (double r : particles_.radius) r_max = std::max(r_max, r);
@@ -268,11 +282,12 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
   if (kick_inv_mass_.size() == n) apply_permutation(kick_inv_mass_, order);
 
   // 3. Verlet list and history transfer.
+  const Periodic* periodic = settings_.periodic.any() ? &settings_.periodic : nullptr;
   const bool any_rigid =
       std::find(particles_.rigid.begin(), particles_.rigid.end(), 1) != particles_.rigid.end();
   const std::vector<int> groups = any_rigid ? body_groups() : std::vector<int>{};
   // The sort's grid: positions unchanged. Spheres of one rigid floe make no pairs.
-  list_.build(particles_.x, particles_.radius, skin_, &grid, any_rigid ? &groups : nullptr);
+  list_.build(particles_.x, particles_.radius, skin_, &grid, any_rigid ? &groups : nullptr, periodic);
   const std::size_t n_pairs = list_.n_pairs();
   pair_xi_.assign(n_pairs, Vec3::Zero());
   if (rolling_) pair_roll_.assign(n_pairs, Vec3::Zero());
@@ -476,7 +491,8 @@ double DemSystem::elastic_energy_with(const Law& law) const {
     if (!pair_touch_[p]) continue;
     const int i = list_.first[p], j = list_.second[p];
     const double r_sum = P.radius[i] + P.radius[j];
-    const double overlap = r_sum - (P.x[j] - P.x[i]).norm();
+    const Vec3 x_j = list_.shift.empty() ? P.x[j] : Vec3(P.x[j] + list_.shift[p]);
+    const double overlap = r_sum - (x_j - P.x[i]).norm();
     if (overlap <= 0.0) continue;
     const ContactHistory hist{pair_xi_[p], rolling_ ? pair_roll_[p] : Vec3::Zero()};
     e +=

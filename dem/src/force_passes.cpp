@@ -163,6 +163,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
   const int* const material = P.material.data();
   const Vec3* const vp = v_pred_.data();
   const Vec3* const wp = w_pred_.data();
+  const Vec3* const shift = list_.shift.empty() ? nullptr : list_.shift.data();  // periodic images
   std::uint8_t* const touch = pair_touch_.data();
   const std::uint8_t* const bonded = net_.pair_bonded.data();
   Vec3* const xi = pair_xi_.data();
@@ -240,7 +241,8 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
         __builtin_prefetch(&radius[jf]);
       }
       const double r_sum = r_i + radius[j];
-      const double dist2 = (x[j] - x_i).squaredNorm();
+      const Vec3 x_j = shift ? Vec3(x[j] + shift[p]) : x[j];
+      const double dist2 = (x_j - x_i).squaredNorm();
       const double inv_sum = inv_m_i + inv_mass[j];
       if (dist2 >= r_sum * r_sum || inv_sum == 0.0 || dist2 == 0.0 || (any_bonded && bonded[p])) {
         if (touch[p]) {  // contact ended: history reset, no share for pass 2
@@ -256,7 +258,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
       }
       touch[p] = 1;
       if (B.full()) flush();
-      B.push_pair(p, int(i), j, x_i, x[j], r_i, radius[j], inv_m_i, inv_mass[j], vp[i], wp[i], vp[j], wp[j],
+      B.push_pair(p, int(i), j, x_i, x_j, r_i, radius[j], inv_m_i, inv_mass[j], vp[i], wp[i], vp[j], wp[j],
                   xi[p], pair_table[material[i] * n_materials + material[j]]);
     }
   }

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "brash/dem/parallel.h"
 
@@ -77,27 +79,71 @@ std::vector<int> spatial_order(const std::vector<Vec3>& x, const CellGrid& grid)
   return order;
 }
 
-void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
-                         const CellGrid* fitted, const std::vector<int>* group) {
-  const int n = int(x.size());
-  if (fitted) {
-    grid = *fitted;
-  } else {
-    double r_max = 0.0;
-    for (double r : radius) r_max = std::max(r_max, r);
-    grid = CellGrid::fit(x, 2.0 * r_max + skin);
+namespace {
+
+// The cells the pair search bins into: the fitted grid's cubes, and along a periodic axis the box
+// cut into n ≥ 3 equal cells that wrap around.
+struct Bins {
+  Vec3 origin = Vec3::Zero();
+  double size[3] = {1.0, 1.0, 1.0};
+  int n[3] = {1, 1, 1};
+  bool wrap[3] = {false, false, false};
+
+  void coords(const Vec3& p, int c[3]) const {
+    for (int a = 0; a < 3; ++a) {
+      const int k = int(std::floor((p[a] - origin[a]) / size[a]));
+      c[a] = wrap[a] ? ((k % n[a]) + n[a]) % n[a] : std::clamp(k, 0, n[a] - 1);
+    }
   }
+  std::int64_t index(const int c[3]) const {
+    return c[0] + std::int64_t(n[0]) * (c[1] + std::int64_t(n[1]) * c[2]);
+  }
+  std::int64_t count() const { return std::int64_t(n[0]) * n[1] * n[2]; }
+};
+
+Bins make_bins(const CellGrid& grid, const Periodic* periodic, double min_cell) {
+  Bins b;
+  b.origin = grid.origin;
+  b.size[0] = b.size[1] = b.size[2] = grid.cell;
+  b.n[0] = grid.nx, b.n[1] = grid.ny, b.n[2] = grid.nz;
+  if (!periodic) return b;
+  for (int a = 0; a < 3; ++a) {
+    if (!periodic->on[a]) continue;
+    const double L = periodic->hi[a] - periodic->lo[a];
+    const int cells = int(std::floor(L / min_cell));
+    if (cells < 3)
+      throw std::invalid_argument("periodic box " + std::to_string(L) + " m long along axis " +
+                                  std::to_string(a) + ": it must hold three neighbour cells of " +
+                                  std::to_string(min_cell) + " m");
+    b.origin[a] = periodic->lo[a];
+    b.size[a] = L / cells;
+    b.n[a] = cells;
+    b.wrap[a] = true;
+  }
+  return b;
+}
+
+}  // namespace
+
+void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
+                         const CellGrid* fitted, const std::vector<int>* group, const Periodic* periodic) {
+  const int n = int(x.size());
+  double r_max = 0.0;
+  for (double r : radius) r_max = std::max(r_max, r);
+  grid = fitted ? *fitted : CellGrid::fit(x, 2.0 * r_max + skin);
+  if (periodic && !periodic->any()) periodic = nullptr;
+  const Bins bins = make_bins(grid, periodic, std::max(grid.cell, 2.0 * r_max + skin));
 
   // Particles of each cell (in index order).
   std::vector<int> cell_of(n);
-  std::vector<int> cell_start(grid.n_cells() + 1, 0);
+  std::vector<int> cell_start(std::size_t(bins.count()) + 1, 0);
   for (int i = 0; i < n; ++i) {
-    int ix, iy, iz;
-    grid.coords(x[i], ix, iy, iz);
-    cell_of[i] = int(grid.index(ix, iy, iz));
+    int c[3];
+    bins.coords(x[i], c);
+    cell_of[i] = int(bins.index(c));
     ++cell_start[cell_of[i] + 1];
   }
-  for (std::int64_t c = 0; c < grid.n_cells(); ++c) cell_start[c + 1] += cell_start[c];
+  for (std::int64_t c = 0; c < bins.count(); ++c) cell_start[c + 1] += cell_start[c];
   std::vector<int> cell_members(n);
   {
     std::vector<int> fill(cell_start.begin(), cell_start.end() - 1);
@@ -105,25 +151,37 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   }
 
   // Two passes over the particles (count, then fill) so the pair order does not depend on threads.
+  // emit(j, s): s = the shift of x[j]'s minimum image (zero without periodic axes).
   auto visit = [&](int i, auto&& emit) {
-    int ix, iy, iz;
-    grid.coords(x[i], ix, iy, iz);
+    int ci[3];
+    bins.coords(x[i], ci);
     for (int dz = -1; dz <= 1; ++dz) {
-      const int cz = iz + dz;
-      if (cz < 0 || cz >= grid.nz) continue;
+      int c[3];
+      c[2] = ci[2] + dz;
+      if (bins.wrap[2])
+        c[2] = (c[2] + bins.n[2]) % bins.n[2];
+      else if (c[2] < 0 || c[2] >= bins.n[2])
+        continue;
       for (int dy = -1; dy <= 1; ++dy) {
-        const int cy = iy + dy;
-        if (cy < 0 || cy >= grid.ny) continue;
+        c[1] = ci[1] + dy;
+        if (bins.wrap[1])
+          c[1] = (c[1] + bins.n[1]) % bins.n[1];
+        else if (c[1] < 0 || c[1] >= bins.n[1])
+          continue;
         for (int dx = -1; dx <= 1; ++dx) {
-          const int cx = ix + dx;
-          if (cx < 0 || cx >= grid.nx) continue;
-          const std::int64_t c = grid.index(cx, cy, cz);
-          for (int k = cell_start[c]; k < cell_start[c + 1]; ++k) {
+          c[0] = ci[0] + dx;
+          if (bins.wrap[0])
+            c[0] = (c[0] + bins.n[0]) % bins.n[0];
+          else if (c[0] < 0 || c[0] >= bins.n[0])
+            continue;
+          const std::int64_t cell = bins.index(c);
+          for (int k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
             const int j = cell_members[k];
             if (j <= i) continue;
             if (group && (*group)[i] >= 0 && (*group)[i] == (*group)[j]) continue;
             const double cut = radius[i] + radius[j] + skin;
-            if ((x[j] - x[i]).squaredNorm() < cut * cut) emit(j);
+            const Vec3 s = periodic ? periodic->image_shift(x[j] - x[i]) : Vec3::Zero();
+            if (((x[j] + s) - x[i]).squaredNorm() < cut * cut) emit(j, s);
           }
         }
       }
@@ -134,24 +192,36 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
 #pragma omp for schedule(dynamic, 256)
     for (int i = 0; i < n; ++i) {
       int c = 0;
-      visit(i, [&](int) { ++c; });
+      visit(i, [&](int, const Vec3&) { ++c; });
       row[i + 1] = c;
     }
   });
   for (int i = 0; i < n; ++i) row[i + 1] += row[i];
   first.assign(row[n], 0);
   second.assign(row[n], 0);
+  shift.assign(periodic ? std::size_t(row[n]) : 0, Vec3::Zero());
   parallel_region(n > kParallelMin, [&] {
 #pragma omp for schedule(dynamic, 256)
     for (int i = 0; i < n; ++i) {
       int k = row[i];
-      visit(i, [&](int j) {
+      visit(i, [&](int j, const Vec3& s) {
         first[k] = i;
         second[k] = j;
+        if (periodic) shift[std::size_t(k)] = s;
         ++k;
       });
-      // Sort each row by j so the order is independent of the cell scan order as well.
-      std::sort(second.begin() + row[i], second.begin() + row[i + 1]);
+      // Sort each row by j so the order is independent of the cell scan order as well (with its
+      // shifts: a pair has one minimum image, the box holding three cells).
+      if (!periodic) {
+        std::sort(second.begin() + row[i], second.begin() + row[i + 1]);
+      } else {
+        std::vector<std::pair<int, Vec3>> r;
+        for (int p = row[i]; p < row[i + 1]; ++p) r.emplace_back(second[p], shift[std::size_t(p)]);
+        std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (int p = row[i]; p < row[i + 1]; ++p)
+          second[p] = r[std::size_t(p - row[i])].first,
+          shift[std::size_t(p)] = r[std::size_t(p - row[i])].second;
+      }
     }
   });
 

@@ -135,4 +135,24 @@ void DemSystem::close_bodies(double h) {
   }
 }
 
+void DemSystem::wrap_periodic() {
+  ParticleStore& P = particles_;
+  const Periodic& box = settings_.periodic;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (!P.rigid[i]) P.x[i] += box.wrap_shift(P.x[i]);
+  // A rigid floe by its centre, its spheres with it (some may lie past the face: their pairs meet
+  // their neighbours' images). The store's order may have changed since the last rebuild (a removal).
+  if (bodies_.empty()) return;
+  std::map<ParticleId, std::size_t> at;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.rigid[i]) at[P.id[i]] = i;
+  for (RigidBody& b : bodies_) {
+    const Vec3 s = box.wrap_shift(b.x);
+    if (s.isZero()) continue;
+    b.x += s;
+    for (ParticleId id : b.members)
+      if (auto it = at.find(id); it != at.end()) P.x[it->second] += s;
+  }
+}
+
 }  // namespace brash::dem

@@ -83,12 +83,13 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
         // Pairs of the neighbour list.
         for (std::size_t p = 0; p < list_.n_pairs(); ++p) {
           const int i = list_.first[p], j = list_.second[p];
+          const Vec3 x_j = list_.shift.empty() ? P.x[j] : Vec3(P.x[j] + list_.shift[p]);  // periodic image
           const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
           if (inv_sum == 0.0) continue;
           if (!net_.pair_bonded.empty() && net_.pair_bonded[p]) continue;  // a bond carries the pair (below)
           const double r_star = P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]);
           if (member(i) || member(j)) {  // a contact between bodies: their effective masses
-            const Vec3 nij = (P.x[j] - P.x[i]).normalized();
+            const Vec3 nij = (x_j - P.x[i]).normalized();
             const double wi = member(i)
                                   ? effective_inverse_mass(bodies_[std::size_t(body_of[std::size_t(i)])],
                                                            P.x[i] + P.radius[i] * nij, nij)
@@ -112,7 +113,7 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           }
           const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[j]), 1.0 / inv_sum,
                                                     r_star, impact_speed);
-          Spring s{i, j, (P.x[j] - P.x[i]).normalized(), P.radius[i], P.radius[j], sl.k_n, sl.k_t};
+          Spring s{i, j, (x_j - P.x[i]).normalized(), P.radius[i], P.radius[j], sl.k_n, sl.k_t};
           springs.push_back(s);
           lambda_pair = std::max(lambda_pair, bound(s));
           est.contact_time = std::min(est.contact_time, sl.contact_time);

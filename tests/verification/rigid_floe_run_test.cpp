@@ -232,3 +232,95 @@ velocity = [0.5, 0.0, 0.0]
   }
   expect_identical_histories(dir / "1", dir / "2");
 }
+
+namespace {
+
+const char* const kPeriodicField = R"(
+[run]
+duration = 0.6
+[output]
+history_interval = 0.01
+monitor_particles = [0, 100, 200, 300, 400, 500, 600, 700, 800, 900, 1000, 1100, 1200, 1300, 1400, 1500, 1600, 1700, 1800, 1900, 2000, 2100, 2200, 2300, 2400, 2500, 2600, 2700, 2800]
+[domain]
+periodic = ["x", "y"]
+x = [-3.0, 3.0]
+y = [-2.0, 2.0]
+[water]
+current = [0.5, 0.2, 0.0]
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e8
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.3
+[materials.steel]
+density = 7850.0
+youngs_modulus = 2.1e11
+poisson_ratio = 0.3
+restitution = 0.5
+friction = 0.15
+[structure]
+model = "rigid"
+cylinder = { diameter = 0.55, height = 2.0, base_z = -1.0, elements = 1400 }
+material = "steel"
+thickness = 0.01
+[[ice]]
+kind = "broken"
+material = "ice"
+floes = "rigid"
+region = { x = [-3.0, 3.0], y = [-2.0, 2.0] }
+thickness = 0.2
+layers = 2
+concentration = 0.6
+floe_size = [0.4, 0.8]
+velocity = [0.5, 0.2, 0.0]
+)";
+
+}  // namespace
+
+// A field of rigid floes in a box periodic in x and y, drifting onto the pile: floes leave through
+// the faces and come back in at the others (a monitored sphere's x or y jumps by a box length), and
+// the run restarts bit for bit (the pairs' periodic images are state).
+TEST(RigidFloeRun, PeriodicFieldWrapsAndRestartsBitIdentical) {
+  const auto dir = test::fresh_dir("periodic_field_scene");
+  const auto scene = test::write_file(dir / "field.toml", kPeriodicField);
+  check_restart("periodic_field", scene, "", 1501);
+  const auto h = dir.parent_path() / "periodic_field_full" / "history.h5";
+  const test::Dataset x = test::read_dataset(h, "/particles/position");
+  const std::size_t k = x.dims[1];
+  int jumps = 0;
+  for (std::size_t s = 1; s < x.dims[0]; ++s)
+    for (std::size_t i = 0; i < k; ++i) {
+      const double dx = x.values[3 * (s * k + i)] - x.values[3 * ((s - 1) * k + i)];
+      const double dy = x.values[3 * (s * k + i) + 1] - x.values[3 * ((s - 1) * k + i) + 1];
+      jumps += std::abs(dx + 6.0) < 0.1 || std::abs(dy + 4.0) < 0.1;
+    }
+  EXPECT_GT(jumps, 0) << "some floe crossed a face";
+  const test::Dataset f = test::read_dataset(h, "/ice_load/force");
+  double largest = 0.0;
+  for (double v : f.values) largest = std::max(largest, std::abs(v));
+  EXPECT_GT(largest, 0.0) << "the ice reached the pile";
+}
+
+// What a periodic box refuses, with exit 2 naming the key: bonds, recycling, bounds missing, a
+// structure too close to a face, a box shorter than three neighbour cells.
+TEST(RigidFloeRun, PeriodicDomainRefusesWhatWouldSpanAFace) {
+  const auto dir = test::fresh_dir("periodic_errors");
+  const std::string base = kPeriodicField;
+  auto expect_error = [&](const std::string& name, const std::string& text, const std::string& fragment) {
+    const auto file = test::write_file(dir / (name + ".toml"), text);
+    const test::CommandResult r = test::run_brash("check " + file.string());
+    EXPECT_EQ(r.exit_code, 2) << name << ": " << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << name << ": " << r.output;
+  };
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = base;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  expect_error("bonded", replaced("floes = \"rigid\"\n", ""), "domain.periodic needs ice without bonds");
+  expect_error("recycle", base + "recycle = true\n", "recycle = true and domain.periodic");
+  expect_error("bounds", replaced("y = [-2.0, 2.0]\n[water]", "[water]"), "domain.y");
+  expect_error("axis", replaced("periodic = [\"x\", \"y\"]", "periodic = [\"x\", \"z\"]"), "domain.periodic");
+  expect_error("close", replaced("x = [-3.0, 3.0]\ny", "x = [-0.6, 3.0]\ny"), "clear of each periodic face");
+}

@@ -194,6 +194,27 @@ void read_output(Scene& scene, const toml::table& root, toml::table& resolved, c
   r.finish(scene.unused_keys);
 }
 
+void read_domain(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
+  static const toml::table empty;
+  const toml::table* t = table_at(root, "domain", file);
+  TableReader r(t ? *t : empty, file, "domain", child_table(resolved, "domain"), schema::section("domain"));
+  DomainSpec& d = scene.domain;
+  for (const std::string& axis : r.string_list("periodic")) d.periodic[axis == "x" ? 0 : 1] = true;
+  for (int a = 0; a < 2; ++a) {
+    const char* key = a == 0 ? "x" : "y";
+    if (!d.periodic[std::size_t(a)]) {
+      if (r.has(key)) r.unused({key});
+      continue;
+    }
+    if (!r.has(key))
+      r.fail(key, std::string("expected the box's bounds [low, high] (m): ") + key + " is periodic");
+    const std::array<double, 2> v = r.number_pair(key, "the box's bounds [low, high] (m)");
+    if (!(v[1] > v[0])) r.fail(key, "expected [low, high] with high > low");
+    (a == 0 ? d.x : d.y) = v;
+  }
+  r.finish(scene.unused_keys);
+}
+
 void read_statistics(Scene& scene, const toml::table& root, toml::table& resolved, const std::string& file) {
   static const toml::table empty;
   const toml::table* t = table_at(root, "statistics", file);
@@ -691,6 +712,7 @@ Scene read_scene_text(const std::string& text, const std::filesystem::path& path
   read_run(scene, root, resolved, file);
   read_output(scene, root, resolved, file);
   read_statistics(scene, root, resolved, file);
+  read_domain(scene, root, resolved, file);
   read_materials(scene, root, resolved, file);
   read_contact(scene, root, resolved, file);
   read_ice(scene, root, resolved, file);
@@ -704,6 +726,15 @@ Scene read_scene_text(const std::string& text, const std::filesystem::path& path
   }
   read_structure(scene, root, resolved, file);
   read_calibration(scene, root, resolved, file);
+  if (scene.domain.any()) {  // periodic faces: nothing may span one, nothing may need an open edge
+    for (const IceSpec& b : scene.ice) {
+      if (b.recycle) throw InputError(b.where + ": recycle = true and domain.periodic exclude each other");
+      if (b.generated() && b.bonded)
+        throw InputError(b.where +
+                         ": domain.periodic needs ice without bonds: floes = \"rigid\" or bonds = false");
+      if (b.pusher) throw InputError(b.where + ": a pusher and domain.periodic exclude each other");
+    }
+  }
   // With listed spheres only the ids are known now (generated ice: checked once it is built).
   const bool listed_only =
       std::all_of(scene.ice.begin(), scene.ice.end(), [](const IceSpec& b) { return !b.generated(); });

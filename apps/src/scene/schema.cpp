@@ -61,6 +61,7 @@ void add_top_and_run(std::vector<Section>& s) {
            other("run", "table", Computed{"all defaults"}, "duration, time step, seed, threads"),
            other("output", "table", Computed{"all defaults"}, "where and how often the run writes"),
            other("statistics", "table", Computed{"all defaults"}, "how the ice-load statistics find peaks"),
+           other("domain", "table", Computed{"none: open"}, "periodic boundaries"),
            other("materials", "table of tables", Required{}, "one `[materials.NAME]` per material"),
            other("contact", "table", Computed{"all defaults"}, "the contact law and per-pair overrides"),
            other("ice", "array of tables", Computed{"none"}, "the ice bodies, `[[ice]]`, in scene order"),
@@ -105,6 +106,29 @@ void add_top_and_run(std::vector<Section>& s) {
            other("monitor_particles", "[integer]", Computed{"[]"},
                  "particle ids recorded in /particles/*; an id that does not exist is an error"),
        }});
+}
+
+// [domain] and [statistics].
+void add_domain_statistics(std::vector<Section>& s) {
+  s.push_back({"domain",
+               "`[domain]`",
+               "A box with periodic faces: particles and rigid floes leaving one face re-enter at the other "
+               "(wrapped at each neighbour rebuild), contacts meet across the faces at the minimum image, "
+               "the structure stays fixed inside. For a broken-ice field: a channel of ice with no edges "
+               "(region = the box). Not with bonds (`floes = \"rigid\"` or `bonds = false`) nor `recycle`.",
+               {
+                   Key{"periodic",
+                       "[string]",
+                       Computed{"[]"},
+                       {},
+                       {},
+                       {},
+                       {"x", "y"},
+                       "",
+                       "the periodic axes, \"x\" and/or \"y\""},
+                   other("x", "[x0, x1]", Computed{"required when x is periodic"}, "m, the box along x"),
+                   other("y", "[y0, y1]", Computed{"required when y is periodic"}, "m, the box along y"),
+               }});
   s.push_back(
       {"statistics",
        "`[statistics]`",
@@ -416,6 +440,7 @@ void add_structure_parts(std::vector<Section>& s) {
 std::vector<Section> make_sections() {
   std::vector<Section> s;
   add_top_and_run(s);
+  add_domain_statistics(s);
   add_materials_contact(s);
   add_ice(s);
   add_ice_details(s);

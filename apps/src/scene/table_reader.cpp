@@ -248,6 +248,30 @@ std::vector<std::int64_t> TableReader::integer_list(const std::string& key) {
   return out;
 }
 
+std::vector<std::string> TableReader::string_list(const std::string& key) {
+  const toml::node* n = node(key);
+  std::vector<std::string> out;
+  toml::array resolved;
+  const schema::Key& k = row(key);
+  std::string allowed;
+  for (const std::string& c : k.choices) allowed += (allowed.empty() ? "" : ", ") + ("\"" + c + "\"");
+  if (n) {
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, "expected an array of strings (" + allowed + ")");
+    for (const toml::node& e : *a) {
+      if (!e.is_string()) fail(key, "expected an array of strings (" + allowed + ")");
+      const std::string v = e.as_string()->get();
+      if (!k.choices.empty() && std::find(k.choices.begin(), k.choices.end(), v) == k.choices.end())
+        fail(key, "\"" + v + "\" is not one of " + allowed);
+      if (std::find(out.begin(), out.end(), v) != out.end()) fail(key, "\"" + v + "\" is listed twice");
+      out.push_back(v);
+      resolved.push_back(v);
+    }
+  }
+  resolved_.insert_or_assign(key, resolved);
+  return out;
+}
+
 void TableReader::applies(const std::string& field, const std::string& value) {
   const std::string prefix = field + " = ";
   for (const schema::Key& k : section_.keys) {

@@ -28,6 +28,13 @@ std::unique_ptr<dem::DemSystem> build_dem(const Scene& scene) {
     settings.water.enabled = true;
     settings.water.gravity = scene.run.gravity;
   }
+  for (int a = 0; a < 2; ++a) {
+    if (!scene.domain.periodic[std::size_t(a)]) continue;
+    const std::array<double, 2>& range = a == 0 ? scene.domain.x : scene.domain.y;
+    settings.periodic.on[std::size_t(a)] = true;
+    settings.periodic.lo[a] = range[0];
+    settings.periodic.hi[a] = range[1];
+  }
   return std::make_unique<dem::DemSystem>(scene.materials, settings, scene.pairs);
 }
 
@@ -50,6 +57,22 @@ Obstacles build_structure(const Scene& scene, Simulation& sim) {
     obstacles.radius = std::max(obstacles.radius, std::hypot(p.x(), p.y()) + 0.5 * t_max);
     obstacles.z_lo = std::min(obstacles.z_lo, p.z() - 0.5 * t_max);
     obstacles.z_hi = std::max(obstacles.z_hi, p.z() + 0.5 * t_max);
+  }
+  // Periodic faces: the structure stays inside the box, clear of each face by the largest floe
+  // (a rigid floe wraps by its centre, so its spheres may lie that far past a face).
+  double reach = 0.0;
+  for (const IceSpec& b : scene.ice) reach = std::max(reach, b.kind == IceKind::broken ? b.floe_max : 0.0);
+  for (int a = 0; a < 2; ++a) {
+    if (!scene.domain.periodic[std::size_t(a)]) continue;
+    const std::array<double, 2>& range = a == 0 ? scene.domain.x : scene.domain.y;
+    if (-obstacles.radius - reach < range[0] || obstacles.radius + reach > range[1]) {
+      std::ostringstream os;
+      os << scene.file.string() << ": domain." << (a == 0 ? "x" : "y") << " = [" << range[0] << ", "
+         << range[1] << "]: the structure (radius " << obstacles.radius
+         << " m about the z axis) must lie inside the box, " << reach
+         << " m (the largest floe) clear of each periodic face";
+      throw InputError(os.str());
+    }
   }
   return obstacles;
 }

@@ -39,6 +39,10 @@ struct DemSettings {
   double dt = 0.0;      // s; set before stepping
   double skin = 0.0;    // m; 0 → 0.1 × largest diameter
   WaterSettings water;  // buoyancy, drag, added mass (off by default)
+  // Periodic axes (domain.periodic): particles and rigid floes leaving a face re-enter at the other
+  // (wrapped at each neighbour rebuild; between rebuilds they stray less than the skin past it),
+  // contacts meet across the faces. Not with bonds (a bond would have to span a face).
+  Periodic periodic;
 };
 
 class DemSystem {
@@ -106,6 +110,7 @@ class DemSystem {
   int bond_index_a(std::size_t k) const { return net_.ia[k]; }
   int bond_index_b(std::size_t k) const { return net_.ib[k]; }
   const WaterSettings& water() const { return settings_.water; }
+  const Periodic& periodic() const { return settings_.periodic; }
   // Index of a particle id in the current (sorted) order, or −1.
   int index_of(ParticleId id) const;
   // Rigid floes: one body per floe id of the spheres added with `rigid`, made at initialize() and
@@ -124,6 +129,7 @@ class DemSystem {
   void rebuild() { rebuild_with(take_pair_history()); }
   void rebuild_with(PairHistoryCopy old);
   void make_pending_bonds();
+  void wrap_periodic();  // free spheres and rigid floes (by their centre) back into the box
   // After the list or the bonds changed: index_bonds, then index_cross_pairs.
   void index_list();
   void index_bonds();        // particle indices, pair slots and per-particle adjacency of the bonds

@@ -40,6 +40,13 @@ struct OutputSpec {
   std::vector<std::int64_t> monitor_particles;
 };
 
+// [domain]: periodic axes of a box (x, y).
+struct DomainSpec {
+  std::array<bool, 2> periodic{false, false};
+  std::array<double, 2> x{0.0, 0.0}, y{0.0, 0.0};  // m, the box along each periodic axis
+  bool any() const { return periodic[0] || periodic[1]; }
+};
+
 // [statistics]: how the ice-load statistics find their peaks (docs/design/PHYSICS.md §4).
 struct StatisticsSpec {
   double peak_threshold = kDefaultPeakThreshold;  // u / the window's largest interval average
@@ -156,6 +163,7 @@ struct Scene {
   RunSpec run;
   OutputSpec output;
   StatisticsSpec statistics;
+  DomainSpec domain;
   std::vector<dem::Material> materials;
   dem::ContactSettings contact;
   std::vector<dem::PairOverride> pairs;

@@ -47,6 +47,8 @@ class TableReader {
   // A required array of two finite numbers; `what` says what they are, for the message.
   std::array<double, 2> number_pair(const std::string& key, const std::string& what);
   std::vector<std::int64_t> integer_list(const std::string& key);
+  // An array of strings, each one of the row's choices.
+  std::vector<std::string> string_list(const std::string& key);
   bool has(const std::string& key) const { return table_.contains(key); }
   const toml::node* node(const std::string& key);  // marks the key as read
   // The keys whose `applies` names `field` without `value` are listed as unused when present
