@@ -3,7 +3,8 @@
 // velocities up to 0.05 m/s per component, rigid walls under and around the bed, no gravity; stepped
 // through DemSystem::step, the code path of `brash run`. Benchmarks Bed/<particles>/<threads> and
 // BedSize/<particles>/1 (more sizes, one thread), each timing steps 21–170 of fresh beds
-// (bench_support.h, measure_windows).
+// (bench_support.h, measure_windows). Layer/<particles>/<threads>: the same two layers in a box
+// periodic in x and y (domain.periodic), simple cubic, without walls.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -18,15 +19,20 @@ using namespace brash::dem;
 
 namespace {
 
-std::unique_ptr<DemSystem> make_bed(int n_particles) {
+std::unique_ptr<DemSystem> make_bed(int n_particles, bool periodic = false) {
   Material ice{"ice", 910.0, 1e9, 0.3, 0.3, 0.3, false, -5};
   Material wall{"wall", 7800.0, 0.0, 0.0, 0.3, 0.3, true, -5};
   DemSettings s;
   s.gravity = Vec3::Zero();
   s.dt = 1e-5;
-  auto sys = std::make_unique<DemSystem>(std::vector<Material>{ice, wall}, s);
   const double d = 0.1, r = 0.5 * d, m = 910.0 * 4.0 / 3.0 * M_PI * r * r * r;
   const int side = int(std::lround(std::sqrt(n_particles / 2.0)));
+  if (periodic) {  // the box: the lattice's period, so the spheres touch across the faces too
+    s.periodic.on = {true, true, false};
+    s.periodic.lo = Vec3::Zero();
+    s.periodic.hi = Vec3(d * side, d * side, 0.0);
+  }
+  auto sys = std::make_unique<DemSystem>(std::vector<Material>{ice, wall}, s);
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> u(-0.05, 0.05);
   int id = 0;
@@ -43,11 +49,13 @@ std::unique_ptr<DemSystem> make_bed(int n_particles) {
         sys->add_sphere(p);
       }
   const double L = d * side;
-  sys->add_wall(Wall{Vec3::Zero(), Vec3::UnitZ(), 1});
-  sys->add_wall(Wall{Vec3::Zero(), Vec3::UnitX(), 1});
-  sys->add_wall(Wall{Vec3::Zero(), Vec3::UnitY(), 1});
-  sys->add_wall(Wall{Vec3(L, L, 0), -Vec3::UnitX(), 1});
-  sys->add_wall(Wall{Vec3(L, L, 0), -Vec3::UnitY(), 1});
+  if (!periodic) {
+    sys->add_wall(Wall{Vec3::Zero(), Vec3::UnitZ(), 1});
+    sys->add_wall(Wall{Vec3::Zero(), Vec3::UnitX(), 1});
+    sys->add_wall(Wall{Vec3::Zero(), Vec3::UnitY(), 1});
+    sys->add_wall(Wall{Vec3(L, L, 0), -Vec3::UnitX(), 1});
+    sys->add_wall(Wall{Vec3(L, L, 0), -Vec3::UnitY(), 1});
+  }
   sys->initialize();
   return sys;
 }
@@ -57,7 +65,7 @@ std::unique_ptr<DemSystem> make_bed(int n_particles) {
 // 1,407), so a cost per particle-step compared across sizes needs the same interval.
 constexpr int kWindow = 150;
 
-void Bed(benchmark::State& state) {
+void run_bed(benchmark::State& state, bool periodic) {
   const int n = int(state.range(0));
   omp_set_num_threads(int(state.range(1)));
   std::unique_ptr<DemSystem> sys;
@@ -65,7 +73,7 @@ void Bed(benchmark::State& state) {
       state,
       [&]() -> DemSystem& {
         sys.reset();  // one bed in memory at a time (10⁶: about 0.7 GB)
-        sys = make_bed(n);
+        sys = make_bed(n, periodic);
         return *sys;
       },
       kWindow);
@@ -74,6 +82,9 @@ void Bed(benchmark::State& state) {
   state.counters["pairs"] = double(sys->neighbor_list().n_pairs());
   state.counters["cross_pairs"] = double(sys->n_cross_pairs());
 }
+
+void Bed(benchmark::State& state) { run_bed(state, false); }
+void Layer(benchmark::State& state) { run_bed(state, true); }
 
 // The same bed at sizes between 10⁴ and 2·10⁵ on one thread: where the cost per particle-step
 // rises as the bed (about 400 B per particle) outgrows the caches (docs/performance.md, "The cost
@@ -84,6 +95,14 @@ void BedSize(benchmark::State& state) { Bed(state); }
 
 // Named exactly Bed/<particles>/<threads>.
 BENCHMARK(Bed)
+    ->Args({10000, 1})
+    ->Args({10000, 2})
+    ->Args({100000, 1})
+    ->Args({100000, 2})
+    ->Args({1000000, 1})
+    ->Args({1000000, 2})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(Layer)
     ->Args({10000, 1})
     ->Args({10000, 2})
     ->Args({100000, 1})
