@@ -10,6 +10,6 @@ out="${STUDY_DIR:-$root/apps/scenes/runs/rigid_vs_bonded}"
 [ -x "$brash" ] || bash "$root/scripts/build.sh"
 "$brash" study "$root/apps/scenes/broken_ice_model_test.toml" --threads 1 --seeds "${SEEDS:-5}" \
   --set "run.duration=${DURATION:-20}" --set 'water.current=[0.125, 0.0, 0.0]' \
-  --set ice.0.bonds.tensile_strength=inf --set ice.0.bonds.cohesion=inf \
+  --set ice.0.bonds.tensile_strength=1e30 --set ice.0.bonds.cohesion=1e30 \
   --vary 'ice.0.floes="bonded","rigid"' -o "$out" > "$out.log" 2>&1
 BRASH="$brash" /usr/bin/python3 "$root/scripts/rigid_vs_bonded.py" "$out"
