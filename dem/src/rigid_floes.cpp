@@ -1,13 +1,14 @@
 // DemSystem's rigid floes (see dem_system.h, bodies()): one rigid body per floe of rigid spheres.
 // The spheres' own kick and drift run as for any sphere and are then overwritten from the body, so
-// the hot loops need no test; the bodies run serially in floe order (each sum over its spheres in
-// member order), so a run gives the same bits at any thread count.
+// the hot loops need no test; the bodies are shared among the threads, each body's sums over its
+// spheres in member order, so a run gives the same bits at any thread count.
 #include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <string>
 
 #include "brash/dem/dem_system.h"
+#include "brash/dem/parallel.h"
 
 namespace brash::dem {
 
@@ -98,41 +99,62 @@ void DemSystem::move_members(const RigidBody& b, bool place, const Vec3& vp, con
   }
 }
 
-void DemSystem::gather_bodies() {
-  const ParticleStore& P = particles_;
-  for (RigidBody& b : bodies_) {
-    Vec3 F = Vec3::Zero(), T = Vec3::Zero();
-    for (ParticleId id : b.members) {
-      const int i = index_of(id);
-      F += P.f[i];
-      T += (P.x[i] - b.x).cross(P.f[i]) + P.t[i];
-    }
-    b.force = F;
-    b.torque = T;
+namespace {
+
+// The force and torque about its centre from body b's spheres, in member order.
+void gather_body(RigidBody& b, const ParticleStore& P, const std::vector<int>& index_of_id) {
+  Vec3 F = Vec3::Zero(), T = Vec3::Zero();
+  for (ParticleId id : b.members) {
+    const int i = index_of_id[std::size_t(id)];
+    F += P.f[i];
+    T += (P.x[i] - b.x).cross(P.f[i]) + P.t[i];
   }
+  b.force = F;
+  b.torque = T;
+}
+
+}  // namespace
+
+void DemSystem::gather_bodies() {
+  for (RigidBody& b : bodies_) gather_body(b, particles_, index_of_id_);
 }
 
 bool DemSystem::open_bodies(double dt, double limit2) {
   const double h = 0.5 * dt;
-  bool need = false;
-  for (RigidBody& b : bodies_) {
-    b.kick(h);
-    b.drift(dt);
-    move_members(b, true, b.v + (h / b.mass) * b.force, b.L + h * b.torque);
-    for (ParticleId id : b.members) {
-      const int i = index_of(id);
-      if ((particles_.x[i] - x_ref_[i]).squaredNorm() > limit2) need = true;
+  const std::int64_t nb = std::int64_t(bodies_.size());
+  int need = 0;
+  parallel_region(std::int64_t(particles_.size()) > kParallelMin, [&] {
+    int mine = 0;
+#pragma omp for schedule(static) nowait
+    for (std::int64_t k = 0; k < nb; ++k) {  // each body writes its own spheres only
+      RigidBody& b = bodies_[std::size_t(k)];
+      b.kick(h);
+      b.drift(dt);
+      move_members(b, true, b.v + (h / b.mass) * b.force, b.L + h * b.torque);
+      for (ParticleId id : b.members) {
+        const int i = index_of_id_[std::size_t(id)];
+        if ((particles_.x[i] - x_ref_[i]).squaredNorm() > limit2) mine = 1;
+      }
     }
-  }
-  return need;
+    if (mine) {
+#pragma omp atomic
+      need |= mine;
+    }
+  });
+  return need != 0;
 }
 
 void DemSystem::close_bodies(double h) {
-  gather_bodies();
-  for (RigidBody& b : bodies_) {
-    b.kick(h);
-    move_members(b, false, b.v, b.L);
-  }
+  const std::int64_t nb = std::int64_t(bodies_.size());
+  parallel_region(std::int64_t(particles_.size()) > kParallelMin, [&] {
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < nb; ++k) {
+      RigidBody& b = bodies_[std::size_t(k)];
+      gather_body(b, particles_, index_of_id_);
+      b.kick(h);
+      move_members(b, false, b.v, b.L);
+    }
+  });
 }
 
 void DemSystem::wrap_periodic() {

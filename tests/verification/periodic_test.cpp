@@ -100,8 +100,8 @@ TEST(Periodic, APeriodicBedConservesMomentum) {
   for (int i = 0; i < 25; ++i)
     for (int j = 0; j < 20; ++j)
       for (int k = 0; k < 4; ++k)
-        sys.add_sphere(sphere(id++, Vec3(0.02 + 0.04 * i, 0.02 + 0.04 * j, 0.04 * k), Vec3(u(rng), u(rng), u(rng)),
-                              0.0199));
+        sys.add_sphere(sphere(id++, Vec3(0.02 + 0.04 * i, 0.02 + 0.04 * j, 0.04 * k),
+                              Vec3(u(rng), u(rng), u(rng)), 0.0199));
   sys.set_dt(2e-5);
   sys.initialize();
   auto momentum = [&](double& scale) {
