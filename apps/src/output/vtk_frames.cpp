@@ -16,6 +16,7 @@ VtkFrames::VtkFrames(Simulation& sim, const std::filesystem::path& dir, std::int
   if (ec) throw OutputError(dir_.string() + ": cannot create the VTK directory (" + ec.message() + ")");
   particles_ = std::make_unique<PvdSeries>(dir_ / "particles.pvd");
   if (!sim.system->bonds().empty()) bonds_ = std::make_unique<PvdSeries>(dir_ / "bonds.pvd");
+  if (!sim.system->bodies().empty()) bodies_ = std::make_unique<PvdSeries>(dir_ / "bodies.pvd");
   if (sim.structure) {
     structure_ = std::make_unique<PvdSeries>(dir_ / "structure.pvd");
     contacts_ = std::make_unique<PvdSeries>(dir_ / "contacts.pvd");
@@ -41,6 +42,7 @@ void VtkFrames::archive_state(dem::StateArchive& ar) {
     };
     particles_->reset(entries("particles"));
     if (bonds_) bonds_->reset(entries("bonds"));
+    if (bodies_) bodies_->reset(entries("bodies"));
     if (structure_) structure_->reset(entries("structure"));
     if (contacts_) contacts_->reset(entries("contacts"));
   }
@@ -56,6 +58,11 @@ void VtkFrames::write() {
     std::snprintf(name, sizeof name, "bonds_%05d.vtu", frame_);
     write_bonds(name);
     bonds_->add(t, name);
+  }
+  if (bodies_) {
+    std::snprintf(name, sizeof name, "bodies_%05d.vtu", frame_);
+    write_bodies(name);
+    bodies_->add(t, name);
   }
   if (structure_) {
     std::snprintf(name, sizeof name, "structure_%05d.vtu", frame_);
@@ -86,6 +93,31 @@ void VtkFrames::write_particles(const char* name) {
     floe.values.push_back(double(P.floe[i]));
   }
   write_points_vtu(dir_ / name, xyz_, {id, radius, vel, ang, frc, mat, floe});
+}
+
+// Rigid floes as points at their centres: the body frame (principal axes, unit vectors, axis 1 of the
+// smallest moment), principal moments, mass, velocity, angular velocity (glyphs in ParaView).
+void VtkFrames::write_bodies(const char* name) {
+  std::vector<double> xyz;
+  PointArray floe{"floe_id", 1, {}}, mass{"mass", 1, {}}, vel{"velocity", 3, {}},
+      ang{"angular_velocity", 3, {}}, a1{"axis_1", 3, {}}, a2{"axis_2", 3, {}}, a3{"axis_3", 3, {}},
+      moments{"principal_moments", 3, {}};
+  for (const dem::RigidBody& b : sim_.system->bodies()) {
+    const dem::Vec3 w = b.omega();
+    const Eigen::Matrix3d R = b.q.toRotationMatrix();
+    for (int c = 0; c < 3; ++c) {
+      xyz.push_back(b.x[c]);
+      vel.values.push_back(b.v[c]);
+      ang.values.push_back(w[c]);
+      a1.values.push_back(R(c, 0));
+      a2.values.push_back(R(c, 1));
+      a3.values.push_back(R(c, 2));
+      moments.values.push_back(b.inertia[c]);
+    }
+    floe.values.push_back(double(b.floe));
+    mass.values.push_back(b.mass);
+  }
+  write_points_vtu(dir_ / name, xyz, {floe, mass, vel, ang, a1, a2, a3, moments});
 }
 
 // Bonds as lines between the particle centres: outer-fibre stresses, normal force, broken flag.

@@ -1,6 +1,6 @@
 #pragma once
-// The VTK series of a run (docs/design/INTERFACE.md "Outputs", vtk/): particles, bonds, the
-// structure and its contacts, one frame every output.vtk_interval. A failed write throws
+// The VTK series of a run (docs/design/INTERFACE.md "Outputs", vtk/): particles, bonds, the rigid floes'
+// centres and body frames, the structure and its contacts, one frame every output.vtk_interval. A failed write throws
 // OutputError naming the file.
 #include <cstdint>
 #include <filesystem>
@@ -24,12 +24,13 @@ class VtkFrames {
  private:
   void write_particles(const char* name);
   void write_bonds(const char* name);
+  void write_bodies(const char* name);
   void write_structure(const char* name);
   void write_contacts(const char* name);
   Simulation& sim_;
   std::filesystem::path dir_;
   std::int64_t every_ = 0;
-  std::unique_ptr<PvdSeries> particles_, bonds_, structure_, contacts_;
+  std::unique_ptr<PvdSeries> particles_, bonds_, bodies_, structure_, contacts_;
   int frame_ = 0;
   std::vector<double> xyz_;  // particle centres of the frame (shared by particles and bonds)
 };
