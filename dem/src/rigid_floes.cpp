@@ -83,12 +83,16 @@ void DemSystem::remake_bodies() {
 void DemSystem::move_members(const RigidBody& b, bool place, const Vec3& vp, const Vec3& Lp) {
   ParticleStore& P = particles_;
   const Vec3 w = b.omega(), wp = b.omega_of(Lp);
+  const Eigen::Matrix3d R = b.q.toRotationMatrix();  // once per body: 9 products per sphere after
   for (std::size_t k = 0; k < b.members.size(); ++k) {
-    const int i = index_of(b.members[k]);
-    const Vec3 r = b.q * b.offsets[k];
+    const int i = index_of_id_[std::size_t(b.members[k])];
+    Vec3 r;
     if (place) {
+      r = R * b.offsets[k];
       P.x[i] = b.x + r;
-      P.q[i] = (b.q * b.member_q[k]).normalized();
+      P.q[i] = b.q * b.member_q[k];  // unit to rounding, made afresh each step (no drift)
+    } else {
+      r = P.x[i] - b.x;  // placed this step: the same offset to rounding
     }
     P.v[i] = b.v + w.cross(r);
     P.w[i] = w;
