@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <vector>
 
 #include "brash_test_support.h"
@@ -323,4 +325,21 @@ TEST(RigidFloeRun, PeriodicDomainRefusesWhatWouldSpanAFace) {
   expect_error("bounds", replaced("y = [-2.0, 2.0]\n[water]", "[water]"), "domain.y");
   expect_error("axis", replaced("periodic = [\"x\", \"y\"]", "periodic = [\"x\", \"z\"]"), "domain.periodic");
   expect_error("close", replaced("x = [-3.0, 3.0]\ny", "x = [-0.6, 3.0]\ny"), "clear of each periodic face");
+}
+
+// VTK: bodies.pvd holds a point per rigid floe at its centre with the body frame (three orthonormal
+// axes) beside particles.pvd.
+TEST(RigidFloeRun, VtkWritesTheBodiesAndTheirFrames) {
+  const auto dir = test::fresh_dir("rigid_vtk");
+  const auto out = dir / "out";
+  const test::CommandResult r =
+      test::run_brash("run " + test::write_file(dir / "clump.toml", kClump).string() +
+                      " --set output.vtk_interval=0.1 -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_TRUE(std::filesystem::exists(out / "vtk" / "bodies.pvd"));
+  std::ifstream in(out / "vtk" / "bodies_00003.vtu");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("NumberOfPoints=\"1\""), std::string::npos) << "one rigid body";
+  for (const char* name : {"floe_id", "axis_1", "axis_2", "axis_3", "principal_moments", "angular_velocity"})
+    EXPECT_NE(text.find(std::string("Name=\"") + name + "\""), std::string::npos) << name;
 }
