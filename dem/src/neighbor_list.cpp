@@ -101,7 +101,7 @@ struct Bins {
   std::int64_t count() const { return std::int64_t(n[0]) * n[1] * n[2]; }
 };
 
-Bins make_bins(const CellGrid& grid, const Periodic* periodic, double min_cell) {
+Bins make_bins(const CellGrid& grid, const Periodic* periodic, double min_cell, std::size_t n_particles) {
   Bins b;
   b.origin = grid.origin;
   b.size[0] = b.size[1] = b.size[2] = grid.cell;
@@ -110,16 +110,25 @@ Bins make_bins(const CellGrid& grid, const Periodic* periodic, double min_cell) 
   for (int a = 0; a < 3; ++a) {
     if (!periodic->on[a]) continue;
     const double L = periodic->hi[a] - periodic->lo[a];
-    const int cells = int(std::floor(L / min_cell));
-    if (cells < 3)
+    const double fit = std::floor(L / min_cell);
+    const int cells = fit < 1e9 ? int(fit) : 1000000000;  // the budget below brings it down
+    if (!(fit >= 3.0))
       throw std::invalid_argument("periodic box " + std::to_string(L) + " m long along axis " +
                                   std::to_string(a) + ": it must hold three neighbour cells of " +
                                   std::to_string(min_cell) + " m");
     b.origin[a] = periodic->lo[a];
-    b.size[a] = L / cells;
     b.n[a] = cells;
     b.wrap[a] = true;
   }
+  // As CellGrid::fit: at most ~2 cells per particle (at least 64), so a box far larger than the ice
+  // cannot make the grid huge; wider cells only cost more candidate pairs.
+  const double budget = std::max(64.0, 2.0 * double(n_particles));
+  for (int a = 0; a < 3; ++a) {
+    if (!b.wrap[a]) continue;
+    while (double(b.n[0]) * b.n[1] * b.n[2] > budget && b.n[a] > 3) b.n[a] = std::max(3, b.n[a] / 2);
+  }
+  for (int a = 0; a < 3; ++a)
+    if (b.wrap[a]) b.size[a] = (periodic->hi[a] - periodic->lo[a]) / b.n[a];
   return b;
 }
 
@@ -132,7 +141,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   for (double r : radius) r_max = std::max(r_max, r);
   grid = fitted ? *fitted : CellGrid::fit(x, 2.0 * r_max + skin);
   if (periodic && !periodic->any()) periodic = nullptr;
-  const Bins bins = make_bins(grid, periodic, std::max(grid.cell, 2.0 * r_max + skin));
+  const Bins bins = make_bins(grid, periodic, std::max(grid.cell, 2.0 * r_max + skin), x.size());
 
   // Particles of each cell (in index order).
   std::vector<int> cell_of(n);
