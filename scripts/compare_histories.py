@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Compares two brash history.h5 files (or two directories of runs) bit for bit.
 
-Usage: scripts/compare_histories.py [--added NAME,...] A B
+Usage: scripts/compare_histories.py [--added NAME,...] [--skip NAME,...] A B
   A, B: two history.h5 files, or two directories; for directories every */history.h5 under A is
   compared with the file at the same relative path under B.
   --added: root attributes B may have that A lacks (a version that records more); every
   attribute A has must still be equal.
+  --skip: root attributes not compared (the resolved `scene` of a version whose schema gained keys:
+  its text lists their defaults).
 
 Every dataset's shape, type and bytes, every dataset attribute and every root attribute except
 `wall_time` (the run's own wall clock) must be equal. Prints one line per file pair and exits 1 on
@@ -69,8 +71,8 @@ def compare(fa, fb):
 
 def main():
     args = sys.argv[1:]
-    if len(args) >= 2 and args[0] == "--added":
-        ADDED.update(args[1].split(","))
+    while len(args) >= 2 and args[0] in ("--added", "--skip"):
+        (ADDED if args[0] == "--added" else SKIPPED_ROOT_ATTRIBUTES).update(args[1].split(","))
         args = args[2:]
     if len(args) != 2:
         print(__doc__, file=sys.stderr)
