@@ -155,10 +155,17 @@ void check_restart(const std::string& name, const std::filesystem::path& scene, 
   expect_identical_histories(full, cut);
 }
 
-// The main example with rigid floes, cut inside a structure step and a history interval.
+// The main example with rigid floes, cut inside a structure step and a history interval; its
+// waterline outputs see the rigid floes' contacts like any others.
 TEST(RigidFloeRun, RestartIsBitIdentical) {
   check_restart("rigid_restart", test::scenes_dir() / "broken_ice_pile.toml",
                 "--set 'ice.0.floes=\"rigid\"' --set run.duration=0.4", 1337);
+  const auto h = test::fresh_dir("rigid_restart_probe").parent_path() / "rigid_restart_full" / "history.h5";
+  double pressure = 0.0, excursion = 0.0;
+  for (double p : test::read_dataset(h, "/waterline/pressure").values) pressure = std::max(pressure, p);
+  for (double e : test::read_dataset(h, "/waterline/excursion").values) excursion = std::max(excursion, e);
+  EXPECT_GT(pressure, 0.0);
+  EXPECT_GT(excursion, 0.0);
 }
 
 // A recycled window of rigid floes in a 1 m/s current for 3 s: floes leave downstream, new rigid
