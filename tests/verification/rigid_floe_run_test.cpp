@@ -350,3 +350,13 @@ TEST(RigidFloeRun, VtkWritesTheBodiesAndTheirFrames) {
   for (const char* name : {"floe_id", "axis_1", "axis_2", "axis_3", "principal_moments", "angular_velocity"})
     EXPECT_NE(text.find(std::string("Name=\"") + name + "\""), std::string::npos) << name;
 }
+
+// The per-sphere added mass has no place in a rigid floe's motion: refused (exit 2), not ignored.
+TEST(RigidFloeRun, AddedMassIsRefused) {
+  const auto dir = test::fresh_dir("rigid_added_mass");
+  std::string text = kPeriodicField;
+  text.replace(text.find("[water]\n"), 8, "[water]\nadded_mass_coefficient = 0.5\n");
+  const test::CommandResult r = test::run_brash("check " + test::write_file(dir / "s.toml", text).string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("added_mass_coefficient"), std::string::npos) << r.output;
+}
