@@ -726,10 +726,13 @@ Scene read_scene_text(const std::string& text, const std::filesystem::path& path
   }
   read_structure(scene, root, resolved, file);
   read_calibration(scene, root, resolved, file);
-  for (const IceSpec& b : scene.ice)  // a rigid floe moves as its body: the per-sphere added mass has no place
+  for (const IceSpec& b :
+       scene.ice)  // a rigid floe moves as its body: the per-sphere added mass has no place
     if (b.rigid_floes && scene.water.present && scene.water.settings.added_mass > 0.0)
-      throw InputError(b.where + ": floes = \"rigid\" does not take water.added_mass_coefficient > 0 (the "
-                       "added mass acts per sphere, a rigid floe moves as one body); set it to 0 or use bonded floes");
+      throw InputError(
+          b.where +
+          ": floes = \"rigid\" does not take water.added_mass_coefficient > 0 (the "
+          "added mass acts per sphere, a rigid floe moves as one body); set it to 0 or use bonded floes");
   if (scene.domain.any()) {  // periodic faces: nothing may span one, nothing may need an open edge
     for (const IceSpec& b : scene.ice) {
       if (b.recycle) throw InputError(b.where + ": recycle = true and domain.periodic exclude each other");
