@@ -32,7 +32,10 @@ velocity = [-1.0, 0.0, 0.0]
 )";
 
 std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  const auto dir = test::fresh_dir("scene_reader");
+  // A directory of the running test's own: ctest runs the tests of this file in parallel processes,
+  // and a shared one was emptied under another test's feet.
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto dir = test::fresh_dir(std::string("scene_reader_") + (info ? info->name() : "any"));
   const auto file = test::write_file(dir / "scene.toml", text);
   try {
     app::read_scene(file, overrides);
