@@ -78,18 +78,6 @@ void DemSystem::initialize() {
   }
   for (ParticleId id : particles_.id)
     if (id < 0 || id >= (ParticleId(1) << 32)) throw std::invalid_argument("particle id out of range");
-  if (settings_.periodic.any() && !net_.pending.empty()) {
-    // Bond requests within rigid floes only cover faces; any other would be a bond that may span a face.
-    ParticleId id_max = 0;
-    for (ParticleId id : particles_.id) id_max = std::max(id_max, id);
-    std::vector<std::uint8_t> rigid_id(std::size_t(id_max) + 1, 0);
-    for (std::size_t k = 0; k < particles_.size(); ++k)
-      rigid_id[std::size_t(particles_.id[k])] = particles_.rigid[k];
-    auto is_rigid = [&](ParticleId id) { return id >= 0 && id <= id_max && rigid_id[std::size_t(id)] != 0; };
-    for (const BondRequest& r : net_.pending)
-      if (!is_rigid(r.a) || !is_rigid(r.b))
-        throw std::invalid_argument("periodic boundaries with bonds: use rigid floes or unbonded ice");
-  }
   double r_max = 0.0;
   for (double r : particles_.radius) r_max = std::max(r_max, r);
   skin_ = settings_.skin > 0.0 ? settings_.skin : 0.2 * r_max;
@@ -131,6 +119,9 @@ void DemSystem::make_pending_bonds() {
       particles_.faces[ib] |= std::uint8_t(1u << opposite_face(face));
       continue;
     }
+    // Any other bond could come to span a periodic face.
+    if (settings_.periodic.any())
+      throw std::invalid_argument("periodic boundaries with bonds: use rigid floes or unbonded ice");
     if (r.params < 0 || r.params >= int(net_.params.size()))
       throw std::invalid_argument("bond with unknown parameters");
     net_.bonds.push_back(
@@ -517,17 +508,13 @@ EnergyReport DemSystem::energy() const {
     r.rotational += b.kinetic_rotational();
   }
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.rigid[i]) {
-      r.potential -= settings_.gravity.dot(P.x[i]) / P.inv_mass[i];
-      r.potential += buoyancy_potential(settings_.water, P.lattice[i] != 0, P.radius[i], P.x[i].z());
-      continue;
-    }
+    const bool own_motion = !P.rigid[i];  // a rigid floe's sphere moves with its body (above)
     if (P.inv_mass[i] > 0.0) {
-      r.kinetic += 0.5 * P.v[i].squaredNorm() / P.inv_mass[i];
+      if (own_motion) r.kinetic += 0.5 * P.v[i].squaredNorm() / P.inv_mass[i];
       r.potential -= settings_.gravity.dot(P.x[i]) / P.inv_mass[i];
       r.potential += buoyancy_potential(settings_.water, P.lattice[i] != 0, P.radius[i], P.x[i].z());
     }
-    if (P.inv_inertia[i] > 0.0) r.rotational += 0.5 * P.w[i].squaredNorm() / P.inv_inertia[i];
+    if (own_motion && P.inv_inertia[i] > 0.0) r.rotational += 0.5 * P.w[i].squaredNorm() / P.inv_inertia[i];
   }
   r.elastic = std::visit([this](const auto& law) { return elastic_energy_with(law); }, law_);
   for (const Bond& b : net_.bonds) r.elastic += bond_energy(b);

@@ -224,7 +224,8 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
       if (!periodic) {
         std::sort(second.begin() + row[i], second.begin() + row[i + 1]);
       } else {
-        std::vector<std::pair<int, Vec3>> r;
+        static thread_local std::vector<std::pair<int, Vec3>> r;  // one per thread, not per row
+        r.clear();
         for (int p = row[i]; p < row[i + 1]; ++p) r.emplace_back(second[p], shift[std::size_t(p)]);
         std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
         for (int p = row[i]; p < row[i + 1]; ++p)

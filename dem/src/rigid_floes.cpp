@@ -36,9 +36,8 @@ MemberState member_state(const ParticleStore& P, int i) {
 void DemSystem::make_bodies() {
   const ParticleStore& P = particles_;
   std::map<int, std::vector<MemberState>> floes;  // floe id → its rigid spheres, in id order
-  for (const RigidBody& b : bodies_) floes[b.floe];
-  std::vector<int> have;
-  for (const auto& [floe, unused] : floes) have.push_back(floe);
+  std::vector<int> have;                          // the floes that have a body (bodies_ is by floe)
+  for (const RigidBody& b : bodies_) have.push_back(b.floe);
   std::vector<int> by_id(P.size());
   for (std::size_t k = 0; k < P.size(); ++k) by_id[k] = int(k);
   std::sort(by_id.begin(), by_id.end(), [&](int a, int b) { return P.id[a] < P.id[b]; });
@@ -71,9 +70,7 @@ void DemSystem::remake_bodies() {
     if (members.size() == b.members.size()) {
       kept.push_back(b);
     } else if (!members.empty()) {
-      RigidBody nb = make_rigid_body(members, b.floe);
-      nb.force = Vec3::Zero(), nb.torque = Vec3::Zero();
-      kept.push_back(nb);
+      kept.push_back(make_rigid_body(members, b.floe));  // its force and torque: gathered below
     }
   }
   bodies_.swap(kept);

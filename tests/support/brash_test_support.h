@@ -41,6 +41,9 @@ Dataset read_dataset(const std::filesystem::path& file, const std::string& name)
 bool is_float_dataset(const std::filesystem::path& file, const std::string& name);
 bool has_dataset(const std::filesystem::path& file, const std::string& name);
 std::vector<std::string> dataset_names(const std::filesystem::path& file);
+// GoogleTest expectations that DIR_A/history.h5 and DIR_B/history.h5 hold the same datasets with the
+// same bits in every float series (restarts, thread counts).
+void expect_same_history(const std::filesystem::path& dir_a, const std::filesystem::path& dir_b);
 double read_double_attribute(const std::filesystem::path& file, const std::string& name);
 
 // The first non-finite value of a history file's float datasets: the dataset's name, or "" if all

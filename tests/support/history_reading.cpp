@@ -4,6 +4,10 @@
 #include "brash/app/output/h5.h"
 #include "brash_test_support.h"
 
+#include <gtest/gtest.h>
+
+#include <cstring>
+
 namespace brash::test {
 
 Dataset read_dataset(const std::filesystem::path& file, const std::string& name) {
@@ -45,6 +49,23 @@ std::string first_non_finite(const std::filesystem::path& h5) {
       if (!std::isfinite(v)) return name;
   }
   return "";
+}
+
+void expect_same_history(const std::filesystem::path& dir_a, const std::filesystem::path& dir_b) {
+  const std::filesystem::path a = dir_a / "history.h5", b = dir_b / "history.h5";
+  const std::vector<std::string> names = dataset_names(a);
+  ASSERT_FALSE(names.empty());
+  EXPECT_EQ(names, dataset_names(b));
+  for (const std::string& n : names) {
+    if (!is_float_dataset(a, n)) continue;
+    const Dataset x = read_dataset(a, n), y = read_dataset(b, n);
+    ASSERT_EQ(x.dims, y.dims) << n;
+    ASSERT_EQ(x.values.size(), y.values.size()) << n;
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < x.values.size(); ++k)
+      if (std::memcmp(&x.values[k], &y.values[k], sizeof(double)) != 0) ++differ;
+    EXPECT_EQ(differ, 0u) << n << ": " << differ << " of " << x.values.size() << " values differ";
+  }
 }
 
 }  // namespace brash::test

@@ -51,7 +51,6 @@ TEST(Periodic, ASphereCrossingAFaceKeepsItsMomentum) {
   // shifted by one box length.
   const double skin = sys.skin();
   EXPECT_NEAR(x.x(), 0.7, 0.5 * skin + 1e-12);
-  EXPECT_NEAR(x.x() - 0.7, 0.0, 0.5 * skin + 1e-12);
   EXPECT_NEAR(x.y(), 0.4 + 0.6, 1e-12) << "y is open";
   EXPECT_GT(sys.n_rebuilds(), 1);
 }

@@ -23,23 +23,6 @@ using namespace brash;
 
 namespace {
 
-void expect_same_history(const std::filesystem::path& a, const std::filesystem::path& b) {
-  const std::vector<std::string> names = test::dataset_names(a / "history.h5");
-  ASSERT_FALSE(names.empty());
-  EXPECT_EQ(names, test::dataset_names(b / "history.h5"));
-  for (const std::string& n : names) {
-    if (!test::is_float_dataset(a / "history.h5", n)) continue;
-    const test::Dataset x = test::read_dataset(a / "history.h5", n),
-                        y = test::read_dataset(b / "history.h5", n);
-    ASSERT_EQ(x.dims, y.dims) << n;
-    ASSERT_EQ(x.values.size(), y.values.size()) << n;
-    std::size_t differ = 0;
-    for (std::size_t k = 0; k < x.values.size(); ++k)
-      if (std::memcmp(&x.values[k], &y.values[k], sizeof(double)) != 0) ++differ;
-    EXPECT_EQ(differ, 0u) << n << ": " << differ << " of " << x.values.size() << " values differ";
-  }
-}
-
 // A number of DIR/summary.json, or NaN where the key is missing.
 double summary_number(const std::filesystem::path& dir, const std::string& key) {
   std::ifstream in(dir / "summary.json");
@@ -71,7 +54,7 @@ void check_restart(const std::string& name, const std::filesystem::path& scene, 
   r = test::run_brash("run --restart " + (cut / "checkpoint.h5").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("restarting from"), std::string::npos);
-  expect_same_history(full, cut);
+  test::expect_same_history(full, cut);
   EXPECT_TRUE(std::isnan(summary_number(full, "restarted_at_step")));
   expect_throughput_of_this_process(full, 0.0);
   EXPECT_EQ(summary_number(cut, "restarted_at_step"), double(at));
@@ -157,7 +140,7 @@ TEST(Restart, RealSigintThenRestartIsBitIdentical) {
   ASSERT_EQ(WEXITSTATUS(rc), 130) << "the run finished within 2 s or did not stop on SIGINT";
   r = test::run_brash("run --restart " + (cut / "checkpoint.h5").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_same_history(full, cut);
+  test::expect_same_history(full, cut);
 }
 
 TEST(Restart, EditedSceneOrMissingCheckpointIsRefused) {
@@ -212,7 +195,7 @@ TEST(Restart, SigkilledRunRecoversWithTheDocumentedH5clear) {
   ASSERT_EQ(std::system(("h5clear -s -i " + (cut / "history.h5").string()).c_str()), 0);
   r = test::run_brash("run --restart " + checkpoint);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_same_history(full, cut);
+  test::expect_same_history(full, cut);
 }
 
 namespace {
@@ -325,7 +308,7 @@ TEST(Restart, CopiedRunDirectoryContinuesInTheCopy) {
   r = test::run_brash("run --restart " + (copy / "checkpoint.h5").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("continuing in " + copy.string()), std::string::npos) << r.output;
-  expect_same_history(full, copy);
+  test::expect_same_history(full, copy);
   EXPECT_EQ(std::filesystem::file_size(cut / "history.h5"), size_before);
   EXPECT_EQ(std::filesystem::last_write_time(cut / "history.h5"), time_before);
   EXPECT_FALSE(std::filesystem::exists(cut / "summary.json"));  // the interrupted original did not finish

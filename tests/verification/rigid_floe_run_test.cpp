@@ -70,21 +70,6 @@ V3 cross(const V3& a, const V3& b) {
 }
 double norm(const V3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
-void expect_identical_histories(const std::filesystem::path& a, const std::filesystem::path& b) {
-  const auto names = test::dataset_names(a / "history.h5");
-  ASSERT_GE(names.size(), 10u);
-  for (const std::string& name : names) {
-    if (!test::is_float_dataset(a / "history.h5", name)) continue;
-    const test::Dataset x = test::read_dataset(a / "history.h5", name),
-                        y = test::read_dataset(b / "history.h5", name);
-    ASSERT_EQ(x.values.size(), y.values.size()) << name;
-    std::size_t differ = 0;
-    for (std::size_t k = 0; k < x.values.size(); ++k)
-      differ += std::memcmp(&x.values[k], &y.values[k], sizeof(double)) != 0;
-    EXPECT_EQ(differ, 0u) << name;
-  }
-}
-
 }  // namespace
 
 // Between the first sample (before contact) and the last (after it), the body's momentum and its
@@ -152,7 +137,8 @@ void check_restart(const std::string& name, const std::filesystem::path& scene, 
   ASSERT_EQ(r.exit_code, 130) << r.output;
   r = test::run_brash("run --restart " + (cut / "checkpoint.h5").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_identical_histories(full, cut);
+  test::expect_same_history(full, cut);
+  EXPECT_GE(test::dataset_names(full / "history.h5").size(), 10u);
 }
 
 // The main example with rigid floes, cut inside a structure step and a history interval; its
@@ -239,7 +225,8 @@ velocity = [0.5, 0.0, 0.0]
                         (dir / std::to_string(threads)).string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
-  expect_identical_histories(dir / "1", dir / "2");
+  test::expect_same_history(dir / "1", dir / "2");
+  EXPECT_GE(test::dataset_names(dir / "1" / "history.h5").size(), 10u);
 }
 
 namespace {
