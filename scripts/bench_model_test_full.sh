@@ -13,7 +13,7 @@ out="${OUT:-$root/apps/scenes/runs/model_test_full}"
 /usr/bin/time -f "wall %e s, max RSS %M kB" "$brash" run "$root/apps/scenes/broken_ice_model_test.toml" \
   --threads "${THREADS:-2}" -o "$out" \
   --set 'ice.0.floes="rigid"' --set 'ice.0.region={ x = [-100.3, -0.3], y = [-20.0, 20.0] }' \
-  --set ice.0.recycle=false --set materials.ice.youngs_modulus=1.5e9 \
+  --set 'domain.periodic=[]' --set materials.ice.youngs_modulus=1.5e9 \
   --set 'water.current=[0.125, 0.0, 0.0]' --set "run.duration=${DURATION:-60}" \
   --set output.spin_up=0 --set output.history_interval=0.01
 grep -E '"(n_particles|n_steps|dt|wall_time|particle_steps_per_second)"' "$out/summary.json"

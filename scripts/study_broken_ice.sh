@@ -1,36 +1,66 @@
 #!/usr/bin/env bash
-# Study 1 (docs/studies/broken_ice_model_test.md): broken ice on the 0.55 m cylinder driven by the
-# current at 0.05, 0.075, 0.125 m/s; rigid with SEEDS seeds, the flexible (modal) cylinder and the
-# friction sensitivity with one seed each (seed 1: the same initial ice as the rigid seed-1 run).
-#   scripts/study_broken_ice.sh                    # DURATION=30 SEEDS=2 THREADS=1, about 100 min here
-#   PARTS=flexible FLEX_VELOCITIES='[0.125, 0.0, 0.0]' scripts/study_broken_ice.sh   # one part
+# Study 1 (docs/studies/broken_ice_model_test.md): what carries the model test's loads on the 0.55 m
+# cylinder. From the reference setting (apps/scenes/broken_ice_model_test.toml) one ingredient is
+# varied at a time, each part at 0.05 and 0.125 m/s with SEEDS seeds of 60 s after the 5 s spin-up;
+# the final setting also predicts the blind 0.075 m/s case. Parts:
+#   reference  the scene as it is: a 12 m x 8 m field periodic across the flow, PP's modulus 1.5 GPa,
+#              uniform floes 0.4-1.2 m, rigid floes, the current alone, 2 layers
+#   soft       contact modulus 1e8 Pa (the earlier setting)
+#   pushed     the field's upstream edge also pushed at the ice speed by a plate (a moving wall)
+#   powerlaw   floe sizes N(>d) ~ d^-1.5 on 0.4-2.4 m
+#   field2x    the field doubled in length and width (24 m x 16 m)
+#   layers3    three layers of spheres instead of two
+#   final      the final setting (FINAL_SETS) at 0.05, 0.075 (blind) and 0.125 m/s
+# Every (part, velocity) is one `brash study` in STUDY_DIR/<part>/v<velocity>; WORKERS of them run at
+# once, THREADS threads each. Rerunning continues: finished runs are kept, a run with a checkpoint
+# continues from it (brash study --resume), a larger SEEDS adds seeds.
+#   scripts/study_broken_ice.sh                          # all parts; about 15 h here (2 cores)
+#   PARTS="reference soft" scripts/study_broken_ice.sh   # some parts
 # Then: /usr/bin/python3 scripts/study_broken_ice.py STUDY_DIR docs/studies
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 brash="${BRASH:-$root/build/apps/brash}"  # BRASH=/path/to/brash runs another build
 scene="$root/apps/scenes/broken_ice_model_test.toml"
 out="${STUDY_DIR:-$root/apps/scenes/runs/study_broken_ice}"
-duration="${DURATION:-30}"
-seeds="${SEEDS:-2}"
+seeds="${SEEDS:-5}"
 threads="${THREADS:-1}"
+workers="${WORKERS:-2}"
+parts="${PARTS:-reference soft pushed powerlaw field2x layers3}"
+final_sets="${FINAL_SETS:-}"  # the --set arguments of the final setting, once the parts have chosen it
 [ -x "$brash" ] || bash "$root/scripts/build.sh"
 mkdir -p "$out"
-velocities='[0.05, 0.0, 0.0],[0.075, 0.0, 0.0],[0.125, 0.0, 0.0]'
-run() { name=$1; shift; echo "== $name $(date +%T)"
-  "$brash" study "$scene" --set "run.duration=$duration" --threads "$threads" -o "$out/$name" "$@" \
-    2>"$out/$name.log"; }
-parts="${PARTS:-rigid flexible friction}"
-flex_velocities="${FLEX_VELOCITIES:-$velocities}"
-for part in $parts; do
-  case $part in
-    rigid) run rigid --seeds "$seeds" --vary "water.current=$velocities" ;;
-    flexible) run flexible --seeds 1 --set 'structure.model="modal"' --set structure.static_correction=false \
-                --vary "water.current=$flex_velocities" ;;
-    friction) for mu in 0.2 0.4; do
-                run "friction_$mu" --seeds 1 --set "water.current=[0.125, 0.0, 0.0]" \
-                  --vary "materials.ice.friction=$mu" --set "contact.pair.0.friction=$mu"
-              done ;;
-    *) echo "unknown part $part (rigid, flexible, friction)"; exit 2 ;;
+
+sets_of() {  # the --set arguments of a part, one per line
+  case $1 in
+    reference) ;;
+    soft) echo "materials.ice.youngs_modulus=1.0e8" ;;
+    pushed) echo 'wall=[{point = [-12.35, 0.0, 0.0], normal = [1.0, 0.0, 0.0], material = "steel", velocity = "current"}]' ;;
+    powerlaw) echo "ice.0.floe_size=[0.4, 2.4]"; echo "ice.0.floe_size_exponent=1.5" ;;
+    field2x) echo "ice.0.region={x = [-24.3, -0.3], y = [-8.0, 8.0]}"; echo "domain.y=[-8.0, 8.0]" ;;
+    layers3) echo "ice.0.layers=3" ;;
+    final) [ -n "$final_sets" ] && printf '%s\n' "$final_sets" | tr ';' '\n' ;;
+    *) echo "unknown part $1 (reference soft pushed powerlaw field2x layers3 final)" >&2; return 2 ;;
   esac
-done
+}
+velocities_of() { if [ "$1" = final ]; then echo "0.05 0.075 0.125"; else echo "0.05 0.125"; fi; }
+
+job() {  # PART VELOCITY: one brash study, resumed where it stopped
+  local part=$1 v=$2 dir="$out/$1/v$2" args=()
+  while IFS= read -r s; do [ -n "$s" ] && args+=(--set "$s"); done < <(sets_of "$part")
+  mkdir -p "$out/$part"
+  [ -f "$dir/runs.csv" ] && args+=(--resume)
+  echo "== $part v=$v start $(date +%T)"
+  if "$brash" study "$scene" "${args[@]}" --seeds "$seeds" --threads "$threads" --keep-vtk \
+      --set output.vtk_interval=32.5 --vary "water.current=[$v, 0.0, 0.0]" -o "$dir" >"$dir.log" 2>&1; then
+    echo "== $part v=$v done $(date +%T)"
+  else
+    echo "== $part v=$v stopped (exit $?; $dir.log) $(date +%T)"
+  fi
+}
+export -f job sets_of
+export brash scene out seeds threads final_sets
+
+for part in $parts; do sets_of "$part" >/dev/null || exit 2; done
+for part in $parts; do for v in $(velocities_of "$part"); do echo "$part $v"; done; done |
+  xargs -P "$workers" -L 1 bash -c 'job "$0" "$1"'
 echo "== done $(date +%T)"

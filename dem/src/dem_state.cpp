@@ -113,6 +113,13 @@ void DemSystem::archive_state(StateArchive& ar) {
     ar.array(g + "xi", xi);
     ar.array(g + "rolling", roll);
     ar.array(g + "touch", wall_touch_[w]);
+    wall_ref_.resize(walls_.size());
+    if (walls_[w].moving()) {  // where it is and where it was at the last rebuild
+      ar.value(g + "point", walls_[w].point);
+      ar.value(g + "ref", wall_ref_[w]);
+    } else {
+      wall_ref_[w] = walls_[w].point;
+    }
     wall_hist_[w].resize(xi.size());
     for (std::size_t i = 0; i < xi.size(); ++i) wall_hist_[w][i] = ContactHistory{xi[i], roll[i]};
   }

@@ -298,6 +298,8 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
     });
   }
   x_ref_ = particles_.x;
+  wall_ref_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) wall_ref_[w] = walls_[w].point;
   // Walls a particle can reach before the next rebuild: distance < R + skin now (it moves less
   // than skin/2 before the list is rebuilt).
   near_walls_.assign(n, 0);
@@ -426,6 +428,7 @@ void DemSystem::step() {
     }
   });
   if (!bodies_.empty() && open_bodies(dt, limit2)) need = 1;
+  if (move_walls(time() + dt, limit2)) need = 1;
   if (need) rebuild();
   if (!external_) {
     compute_forces(h, dt);  // forces at t + dt, then the closing half kick
@@ -446,6 +449,19 @@ void DemSystem::step() {
   }
   if (!bodies_.empty()) close_bodies(h);
   ++step_;
+}
+
+bool DemSystem::move_walls(double t, double limit2) {
+  // A moving wall closes on a sphere by as much as the sphere on it: rebuild when either has gone
+  // half the skin since the last rebuild (together at most the skin the wall mask was built with).
+  bool need = wall_ref_.size() != walls_.size();
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    Wall& wall = walls_[w];
+    if (!wall.moving()) continue;
+    wall.point = wall.origin + wall.velocity * t;
+    if (!need && (wall.point - wall_ref_[w]).squaredNorm() > limit2) need = true;
+  }
+  return need;
 }
 
 double DemSystem::time() const { return time_origin_ + double(step_ - step_origin_) * settings_.dt; }

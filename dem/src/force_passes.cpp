@@ -377,6 +377,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
       P.f[i] += res.force_i;
       P.t[i] += res.torque_i;
       diss += res.dissipated;
+      ext_w += res.force_i.dot(walls_[wi].velocity) * increment_dt;  // a moving wall's work
     }
     B.size = 0;
   };
@@ -400,7 +401,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     body.r_star = P.radius[i];
     wall_touch_[wi][i] = 1;
     if (B.full()) flush_walls();
-    B.push_contact(wi, int(i), -1, g, body, v_pred_[i], w_pred_[i], Vec3::Zero(), Vec3::Zero(),
+    B.push_contact(wi, int(i), -1, g, body, v_pred_[i], w_pred_[i], wall.velocity, Vec3::Zero(),
                    wall_hist_[wi][i].xi, pairs_(P.material[i], wall.material));
   };
   // The arrays' addresses in locals (see pair_block).

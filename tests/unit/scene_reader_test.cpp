@@ -150,3 +150,40 @@ strain_rate_transition = 0.06
   e = error_of(t);
   EXPECT_NE(e.find("ice.0.bonds.brittle_ratio"), std::string::npos) << e;
 }
+
+// [[wall]] velocity: absent is a wall at rest; "current" is the (overridden) current; another string
+// or "current" without [water] is an error naming the key.
+TEST(SceneReader, WallVelocityFollowsTheCurrent) {
+  const std::string base = R"(
+[run]
+duration = 0.01
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e9
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.2
+[water]
+current = [0.07, 0.0, 0.0]
+[[ice]]
+kind = "spheres"
+material = "ice"
+spheres = [{ position = [0.0, 0.0, 0.0], radius = 0.05 }]
+[[wall]]
+point = [-1.0, 0.0, 0.0]
+normal = [1.0, 0.0, 0.0]
+material = "ice"
+)";
+  const auto dir = test::fresh_dir("scene_reader_wall_velocity");
+  app::Scene sc = app::read_scene(test::write_file(dir / "rest.toml", base), {});
+  EXPECT_EQ(sc.walls[0].velocity, dem::Vec3::Zero());
+  sc = app::read_scene(test::write_file(dir / "current.toml", base + "velocity = \"current\"\n"),
+                       {"water.current=[0.03, 0.01, 0.0]"});
+  EXPECT_EQ(sc.walls[0].velocity, dem::Vec3(0.03, 0.01, 0.0)) << "the wall takes the overridden current";
+  std::string e = error_of(base + "velocity = \"wind\"\n");
+  EXPECT_NE(e.find("wall.0.velocity"), std::string::npos) << e;
+  std::string dry = base;
+  dry.replace(dry.find("[water]\ncurrent = [0.07, 0.0, 0.0]\n"), 34, "");
+  e = error_of(dry + "velocity = \"current\"\n");
+  EXPECT_NE(e.find("wall.0.velocity = \"current\" needs a [water] table"), std::string::npos) << e;
+}

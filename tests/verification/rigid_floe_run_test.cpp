@@ -298,6 +298,27 @@ TEST(RigidFloeRun, PeriodicFieldWrapsAndRestartsBitIdentical) {
   EXPECT_GT(largest, 0.0) << "the ice reached the pile";
 }
 
+// A field periodic across the flow pushed at its upstream edge by a plate (a wall moving at 1 m/s,
+// twice the ice's speed): the plate catches the field and does work on it (/energy/external_work
+// grows, the balance closes to 1 % of it), and the run restarts bit for bit (the wall's place is state).
+TEST(RigidFloeRun, PlatePushesAPeriodicFieldAndRestartsBitIdentical) {
+  const auto dir = test::fresh_dir("pushed_field_scene");
+  std::string text = kPeriodicField;
+  const std::string axes = "periodic = [\"x\", \"y\"]\nx = [-3.0, 3.0]\n";
+  text.replace(text.find(axes), axes.size(), "periodic = [\"y\"]\n");
+  text +=
+      "[[wall]]\npoint = [-3.05, 0.0, 0.0]\nnormal = [1.0, 0.0, 0.0]\nmaterial = \"steel\"\n"
+      "velocity = [1.0, 0.0, 0.0]\n";
+  const auto scene = test::write_file(dir / "pushed.toml", text);
+  check_restart("pushed_field", scene, "", 1501);
+  const auto h = dir.parent_path() / "pushed_field_full" / "history.h5";
+  const test::Dataset work = test::read_dataset(h, "/energy/external_work");
+  const test::Dataset residual = test::read_dataset(h, "/energy/residual");
+  ASSERT_FALSE(work.values.empty());
+  EXPECT_GT(work.values.back(), 1.0) << "the plate pushed the field (J)";
+  EXPECT_LT(std::abs(residual.values.back()), 0.01 * work.values.back());
+}
+
 // What a periodic box refuses, with exit 2 naming the key: bonds, recycling, bounds missing, a
 // structure too close to a face, a box shorter than three neighbour cells.
 TEST(RigidFloeRun, PeriodicDomainRefusesWhatWouldSpanAFace) {

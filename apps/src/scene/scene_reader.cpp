@@ -241,6 +241,19 @@ void read_region(TableReader& r, IceSpec& body) {
   rr.finish(unused);
 }
 
+// `velocity = [vx, vy, vz]` or `velocity = "current"` (true: the current, filled once [water] is read).
+bool read_velocity_or_current(TableReader& r, dem::Vec3& v) {
+  if (const toml::node* n = r.node("velocity"); n && n->is_string()) {
+    if (n->value<std::string>().value() != "current")
+      r.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
+    v = dem::Vec3::Zero();
+    r.resolved().insert_or_assign("velocity", "current");
+    return true;
+  }
+  v = r.vec3("velocity");
+  return false;
+}
+
 // ice.N.pusher: { velocity = [vx, vy, vz] or "current" }.
 void read_pusher(TableReader& r, IceSpec& body) {
   if (const toml::node* n = r.node("pusher")) {
@@ -248,15 +261,9 @@ void read_pusher(TableReader& r, IceSpec& body) {
       r.fail("pusher", "expected a table { velocity = [vx, vy, vz] } or { velocity = \"current\" }");
     TableReader pr(*n->as_table(), r.file(), r.key_path("pusher"), child_table(r.resolved(), "pusher"),
                    schema::section("ice.N.pusher"));
-    if (const toml::node* pv = pr.node("velocity"); pv && pv->is_string()) {
-      if (pv->value<std::string>().value() != "current")
-        pr.fail("velocity", "expected \"current\" or [vx, vy, vz] (m/s)");
-      body.pusher = dem::Vec3::Zero();  // the current, once [water] is read (read_scene)
-      body.pusher_follows_current = true;
-      pr.resolved().insert_or_assign("velocity", "current");
-    } else {
-      body.pusher = pr.vec3("velocity");
-    }
+    dem::Vec3 v;
+    body.pusher_follows_current = read_velocity_or_current(pr, v);
+    body.pusher = v;
     std::vector<std::string> unused;
     pr.finish(unused);
   }
@@ -400,6 +407,7 @@ void read_walls(Scene& scene, const toml::table& root, toml::table& resolved, co
       if (!(n.norm() > 0.0)) r.fail("normal", "expected a non-zero vector");
       spec.normal = n.normalized();
       spec.material = material_index(scene, r, "material");
+      if (r.node("velocity")) spec.follows_current = read_velocity_or_current(r, spec.velocity);
       r.finish(scene.unused_keys);
       scene.walls.push_back(spec);
     }
@@ -723,6 +731,13 @@ Scene read_scene_text(const std::string& text, const std::filesystem::path& path
     if (!scene.water.present)
       throw InputError(body.where + ": pusher velocity = \"current\" needs a [water] table with a current");
     body.pusher = scene.water.settings.current;
+  }
+  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+    if (!scene.walls[w].follows_current) continue;
+    if (!scene.water.present)
+      throw InputError(file + ": wall." + std::to_string(w) +
+                       ".velocity = \"current\" needs a [water] table with a current");
+    scene.walls[w].velocity = scene.water.settings.current;
   }
   read_structure(scene, root, resolved, file);
   read_calibration(scene, root, resolved, file);

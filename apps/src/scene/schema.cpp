@@ -296,11 +296,14 @@ void add_ice_details(std::vector<Section>& s) {
                }});
   s.push_back({"wall.N",
                "`[[wall]]`",
-               "Immovable plane half-spaces.",
+               "Plane half-spaces, immovable unless given a velocity.",
                {
-                   other("point", "[x, y, z]", Required{}, "m"),
+                   other("point", "[x, y, z]", Required{}, "m, at t = 0"),
                    other("normal", "[x, y, z]", Required{}, "towards the particles' side; normalized"),
                    other("material", "string", Required{}, "a name from [materials]"),
+                   other("velocity", "[vx, vy, vz] or \"current\"", dem::Vec3(dem::Vec3::Zero()),
+                         "m/s: the wall moves without turning (point + velocity·t), a plate that pushes "
+                         "(its work is /energy/external_work); \"current\": the water current"),
                }});
   s.push_back(
       {"water",

@@ -166,7 +166,8 @@ void place_bodies(const Scene& scene, const Obstacles& obstacles, Simulation& si
     else
       place_listed_spheres(scene, scene.ice[bi], obstacles, sim);
   }
-  for (const WallSpec& w : scene.walls) sim.system->add_wall(dem::Wall{w.point, w.normal, w.material});
+  for (const WallSpec& w : scene.walls)
+    sim.system->add_wall(dem::Wall{w.point, w.normal, w.material, w.velocity});
 }
 
 // 4. The structure's contact surface, contacts, waterline monitor and monitor nodes, before the

@@ -51,7 +51,11 @@ class DemSystem {
 
   // 1. Build the system.
   void add_sphere(const SphereInit& s) { particles_.add(s); }
-  void add_wall(const Wall& w) { walls_.push_back(w); }
+  // A moving wall's origin is set so that it is at w.point now (at t = 0 for a scene's walls).
+  void add_wall(Wall w) {
+    w.origin = w.point - w.velocity * time();
+    walls_.push_back(w);
+  }
   // Bond parameters (index returned) and bonds; the bonds are made at initialize() from the positions
   // then (L₀ = the distance of the centres).
   int add_bond_params(const BondParams& p);
@@ -155,6 +159,7 @@ class DemSystem {
   void remake_bodies();                        // after a removal: each body from its remaining spheres
   std::vector<int> body_groups() const;        // per particle: its floe id if rigid, else −1
   bool open_bodies(double dt, double limit2);  // half kick, drift, spheres placed; true: rebuild
+  bool move_walls(double t, double limit2);    // moving walls to time t; true: rebuild
   void close_bodies(double h);                 // forces summed, half kick, spheres' velocities
   void gather_bodies();                        // each body's force and torque from its spheres
   void archive_bodies(StateArchive& ar);       // the bodies and the spheres' rigid flags (dem_state.cpp)
@@ -188,6 +193,7 @@ class DemSystem {
   std::vector<std::vector<ContactHistory>> wall_hist_;  // [wall][particle]
   std::vector<std::vector<std::uint8_t>> wall_touch_;
   std::vector<Vec3> x_ref_;                // positions at the last rebuild
+  std::vector<Vec3> wall_ref_;             // wall points at the last rebuild (moving walls)
   std::vector<std::uint64_t> near_walls_;  // bit w: wall w within reach (first 64 walls)
   std::vector<Vec3> v_pred_, w_pred_;      // velocities at the force time (see gather_block)
   std::int64_t block_ = 1024;              // particles per fixed block (block_size, index_cross_pairs)

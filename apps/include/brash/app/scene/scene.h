@@ -88,9 +88,11 @@ struct IceSpec {
 };
 
 struct WallSpec {
-  dem::Vec3 point = dem::Vec3::Zero();
+  dem::Vec3 point = dem::Vec3::Zero();  // at t = 0
   dem::Vec3 normal = dem::Vec3::UnitZ();
   int material = 0;
+  dem::Vec3 velocity = dem::Vec3::Zero();
+  bool follows_current = false;  // velocity = "current": filled once [water] is read
 };
 
 // [water]: the DEM's own settings, filled by the reader (gravity from run.gravity).
