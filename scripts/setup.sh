@@ -29,4 +29,25 @@ SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
+# apt's dry run first: this script never removes a package of the user's. Debian's ParaView
+# (python3-paraview, a recommend of paraview) conflicts with python3-vtk9, which libvtk9-dev needs.
+reason=""
+if ! plan=$(apt-get install -s --no-install-recommends "${missing[@]}" 2>&1); then
+  reason="apt cannot install them beside what is installed"
+else
+  removed=$(printf '%s\n' "$plan" | awk '/^Remv /{print $2}' | tr '\n' ' ')
+  [ -z "$removed" ] || reason="installing them would remove: ${removed}"
+fi
+if [ -n "$reason" ]; then
+  printf '%s\n' "$plan" | grep -E "Conflicts|Breaks|^Remv|^E:" | head -n 8 >&2 || true
+  cat >&2 <<MSG
+setup: stopped before apt changed anything: ${reason}.
+  brash builds against Debian's VTK (libvtk9-dev needs python3-vtk9), and Debian's ParaView Python
+  (python3-paraview, a recommend of paraview) conflicts with python3-vtk9. Keep both with ParaView
+  without its recommends:
+      sudo apt-get remove python3-paraview && sudo apt-get install --no-install-recommends paraview
+  or use ParaView's own binaries (paraview.org/download) beside Debian's VTK; then rerun this script.
+MSG
+  exit 1
+fi
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -106,6 +106,9 @@ brash_test(verification_ice_run LABEL verification_cli LIBS brash_app brash_test
 # matplotlib (scripts/setup.sh installs it).
 add_test(NAME scripts.accuracy_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/accuracy_tables_test.py)
 set_tests_properties(scripts.accuracy_tables PROPERTIES LABELS scripts)
+# scripts/setup.sh stops before apt would remove a package of the user's (Debian's ParaView).
+add_test(NAME scripts.setup_never_removes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_conflict_test.sh)
+set_tests_properties(scripts.setup_never_removes PROPERTIES LABELS scripts)
 
 # docs/scenes.md is generated from the scene schema (`brash schema`): the committed page must be it.
 add_test(NAME docs.scenes_md_is_generated
