@@ -103,3 +103,6 @@ endif()
 if(BRASH_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# Install rules and the Debian package (cpack -G DEB).
+include(cmake/Packaging.cmake)

@@ -109,6 +109,10 @@ set_tests_properties(scripts.accuracy_tables PROPERTIES LABELS scripts)
 # scripts/setup.sh stops before apt would remove a package of the user's (Debian's ParaView).
 add_test(NAME scripts.setup_never_removes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_conflict_test.sh)
 set_tests_properties(scripts.setup_never_removes PROPERTIES LABELS scripts)
+# The Debian package installs (into a temporary root) and runs (cmake/Packaging.cmake).
+add_test(NAME package.deb_installs_and_runs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/deb_package_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+set_tests_properties(package.deb_installs_and_runs PROPERTIES LABELS package)
 
 # docs/scenes.md is generated from the scene schema (`brash schema`): the committed page must be it.
 add_test(NAME docs.scenes_md_is_generated
