@@ -24,8 +24,10 @@ add_library(brash_app STATIC
   src/cli/progress.cpp
   src/cli/run_command.cpp
   src/cli/run_loop.cpp
+  src/cli/run_session.cpp
   src/cli/stats_command.cpp
   src/cli/study_command.cpp
+  src/cli/version.cpp
   src/output/checkpoint.cpp
   src/output/history_sections.cpp
   src/output/history_writer.cpp
@@ -44,6 +46,7 @@ add_library(brash_app STATIC
   src/setup/structure_builder.cpp
 )
 target_include_directories(brash_app PUBLIC include)
+set_source_files_properties(src/cli/version.cpp PROPERTIES COMPILE_DEFINITIONS BRASH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(brash_app PUBLIC brash_dem brash_fem brash_coupling brash_h5 PkgConfig::TOMLPP
                       nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 brash_target_defaults(brash_app)

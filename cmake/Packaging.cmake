@@ -2,7 +2,8 @@
 # brash_<version>_amd64.deb. Its runtime dependencies are the shared libraries the program links
 # (dpkg-shlibdeps reads them off the binary: libhdf5, libgmsh, libvtk, CHOLMOD, ... — not the -dev
 # packages). The example scenes go to share/brash/examples/scenes with the meshes they name by
-# relative path beside them (share/brash/meshes); the user docs to share/doc/brash.
+# relative path beside them (share/brash/meshes); the user docs to share/doc/brash; the Python
+# module (python/CMakeLists.txt) to lib/python3/dist-packages/brash.
 include(GNUInstallDirs)
 install(TARGETS brash RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/apps/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/brash/examples/scenes
@@ -22,5 +23,7 @@ set(CPACK_PACKAGE_CONTACT "brash developers <brash@users.noreply.github.com>")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # brash_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# `import brash` (python/, in /usr/lib/python3/dist-packages) needs these at run time; the program does not.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-numpy, python3-h5py")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

@@ -109,6 +109,13 @@ set_tests_properties(scripts.accuracy_tables PROPERTIES LABELS scripts)
 # scripts/setup.sh stops before apt would remove a package of the user's (Debian's ParaView).
 add_test(NAME scripts.setup_never_removes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_conflict_test.sh)
 set_tests_properties(scripts.setup_never_removes PROPERTIES LABELS scripts)
+# The Python module (python/, tests/python): pytest with Debian's interpreter.
+if(BRASH_PYTHON)
+  add_test(NAME python.pytest
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES LABELS python
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BRASH=$<TARGET_FILE:brash>")
+endif()
 # The Debian package installs (into a temporary root) and runs (cmake/Packaging.cmake).
 add_test(NAME package.deb_installs_and_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/deb_package_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
@@ -122,5 +129,5 @@ set_tests_properties(docs.scenes_md_is_generated PROPERTIES LABELS docs_cli)
 
 # The application layer reads as thin drivers: no function in apps/ over 80 lines.
 add_test(NAME style.apps_function_lengths
-         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/function_lengths.py --max 80 ${CMAKE_SOURCE_DIR}/apps)
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/function_lengths.py --max 80 ${CMAKE_SOURCE_DIR}/apps ${CMAKE_SOURCE_DIR}/python)
 set_tests_properties(style.apps_function_lengths PROPERTIES LABELS style)

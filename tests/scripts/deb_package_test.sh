@@ -26,4 +26,8 @@ scene="$work/root/usr/share/brash/examples/scenes/broken_ice_pile.toml"
   -o "$work/out" >"$work/run.log" 2>&1 || { cat "$work/run.log"; exit 1; }
 [ -s "$work/out/history.h5" ] && [ -s "$work/out/summary.json" ] ||
   { echo "FAIL: the installed example wrote no history"; cat "$work/run.log"; exit 1; }
+if [ -d "$work/root/usr/lib/python3/dist-packages/brash" ]; then  # built with BRASH_PYTHON
+  py=$(PYTHONPATH="$work/root/usr/lib/python3/dist-packages" /usr/bin/python3 -c "import brash; print(brash.version)")
+  [ "$py" = "$version" ] || { echo "FAIL: the installed Python module gave '$py'"; exit 1; }
+fi
 echo "deb_package_test: $(basename "$deb") ($(du -h "$deb" | cut -f1)) unpacks, prints $got and runs an example"

@@ -8,8 +8,6 @@
 #include "brash/app/scene/schema.h"
 
 namespace brash::app {
-const char* const kVersion = "0.1.0";
-
 namespace {
 
 // Every command's options, filled by CLI11.

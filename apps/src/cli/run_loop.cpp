@@ -142,44 +142,54 @@ void RunLoop::fail(const std::string& what) {
   throw InstabilityError(os.str());
 }
 
-int RunLoop::run() {
+int RunLoop::advance() {
   dem::DemSystem& sys = *sim_.system;
   const CoupledStructure* cs = sim_.structure.get();
+  sim_.step();
+  const std::int64_t s = sys.step_count();
+  if (cs && cs->contacts->behind_skin() >= 0) {
+    std::ostringstream os;
+    os << "particle " << cs->contacts->behind_skin()
+       << " is behind the structure's skin (it went through the "
+       << "structure); lower run.dt or structure.substeps";
+    fail(os.str());
+  }
+  if (const std::optional<std::string> bad = time_step_problem()) fail(*bad);
+  if (s % sim_.history_every == 0) {
+    const dem::EnergyReport e = sys.energy();
+    if (const std::optional<std::string> bad = state_problem(e)) fail(*bad);
+    out_.sample(e);
+    if (seconds_since(last_snapshot_) >= 2.0) {
+      snapshot(last_good_, last_good_id_);
+      last_snapshot_ = std::chrono::steady_clock::now();
+    }
+  }
+  if (out_.frame_due(s)) out_.write_frame();
+  if (s == settings_.interrupt_at_step) g_signal.store(SIGINT);
+  if (const int sig = g_signal.load()) {
+    checkpoint_now();
+    return sig;
+  }
+  if (settings_.checkpoint_interval > 0.0 && seconds_since(last_checkpoint_) >= settings_.checkpoint_interval)
+    checkpoint_now();
+  if (sim_.calibration && sim_.calibration->done()) {
+    std::cerr << "brash: the specimen failed at t = " << sys.time() << " s; calibration test complete\n";
+    return -1;
+  }
+  return 0;
+}
+
+int RunLoop::run() {
+  dem::DemSystem& sys = *sim_.system;
   Progress progress(sim_.n_steps * sim_.dt, sim_.n_steps, sys.step_count());
-  for (std::int64_t s = sys.step_count() + 1; s <= sim_.n_steps; ++s) {
-    sim_.step();
-    if (cs && cs->contacts->behind_skin() >= 0) {
-      std::ostringstream os;
-      os << "particle " << cs->contacts->behind_skin()
-         << " is behind the structure's skin (it went through the "
-         << "structure); lower run.dt or structure.substeps";
-      fail(os.str());
-    }
-    if (const std::optional<std::string> bad = time_step_problem()) fail(*bad);
-    if (s % sim_.history_every == 0) {
-      const dem::EnergyReport e = sys.energy();
-      if (const std::optional<std::string> bad = state_problem(e)) fail(*bad);
-      out_.sample(e);
-      if (seconds_since(last_snapshot_) >= 2.0) {
-        snapshot(last_good_, last_good_id_);
-        last_snapshot_ = std::chrono::steady_clock::now();
-      }
-    }
-    if (out_.frame_due(s)) out_.write_frame();
-    progress.update(sys.time(), s);
-    if (s == settings_.interrupt_at_step) g_signal.store(SIGINT);
-    if (const int sig = g_signal.load()) {
-      checkpoint_now();
+  while (sys.step_count() < sim_.n_steps) {
+    const int r = advance();
+    progress.update(sys.time(), sys.step_count());
+    if (r > 0) {
       progress.finish();
-      return sig;
+      return r;
     }
-    if (settings_.checkpoint_interval > 0.0 &&
-        seconds_since(last_checkpoint_) >= settings_.checkpoint_interval)
-      checkpoint_now();
-    if (sim_.calibration && sim_.calibration->done()) {
-      std::cerr << "brash: the specimen failed at t = " << sys.time() << " s; calibration test complete\n";
-      break;
-    }
+    if (r < 0) break;
   }
   progress.update(sys.time(), sys.step_count(), true);
   progress.finish();

@@ -32,6 +32,9 @@ class RunLoop {
   // stopped it after writing a checkpoint (0: it ran to the end). Throws InstabilityError after
   // writing the last good state.
   int run();
+  // One step and what follows it (guards, history sample, frame, checkpoint policy): 0 to go on, the
+  // signal that stopped it after writing a checkpoint, or −1 when a calibration test is complete.
+  int advance();
   // Catches SIGINT and SIGTERM from now on (a signal during set-up stops the run at its first step).
   static void install_signal_handlers();
 

@@ -1,0 +1,297 @@
+// A run in three parts (brash/app/cli/run_session.h): `brash run` and the Python module share it.
+#include "brash/app/cli/run_session.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "brash/app/analysis/history_statistics.h"
+#include "brash/app/errors.h"
+#include "brash/app/output/h5.h"
+#include "brash/app/output/summary.h"
+
+namespace brash::app {
+namespace {
+
+// What a run starts from: the options (a restart's taken from its checkpoint), the scene, and a
+// restart's archive and identity.
+struct RunStart {
+  CommonOptions options;
+  Scene scene;
+  std::optional<MemoryArchive> restart;
+  RunIdentity saved;
+  std::optional<double> checkpoint_dt;
+};
+
+RunStart resolve_start(const CommonOptions& given) {
+  RunStart r;
+  r.options = given;
+  CommonOptions& o = r.options;
+  if (o.restart) {
+    r.restart = read_checkpoint(*o.restart, r.saved);
+    if (!o.scene.empty() || !o.overrides.empty() || o.output_dir) {
+      throw InputError(
+          "run --restart " + o.restart->string() +
+          ": takes no scene, --set or -o (the checkpoint records them: " + r.saved.scene.string() + ")");
+    }
+    o.scene = r.saved.scene;
+    o.overrides = r.saved.overrides;
+    // The run continues where its checkpoint lies: the history and frames beside it are the ones it
+    // matches. A run directory copied (to branch a run) or moved continues there, not in the
+    // directory the run started in (which may be another process's).
+    const std::filesystem::path here = o.restart->parent_path().empty() ? "." : o.restart->parent_path();
+    std::error_code ec;
+    if (!std::filesystem::equivalent(here, r.saved.output_dir, ec)) {
+      std::cerr << "brash: note: continuing in " << here.string()
+                << ", the checkpoint's directory (the run started in " << r.saved.output_dir.string()
+                << ")\n";
+    }
+    o.output_dir = here;
+    o.force_dt = o.force_dt || r.saved.force_dt;
+    double dt = 0.0;
+    try {
+      r.restart->value("clock/dt", dt);
+    } catch (const std::exception& e) {
+      throw InputError(o.restart->string() + ": " + e.what());
+    }
+    r.checkpoint_dt = dt;
+  }
+  if (o.scene.empty()) throw InputError("run: expected a scene file (or --restart DIR/checkpoint.h5)");
+  r.scene = read_scene(o.scene, o.overrides);
+  if (o.output_dir) r.scene.output.dir = *o.output_dir;
+  if (r.restart && r.scene.resolved_toml != r.saved.resolved_scene) {
+    throw InputError(
+        o.restart->string() + ": the scene " + r.saved.scene.string() +
+        " (with its --set overrides) has changed since the checkpoint was written; restore it to "
+        "continue");
+  }
+  for (const std::string& k : r.scene.unused_keys) std::cerr << "brash: warning: unused key " << k << "\n";
+  const int threads = o.threads >= 0 ? o.threads : r.scene.run.threads;
+  if (threads > 0) omp_set_num_threads(threads);
+  return r;
+}
+
+void print_setup(const Scene& scene, const Simulation& sim) {
+  const dem::DemSystem& sys = *sim.system;
+  std::cerr << "brash: " << sys.particles().size() << " particles, " << sys.bonds().size()
+            << " bonds, dt = " << sim.dt << " s (dt_crit = " << sim.estimate.dt_crit
+            << " s, t_c = " << sim.estimate.contact_time << " s), " << sim.n_steps << " steps\n";
+  if (const CoupledStructure* cs = sim.structure.get()) {
+    std::cerr << "brash: structure " << to_string(scene.structure.model) << ", "
+              << cs->built.model->mesh().triangles.size() << " triangles, " << cs->substeps
+              << " DEM steps per structure step (coupling limit " << cs->coupling_limit << " s)\n";
+  }
+}
+
+// Loads the checkpoint's state into `sim`, which prepare_simulation built from the same scene (and
+// gave the checkpoint's dt where it lay within the tolerance of this build's).
+void restore(Simulation& sim, MemoryArchive& restart, const std::filesystem::path& file) {
+  dem::DemSystem& sys = *sim.system;
+  try {
+    sim.archive_state(restart);
+  } catch (const std::exception& e) {
+    throw InputError(file.string() + ": " + e.what());
+  }
+  std::ostringstream os;
+  os.precision(17);
+  os << "the checkpoint's dt = " << sys.dt() << " s differs from this build's " << sim.dt_own << " s";
+  if (sys.dt() != sim.dt) {
+    os.precision(6);
+    os << " by " << 100.0 * std::abs(sys.dt() - sim.dt_own) / sim.dt_own << " % (more than "
+       << 100.0 * kRestartDtTolerance << " %); it belongs to another scene or time-step rule";
+    throw InputError(file.string() + ": " + os.str());
+  }
+  if (sim.dt != sim.dt_own) {
+    std::cerr << "brash: warning: " << os.str() << " (a checkpoint of another build); continuing with the "
+              << "checkpoint's, and its step counts. The run will not repeat an uninterrupted run of either "
+                 "build bit for bit\n";
+  }
+  std::cerr << "brash: restarting from " << file.string() << " at t = " << sys.time() << " s, step "
+            << sys.step_count() << "\n";
+}
+
+void create_output_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw InputError(dir.string() + ": output.dir: cannot create the output directory (" + ec.message() +
+                     ")");
+  }
+}
+
+void print_calibration(const CalibrationResult& c) {
+  const bool bending = c.test == "bending";
+  std::cout.precision(4);
+  std::cout << "calibration (" << (bending ? "three-point bending" : "uniaxial compression") << "): specimen "
+            << (bending ? c.span : c.gauge) << " m " << (bending ? "span" : "gauge") << ", " << c.width
+            << " m x " << (bending ? c.height : c.depth) << " m section\n"
+            << "  Young's modulus      " << c.youngs_modulus / 1e9 << " GPa\n"
+            << "  " << (bending ? "flexural strength    " : "compressive strength ") << c.strength / 1e6
+            << " MPa at strain " << c.strain_at_peak << (c.failed ? "" : " (no failure: the peak so far)")
+            << "\n  bonds broken         " << c.bonds_broken << "\n";
+}
+
+RunReport make_report(const Simulation& sim, const RunTimes& times,
+                      const std::optional<RunLoadStatistics>& loads,
+                      const std::optional<CalibrationResult>& calib) {
+  const dem::DemSystem& sys = *sim.system;
+  RunReport rep;
+  rep.wall_time = times.wall;
+  rep.wall_time_total = times.wall_total;
+  rep.simulated_time = sys.time();
+  rep.steps = sys.step_count();
+  rep.particles = std::int64_t(sys.particles().size());
+  rep.bonds_broken = sys.n_bonds_broken();
+  rep.particle_steps_per_second =
+      times.wall > 0.0 ? double(rep.particles) * double(rep.steps - times.first_step) / times.wall : 0.0;
+  if (loads) {
+    rep.has_loads = true;
+    rep.loads = loads->direction;
+  }
+  if (calib) {
+    rep.has_calibration = true;
+    rep.calibration_modulus = calib->youngs_modulus;
+    rep.calibration_strength = calib->strength;
+  }
+  return rep;
+}
+
+void print_timing(const Simulation& sim) {
+  if (!sim.structure) return;
+  const coupling::CoupledStepper::Timing t = sim.structure->stepper->timing();
+  if (t.step > 0.0)
+    std::cerr << "brash: stepping " << t.step << " s: DEM " << 100.0 * t.dem() / t.step
+              << " %, particle-structure contacts " << 100.0 * t.contacts / t.step << " %, structure "
+              << 100.0 * t.structure / t.step << " %\n";
+}
+
+}  // namespace
+
+RunSession::RunSession(const CommonOptions& given) : t0_(std::chrono::steady_clock::now()) {
+  // 1. Scene: from the options, or as the checkpoint recorded it.
+  RunStart start = resolve_start(given);
+  options_ = start.options;
+  scene_ = std::move(start.scene);
+  // 2. System and time step; a restart's state.
+  sim_ = prepare_simulation(scene_, options_.force_dt, start.checkpoint_dt);
+  print_setup(scene_, sim_);
+  if (start.restart) restore(sim_, *start.restart, *options_.restart);
+  first_step_ = sim_.system->step_count();  // 0, or the checkpoint's step
+  // Wall time of the earlier parts of a restarted run (NaN: a checkpoint that did not record it).
+  wall_before_ = start.restart ? start.saved.wall_time : 0.0;
+  // 3. Output.
+  create_output_dir(scene_.output.dir);
+  checkpoint_file_ = scene_.output.dir / "checkpoint.h5";
+  try {
+    out_ = std::make_unique<RunOutput>(scene_, sim_, start.restart ? &*start.restart : nullptr);
+    if (!start.restart && out_->frame_due(0)) out_->write_frame();
+    RunLoopSettings settings{
+        checkpoint_file_,
+        RunIdentity{std::filesystem::absolute(options_.scene), options_.overrides,
+                    std::filesystem::absolute(scene_.output.dir), scene_.resolved_toml, options_.force_dt},
+        wall_before_,
+        scene_.output.checkpoint_interval,
+        options_.interrupt_at_step,
+        t0_};
+    loop_ = std::make_unique<RunLoop>(sim_, *out_, settings, start.restart ? &*start.restart : nullptr);
+  } catch (const h5::Error& e) {
+    output_failure(e.what());
+  } catch (const OutputError& e) {
+    output_failure(e.what());
+  }
+}
+
+RunSession::~RunSession() = default;
+
+double RunSession::wall() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+}
+
+int RunSession::advance() {
+  try {
+    return loop_->advance();
+  } catch (const h5::Error& e) {
+    output_failure(e.what());
+  } catch (const OutputError& e) {
+    output_failure(e.what());
+  }
+}
+
+int RunSession::run() {
+  try {
+    return loop_->run();
+  } catch (const h5::Error& e) {
+    output_failure(e.what());
+  } catch (const OutputError& e) {
+    output_failure(e.what());
+  }
+}
+
+void RunSession::stop(int sig) {
+  try {
+    out_->close(wall());
+  } catch (const h5::Error& e) {
+    output_failure(e.what());
+  }
+  std::cerr << "brash: stopped by signal " << sig << " at t = " << sim_.system->time() << " s, step "
+            << sim_.system->step_count() << "; history kept, checkpoint " << checkpoint_file_.string()
+            << " (continue with brash run --restart " << checkpoint_file_.string() << ")\n";
+}
+
+RunReport RunSession::finish() {
+  try {
+    out_->close(wall());
+  } catch (const h5::Error& e) {
+    output_failure(e.what());
+  } catch (const OutputError& e) {
+    output_failure(e.what());
+  }
+  // 5. Statistics of the stored series (docs/design/PHYSICS.md §4, the numbers `brash stats` gives)
+  //    and the summary.
+  const RunTimes times{first_step_, wall(), wall_before_ + wall()};
+  std::optional<RunLoadStatistics> loads;
+  if (sim_.structure)
+    loads = history_load_statistics(scene_.output.dir / "history.h5", scene_.output.spin_up);
+  std::optional<CalibrationResult> calib;
+  if (sim_.calibration) {
+    calib = sim_.calibration->result(*sim_.system);
+    print_calibration(*calib);
+  }
+  try {
+    write_json(scene_.output.dir / "summary.json", run_summary(scene_, sim_, times, loads, calib));
+  } catch (const OutputError& e) {
+    output_failure(e.what());
+  }
+  print_timing(sim_);
+  std::cerr << "brash: done in " << times.wall << " s; wrote " << (scene_.output.dir / "history.h5").string()
+            << " and " << (scene_.output.dir / "summary.json").string() << "\n";
+  return make_report(sim_, times, loads, calib);
+}
+
+// One line for a write that failed: the file, the time reached, what is kept. The history is
+// flushed and closed first where it still can be (the failure may lie in another file).
+void RunSession::output_failure(const std::string& what) {
+  if (out_) {
+    try {
+      out_->close(wall());
+    } catch (const std::exception&) {
+    }
+  }
+  std::ostringstream os;
+  os << what << "; the run stopped at t = " << sim_.system->time() << " s, step " << sim_.system->step_count()
+     << "; kept: ";
+  if (out_ && out_->flushed_time() >= 0.0)
+    os << out_->history_file().string() << " (readable, to t = " << out_->flushed_time() << " s)";
+  else
+    os << "no history";
+  std::error_code ec;
+  if (std::filesystem::exists(checkpoint_file_, ec))
+    os << ", the last checkpoint " << checkpoint_file_.string();
+  throw OutputError(os.str());
+}
+
+}  // namespace brash::app
