@@ -28,6 +28,7 @@ add_library(brash_app STATIC
   src/cli/stats_command.cpp
   src/cli/study_command.cpp
   src/cli/version.cpp
+  src/cli/view_command.cpp
   src/output/checkpoint.cpp
   src/output/history_sections.cpp
   src/output/history_writer.cpp

@@ -73,7 +73,8 @@ brash_test(unit_cli LABEL unit_cli LIBS brash_app brash_test_support SOURCES
   unit/exit_codes_test.cpp
   unit/error_classes_test.cpp
   unit/output_failure_test.cpp
-  unit/summary_json_test.cpp)
+  unit/summary_json_test.cpp
+  unit/view_command_test.cpp)
 brash_test(verification_dem LABEL verification LIBS brash_dem SOURCES
   verification/restitution_test.cpp
   verification/tangential_test.cpp

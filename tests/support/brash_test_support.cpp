@@ -11,7 +11,11 @@
 namespace brash::test {
 
 CommandResult run_brash(const std::string& args) {
-  const std::string cmd = std::string(BRASH_EXECUTABLE) + " " + args + " 2>&1";
+  return run_command(std::string(BRASH_EXECUTABLE) + " " + args);
+}
+
+CommandResult run_command(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   CommandResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) throw std::runtime_error("cannot run " + cmd);

@@ -15,6 +15,8 @@ struct CommandResult {
 
 // Runs `brash ARGS` (the program built beside the tests) and captures its output.
 CommandResult run_brash(const std::string& args);
+// Runs a shell command and captures its output.
+CommandResult run_command(const std::string& command);
 
 // A fresh, empty directory under the build tree's test area.
 std::filesystem::path fresh_dir(const std::string& name);

@@ -17,8 +17,11 @@ struct Commands {
   StudyOptions study;
   StatsOptions stats;
   MeshCylinderOptions cylinder;
+  ViewOptions view;
+  std::string view_png;
+  double view_time = -1.0;
   CLI::App *run_cmd = nullptr, *check_cmd = nullptr, *modal_cmd = nullptr, *study_cmd = nullptr,
-           *stats_cmd = nullptr, *cylinder_cmd = nullptr, *schema_cmd = nullptr;
+           *stats_cmd = nullptr, *cylinder_cmd = nullptr, *schema_cmd = nullptr, *view_cmd = nullptr;
 };
 
 void add_common(CLI::App* cmd, CommonOptions& o, bool scene_required = true) {
@@ -95,6 +98,10 @@ void add_mesh(CLI::App& app, Commands& c) {
   m->add_option("-o,--output", cyl.output, "output .msh file")->required();
   c.schema_cmd =
       app.add_subcommand("schema", "print every scene key (docs/scenes.md, generated from the schema)");
+  c.view_cmd = app.add_subcommand("view", "write RUN_DIR/view.py, a ParaView state of the run's VTK series");
+  c.view_cmd->add_option("run_dir", c.view.run_dir, "a run directory with vtk/particles.pvd")->required();
+  c.view_cmd->add_option("--png", c.view_png, "render a frame to FILE headless through ParaView's pvpython");
+  c.view_cmd->add_option("--time", c.view_time, "the frame's time, s (default: the last frame)");
 }
 
 int dispatch(Commands& c) {
@@ -108,6 +115,11 @@ int dispatch(Commands& c) {
   if (*c.modal_cmd) return modal_command(c.modal);
   if (*c.stats_cmd) return stats_command(c.stats);
   if (*c.study_cmd) return study_command(c.study);
+  if (*c.view_cmd) {
+    if (!c.view_png.empty()) c.view.png = c.view_png;
+    if (c.view_time >= 0.0) c.view.time = c.view_time;
+    return view_command(c.view);
+  }
   if (*c.schema_cmd) {
     std::cout << schema::markdown();
     return 0;

@@ -37,6 +37,12 @@ struct StatsOptions {
   bool json = false;                // --json: the summary.json block instead of the table
 };
 
+struct ViewOptions {
+  std::filesystem::path run_dir;
+  std::optional<std::filesystem::path> png;  // --png FILE: render a frame through pvpython
+  std::optional<double> time;                // --time T: the frame's time (default: the last frame)
+};
+
 // What a finished run reports (for `study`).
 struct RunReport {
   double wall_time = 0.0, simulated_time = 0.0, particle_steps_per_second = 0.0;  // this process's
@@ -62,6 +68,8 @@ int stats_command(const StatsOptions& options);
 int mesh_cylinder_command(const MeshCylinderOptions& options);
 int check_command(const CommonOptions& options);
 int modal_command(const CommonOptions& options);
+// Exit 5 when --png finds no pvpython (the state is written).
+int view_command(const ViewOptions& options);
 
 extern const char* const kVersion;
 
