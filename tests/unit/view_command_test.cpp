@@ -33,20 +33,21 @@ bool have_pvpython() {
 
 TEST(ViewCommand, WritesAParaViewStateOfEverySeries) {
   const auto dir = test::fresh_dir("view_run");
-  test::CommandResult r = test::run_brash("run " + (test::scenes_dir() / "broken_ice_pile.toml").string() +
-                                          " --set run.duration=0.2 --set output.vtk_interval=0.1 -o " +
-                                          dir.string());
+  test::CommandResult r =
+      test::run_brash("run " + (test::scenes_dir() / "broken_ice_pile.toml").string() +
+                      " --set run.duration=0.2 --set output.vtk_interval=0.1 -o " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = test::run_brash("view " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string py = slurp(dir / "view.py");
-  for (const char* s : {"from paraview.simple import", "series('particles')", "'radius'", "'velocity'",
-                        "series('bonds')", "'broken'", "series('structure')", "'displacement'",
-                        "'contact_pressure'", "series('contacts')", "Plane(registrationName='water'",
-                        "UpdateAnimationUsingDataTimeSteps", "SaveScreenshot"})
+  for (const char* s :
+       {"from paraview.simple import", "series('particles')", "'radius'", "'velocity'", "series('bonds')",
+        "'broken'", "series('structure')", "'displacement'", "'contact_pressure'", "series('contacts')",
+        "Plane(registrationName='water'", "UpdateAnimationUsingDataTimeSteps", "SaveScreenshot"})
     EXPECT_NE(py.find(s), std::string::npos) << s;
   EXPECT_NE(py.find((std::filesystem::absolute(dir) / "vtk").string()), std::string::npos);
-  const test::CommandResult c = test::run_command("/usr/bin/python3 -m py_compile " + (dir / "view.py").string());
+  const test::CommandResult c =
+      test::run_command("/usr/bin/python3 -m py_compile " + (dir / "view.py").string());
   EXPECT_EQ(c.exit_code, 0) << c.output;
 
   const auto png = dir / "frame.png";

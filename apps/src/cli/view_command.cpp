@@ -86,14 +86,12 @@ std::string state_script(const std::filesystem::path& vtk, std::optional<double>
           "cd.SetRepresentationType('Points')\n"
           "cd.PointSize = 4.0\n"
           "ColorBy(cd, ('POINTS', 'force', 'Magnitude'))\n";
-  if (has("bodies.pvd"))
-    py << "bodies = series('bodies')  # rigid floes: centres and frames (hidden)\n";
+  if (has("bodies.pvd")) py << "bodies = series('bodies')  # rigid floes: centres and frames (hidden)\n";
   if (level)
     py << "# The water plane at z = " << *level << " m over the particles' extent.\n"
        << "b = particles.GetDataInformation().GetBounds()\n"
           "plane = Plane(registrationName='water', Origin=[b[0] - 1, b[2] - 1, "
-       << *level << "], Point1=[b[1] + 1, b[2] - 1, " << *level << "], Point2=[b[0] - 1, b[3] + 1, "
-       << *level
+       << *level << "], Point1=[b[1] + 1, b[2] - 1, " << *level << "], Point2=[b[0] - 1, b[3] + 1, " << *level
        << "])\n"
           "wd = Show(plane, view)\n"
           "wd.DiffuseColor = [0.2, 0.4, 0.8]\n"
