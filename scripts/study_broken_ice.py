@@ -179,8 +179,8 @@ def figure_field(data, path):
     """Top view at the end of the first run of the reference (and the pushed part) at the highest speed."""
     import vtk  # noqa: E402 (Debian's python3-vtk9)
     from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
-    parts = [p for p in ("reference", "pushed", "final") if p in data]
-    fig, axes = plt.subplots(len(parts), 1, figsize=(10, 3.4 * len(parts)), squeeze=False)
+    parts = [p for p in ("reference", "field2x", "pushed", "final") if p in data]
+    fig, axes = plt.subplots(len(parts), 1, figsize=(10, 3.6 * len(parts)), squeeze=False)
     for ax, p in zip(axes[:, 0], parts):
         v = max(data[p])
         run = data[p][v][0][1]
@@ -195,8 +195,8 @@ def figure_field(data, path):
         sc = ax.scatter(x[:, 0], x[:, 1], c=speed, s=0.3, cmap="viridis", vmin=0, vmax=2 * v)
         ax.add_patch(plt.Circle((0, 0), 0.275, color="r"))
         ax.set_aspect("equal")
-        ax.set_xlim(-14, 6)
-        ax.set_ylim(-4.2, 4.2)
+        ax.set_xlim(x[:, 0].min() - 0.5, min(x[:, 0].max(), 8.0) + 0.5)
+        ax.set_ylim(x[:, 1].min() - 0.2, x[:, 1].max() + 0.2)
         ax.set_title(f"{LABEL[p]}, v = {v} m/s, first seed, t = end of run (colour: speed, m/s)", fontsize=9)
         fig.colorbar(sc, ax=ax, shrink=0.8)
     axes[-1, 0].set_xlabel("x (m)")

@@ -207,49 +207,39 @@ RunSession::RunSession(const CommonOptions& given) : t0_(std::chrono::steady_clo
 
 RunSession::~RunSession() = default;
 
+// A write that fails (h5::Error from the HDF5 layer, OutputError) becomes output_failure's one line.
+template <class F>
+auto RunSession::guarded(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const h5::Error& e) {
+    output_failure(e.what());
+  } catch (const OutputError& e) {
+    output_failure(e.what());
+  }
+}
+
 double RunSession::wall() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
 
 int RunSession::advance() {
-  try {
-    return loop_->advance();
-  } catch (const h5::Error& e) {
-    output_failure(e.what());
-  } catch (const OutputError& e) {
-    output_failure(e.what());
-  }
+  return guarded([&] { return loop_->advance(); });
 }
 
 int RunSession::run() {
-  try {
-    return loop_->run();
-  } catch (const h5::Error& e) {
-    output_failure(e.what());
-  } catch (const OutputError& e) {
-    output_failure(e.what());
-  }
+  return guarded([&] { return loop_->run(); });
 }
 
 void RunSession::stop(int sig) {
-  try {
-    out_->close(wall());
-  } catch (const h5::Error& e) {
-    output_failure(e.what());
-  }
+  guarded([&] { out_->close(wall()); });
   std::cerr << "brash: stopped by signal " << sig << " at t = " << sim_.system->time() << " s, step "
             << sim_.system->step_count() << "; history kept, checkpoint " << checkpoint_file_.string()
             << " (continue with brash run --restart " << checkpoint_file_.string() << ")\n";
 }
 
 RunReport RunSession::finish() {
-  try {
-    out_->close(wall());
-  } catch (const h5::Error& e) {
-    output_failure(e.what());
-  } catch (const OutputError& e) {
-    output_failure(e.what());
-  }
+  guarded([&] { out_->close(wall()); });
   // 5. Statistics of the stored series (docs/design/PHYSICS.md §4, the numbers `brash stats` gives)
   //    and the summary.
   const RunTimes times{first_step_, wall(), wall_before_ + wall()};
@@ -261,11 +251,7 @@ RunReport RunSession::finish() {
     calib = sim_.calibration->result(*sim_.system);
     print_calibration(*calib);
   }
-  try {
-    write_json(scene_.output.dir / "summary.json", run_summary(scene_, sim_, times, loads, calib));
-  } catch (const OutputError& e) {
-    output_failure(e.what());
-  }
+  guarded([&] { write_json(scene_.output.dir / "summary.json", run_summary(scene_, sim_, times, loads, calib)); });
   print_timing(sim_);
   std::cerr << "brash: done in " << times.wall << " s; wrote " << (scene_.output.dir / "history.h5").string()
             << " and " << (scene_.output.dir / "summary.json").string() << "\n";

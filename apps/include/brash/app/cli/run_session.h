@@ -45,6 +45,8 @@ class RunSession {
 
  private:
   [[noreturn]] void output_failure(const std::string& what);
+  template <class F>
+  auto guarded(F&& f) -> decltype(f());
 
   std::chrono::steady_clock::time_point t0_;
   CommonOptions options_;
