@@ -251,7 +251,9 @@ RunReport RunSession::finish() {
     calib = sim_.calibration->result(*sim_.system);
     print_calibration(*calib);
   }
-  guarded([&] { write_json(scene_.output.dir / "summary.json", run_summary(scene_, sim_, times, loads, calib)); });
+  guarded([&] {
+    write_json(scene_.output.dir / "summary.json", run_summary(scene_, sim_, times, loads, calib));
+  });
   print_timing(sim_);
   std::cerr << "brash: done in " << times.wall << " s; wrote " << (scene_.output.dir / "history.h5").string()
             << " and " << (scene_.output.dir / "summary.json").string() << "\n";
