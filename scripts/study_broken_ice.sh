@@ -16,6 +16,7 @@
 # continues from it (brash study --resume), a larger SEEDS adds seeds.
 #   scripts/study_broken_ice.sh                          # all parts; about 15 h here (2 cores)
 #   PARTS="reference soft" scripts/study_broken_ice.sh   # some parts
+#   SEEDS=1 JOBS="pushed:0.05 pushed:0.125" scripts/study_broken_ice.sh   # given (part, velocity)s
 # Then: /usr/bin/python3 scripts/study_broken_ice.py STUDY_DIR docs/studies
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -60,7 +61,13 @@ job() {  # PART VELOCITY: one brash study, resumed where it stopped
 export -f job sets_of
 export brash scene out seeds threads final_sets
 
-for part in $parts; do sets_of "$part" >/dev/null || exit 2; done
-for part in $parts; do for v in $(velocities_of "$part"); do echo "$part $v"; done; done |
-  xargs -P "$workers" -L 1 bash -c 'job "$0" "$1"'
+# JOBS="part:v part:v ...": these (part, velocity) studies in this order instead of PARTS × velocities
+# (a first pass of one seed over every part: SEEDS=1 JOBS=...; more seeds later with a larger SEEDS).
+if [ -n "${JOBS:-}" ]; then
+  list=$(for j in $JOBS; do echo "${j%%:*} ${j#*:}"; done)
+else
+  list=$(for part in $parts; do for v in $(velocities_of "$part"); do echo "$part $v"; done; done)
+fi
+while read -r part _; do sets_of "$part" >/dev/null || exit 2; done <<<"$list"
+printf '%s\n' "$list" | xargs -P "$workers" -L 1 bash -c 'job "$0" "$1"'
 echo "== done $(date +%T)"

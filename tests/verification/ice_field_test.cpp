@@ -5,6 +5,7 @@
 // no bond broken.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -59,6 +60,32 @@ TEST(IceField, PowerLawSizesFavourSmallFloes) {
   int small = 0, large = 0;
   for (const Floe& floe : f.floes) (floe.diameter(s.cell) < 1.7 ? small : large)++;
   EXPECT_GT(small, large);
+}
+
+// The realized floe diameters follow the drawn truncated power law N(>d) ∝ d^−α on [d_min, d_max]:
+// the Kolmogorov–Smirnov distance of the lattice floes' diameters from its CDF
+// F(d) = (d_min^−α − d^−α)/(d_min^−α − d_max^−α) stays below the 5 % critical value 1.36/√n (for a
+// decade of sizes at 70 % concentration; Voronoi cells gave 0.20 against 0.12 here, cutting the
+// largest floes to half their size).
+TEST(IceField, PowerLawSizesFollowTheDrawnDistribution) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const FloeFieldSpec s = spec(0.7, 0.4, 2.4, 1.5, seed);
+    const FloeField f = generate_broken_field(s);
+    expect_valid(f, s);
+    std::vector<double> d;
+    for (const Floe& floe : f.floes) d.push_back(floe.diameter(s.cell));
+    std::sort(d.begin(), d.end());
+    const double a = std::pow(s.d_min, -s.exponent), b = std::pow(s.d_max, -s.exponent);
+    double ks = 0.0;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      const double F = (a - std::pow(d[k], -s.exponent)) / (a - b);
+      ks = std::max(
+          {ks, std::abs(double(k + 1) / double(d.size()) - F), std::abs(double(k) / double(d.size()) - F)});
+    }
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", " + std::to_string(d.size()) + " floes");
+    EXPECT_LT(ks, 1.36 / std::sqrt(double(d.size())));
+    EXPECT_GT(d.back(), 1.6) << "the largest floes are made";
+  }
 }
 
 TEST(IceField, SameSeedSameFieldOtherSeedOtherField) {

@@ -54,6 +54,12 @@ struct FloeField {
 // Clipped Voronoi cells of the seeds in the rectangle (counter-clockwise; one per seed, in seed order),
 // from Boost.Polygon's Voronoi diagram (cell neighbours) and half-plane clipping.
 std::vector<std::vector<Vec2>> voronoi_cells(const std::vector<Vec2>& seeds, const Region2& region);
+// Power (Laguerre) cells of seeds with radii r_i, clipped to the region: the points nearer seed i in
+// power distance |x − s_i|² − r_i² than any other, so two discs that do not overlap are split at
+// their tangent line (a Voronoi bisector would cut a large disc beside a small one at the midpoint).
+// Each seed is clipped against the seeds within 2·(r_i + r_max) + `reach` of it.
+std::vector<std::vector<Vec2>> power_cells(const std::vector<Vec2>& seeds, const std::vector<double>& radii,
+                                           const Region2& region, double reach);
 
 // Throws std::invalid_argument (with what was asked and what is reachable) when the concentration cannot
 // be met with floes in the size range.
