@@ -105,6 +105,7 @@ void DemSystem::archive_state(StateArchive& ar) {
     throw std::runtime_error("checkpoint: the number of walls differs");
   wall_hist_.resize(walls_.size());
   wall_touch_.resize(walls_.size());
+  wall_ref_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const std::string g = "walls/" + std::to_string(w) + "/";
     std::vector<Vec3> xi(wall_hist_[w].size()), roll(wall_hist_[w].size());
@@ -113,7 +114,6 @@ void DemSystem::archive_state(StateArchive& ar) {
     ar.array(g + "xi", xi);
     ar.array(g + "rolling", roll);
     ar.array(g + "touch", wall_touch_[w]);
-    wall_ref_.resize(walls_.size());
     if (walls_[w].moving()) {  // where it is and where it was at the last rebuild
       ar.value(g + "point", walls_[w].point);
       ar.value(g + "ref", wall_ref_[w]);

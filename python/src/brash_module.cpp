@@ -84,21 +84,24 @@ brash::app::CommonOptions options(const std::filesystem::path& scene,
   return o;
 }
 
-// An (n, 3) float64 view of a vector of Vec3 (no copy), read-only, kept alive by `owner`.
-py::array vec3_view(const std::vector<Vec3>& v, py::handle owner) {
-  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-  if (v.empty()) return py::array_t<double>(std::vector<py::ssize_t>{0, 3});
-  py::array_t<double> a({py::ssize_t(v.size()), py::ssize_t(3)},
-                        {py::ssize_t(sizeof(Vec3)), py::ssize_t(sizeof(double))}, v.front().data(), owner);
+// A read-only view of `rows` × `cols` doubles (or a 1-D view when cols = 0) at `data`, no copy,
+// kept alive by `owner`.
+template <class T>
+py::array read_only_view(const T* data, std::size_t rows, std::size_t cols, py::handle owner) {
+  py::array_t<T> a =
+      cols == 0 ? py::array_t<T>({py::ssize_t(rows)}, {py::ssize_t(sizeof(T))}, rows ? data : nullptr, owner)
+                : py::array_t<T>({py::ssize_t(rows), py::ssize_t(cols)},
+                                 {py::ssize_t(cols * sizeof(T)), py::ssize_t(sizeof(T))},
+                                 rows ? data : nullptr, owner);
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return a;
 }
 
-template <class T>
-py::array vector_view(const T* data, std::size_t n, py::handle owner) {
-  py::array_t<T> a({py::ssize_t(n)}, {py::ssize_t(sizeof(T))}, n ? data : nullptr, owner);
-  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return a;
+// An (n, 3) view of a vector of Vec3.
+py::array vec3_view(const std::vector<Vec3>& v, py::handle owner) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+  if (v.empty()) return py::array_t<double>(std::vector<py::ssize_t>{0, 3});
+  return read_only_view(v.front().data(), v.size(), 3, owner);
 }
 
 py::dict check(const std::filesystem::path& path, const std::vector<std::string>& overrides, bool force_dt) {
@@ -231,6 +234,17 @@ static py::dict energy_dict(Session& s) {
   return d;
 }
 
+// A particle-store column of the running system as a read-only view (Vec3 columns: (N, 3)).
+template <auto Member>
+py::array store_view(py::object self) {
+  const auto& column = self.cast<Session&>().sim().system->particles().*Member;
+  using T = typename std::decay_t<decltype(column)>::value_type;
+  if constexpr (std::is_same_v<T, Vec3>)
+    return vec3_view(column, self);
+  else
+    return read_only_view(column.data(), column.size(), 0, self);
+}
+
 // The Session class: stepping, the state as views, the energy, an applied force.
 static void bind_session(py::module_& m) {
   py::class_<Session>(m, "Session")
@@ -247,42 +261,20 @@ static void bind_session(py::module_& m) {
       .def_property_readonly("n_steps", [](Session& s) { return s.sim().n_steps; })
       .def_property_readonly("dt", [](Session& s) { return s.sim().dt; })
       .def_property_readonly("output_dir", [](Session& s) { return s.scene().output.dir; })
-      .def_property_readonly("ids",
-                             [](py::object self) {
+      .def_property_readonly("ids", &store_view<&brash::dem::ParticleStore::id>)
+      .def_property_readonly("positions", &store_view<&brash::dem::ParticleStore::x>)
+      .def_property_readonly("velocities", &store_view<&brash::dem::ParticleStore::v>)
+      .def_property_readonly("angular_velocities", &store_view<&brash::dem::ParticleStore::w>)
+      .def_property_readonly("forces", &store_view<&brash::dem::ParticleStore::f>)
+      .def_property_readonly("radii", &store_view<&brash::dem::ParticleStore::radius>)
+      .def_property_readonly("structure_displacement",
+                             [](py::object self) -> py::object {
                                Session& s = self.cast<Session&>();
-                               const auto& id = s.sim().system->particles().id;
-                               return vector_view(id.data(), id.size(), self);
+                               const brash::app::CoupledStructure* cs = s.sim().structure.get();
+                               if (!cs) return py::none();
+                               const Eigen::VectorXd& u = cs->model->displacement();
+                               return read_only_view(u.data(), std::size_t(u.size() / 6), 6, self);
                              })
-      .def_property_readonly(
-          "positions",
-          [](py::object self) { return vec3_view(self.cast<Session&>().sim().system->particles().x, self); })
-      .def_property_readonly(
-          "velocities",
-          [](py::object self) { return vec3_view(self.cast<Session&>().sim().system->particles().v, self); })
-      .def_property_readonly(
-          "angular_velocities",
-          [](py::object self) { return vec3_view(self.cast<Session&>().sim().system->particles().w, self); })
-      .def_property_readonly(
-          "forces",
-          [](py::object self) { return vec3_view(self.cast<Session&>().sim().system->particles().f, self); })
-      .def_property_readonly("radii",
-                             [](py::object self) {
-                               const auto& r = self.cast<Session&>().sim().system->particles().radius;
-                               return vector_view(r.data(), r.size(), self);
-                             })
-      .def_property_readonly(
-          "structure_displacement",
-          [](py::object self) -> py::object {
-            Session& s = self.cast<Session&>();
-            const brash::app::CoupledStructure* cs = s.sim().structure.get();
-            if (!cs) return py::none();
-            const Eigen::VectorXd& u = cs->model->displacement();
-            py::array_t<double> a({py::ssize_t(u.size() / 6), py::ssize_t(6)},
-                                  {py::ssize_t(6 * sizeof(double)), py::ssize_t(sizeof(double))}, u.data(),
-                                  self);
-            py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-            return std::move(a);
-          })
       .def_property_readonly("ice_impulse",
                              [](Session& s) -> py::object {
                                const brash::app::CoupledStructure* cs = s.sim().structure.get();
