@@ -13,7 +13,8 @@
 #   final      the final setting (FINAL_SETS) at 0.05, 0.075 (blind) and 0.125 m/s
 # Every (part, velocity) is one `brash study` in STUDY_DIR/<part>/v<velocity>; WORKERS of them run at
 # once, THREADS threads each. Rerunning continues: finished runs are kept, a run with a checkpoint
-# continues from it (brash study --resume), a larger SEEDS adds seeds.
+# continues from it (brash study --resume), a larger SEEDS adds seeds. A (part, velocity) with no
+# study directory yet starts from its rows in docs/data/broken_ice_model_test (commit them there).
 #   scripts/study_broken_ice.sh                          # all parts; about 15 h here (2 cores)
 #   PARTS="reference soft" scripts/study_broken_ice.sh   # some parts
 #   SEEDS=1 JOBS="pushed:0.05 pushed:0.125" scripts/study_broken_ice.sh   # given (part, velocity)s
@@ -48,7 +49,10 @@ velocities_of() { if [ "$1" = final ]; then echo "0.05 0.075 0.125"; else echo "
 job() {  # PART VELOCITY: one brash study, resumed where it stopped
   local part=$1 v=$2 dir="$out/$1/v$2" args=()
   while IFS= read -r s; do [ -n "$s" ] && args+=(--set "$s"); done < <(sets_of "$part")
-  mkdir -p "$out/$part"
+  mkdir -p "$dir"
+  # A study directory without runs.csv starts from the rows committed to docs/data (the runs of
+  # earlier machines), so a new machine adds seeds instead of repeating them.
+  [ -f "$dir/runs.csv" ] || [ ! -f "$data/${part}_v$v.csv" ] || cp "$data/${part}_v$v.csv" "$dir/runs.csv"
   [ -f "$dir/runs.csv" ] && args+=(--resume)
   echo "== $part v=$v start $(date +%T)"
   if "$brash" study "$scene" "${args[@]}" --seeds "$seeds" --threads "$threads" --keep-vtk \
@@ -59,7 +63,8 @@ job() {  # PART VELOCITY: one brash study, resumed where it stopped
   fi
 }
 export -f job sets_of
-export brash scene out seeds threads final_sets
+data="$root/docs/data/broken_ice_model_test"
+export brash scene out seeds threads final_sets data
 
 # JOBS="part:v part:v ...": these (part, velocity) studies in this order instead of PARTS × velocities
 # (a first pass of one seed over every part: SEEDS=1 JOBS=...; more seeds later with a larger SEEDS).
