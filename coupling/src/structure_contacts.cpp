@@ -131,6 +131,7 @@ void StructureContacts::add_forces(const dem::ParticleStore& P, const std::vecto
     const int i = near_[k];
     if (behind_part_[k] >= 0 && behind_ < 0) behind_ = P.id[i];
     dissipated_ += diss_[k];
+    crushed_ += crush_[k];
     elastic += elastic_part_[k];
     for (std::size_t c = 0; c < per_particle_[k].size(); ++c) {
       const dem::ContactResult& res = results_[k][c];
@@ -167,6 +168,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
   lever_.resize(std::size_t(m));
   torque_.resize(std::size_t(m));
   diss_.assign(std::size_t(m), 0.0);
+  crush_.assign(std::size_t(m), 0.0);
   elastic_part_.assign(std::size_t(m), 0.0);
   behind_part_.assign(std::size_t(m), -1);
   const bool two_sided = surface_.two_sided();
@@ -365,6 +367,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
           used[std::size_t(best)] = 1;
           ch.xi = hist[std::size_t(best)].xi;
           ch.rolling = hist[std::size_t(best)].rolling;
+          ch.plastic = hist[std::size_t(best)].plastic;
         }
         dem::ContactGeometry g;
         g.normal = -nc;
@@ -379,7 +382,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         const dem::ContactKinematics kin{v_pred[i], w_pred[i], vs, Vec3::Zero()};
         dem::ContactResult res;
         contact_force(law, pairs_(P.material[i], material_), g, kin, body, dt, ch, res);
-        new_hist.push_back({p, ch.xi, ch.rolling});
+        new_hist.push_back({p, ch.xi, ch.rolling, ch.plastic});
         const Vec3 r_i = g.lever_i * g.normal;
         ContactRecord rec;
         rec.particle = P.id[i];
@@ -399,6 +402,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         lever_[k].push_back(e);
         torque_[k].push_back(res.torque_i - r_i.cross(res.force_i));  // the contact couple (rolling)
         diss_[k] += res.dissipated;
+        crush_[k] += res.crushed;
         elastic_part_[k] += res.elastic_energy;
       }
       hist.swap(new_hist);  // the old entries become the next particle's (cleared) scratch
@@ -420,7 +424,7 @@ void StructureContacts::archive_state(dem::StateArchive& ar) {
       index.insert(index.end(), {id, std::int64_t(h.size())});
       for (const History& e : h)
         entries.insert(entries.end(), {e.point.x(), e.point.y(), e.point.z(), e.xi.x(), e.xi.y(), e.xi.z(),
-                                       e.rolling.x(), e.rolling.y(), e.rolling.z()});
+                                       e.rolling.x(), e.rolling.y(), e.rolling.z(), e.plastic});
     }
   }
   ar.integers("structure_contacts/history_index", index);
@@ -433,6 +437,7 @@ void StructureContacts::archive_state(dem::StateArchive& ar) {
   ar.value("structure_contacts/total_impulse", total_impulse_);
   ar.value("structure_contacts/elastic", elastic_);
   ar.value("structure_contacts/dissipated", dissipated_);
+  ar.value("structure_contacts/crushed", crushed_);
   if (ar.loading()) {
     for (std::vector<History>& h : history_) h.clear();
     with_history_.clear();
@@ -441,9 +446,9 @@ void StructureContacts::archive_state(dem::StateArchive& ar) {
       const auto id = std::size_t(index[k]);
       if (history_.size() <= id) history_.resize(id + 1);
       std::vector<History>& h = history_[id];
-      for (std::int64_t c = 0; c < index[k + 1]; ++c, e += 9) {
-        const double* r = &entries.at(e + 8) - 8;
-        h.push_back(History{Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8])});
+      for (std::int64_t c = 0; c < index[k + 1]; ++c, e += 10) {
+        const double* r = &entries.at(e + 9) - 9;
+        h.push_back(History{Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8]), r[9]});
       }
       with_history_.push_back(dem::ParticleId(id));
     }

@@ -14,6 +14,22 @@ double damper(double zeta, double k, double inv_sum) {
   return 2.0 * zeta * std::sqrt(k / inv_sum);
 }
 
+// A bond whose compressive outer-fibre stress reached its strength `yield_stress` (bond.h,
+// plastic_shortening): without plasticity it breaks; with it the axial force is returned to the
+// yield surface, F_n = −(σ_y − σ_bending)·A, the plastic shortening takes up the difference and its
+// work F_n·ΔΔL_p is `work`. It breaks when bending alone reaches σ_y or ΔL_p reaches −ε_p·L₀.
+BondFailure yield_in_compression(Bond& bond, const BondParams& p, double yield_stress, double bending,
+                                 double length, double& work) {
+  const double axial = yield_stress - bending;  // the compressive axial stress the bond can carry
+  if (!(p.plastic_shortening > 0.0) || !(axial > 0.0)) return BondFailure::compression;
+  const double force = -axial * bond.area;
+  const double plastic = length - bond.length0 - force / bond.k_n;
+  work += force * (plastic - bond.plastic);  // both ≤ 0 while it shortens: positive work
+  bond.plastic = plastic;
+  bond.normal_force = force;
+  return -plastic >= p.plastic_shortening * bond.length0 ? BondFailure::compression : BondFailure::none;
+}
+
 }  // namespace
 
 Bond make_bond(ParticleId a, ParticleId b, int params, const BondParams& p, double r_a, double r_b,
@@ -132,7 +148,7 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
     bond.bend_moment += (bond.k_b * dt) * w_t;
     bond.twist_moment += bond.k_t * dt * w_n;
   }
-  bond.normal_force = bond.k_n * (length - bond.length0);
+  bond.normal_force = bond.k_n * (length - bond.length0 - bond.plastic);
   if (dt > 0.0 && p.rate_transition > 0.0) {
     // First-order low-pass filter of ε̇ = v_rel·n / L₀ (the signed rate: oscillations average out).
     const double a = std::min(1.0, dt / p.rate_time);
@@ -155,12 +171,14 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
       if (tau >= std::max(0.0, f_rate * p.cohesion - sigma_n * c.tan_friction)) {
         r.failure = BondFailure::shear;
       } else if (sigma_c >= f_rate * p.compressive_strength) {
-        r.failure = BondFailure::compression;
+        r.failure =
+            yield_in_compression(bond, p, f_rate * p.compressive_strength, bending, length, r.crushed);
       }
     }
   }
   if (r.failure != BondFailure::none) {
-    r.dissipated = bond_energy(bond);
+    r.released = bond_energy(bond);
+    r.dissipated = r.crushed + r.released;
     bond.broken = true;
     return r;
   }
@@ -176,6 +194,7 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   const Vec3 f_damp = (c_n * vn) * n + c_s * vt;
   const Vec3 m_damp = c_b * wt + (c_t * wn) * n;
   r.dissipated = dt * (c_n * vn * vn + c_s * vt.squaredNorm() + c_b * wt.squaredNorm() + c_t * wn * wn);
+  r.dissipated += r.crushed;
 
   BondForces& f = r.forces;
   f.force_a = bond.normal_force * n + bond.shear_force + f_damp;

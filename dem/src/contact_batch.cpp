@@ -10,7 +10,7 @@
 namespace brash::dem {
 namespace {
 
-template <class Law>
+template <class Law, bool kCrush>
 [[gnu::always_inline]] inline void forces(const Law& law_in, ContactBatch& B, double dt) {
   using kernel::V3;
   const Law law = law_in;
@@ -31,9 +31,15 @@ template <class Law>
                          B.g_star[c],
                          B.gamma[c],
                          B.friction[c],
-                         B.tds[c]};
+                         B.tds[c],
+                         B.crush[c]};
     V3 xi{B.xix[c], B.xiy[c], B.xiz[c]};
-    const CoreResult r = contact_core(law, in, dt, xi);
+    double plastic = B.plastic[c];
+    const CoreResult r = contact_core<Law, kCrush>(law, in, dt, xi, plastic);
+    if constexpr (kCrush) {
+      B.plastic[c] = plastic;
+      B.crushed[c] = r.crushed;
+    }
     B.xix[c] = xi.x, B.xiy[c] = xi.y, B.xiz[c] = xi.z;
     B.fx[c] = r.force_i.x, B.fy[c] = r.force_i.y, B.fz[c] = r.force_i.z;
     B.tix[c] = r.torque_i.x, B.tiy[c] = r.torque_i.y, B.tiz[c] = r.torque_i.z;
@@ -68,7 +74,10 @@ BRASH_SIMD_CLONES void pair_geometry(ContactBatch& B) {
 
 #define BRASH_LAW_BATCH_DEFINITION(Type, kind)                                               \
   BRASH_SIMD_CLONES void batch_contact_forces(const Type& law, ContactBatch& b, double dt) { \
-    forces(law, b, dt);                                                                      \
+    if (b.crushing)                                                                          \
+      forces<Type, true>(law, b, dt);                                                        \
+    else                                                                                     \
+      forces<Type, false>(law, b, dt);                                                       \
   }
 BRASH_CONTACT_LAWS(BRASH_LAW_BATCH_DEFINITION, )
 #undef BRASH_LAW_BATCH_DEFINITION

@@ -1,6 +1,7 @@
 // Effective pair parameters (docs/design/PHYSICS.md §1.1): 1/E* = Σ(1−ν²)/E, 1/G* = Σ 2(2−ν)(1+ν)/E.
 #include "brash/dem/contact_params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -36,6 +37,7 @@ PairTable::PairTable(const std::vector<Material>& materials, const ContactSettin
         }
       }
       p.gamma = damping_for_restitution(settings.law, p.restitution);
+      p.crush_pressure = std::min(ma.crushing_pressure, mb.crushing_pressure);
       p.rolling_friction = settings.rolling_friction;
       p.rolling_damping = settings.rolling_damping;
       p.tangential_damping_scale =

@@ -98,6 +98,7 @@ void DemSystem::archive_state(StateArchive& ar) {
   ar.array("neighbors/near_walls", near_walls_);
   ar.array("pairs/xi", pair_xi_);
   ar.array("pairs/roll", pair_roll_);
+  if (crushing_) ar.array("pairs/plastic", pair_plastic_);
   ar.array("pairs/touch", pair_touch_);
   std::int64_t n_walls = std::int64_t(walls_.size());
   ar.value("walls/count", n_walls);
@@ -109,10 +110,12 @@ void DemSystem::archive_state(StateArchive& ar) {
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const std::string g = "walls/" + std::to_string(w) + "/";
     std::vector<Vec3> xi(wall_hist_[w].size()), roll(wall_hist_[w].size());
+    std::vector<double> plastic(wall_hist_[w].size(), kFreshContact);
     for (std::size_t i = 0; i < xi.size(); ++i)
-      xi[i] = wall_hist_[w][i].xi, roll[i] = wall_hist_[w][i].rolling;
+      xi[i] = wall_hist_[w][i].xi, roll[i] = wall_hist_[w][i].rolling, plastic[i] = wall_hist_[w][i].plastic;
     ar.array(g + "xi", xi);
     ar.array(g + "rolling", roll);
+    if (crushing_) ar.array(g + "plastic", plastic);
     ar.array(g + "touch", wall_touch_[w]);
     if (walls_[w].moving()) {  // where it is and where it was at the last rebuild
       ar.value(g + "point", walls_[w].point);
@@ -121,13 +124,14 @@ void DemSystem::archive_state(StateArchive& ar) {
       wall_ref_[w] = walls_[w].point;
     }
     wall_hist_[w].resize(xi.size());
-    for (std::size_t i = 0; i < xi.size(); ++i) wall_hist_[w][i] = ContactHistory{xi[i], roll[i]};
+    for (std::size_t i = 0; i < xi.size(); ++i)
+      wall_hist_[w][i] = ContactHistory{xi[i], roll[i], i < plastic.size() ? plastic[i] : kFreshContact};
   }
 
   // Bonds (their reference state: L₀, frame and elastic forces) and their events.
   std::vector<std::int64_t> ends, flags;
   std::vector<double> rec;
-  constexpr int kWidth = 21;
+  constexpr int kWidth = 22;
   if (!ar.loading()) {
     for (const Bond& b : net_.bonds) {
       ends.insert(ends.end(), {b.a, b.b, b.params});
@@ -152,7 +156,8 @@ void DemSystem::archive_state(StateArchive& ar) {
                              b.bend_moment.y(),
                              b.bend_moment.z(),
                              b.twist_moment,
-                             b.strain_rate});
+                             b.strain_rate,
+                             b.plastic});
     }
   }
   ar.integers("bonds/ends", ends);
@@ -174,6 +179,7 @@ void DemSystem::archive_state(StateArchive& ar) {
       b.bend_moment = Vec3(r[16], r[17], r[18]);
       b.twist_moment = r[19];
       b.strain_rate = r[20];
+      b.plastic = r[21];
     }
   }
   std::vector<double> ev;
@@ -203,6 +209,8 @@ void DemSystem::archive_state(StateArchive& ar) {
   ar.value("clock/step", step_);
   ar.value("clock/rebuilds", rebuilds_);
   ar.value("energy/dissipated", dissipated_);
+  ar.value("energy/crushing", crushed_);
+  ar.value("energy/fracture", fracture_);
   ar.value("energy/water_work", water_work_);
   ar.value("energy/external_work", external_work_);
   ar.value("energy/initial_total", initial_total_);

@@ -43,7 +43,10 @@ DemSystem::DemSystem(std::vector<Material> materials, DemSettings settings,
       settings_(settings),
       pairs_(materials_, settings.contact, overrides),
       law_(make_contact_law(settings.contact)),
-      rolling_(settings.contact.rolling_friction > 0.0) {}
+      rolling_(settings.contact.rolling_friction > 0.0) {
+  for (int a = 0; a < pairs_.n_materials(); ++a)
+    for (int b = 0; b < pairs_.n_materials(); ++b) crushing_ = crushing_ || pairs_(a, b).crushing();
+}
 
 int DemSystem::add_bond_params(const BondParams& p) {
   net_.params.push_back(p);
@@ -85,6 +88,7 @@ void DemSystem::initialize() {
   wall_touch_.assign(walls_.size(), std::vector<std::uint8_t>(n, 0));
   pair_xi_.clear();
   pair_roll_.clear();
+  pair_plastic_.clear();
   pair_touch_.clear();
   list_ = NeighborList{};
   v_pred_.clear();
@@ -99,6 +103,8 @@ void DemSystem::initialize() {
   if (external_) external_->add_forces(particles_, v_pred_, w_pred_, particles_.f, particles_.t, 0.0);
   gather_bodies();
   dissipated_ = 0.0;
+  crushed_ = 0.0;
+  fracture_ = 0.0;
   water_work_ = 0.0;
   external_work_ = 0.0;
   initial_total_ = 0.0;
@@ -238,6 +244,7 @@ DemSystem::PairHistoryCopy DemSystem::take_pair_history() {
   std::sort(h.keys.begin(), h.keys.end());
   h.xi = std::move(pair_xi_);
   h.roll = std::move(pair_roll_);
+  h.plastic = std::move(pair_plastic_);
   return h;
 }
 
@@ -282,6 +289,7 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
   const std::size_t n_pairs = list_.n_pairs();
   pair_xi_.assign(n_pairs, Vec3::Zero());
   if (rolling_) pair_roll_.assign(n_pairs, Vec3::Zero());
+  if (crushing_) pair_plastic_.assign(n_pairs, kFreshContact);
   pair_touch_.assign(n_pairs, 0);
   if (!old.empty()) {
     parallel_region(std::int64_t(n_pairs) > kParallelMin, [&] {
@@ -292,6 +300,7 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
         if (it != old.end() && it->first == key) {
           pair_xi_[p] = old_xi[it->second];
           if (rolling_) pair_roll_[p] = old_roll[it->second];
+          if (crushing_) pair_plastic_[p] = history.plastic[it->second];
           pair_touch_[p] = 1;
         }
       }
@@ -485,7 +494,9 @@ double DemSystem::elastic_energy_with(const Law& law) const {
   const ParticleStore& P = particles_;
   double e = 0.0;
   auto spring_energy = [&](const PairParams& pp, double overlap, double r_star, const ContactHistory& h) {
-    const NormalElastic el = law.normal(pp.e_star, pp.g_star, r_star, overlap);
+    // With crushing the normal spring holds the elastic overlap δ − δ_p (contact_kernel.h).
+    const double elastic = pp.crushing() && h.plastic > 0.0 ? std::max(0.0, overlap - h.plastic) : overlap;
+    const NormalElastic el = law.normal(pp.e_star, pp.g_star, r_star, elastic);
     double s = el.energy + 0.5 * el.tangential_stiffness * h.xi.squaredNorm();
     if (pp.rolling_friction > 0.0) {
       const double kr =
@@ -501,7 +512,8 @@ double DemSystem::elastic_energy_with(const Law& law) const {
     const Vec3 x_j = list_.shift.empty() ? P.x[j] : Vec3(P.x[j] + list_.shift[p]);
     const double overlap = r_sum - (x_j - P.x[i]).norm();
     if (overlap <= 0.0) continue;
-    const ContactHistory hist{pair_xi_[p], rolling_ ? pair_roll_[p] : Vec3::Zero()};
+    const ContactHistory hist{pair_xi_[p], rolling_ ? pair_roll_[p] : Vec3::Zero(),
+                              crushing_ ? pair_plastic_[p] : kFreshContact};
     e +=
         spring_energy(pairs_(P.material[i], P.material[j]), overlap, P.radius[i] * P.radius[j] / r_sum, hist);
   }
@@ -535,11 +547,14 @@ EnergyReport DemSystem::energy() const {
   r.elastic = std::visit([this](const auto& law) { return elastic_energy_with(law); }, law_);
   for (const Bond& b : net_.bonds) r.elastic += bond_energy(b);
   r.dissipated = dissipated_;
+  r.crushing = crushed_;
+  r.fracture = fracture_;
   r.water_work = water_work_;
   r.external_work = external_work_;
   if (external_) {
     r.elastic += external_->elastic_energy();
     r.dissipated += external_->dissipated();
+    r.crushing += external_->crushed();
   }
   r.residual = r.mechanical() + r.dissipated - r.water_work - r.external_work - initial_total_;
   return r;

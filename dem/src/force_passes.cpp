@@ -85,6 +85,9 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
   block_water_.assign(std::size_t(s.blocks), 0.0);
   block_ext_.assign(std::size_t(s.blocks), 0.0);
   bond_block_.assign(std::size_t(bond_blocks), 0.0);
+  block_crush_.assign(std::size_t(2 * s.blocks), 0.0);
+  bond_crush_.assign(std::size_t(bond_blocks), 0.0);
+  bond_fracture_.assign(std::size_t(bond_blocks), 0.0);
   net_.block_breaks.assign(std::size_t(bond_blocks), 0);
   double applied_work = 0.0;
 
@@ -133,6 +136,8 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
     }
   });
   dissipated_ += sum_in_order(block_sum_) + sum_in_order(bond_block_);
+  crushed_ += sum_in_order(block_crush_) + sum_in_order(bond_crush_);
+  fracture_ += sum_in_order(bond_fracture_);
   water_work_ += sum_in_order(block_water_);
   external_work_ += sum_in_order(block_ext_) + applied_work;
 }
@@ -145,7 +150,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
   const std::int64_t n = s.n, n_pairs = s.n_pairs, block = s.block;
   const bool any_bonded = s.any_bonded;
   const double dt = s.dt;
-  double diss = 0.0;
+  double diss = 0.0, crush = 0.0;
   const std::int64_t i_end = std::min(n, (b + 1) * block);
   // The block's second shares of its own pairs accumulate in f and t as the rows go (in pair
   // order); those of pairs reaching into later blocks wait in the pair's slot for pass 2.
@@ -168,6 +173,8 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
   const std::uint8_t* const bonded = net_.pair_bonded.data();
   Vec3* const xi = pair_xi_.data();
   Vec3* const roll = pair_roll_.data();
+  double* const plastic = pair_plastic_.data();
+  const bool crushing = crushing_;
   const int* const cross_slot = cross_slot_.data();
   Vec3* const cross_force = cross_force_.data();
   Vec3* const cross_torque = cross_torque_j_.data();
@@ -179,6 +186,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
   // Contacts are gathered into the thread's batch in pair order, computed together, and their
   // results added in that order: the first particle's row sum, then its own f and t.
   B.size = 0;
+  B.crushing = crushing;
   std::int64_t row = -1;
   Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
   auto flush = [&] {
@@ -188,6 +196,10 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
       const int p = B.tag[c], i = B.tag_i[c], j = B.tag_j[c];
       ContactResult res = B.result(c);
       xi[p] = B.history(c);
+      if (crushing) {
+        plastic[p] = B.plastic[c];
+        crush += res.crushed;
+      }
       if (rolling) {
         const PairParams& pp = pairs_(P.material[i], P.material[j]);
         ContactBody body;
@@ -249,6 +261,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
           touch[p] = 0;
           xi[p].setZero();
           if (rolling) roll[p].setZero();
+          if (crushing) plastic[p] = kFreshContact;
           if (const int e = cross_slot[p]; e >= 0) {
             cross_force[e].setZero();
             cross_torque[e].setZero();
@@ -259,7 +272,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
       touch[p] = 1;
       if (B.full()) flush();
       B.push_pair(p, int(i), j, x_i, x_j, r_i, radius[j], inv_m_i, inv_mass[j], vp[i], wp[i], vp[j], wp[j],
-                  xi[p], pair_table[material[i] * n_materials + material[j]]);
+                  xi[p], pair_table[material[i] * n_materials + material[j]], crushing ? plastic[p] : 0.0);
     }
   }
   flush();
@@ -268,6 +281,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
     P.t[row] += Ti;
   }
   block_sum_[b] = diss;
+  block_crush_[b] = crush;
 }
 
 // The bonds of block b, each computed once into its slot (docs/design/PHYSICS.md §1.2): in SIMD batches
@@ -276,7 +290,7 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
   ParticleStore& P = particles_;
   const std::int64_t n_bonds = s.n_bonds, bond_block = s.bond_block;
   const double increment_dt = s.increment_dt;
-  double diss = 0.0;
+  double diss = 0.0, crush = 0.0, fracture = 0.0;
   int breaks = 0;
   const std::int64_t k_end = std::min(n_bonds, (b + 1) * bond_block);
   auto kinematics = [&](std::int64_t k) {
@@ -291,8 +305,10 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
                                      net_.dampers[k], kinematics(k), increment_dt);
     net_.forces[k] = r.forces;
     diss += r.dissipated;
+    crush += r.crushed;
     if (r.failure != BondFailure::none) {
       net_.failure[k] = r.failure;
+      fracture += r.released;
       ++breaks;
     }
   };
@@ -323,7 +339,7 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
     }
     const Bond& bond = net_.bonds[k];
     if (bond.broken) continue;  // its forces stay zero from the step it broke (update_bond)
-    if (!(increment_dt > 0.0)) {
+    if (!(increment_dt > 0.0) || bond.plastic != 0.0) {  // the batch has no plastic shortening
       one_by_one(k);
       continue;
     }
@@ -333,6 +349,8 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
   }
   flush();
   bond_block_[b] = diss;
+  bond_crush_[b] = crush;
+  bond_fracture_[b] = fracture;
   net_.block_breaks[b] = breaks;
 }
 
@@ -351,11 +369,12 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
   const WaterSettings& water = settings_.water;
   const Vec3 gravity = settings_.gravity;
   const int n_walls = int(walls_.size());
-  double diss = 0.0, water_w = 0.0, ext_w = 0.0;
+  double diss = 0.0, crush = 0.0, water_w = 0.0, ext_w = 0.0;
   const std::int64_t i_end = std::min(n, (b + 1) * block);
   // Wall contacts go through the batch like pairs; their results are added to f and t after the
   // cross-block pairs and bonds, in particle and wall order.
   B.size = 0;
+  B.crushing = crushing_;
   auto flush_walls = [&] {
     batch_contact_forces(law, B, dt);
     for (int c = 0; c < B.size; ++c) {
@@ -363,6 +382,10 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
       ContactResult res = B.result(c);
       ContactHistory& hist = wall_hist_[wi][i];
       hist.xi = B.history(c);
+      if (crushing_) {
+        hist.plastic = B.plastic[c];
+        crush += res.crushed;
+      }
       if (rolling_) {
         const PairParams& pp = pairs_(P.material[i], walls_[wi].material);
         ContactBody body;
@@ -402,7 +425,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     wall_touch_[wi][i] = 1;
     if (B.full()) flush_walls();
     B.push_contact(wi, int(i), -1, g, body, v_pred_[i], w_pred_[i], wall.velocity, Vec3::Zero(),
-                   wall_hist_[wi][i].xi, pairs_(P.material[i], wall.material));
+                   wall_hist_[wi][i].xi, pairs_(P.material[i], wall.material), wall_hist_[wi][i].plastic);
   };
   // The arrays' addresses in locals (see pair_block).
   Vec3* const f = P.f.data();
@@ -471,6 +494,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     w[i] += (kick_h * inv_inertia[i]) * T;
   }
   block_sum_[blocks + b] = diss;
+  block_crush_[blocks + b] = crush;
   block_water_[b] = water_w;
   block_ext_[b] = ext_w;
 }

@@ -228,6 +228,8 @@ static py::dict energy_dict(Session& s) {
   d["elastic"] = e.elastic;
   d["potential"] = e.potential;
   d["dissipated"] = e.dissipated;
+  d["crushing"] = e.crushing;
+  d["fracture"] = e.fracture;
   d["water_work"] = e.water_work;
   d["external_work"] = e.external_work;
   d["residual"] = e.residual;

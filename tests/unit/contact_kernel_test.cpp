@@ -78,14 +78,19 @@ TEST(ContactKernel, AngularMomentumBalance) {
 
 // The batched kernel (contact_batch.h, SIMD lanes) gives the one-contact kernel's numbers bit for
 // bit: random contacts that stick and slip, with and without history, for both laws, including the
-// pair geometry formed from centres, radii and inverse masses.
+// pair geometry formed from centres, radii and inverse masses. With `crushing`, every third contact
+// has a crushing pressure (low enough that most of those yield), some with a plastic overlap
+// already, some fresh, and the plastic overlaps and crushing work must agree too.
 template <class Law>
-void expect_batch_equals_scalar(const Law& law) {
+void expect_batch_equals_scalar(const Law& law, bool crushing = false) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
   ContactBatch batch;
+  batch.crushing = crushing;
   std::vector<ContactResult> expected;
   std::vector<Vec3> expected_xi;
+  std::vector<double> expected_plastic;
+  int yielded = 0;
   for (int c = 0; c < ContactBatch::kCapacity; ++c) {
     PairParams p = params(c % 3 == 0 ? 0.0 : 0.6 * pos(rng), 0.5 * pos(rng));
     p.tangential_damping_scale = std::sqrt(4.0 * p.g_star / p.e_star);
@@ -98,7 +103,13 @@ void expect_batch_equals_scalar(const Law& law) {
                               Vec3(u(rng), u(rng), u(rng)), 10.0 * Vec3(u(rng), u(rng), u(rng))};
     ContactHistory h;
     if (c % 4 != 0) h.xi = 1e-5 * Vec3(u(rng), u(rng), u(rng)) * (c % 7 == 0 ? 100.0 : 1.0);
-    batch.push_pair(c, 0, 1, xi_pos, xj_pos, ri, rj, inv_mi, inv_mj, k.v_i, k.w_i, k.v_j, k.w_j, h.xi, p);
+    if (crushing && c % 3 != 1) {
+      p.crush_pressure = 1e4 * (1.0 + pos(rng));
+      h.plastic = c % 2 == 0 ? kFreshContact : 1e-4 * pos(rng);
+    }
+    const double plastic_before = h.plastic;
+    batch.push_pair(c, 0, 1, xi_pos, xj_pos, ri, rj, inv_mi, inv_mj, k.v_i, k.w_i, k.v_j, k.w_j, h.xi, p,
+                    h.plastic);
     // The same contact through the pair loop's formulas and the one-contact kernel.
     const Vec3 d = xj_pos - xi_pos;
     const double dd = d.norm();
@@ -109,6 +120,8 @@ void expect_batch_equals_scalar(const Law& law) {
     contact_force(law, p, g, k, b, 1e-4, h, r);
     expected.push_back(r);
     expected_xi.push_back(h.xi);
+    expected_plastic.push_back(h.plastic);
+    if (crushing && p.crushing() && h.plastic != plastic_before) ++yielded;
   }
   pair_geometry(batch);
   batch_contact_forces(law, batch, 1e-4);
@@ -123,14 +136,21 @@ void expect_batch_equals_scalar(const Law& law) {
     }
     EXPECT_EQ(r.normal_force, expected[c].normal_force);
     EXPECT_EQ(r.dissipated, expected[c].dissipated);
+    if (crushing) {
+      EXPECT_EQ(r.crushed, expected[c].crushed) << "contact " << c;
+      if (batch.crush[c] < 1e300) EXPECT_EQ(batch.plastic[c], expected_plastic[c]) << "contact " << c;
+    }
     const Vec3 ft = r.force_i + r.normal_force * batch.normal(c);
     if (ft.norm() >= batch.friction[c] * r.normal_force * (1 - 1e-12)) ++slipping;
   }
-  EXPECT_GT(slipping, 10);  // both branches of the slider are exercised
-  EXPECT_LT(slipping, batch.size - 10);
+  EXPECT_GT(slipping, 10);                              // both branches of the slider are exercised
+  if (!crushing) EXPECT_LT(slipping, batch.size - 10);  // capped normal forces: most crushing ones slip
+  if (crushing) EXPECT_GT(yielded, 20);                 // the crushing branch is exercised
 }
 
 TEST(ContactKernel, BatchEqualsOneByOneHertz) { expect_batch_equals_scalar(HertzMindlinLaw{}); }
+TEST(ContactKernel, BatchEqualsOneByOneHertzCrushing) { expect_batch_equals_scalar(HertzMindlinLaw{}, true); }
+TEST(ContactKernel, BatchEqualsOneByOneConeCrushing) { expect_batch_equals_scalar(ConeLaw{1.0}, true); }
 TEST(ContactKernel, BatchEqualsOneByOneLinear) {
   expect_batch_equals_scalar(LinearSpringLaw{5e5, 2.0 / 7.0});
 }

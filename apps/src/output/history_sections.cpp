@@ -14,16 +14,16 @@ class EnergySection final : public HistorySection {
   void declare(HistoryWriter& w) override {
     time_ = w.add({"/time", "s", {}});
     for (const char* name : {"kinetic", "rotational", "elastic", "potential", "dissipated", "residual",
-                             "water_work", "external_work"})
+                             "water_work", "external_work", "crushing", "fracture"})
       energy_.push_back(w.add({std::string("/energy/") + name, "J", {}}));
   }
   void sample(HistoryWriter& w, const SampleState& s) override {
     const dem::EnergyReport& e = s.energy;
     const double t = sys_.time();
-    const double values[8] = {e.kinetic,    e.rotational, e.elastic,    e.potential,
-                              e.dissipated, e.residual,   e.water_work, e.external_work};
+    const double values[10] = {e.kinetic,  e.rotational, e.elastic,       e.potential, e.dissipated,
+                               e.residual, e.water_work, e.external_work, e.crushing,  e.fracture};
     w.append(time_, &t);
-    for (std::size_t k = 0; k < 8; ++k) w.append(energy_[k], &values[k]);
+    for (std::size_t k = 0; k < 10; ++k) w.append(energy_[k], &values[k]);
   }
 
  private:

@@ -102,6 +102,7 @@ void read_materials(Scene& scene, const toml::table& root, toml::table& resolved
     m.restitution = r.number("restitution");
     m.friction = r.number("friction");
     m.temperature = r.number("temperature");
+    m.crushing_pressure = r.number("crushing_pressure");
     r.finish(scene.unused_keys);
     scene.materials.push_back(m);
   }
@@ -292,6 +293,9 @@ void read_bonds(Scene& scene, TableReader& r, IceSpec& body) {
     b.tensile_strength = br.number("tensile_strength");  // inf: unlimited
     b.cohesion = br.number("cohesion");
     b.compressive_strength = br.number("compressive_strength");
+    b.plastic_shortening = br.number("plastic_shortening");
+    if (b.plastic_shortening > 0.0 && !std::isfinite(b.compressive_strength))
+      br.fail("plastic_shortening", "makes a bond yield at compressive_strength, which is unlimited");
     b.friction_angle = br.number("friction_angle") * M_PI / 180.0;
     b.radius_ratio = br.number("radius_ratio");
     b.damping_ratio = br.number("damping_ratio");

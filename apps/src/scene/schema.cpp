@@ -170,6 +170,9 @@ void add_materials_contact(std::vector<Section>& s) {
            num("restitution", Required{}, {0.0, 1.0, true, false}, "normal coefficient of restitution"),
            num("friction", Required{}, non_negative(), "Coulomb friction coefficient"),
            num("temperature", -5.0, {-273.15, 0.0, false, false}, "°C (the abrasion law's T)"),
+           num("crushing_pressure", kInf, positive(),
+               "Pa; local crushing: a contact's normal force is capped at p_c·πR*δ and the overlap beyond "
+               "is plastic (the smaller p_c of a pair; docs/physics-choices.md \"Local crushing\"); inf = elastic"),
            flag("rigid", false, "no compliance in contacts; only walls may be rigid"),
        }});
   s.push_back(
@@ -274,6 +277,9 @@ void add_ice_details(std::vector<Section>& s) {
            num("cohesion", kInf, positive(), "Pa; inf = unlimited"),
            num("compressive_strength", kInf, positive(),
                "Pa; crushing of the bond (docs/physics-choices.md §29)"),
+           num("plastic_shortening", 0.0, {0.0, 1.0, false, false},
+               "ε_p: 0 = a bond breaks at compressive_strength; above, it yields there and carries it over a "
+               "plastic shortening of ε_p·L₀ before it breaks (docs/physics-choices.md \"Plastic bonds\")"),
            num("friction_angle", 0.0, {0.0, 90.0, false, true}, "degrees"),
            num("radius_ratio", 1.0, {0.0, 1.0, true, false}, "bond radius / sphere radius"),
            num("damping_ratio", 0.1, non_negative(), ""),

@@ -42,6 +42,7 @@ class StructureContacts : public dem::ExternalContacts {
                   double dt) override;
   double elastic_energy() const override { return elastic_; }
   double dissipated() const override { return dissipated_; }
+  double crushed() const override { return crushed_; }
   double omega2_bound(const dem::ParticleStore& particles, const std::vector<double>& inv_mass,
                       double impact_speed) const override;
 
@@ -68,6 +69,7 @@ class StructureContacts : public dem::ExternalContacts {
  private:
   struct History {
     Vec3 point, xi, rolling;
+    double plastic = dem::kFreshContact;  // δ_p of a crushing contact (contact_kernel.h)
   };
   struct Scratch;  // a thread's narrow-phase scratch (structure_contacts.cpp)
   template <class Law>
@@ -102,13 +104,13 @@ class StructureContacts : public dem::ExternalContacts {
   std::vector<std::vector<std::array<double, 3>>> bary_;
   std::vector<std::vector<Vec3>> lever_, torque_;
   std::vector<ContactRecord> records_;
-  std::vector<double> diss_;
+  std::vector<double> diss_, crush_;
   std::vector<double> elastic_part_;
   std::vector<int> behind_part_;
   Eigen::VectorXd nodal_impulse_;
   IceLoad ice_;
   Vec3 total_impulse_ = Vec3::Zero();
-  double elastic_ = 0.0, dissipated_ = 0.0;
+  double elastic_ = 0.0, dissipated_ = 0.0, crushed_ = 0.0;
   dem::ParticleId behind_ = -1;
   double seconds_ = 0.0;
 };

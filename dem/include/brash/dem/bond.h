@@ -26,6 +26,11 @@ struct BondParams {
   double friction_angle = 0.0;                                        // φ, rad
   // σ_c, Pa (ours, docs/physics-choices.md §29): crushing when −F_n/A + |M_b|·R_b/I ≥ σ_c
   double compressive_strength = std::numeric_limits<double>::infinity();
+  // ε_p (ours, docs/physics-choices.md "Plastic bonds"): 0 = a bond breaks at σ_c. Above 0 it
+  // yields there instead: its compressive axial force is held at (σ_c − |M_b|·R_b/I)·A while it
+  // shortens plastically, and it breaks once the plastic shortening reaches ε_p·L₀ (or when bending
+  // alone reaches σ_c). With rate dependence the yield stress is σ_c·rate_factor(ε̇): viscoplastic.
+  double plastic_shortening = 0.0;
   // Strain-rate dependence of the compressive strength σ_c and the cohesion c (ours,
   // docs/physics-choices.md §31): both are multiplied by rate_factor(ε̇) of the bond's low-pass
   // filtered axial strain rate. rate_transition = ε̇_t > 0 switches it on (0: rate-independent).
@@ -55,6 +60,7 @@ struct Bond {
   Vec3 bend_moment = Vec3::Zero();  // on a, in the tangent plane
   double twist_moment = 0.0;        // on a, along n
   double strain_rate = 0.0;         // low-pass filtered axial strain rate, 1/s (> 0 extending)
+  double plastic = 0.0;  // plastic change of length ΔL_p ≤ 0, m: F_n = k_n·(L − L₀ − ΔL_p)
   bool broken = false;
 };
 
@@ -79,7 +85,10 @@ struct BondForces {
 
 struct BondResult {
   BondForces forces;
-  double dissipated = 0.0;  // J, dashpots over this step (and the released energy of a break)
+  double dissipated =
+      0.0;                // J, dashpots and plastic work over this step (and the released energy of a break)
+  double crushed = 0.0;   // J, of dissipated: plastic work of a yielding bond over this step
+  double released = 0.0;  // J, of dissipated: the elastic energy released by a break
   BondFailure failure = BondFailure::none;
 };
 

@@ -16,6 +16,9 @@ namespace brash::dem {
 struct ContactBatch {
   static constexpr int kCapacity = 128;  // about 40 kB: stays in the first-level cache
   int size = 0;
+  // Local crushing (contact_kernel.h): set by the caller when a pair of its scene has a crushing
+  // pressure; the batch then runs the crushing kernel and reads and updates `plastic`.
+  bool crushing = false;
   bool full() const { return size == kCapacity; }
 
   int tag[kCapacity], tag_i[kCapacity], tag_j[kCapacity];
@@ -39,28 +42,30 @@ struct ContactBatch {
   alignas(64) double tix[kCapacity], tiy[kCapacity], tiz[kCapacity], tjx[kCapacity], tjy[kCapacity],
       tjz[kCapacity];
   alignas(64) double fn[kCapacity], sn[kCapacity], dissipated[kCapacity];
+  // Crushing: the plastic overlap δ_p (read, and replaced by its update), p_c, the crushing work.
+  alignas(64) double plastic[kCapacity], crush[kCapacity], crushed[kCapacity];
 
   // A pair of spheres: centres, radii, inverse masses (pair_geometry completes the geometry).
   void push_pair(int t, int i, int j, const Vec3& xi_pos, const Vec3& xj_pos, double r_i, double r_j,
                  double inv_m_i, double inv_m_j, const Vec3& v_i, const Vec3& w_i, const Vec3& v_j,
-                 const Vec3& w_j, const Vec3& history, const PairParams& p) {
+                 const Vec3& w_j, const Vec3& history, const PairParams& p, double plastic_overlap = 0.0) {
     const int c = size++;
     tag[c] = t, tag_i[c] = i, tag_j[c] = j;
     const Vec3 d = xj_pos - xi_pos;
     nx[c] = d.x(), ny[c] = d.y(), nz[c] = d.z();
     lever_i[c] = r_i, lever_j[c] = r_j, m_star[c] = inv_m_i, r_star[c] = inv_m_j;
-    set_rest(c, v_i, w_i, v_j, w_j, history, p);
+    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap);
   }
   // A contact whose geometry and effective body are known (a wall: lever_j = 0, j at rest).
   void push_contact(int t, int i, int j, const ContactGeometry& g, const ContactBody& b, const Vec3& v_i,
                     const Vec3& w_i, const Vec3& v_j, const Vec3& w_j, const Vec3& history,
-                    const PairParams& p) {
+                    const PairParams& p, double plastic_overlap = 0.0) {
     const int c = size++;
     tag[c] = t, tag_i[c] = i, tag_j[c] = j;
     nx[c] = g.normal.x(), ny[c] = g.normal.y(), nz[c] = g.normal.z();
     overlap[c] = g.overlap, lever_i[c] = g.lever_i, lever_j[c] = g.lever_j;
     m_star[c] = b.m_star, r_star[c] = b.r_star;
-    set_rest(c, v_i, w_i, v_j, w_j, history, p);
+    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap);
   }
 
   Vec3 normal(int c) const { return Vec3(nx[c], ny[c], nz[c]); }
@@ -75,12 +80,13 @@ struct ContactBatch {
     r.torque_j = Vec3(tjx[c], tjy[c], tjz[c]);
     r.normal_force = fn[c];
     r.dissipated = dissipated[c];
+    r.crushed = crushing ? crushed[c] : 0.0;
     return r;
   }
 
  private:
   void set_rest(int c, const Vec3& v_i, const Vec3& w_i, const Vec3& v_j, const Vec3& w_j, const Vec3& h,
-                const PairParams& p) {
+                const PairParams& p, double plastic_overlap) {
     vix[c] = v_i.x(), viy[c] = v_i.y(), viz[c] = v_i.z();
     wix[c] = w_i.x(), wiy[c] = w_i.y(), wiz[c] = w_i.z();
     vjx[c] = v_j.x(), vjy[c] = v_j.y(), vjz[c] = v_j.z();
@@ -88,6 +94,7 @@ struct ContactBatch {
     xix[c] = h.x(), xiy[c] = h.y(), xiz[c] = h.z();
     e_star[c] = p.e_star, g_star[c] = p.g_star, gamma[c] = p.gamma, friction[c] = p.friction;
     tds[c] = p.tangential_damping_scale;
+    plastic[c] = plastic_overlap, crush[c] = p.crush_pressure;
   }
 };
 

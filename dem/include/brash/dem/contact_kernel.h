@@ -11,6 +11,15 @@
 // Rolling:    Ai, Chen, Rotter & Ooi (2011), Powder Technol. 206:269, model C (elastic–plastic
 //             spring–dashpot): k_r = 2.25 k_n μ_r² R*², |M_k| ≤ μ_r R* F_n, damping
 //             C_r = 2η_r√(I_r k_r), switched off while the spring torque is at its limit.
+// Crushing:   where the pair has a crushing pressure p_c (docs/physics-choices.md "Local
+//             crushing"), the elastic force acts on the elastic overlap δ − δ_p and is capped at
+//             p_c·πR*δ, the crushing pressure times the contact's area πa² = πR*δ: the loading
+//             branch of Thornton's elastic–perfectly plastic sphere (Thornton 1997, J. Appl. Mech.
+//             64:383–386), the local crushing of FEM–DEM ice codes (Hopkins 1992; Paavilainen,
+//             Tuhkuri & Polojärvi 2009, Comput. Geotech. 36:1314; review: Tuhkuri & Polojärvi
+//             2018, Phil. Trans. R. Soc. A 376:20170335). At the cap the plastic overlap δ_p grows
+//             so that f_el(δ − δ_p) = p_c·πR*δ, and p_c·πR*·δ_mid·Δδ_p is dissipated (crushing;
+//             δ_mid = δ − ½δ̇·dt, the middle of the step's closure); unloading is elastic on δ − δ_p.
 #include <cmath>
 
 #include "brash/dem/contact_params.h"
@@ -19,9 +28,15 @@
 namespace brash::dem {
 
 // History kept per contact across steps and neighbour rebuilds.
+// The plastic overlap of a contact not yet formed: at its first step δ_p starts from 0 and a yield
+// then is not counted as crushing work (a pair released by a bond at an overlap was not loaded
+// through it; the bond's energy was counted at its break).
+constexpr double kFreshContact = -1.0;
+
 struct ContactHistory {
-  Vec3 xi = Vec3::Zero();       // accumulated tangential displacement of i relative to j, m
-  Vec3 rolling = Vec3::Zero();  // rolling spring moment on i, N·m
+  Vec3 xi = Vec3::Zero();          // accumulated tangential displacement of i relative to j, m
+  Vec3 rolling = Vec3::Zero();     // rolling spring moment on i, N·m
+  double plastic = kFreshContact;  // δ_p, m, with a crushing pressure (kFreshContact: new)
 };
 
 struct ContactGeometry {
@@ -47,7 +62,8 @@ struct ContactResult {
   Vec3 torque_j = Vec3::Zero();
   double normal_force = 0.0;    // F_n ≥ 0
   double elastic_energy = 0.0;  // normal + tangential + rolling springs after the update, J
-  double dissipated = 0.0;      // energy dissipated over this step (damping, slip), J
+  double dissipated = 0.0;      // energy dissipated over this step (damping, slip, crushing), J
+  double crushed = 0.0;         // of which by crushing, J
 };
 
 // Plain 3-vectors for contact_core: a loop over many contacts vectorizes across contacts with
@@ -76,21 +92,46 @@ struct CoreContact {
   double m_star, r_star;                                             // as ContactBody
   kernel::V3 v_i, w_i, v_j, w_j;                                     // as ContactKinematics
   double e_star, g_star, gamma, friction, tangential_damping_scale;  // as PairParams
+  double crush_pressure;  // p_c, Pa (read only by the crushing kernel)
 };
 struct CoreResult {
   kernel::V3 force_i, torque_i, torque_j;
   double normal_force, normal_stiffness, elastic_energy, dissipated;
+  double crushed;  // crushing work of the step (in dissipated), J
 };
+
+// The normal elastic state with local crushing (the header's "Crushing"): `plastic` is δ_p, updated
+// (kFreshContact counts as 0 and its yield as no work); `work` the crushing work of the step, at
+// the cap of the middle of the step's closure `closure` = δ̇·dt. Branch-free like contact_core.
+// With p_c = ∞ the cap is ∞ and the elastic state is law.normal(δ).
+template <class Law>
+[[gnu::always_inline]] inline NormalElastic crushing_normal(const Law& law, const CoreContact& c,
+                                                            double closure, double& plastic, double& work) {
+  const bool fresh = plastic < 0.0;
+  const double dp = fresh ? 0.0 : plastic;
+  const double de_raw = c.overlap - dp;
+  const double de = de_raw > 0.0 ? de_raw : 0.0;
+  const NormalElastic el = law.normal(c.e_star, c.g_star, c.r_star, de);
+  const double cap = c.crush_pressure * (M_PI * c.r_star * c.overlap);
+  const bool yield = el.force > cap;
+  const double de_cap = law.elastic_overlap(c.e_star, c.r_star, yield ? cap : 0.0);
+  const NormalElastic at_cap = law.normal(c.e_star, c.g_star, c.r_star, de_cap);
+  const double dp_new = yield ? c.overlap - de_cap : dp;
+  const double w = (c.crush_pressure * (M_PI * c.r_star * (c.overlap - 0.5 * closure))) * (dp_new - dp);
+  work = (yield & !fresh) ? w : 0.0;
+  plastic = dp_new;
+  return yield ? at_cap : el;
+}
 
 // Normal and tangential spring–damper–slider, without rolling resistance. Written without branches
 // (every quotient and root is formed, then selected), so that a loop over many contacts vectorizes
 // (contact_batch.h); the selected values are exactly those of the branching form.
-template <class Law>
+// kCrush: with local crushing (crushing_normal; `plastic` is δ_p), else `plastic` is not read.
+template <class Law, bool kCrush = false>
 [[gnu::always_inline]] inline CoreResult contact_core(const Law& law, const CoreContact& c, double dt,
-                                                      kernel::V3& xi) {
+                                                      kernel::V3& xi, double& plastic) {
   using namespace kernel;
   const V3& n = c.normal;
-  const NormalElastic el = law.normal(c.e_star, c.g_star, c.r_star, c.overlap);
 
   // Velocity of i relative to j at the contact point.
   const V3 r_i = c.lever_i * n;
@@ -98,6 +139,10 @@ template <class Law>
   const V3 vc = (c.v_i + cross(c.w_i, r_i)) - (c.v_j + cross(c.w_j, r_j));
   const double vn = dot(vc, n);  // overlap rate δ̇
   const V3 vt = vc - vn * n;
+
+  double crushed = 0.0;
+  const NormalElastic el = kCrush ? crushing_normal(law, c, vn * dt, plastic, crushed)
+                                  : law.normal(c.e_star, c.g_star, c.r_star, c.overlap);
 
   // Normal force, clipped at zero.
   const double damp = 2.0 * c.gamma * Law::damping_factor;
@@ -138,7 +183,15 @@ template <class Law>
   out.normal_stiffness = el.normal_stiffness;
   out.elastic_energy = el.energy + e_t_after;
   out.dissipated = ((fn - el.force) * vn - dot(ft, vt)) * dt - (e_t_after - e_t_before);
+  if constexpr (kCrush) out.dissipated += crushed;
+  out.crushed = crushed;
   return out;
+}
+template <class Law>
+[[gnu::always_inline]] inline CoreResult contact_core(const Law& law, const CoreContact& c, double dt,
+                                                      kernel::V3& xi) {
+  double no_plastic = 0.0;
+  return contact_core<Law, false>(law, c, dt, xi, no_plastic);
 }
 
 // Rolling resistance, added to `out` after contact_core (model C of Ai et al. 2011).
@@ -179,11 +232,13 @@ template <class Law>
                                                  const ContactBody& b, double dt, ContactHistory& h,
                                                  ContactResult& out) {
   using kernel::v3;
-  const CoreContact c{v3(g.normal), g.overlap, g.lever_i, g.lever_j,  b.m_star,
-                      b.r_star,     v3(k.v_i), v3(k.w_i), v3(k.v_j),  v3(k.w_j),
-                      p.e_star,     p.g_star,  p.gamma,   p.friction, p.tangential_damping_scale};
+  const CoreContact c{v3(g.normal),    g.overlap, g.lever_i, g.lever_j,  b.m_star,
+                      b.r_star,        v3(k.v_i), v3(k.w_i), v3(k.v_j),  v3(k.w_j),
+                      p.e_star,        p.g_star,  p.gamma,   p.friction, p.tangential_damping_scale,
+                      p.crush_pressure};
   kernel::V3 xi = v3(h.xi);
-  const CoreResult r = contact_core(law, c, dt, xi);
+  const CoreResult r =
+      p.crushing() ? contact_core<Law, true>(law, c, dt, xi, h.plastic) : contact_core(law, c, dt, xi);
   h.xi = kernel::vec(xi);
   out.force_i = kernel::vec(r.force_i);
   out.torque_i = kernel::vec(r.torque_i);
@@ -191,6 +246,7 @@ template <class Law>
   out.normal_force = r.normal_force;
   out.elastic_energy = r.elastic_energy;
   out.dissipated = r.dissipated;
+  out.crushed = r.crushed;
   if (p.rolling_friction > 0.0)
     add_rolling_resistance(p, g.normal, k.w_i, k.w_j, b, r.normal_stiffness, dt, h.rolling, out);
 }

@@ -2,6 +2,7 @@
 // Per material pair contact parameters: effective moduli, friction, restitution and the damping
 // ratio that realizes it (docs/design/PHYSICS.md §1.1). Unlike materials take the geometric means of μ and e
 // unless a [[contact.pair]] override names the pair.
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -26,7 +27,10 @@ struct PairParams {
   double rolling_friction = 0.0;
   double rolling_damping = 0.0;
   double tangential_damping_scale = 0.0;  // √(k_t/S_n): hertz √(4G*/E*), linear √κ
-  bool valid = false;                     // false for two rigid materials (no finite stiffness)
+  // p_c, Pa: local crushing (contact_kernel.h), the smaller of the two materials'; ∞ = elastic
+  double crush_pressure = std::numeric_limits<double>::infinity();
+  bool valid = false;  // false for two rigid materials (no finite stiffness)
+  bool crushing() const { return crush_pressure < std::numeric_limits<double>::infinity(); }
 };
 
 class PairTable {

@@ -128,6 +128,7 @@ class DemSystem {
   struct PairHistoryCopy {
     std::vector<std::pair<std::uint64_t, int>> keys;  // (id pair, old slot), sorted
     std::vector<Vec3> xi, roll;
+    std::vector<double> plastic;
   };
   PairHistoryCopy take_pair_history();
   void rebuild() { rebuild_with(take_pair_history()); }
@@ -185,6 +186,8 @@ class DemSystem {
   bool rolling_ = false;                  // rolling resistance on (μ_r > 0)
   std::vector<Vec3> pair_xi_;             // per pair of the list: tangential spring ξ
   std::vector<Vec3> pair_roll_;           // per pair: rolling spring moment (only with rolling)
+  bool crushing_ = false;                 // a pair has a crushing pressure (local crushing)
+  std::vector<double> pair_plastic_;      // per pair: plastic overlap δ_p (only with crushing)
   std::vector<std::uint8_t> pair_touch_;  // 1 while the pair is in contact
   std::vector<int> cross_slot_;           // per pair: its slot if it reaches across blocks, else −1
   std::vector<Vec3> cross_force_,
@@ -199,6 +202,7 @@ class DemSystem {
   std::int64_t block_ = 1024;              // particles per fixed block (block_size, index_cross_pairs)
   std::vector<double> block_sum_;          // fixed-block partial sums (determinism)
   std::vector<double> block_water_, block_ext_, bond_block_;
+  std::vector<double> block_crush_, bond_crush_, bond_fracture_;  // crushing and fracture, the same way
   // The threads' blocks in pass 1, the bond pass and pass 2, by measured time (speed only).
   BlockSchedule pair_schedule_, bond_schedule_, gather_schedule_;
 
@@ -215,6 +219,7 @@ class DemSystem {
   std::int64_t step_ = 0;
   std::int64_t rebuilds_ = 0;
   double dissipated_ = 0.0;
+  double crushed_ = 0.0, fracture_ = 0.0;  // of dissipated_: crushing work, energy released by breaks
   double initial_total_ = 0.0;
 };
 

@@ -7,7 +7,9 @@ struct EnergyReport {
   double rotational = 0.0;
   double elastic = 0.0;        // contact springs (normal, tangential, rolling) and bonds
   double potential = 0.0;      // gravitational (and buoyancy, with water)
-  double dissipated = 0.0;     // accumulated: damping, friction, broken bonds
+  double dissipated = 0.0;     // accumulated: damping, friction, crushing, broken bonds
+  double crushing = 0.0;       // of which: plastic work of crushing contacts and yielding bonds
+  double fracture = 0.0;       // of which: elastic energy released by bonds as they broke
   double water_work = 0.0;     // accumulated work of water forces on the particles
   double external_work = 0.0;  // accumulated work of pushers and other prescribed motion
   double structure = 0.0;      // kinetic + strain energy of the structure

@@ -19,6 +19,8 @@ class ExternalContacts {
   // Stored elastic energy of the current contacts and energy dissipated so far, J.
   virtual double elastic_energy() const = 0;
   virtual double dissipated() const = 0;
+  // Of dissipated(): the plastic work of contacts that crush (contact_kernel.h), J.
+  virtual double crushed() const { return 0.0; }
   // Largest single-spring bound k·(1/m + ℓ²/I) over particles that can touch the body at the given
   // impact speed (for the time-step estimate), rad²/s².
   // `inv_mass`: per particle the inverse mass to take (a rigid floe's sphere: its body's largest).

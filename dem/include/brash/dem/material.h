@@ -1,5 +1,6 @@
 #pragma once
 // Materials of particles, walls and structures (docs/design/PHYSICS.md §1.1).
+#include <limits>
 #include <string>
 
 namespace brash::dem {
@@ -13,6 +14,9 @@ struct Material {
   double friction = 0.0;        // Coulomb coefficient μ
   bool rigid = false;           // no compliance in contacts (an ideal wall)
   double temperature = -5.0;    // °C, for abrasion laws
+  // p_c, Pa: the pressure at which the material crushes locally in a contact (contact_kernel.h,
+  // "Crushing"); ∞ = elastic contacts.
+  double crushing_pressure = std::numeric_limits<double>::infinity();
 
   // Compliance terms of the effective moduli: (1−ν²)/E and 2(2−ν)(1+ν)/E; zero for a rigid material.
   double normal_compliance() const {

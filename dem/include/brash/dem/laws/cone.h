@@ -37,6 +37,10 @@ struct ConeLaw {
     out.energy = e_star * a * delta * delta / 3.0;
     return out;
   }
+  // The overlap at which the elastic force is `force` (the inverse of normal(); the crushing cap).
+  double elastic_overlap(double e_star, double /*r_star*/, double force) const {
+    return std::sqrt(0.5 * M_PI * force / (e_star * tan_angle));
+  }
   // ½m*v² = (2/(3π))·E*·tan α·δ³ at the peak of a head-on impact.
   double impact_overlap(double e_star, double /*r_star*/, double m_star, double v) const {
     return std::cbrt(3.0 * M_PI * m_star * v * v / (4.0 * e_star * tan_angle));

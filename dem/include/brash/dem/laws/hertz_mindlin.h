@@ -25,6 +25,11 @@ struct HertzMindlinLaw {
     out.energy = (8.0 / 15.0) * e_star * a * delta * delta;
     return out;
   }
+  // The overlap at which the elastic force is `force` (the inverse of normal(); the crushing cap).
+  double elastic_overlap(double e_star, double r_star, double force) const {
+    const double x = 0.75 * force / (e_star * std::sqrt(r_star));
+    return std::cbrt(x * x);
+  }
   // The overlap at the peak of a head-on impact at relative speed v (docs/design/PHYSICS.md §1.4).
   double impact_overlap(double e_star, double r_star, double m_star, double v) const {
     return std::pow(15.0 * m_star * v * v / (16.0 * e_star * std::sqrt(r_star)), 0.4);

@@ -2,7 +2,8 @@
 // The contact laws, one line each: BRASH_CONTACT_LAWS(X, SEP) expands X(Type, kind) for every law,
 // separated by SEP. It makes LawKind, the ContactLaw variant, the registry's table and the SIMD
 // entry points of the batched kernel (contact_law_registry.h, contact_batch.h). A new law: its
-// header in laws/ (the struct, with its keyword, parameters, normal response, impact overlap,
+// header in laws/ (the struct, with its keyword, parameters, normal response and its inverse
+// (elastic_overlap, for the crushing cap), impact overlap,
 // contact time, restitution force and tangential damping scale), its line here and its include
 // below.
 #define BRASH_CONTACT_LAWS(X, SEP)                         \

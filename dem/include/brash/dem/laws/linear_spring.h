@@ -33,6 +33,10 @@ struct LinearSpringLaw {
     out.energy = 0.5 * k * delta * delta;
     return out;
   }
+  // The overlap at which the elastic force is `force` (the inverse of normal(); the crushing cap).
+  double elastic_overlap(double e_star, double r_star, double force) const {
+    return force / (stiffness > 0.0 ? stiffness : e_star * r_star);
+  }
   // The law's stiffness is the same at any overlap: its value at δ = 1 serves the time step.
   double impact_overlap(double, double, double, double) const { return 1.0; }
   double contact_time(double, double, double m_star, double, double k_n) const {

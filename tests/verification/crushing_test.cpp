@@ -1,0 +1,289 @@
+// Local crushing contacts and plastic bonds (docs/physics-choices.md "Local crushing", "Plastic
+// bonds"; contact_kernel.h, bond.h).
+// - Quasi-static cycle of a crushing Hertz contact: F = Hertz(δ) up to the yield overlap
+//   δ_y = R*(3πp_c/(4E*))², then F = πp_c·R*·δ (Thornton 1997's loading branch, 1e-12), unloading
+//   on Hertz(δ − δ_p,max) to zero at δ_p,max (1e-12); the crushing work booked equals the closed
+//   form W_load − W_el(δ_e,max) (1e-4 with 10⁵ increments: a right sum of p_c·πR*δ·Δδ_p).
+// - Impacts (a sphere on a wall, two spheres head on), undamped and frictionless: the rebound speed
+//   follows from the energies alone, e² = W_el(δ_e,max)/(½m*v²) with δ_max from
+//   ½m*v² = W_H(δ_y) + ½πp_cR*(δ_max² − δ_y²) (1e-3); the crushing work is ½m*v²(1 − e²) and the
+//   energy balance closes (residual below 1e-6 of the impact energy).
+// - A plastic bond under slow shortening: F = k_n·u to u_y = σ_c·L₀/E, then σ_c·A flat until the
+//   plastic shortening reaches ε_p·L₀, where it breaks; the plastic work σ_c·A·ε_p·L₀ (one
+//   increment); unloading from the plateau is elastic with slope k_n and a permanent set.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "brash/dem/bond.h"
+#include "brash/dem/contact_kernel.h"
+#include "brash/dem/dem_system.h"
+#include "brash/dem/laws/hertz_mindlin.h"
+
+using namespace brash::dem;
+
+namespace {
+
+constexpr double kE = 1e7, kNu = 0.3, kRho = 1000.0, kR = 0.01, kP = 1e5;
+
+double hertz_energy(double e_star, double r_star, double d) {
+  return d > 0.0 ? 8.0 / 15.0 * e_star * std::sqrt(r_star) * std::pow(d, 2.5) : 0.0;
+}
+
+// The closed form of an undamped crushing impact at relative speed v: the coefficient of
+// restitution and the crushing work (the header).
+struct ImpactForm {
+  double restitution, crushed;
+};
+ImpactForm impact_closed_form(double e_star, double r_star, double m_star, double p, double v) {
+  const double d_y = r_star * std::pow(3.0 * M_PI * p / (4.0 * e_star), 2.0);
+  const double kinetic = 0.5 * m_star * v * v;
+  const double w_y = hertz_energy(e_star, r_star, d_y);
+  // ½m*v² = W_y + ½πpR*(δ_max² − δ_y²)
+  const double d_max = std::sqrt(d_y * d_y + 2.0 * (kinetic - w_y) / (M_PI * p * r_star));
+  const double d_e = HertzMindlinLaw{}.elastic_overlap(e_star, r_star, M_PI * p * r_star * d_max);
+  const double w_el = hertz_energy(e_star, r_star, d_e);
+  return {std::sqrt(w_el / kinetic), kinetic - w_el};
+}
+
+PairParams crushing_params(double e_star, double p) {
+  PairParams pp;
+  pp.e_star = e_star;
+  pp.g_star = 0.4 * e_star;
+  pp.friction = 0.0;
+  pp.gamma = 0.0;
+  pp.valid = true;
+  pp.crush_pressure = p;
+  return pp;
+}
+
+SphereInit sphere(ParticleId id, Vec3 x, Vec3 v) {
+  SphereInit s;
+  s.id = id;
+  s.position = x;
+  s.velocity = v;
+  s.radius = kR;
+  s.mass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+  s.inertia = 0.4 * s.mass * kR * kR;
+  return s;
+}
+
+Material crushing_material() {
+  Material m{"m", kRho, kE, kNu, 1.0, 0.0, false, -5};
+  m.crushing_pressure = kP;
+  return m;
+}
+
+// Steps until the contact is over; returns the system for its state and energy.
+void run_impact(DemSystem& sys) {
+  sys.initialize();
+  bool touched = false;
+  for (int k = 0; k < 200000; ++k) {
+    sys.step();
+    const bool now = sys.n_contacts() > 0;
+    if (touched && !now) return;
+    touched = touched || now;
+  }
+  FAIL() << "the contact did not end";
+}
+
+}  // namespace
+
+TEST(LocalCrushing, QuasiStaticCycleFollowsThorntonsLoadingAndElasticUnloading) {
+  const double e_star = 1e9, r_star = 0.05, p = 2e6;
+  const PairParams pp = crushing_params(e_star, p);
+  const HertzMindlinLaw law;
+  const double d_y = r_star * std::pow(3.0 * M_PI * p / (4.0 * e_star), 2.0);
+  const double d_max = 20.0 * d_y;
+  const int n = 100000;
+  ContactHistory h;
+  double crushed = 0.0, plastic_max = 0.0;
+  const ContactKinematics still{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  const ContactBody body{1.0, r_star, 0.0};
+  auto at = [&](double d) {
+    const ContactGeometry g{Vec3::UnitX(), d, 0.05, 0.05};
+    ContactResult r;
+    contact_force(law, pp, g, still, body, 1e-6, h, r);
+    crushed += r.crushed;
+    EXPECT_EQ(r.dissipated, r.crushed) << "no relative motion: only crushing dissipates";
+    return r.normal_force;
+  };
+  for (int k = 1; k <= n; ++k) {
+    const double d = d_max * k / n;
+    const double f = at(d);
+    if (d < 0.999 * d_y) {
+      EXPECT_NEAR(f, 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(d, 1.5), 1e-12 * f) << d;
+    } else if (d > 1.001 * d_y) {
+      EXPECT_NEAR(f, M_PI * p * r_star * d, 1e-12 * f) << d;
+    }
+  }
+  plastic_max = h.plastic;
+  EXPECT_NEAR(plastic_max, d_max - law.elastic_overlap(e_star, r_star, M_PI * p * r_star * d_max), 1e-15);
+  for (int k = n - 1; k >= 0; --k) {
+    const double d = d_max * k / n;
+    const double f = at(d);
+    const double de = d - plastic_max;
+    EXPECT_NEAR(f, de > 0.0 ? 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(de, 1.5) : 0.0,
+                1e-12 * M_PI * p * r_star * d_max)
+        << d;
+  }
+  EXPECT_EQ(h.plastic, plastic_max) << "unloading is elastic";
+  const double w_load =
+      hertz_energy(e_star, r_star, d_y) + 0.5 * M_PI * p * r_star * (d_max * d_max - d_y * d_y);
+  const double w_el = hertz_energy(e_star, r_star, d_max - plastic_max);
+  EXPECT_NEAR(crushed, w_load - w_el, 1e-4 * (w_load - w_el));
+}
+
+TEST(LocalCrushing, AFreshContactYieldsWithoutBookingWork) {
+  // A pair released by a bond at a large overlap: the first step puts it on the cap, no work.
+  const double e_star = 1e9, r_star = 0.05, p = 2e6, d = 0.01;
+  const PairParams pp = crushing_params(e_star, p);
+  ContactHistory h;
+  ContactResult r;
+  contact_force(HertzMindlinLaw{}, pp, ContactGeometry{Vec3::UnitX(), d, 0.05, 0.05},
+                ContactKinematics{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()},
+                ContactBody{1.0, r_star, 0.0}, 1e-6, h, r);
+  EXPECT_NEAR(r.normal_force, M_PI * p * r_star * d, 1e-12 * r.normal_force);
+  EXPECT_EQ(r.crushed, 0.0);
+  EXPECT_GT(h.plastic, 0.9 * d);
+}
+
+TEST(LocalCrushing, SphereOnAWallReboundsAsTheEnergiesGive) {
+  DemSettings s;
+  s.gravity = Vec3::Zero();
+  s.dt = 1e-6;
+  s.skin = 0.002;
+  const double v = 0.5;
+  DemSystem sys({crushing_material()}, s);
+  sys.add_sphere(sphere(0, Vec3(kR + 1e-4, 0.0, 0.0), Vec3(-v, 0.0, 0.0)));
+  sys.add_wall(Wall{Vec3::Zero(), Vec3::UnitX(), 0});
+  run_impact(sys);
+  const double e_star = 1.0 / (2.0 * (1.0 - kNu * kNu) / kE), m = kRho * 4.0 / 3.0 * M_PI * std::pow(kR, 3);
+  const ImpactForm form = impact_closed_form(e_star, kR, m, kP, v);
+  ASSERT_LT(form.restitution, 0.6) << "the impact is well into the plastic range";
+  EXPECT_NEAR(sys.particles().v[0].x() / v, form.restitution, 1e-3);
+  const EnergyReport e = sys.energy();
+  EXPECT_NEAR(e.crushing, form.crushed, 1e-3 * form.crushed);
+  EXPECT_NEAR(e.dissipated, e.crushing, 1e-9 * e.crushing) << "no damping, no friction";
+  EXPECT_LT(std::abs(e.residual), 1e-6 * 0.5 * m * v * v);
+}
+
+TEST(LocalCrushing, TwoSpheresHeadOnReboundAsTheEnergiesGive) {
+  DemSettings s;
+  s.gravity = Vec3::Zero();
+  s.dt = 1e-6;
+  s.skin = 0.002;
+  const double v = 0.5;  // each, towards the other
+  DemSystem sys({crushing_material()}, s);
+  sys.add_sphere(sphere(0, Vec3(-kR - 5e-5, 0.0, 0.0), Vec3(v, 0.0, 0.0)));
+  sys.add_sphere(sphere(1, Vec3(kR + 5e-5, 0.0, 0.0), Vec3(-v, 0.0, 0.0)));
+  run_impact(sys);
+  const double e_star = 1.0 / (2.0 * (1.0 - kNu * kNu) / kE), m = kRho * 4.0 / 3.0 * M_PI * std::pow(kR, 3);
+  const ImpactForm form = impact_closed_form(e_star, 0.5 * kR, 0.5 * m, kP, 2.0 * v);
+  ASSERT_LT(form.restitution, 0.6);
+  const double v_rel = sys.particles().v[1].x() - sys.particles().v[0].x();
+  EXPECT_NEAR(v_rel / (2.0 * v), form.restitution, 1e-3);
+  const EnergyReport e = sys.energy();
+  EXPECT_NEAR(e.crushing, form.crushed, 1e-3 * form.crushed);
+  EXPECT_LT(std::abs(e.residual), 1e-6 * m * v * v);
+}
+
+namespace {
+
+struct BondRig {
+  BondParams p;
+  Bond bond;
+  double dt = 1e-4;
+  BondRig(double plastic_shortening) {
+    p.youngs_modulus = 1e9;
+    p.shear_modulus = 4e8;
+    p.damping_ratio = 0.0;
+    p.compressive_strength = 2e6;
+    p.plastic_shortening = plastic_shortening;
+    bond = make_bond(0, 1, 0, p, 0.05, 0.05, Vec3::Zero(), Vec3(0.1, 0.0, 0.0));
+  }
+  // b moved to L₀ − u, its velocity over the step (u − u_prev)/dt towards a.
+  BondResult to(double u, double u_prev) {
+    BondKinematics k;
+    k.x_a = Vec3::Zero();
+    k.x_b = Vec3(bond.length0 - u, 0.0, 0.0);
+    const Vec3 vb(-(u - u_prev) / dt, 0.0, 0.0);
+    k.v_a = k.w_a = k.w_b = k.v_a_damp = k.w_a_damp = k.w_b_damp = Vec3::Zero();
+    k.v_b = k.v_b_damp = vb;
+    k.inv_mass_a = k.inv_mass_b = 1.0;
+    k.inv_inertia_a = k.inv_inertia_b = 1.0;
+    return update_bond(bond, p, k, dt);
+  }
+};
+
+}  // namespace
+
+TEST(PlasticBond, ForceShorteningCurveAndBreak) {
+  BondRig rig(0.05);
+  const double area = rig.bond.area, L0 = rig.bond.length0, k_n = rig.bond.k_n;
+  const double f_y = rig.p.compressive_strength * area, u_y = f_y / k_n, u_break = u_y + 0.05 * L0;
+  const double du = 1e-3 * u_break;
+  double work = 0.0, u_prev = 0.0, broke_at = -1.0;
+  for (int k = 1; k <= 2000; ++k) {
+    const double u = k * du;
+    const BondResult r = rig.to(u, u_prev);
+    work += r.crushed;
+    if (r.failure != BondFailure::none) {
+      EXPECT_EQ(r.failure, BondFailure::compression);
+      broke_at = u;
+      break;
+    }
+    const double f = -rig.bond.normal_force;  // compressive force
+    if (u < u_y * (1 - 1e-9)) {
+      EXPECT_NEAR(f, k_n * u, 1e-9 * f_y) << u;
+    } else {
+      EXPECT_NEAR(f, f_y, 1e-9 * f_y) << "the plateau at σ_c·A, u = " << u;
+    }
+    u_prev = u;
+  }
+  ASSERT_GT(broke_at, 0.0) << "it broke";
+  EXPECT_NEAR(broke_at, u_break, 1.5 * du);  // at the first increment past it
+  EXPECT_NEAR(work, f_y * 0.05 * L0, 1.5 * f_y * du);
+}
+
+TEST(PlasticBond, UnloadsElasticallyWithAPermanentSet) {
+  BondRig rig(0.05);
+  const double k_n = rig.bond.k_n, f_y = rig.p.compressive_strength * rig.bond.area;
+  const double u_y = f_y / k_n, u_max = u_y + 0.02 * rig.bond.length0;
+  const int n = 1000;
+  double u_prev = 0.0;
+  for (int k = 1; k <= n; ++k) {
+    const double u = u_max * k / n;
+    ASSERT_EQ(rig.to(u, u_prev).failure, BondFailure::none);
+    u_prev = u;
+  }
+  const double set = -rig.bond.plastic;
+  EXPECT_NEAR(set, u_max - u_y, 1e-12);
+  for (int k = n - 1; k >= 0; --k) {  // back to the start: the bond ends in tension by k_n·set
+    const double u = u_max * k / n;
+    const BondResult r = rig.to(u, u_prev);
+    ASSERT_EQ(r.failure, BondFailure::none);
+    EXPECT_EQ(r.crushed, 0.0);
+    EXPECT_NEAR(rig.bond.normal_force, k_n * (set - u), 1e-9 * f_y) << u;
+    u_prev = u;
+  }
+  EXPECT_EQ(-rig.bond.plastic, set);
+}
+
+TEST(PlasticBond, WithoutPlasticShorteningItBreaksAtItsStrength) {
+  BondRig rig(0.0);
+  const double f_y = rig.p.compressive_strength * rig.bond.area, u_y = f_y / rig.bond.k_n;
+  double u_prev = 0.0;
+  for (int k = 1; k <= 2000; ++k) {
+    const double u = k * 1e-3 * u_y;
+    const BondResult r = rig.to(u, u_prev);
+    if (r.failure != BondFailure::none) {
+      EXPECT_NEAR(u, u_y, 1e-3 * u_y);
+      EXPECT_EQ(r.crushed, 0.0);
+      EXPECT_NEAR(r.released, 0.5 * f_y * u_y, 2e-3 * f_y * u_y);
+      return;
+    }
+    u_prev = u;
+  }
+  FAIL() << "it did not break";
+}
