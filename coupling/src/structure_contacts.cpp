@@ -377,6 +377,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         dem::ContactBody body;
         body.m_star = 1.0 / P.inv_mass[i];
         body.r_star = R;
+        body.face_area = 4.0 * R * R;
         if (P.inv_inertia[i] > 0.0)
           body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;
         const dem::ContactKinematics kin{v_pred[i], w_pred[i], vs, Vec3::Zero()};

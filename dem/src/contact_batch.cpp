@@ -32,7 +32,8 @@ template <class Law, bool kCrush>
                          B.gamma[c],
                          B.friction[c],
                          B.tds[c],
-                         B.crush[c]};
+                         B.crush[c],
+                         B.crush_area[c]};
     V3 xi{B.xix[c], B.xiy[c], B.xiz[c]};
     double plastic = B.plastic[c];
     const CoreResult r = contact_core<Law, kCrush>(law, in, dt, xi, plastic);

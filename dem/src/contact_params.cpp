@@ -38,6 +38,7 @@ PairTable::PairTable(const std::vector<Material>& materials, const ContactSettin
       }
       p.gamma = damping_for_restitution(settings.law, p.restitution);
       p.crush_pressure = std::min(ma.crushing_pressure, mb.crushing_pressure);
+      p.crush_face = ma.crushing_pressure <= mb.crushing_pressure ? ma.crushing_face : mb.crushing_face;
       p.rolling_friction = settings.rolling_friction;
       p.rolling_damping = settings.rolling_damping;
       p.tangential_damping_scale =

@@ -422,6 +422,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     ContactBody body;
     body.m_star = 1.0 / P.inv_mass[i];
     body.r_star = P.radius[i];
+    body.face_area = 4.0 * P.radius[i] * P.radius[i];
     wall_touch_[wi][i] = 1;
     if (B.full()) flush_walls();
     B.push_contact(wi, int(i), -1, g, body, v_pred_[i], w_pred_[i], wall.velocity, Vec3::Zero(),

@@ -105,6 +105,7 @@ void expect_batch_equals_scalar(const Law& law, bool crushing = false) {
     if (c % 4 != 0) h.xi = 1e-5 * Vec3(u(rng), u(rng), u(rng)) * (c % 7 == 0 ? 100.0 : 1.0);
     if (crushing && c % 3 != 1) {
       p.crush_pressure = 1e4 * (1.0 + pos(rng));
+      p.crush_face = c % 4 < 2;  // both areas: the cell's face and the contact's
       h.plastic = c % 2 == 0 ? kFreshContact : 1e-4 * pos(rng);
     }
     const double plastic_before = h.plastic;
@@ -115,7 +116,8 @@ void expect_batch_equals_scalar(const Law& law, bool crushing = false) {
     const double dd = d.norm();
     const double overlap = ri + rj - dd;
     const ContactGeometry g{d * (1.0 / dd), overlap, ri - 0.5 * overlap, rj - 0.5 * overlap};
-    const ContactBody b{1.0 / (inv_mi + inv_mj), ri * rj / (ri + rj), 0.0};
+    const ContactBody b{1.0 / (inv_mi + inv_mj), ri * rj / (ri + rj), 0.0,
+                        4.0 * std::min(ri, rj) * std::min(ri, rj)};
     ContactResult r;
     contact_force(law, p, g, k, b, 1e-4, h, r);
     expected.push_back(r);

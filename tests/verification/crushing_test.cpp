@@ -8,6 +8,9 @@
 //   follows from the energies alone, e² = W_el(δ_e,max)/(½m*v²) with δ_max from
 //   ½m*v² = W_H(δ_y) + ½πp_cR*(δ_max² − δ_y²) (1e-3); the crushing work is ½m*v²(1 − e²) and the
 //   energy balance closes (residual below 1e-6 of the impact energy).
+// - With the face area A = (2R)² the cap is the constant p_c·A: a quasi-static cycle follows Hertz
+//   to f_el(δ_y) = p_c·A, stays there, unloads on Hertz(δ − δ_p) and books p_c·A·(δ_max − δ_y)
+//   (1e-9); an impact rebounds with e² = W_H(δ_y)/(½m*v²) (1e-3).
 // - A plastic bond under slow shortening: F = k_n·u to u_y = σ_c·L₀/E, then σ_c·A flat until the
 //   plastic shortening reaches ε_p·L₀, where it breaks; the plastic work σ_c·A·ε_p·L₀ (one
 //   increment); unloading from the plateau is elastic with slope k_n and a permanent set.
@@ -54,6 +57,7 @@ PairParams crushing_params(double e_star, double p) {
   pp.gamma = 0.0;
   pp.valid = true;
   pp.crush_pressure = p;
+  pp.crush_face = false;  // Thornton's area πR*δ (the face area: its own tests below)
   return pp;
 }
 
@@ -68,9 +72,10 @@ SphereInit sphere(ParticleId id, Vec3 x, Vec3 v) {
   return s;
 }
 
-Material crushing_material() {
+Material crushing_material(bool face = false, double p = kP) {
   Material m{"m", kRho, kE, kNu, 1.0, 0.0, false, -5};
-  m.crushing_pressure = kP;
+  m.crushing_pressure = p;
+  m.crushing_face = face;
   return m;
 }
 
@@ -186,6 +191,57 @@ TEST(LocalCrushing, TwoSpheresHeadOnReboundAsTheEnergiesGive) {
   const EnergyReport e = sys.energy();
   EXPECT_NEAR(e.crushing, form.crushed, 1e-3 * form.crushed);
   EXPECT_LT(std::abs(e.residual), 1e-6 * m * v * v);
+}
+
+TEST(LocalCrushing, FaceAreaCapsTheForceAtPressureTimesTheCellFace) {
+  const double e_star = 1e9, r_star = 0.05, p = 2e6, area = 4.0 * 0.1 * 0.1;
+  PairParams pp = crushing_params(e_star, p);
+  pp.crush_face = true;
+  const HertzMindlinLaw law;
+  const double cap = p * area, d_y = law.elastic_overlap(e_star, r_star, cap), d_max = 10.0 * d_y;
+  ContactHistory h;
+  double crushed = 0.0;
+  const ContactKinematics still{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  const ContactBody body{1.0, r_star, 0.0, area};
+  auto at = [&](double d) {
+    ContactResult r;
+    contact_force(law, pp, ContactGeometry{Vec3::UnitX(), d, 0.1, 0.1}, still, body, 1e-6, h, r);
+    crushed += r.crushed;
+    return r.normal_force;
+  };
+  const int n = 10000;
+  for (int k = 1; k <= n; ++k) {
+    const double d = d_max * k / n, f = at(d);
+    EXPECT_NEAR(f, std::min(cap, 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(d, 1.5)), 1e-12 * cap)
+        << d;
+  }
+  EXPECT_NEAR(h.plastic, d_max - d_y, 1e-15);
+  EXPECT_NEAR(crushed, cap * (d_max - d_y), 1e-9 * cap * d_max);
+  for (int k = n - 1; k >= 0; --k) {
+    const double d = d_max * k / n, de = d - (d_max - d_y), f = at(d);
+    EXPECT_NEAR(f, de > 0.0 ? 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(de, 1.5) : 0.0, 1e-12 * cap);
+  }
+}
+
+TEST(LocalCrushing, FaceAreaImpactReboundsAsTheEnergiesGive) {
+  DemSettings s;
+  s.gravity = Vec3::Zero();
+  s.dt = 1e-6;
+  s.skin = 0.002;
+  const double v = 0.5;
+  const double p = 1250.0;  // a cap of 0.5 N: about a tenth of the impact energy stays elastic
+  DemSystem sys({crushing_material(true, p)}, s);
+  sys.add_sphere(sphere(0, Vec3(kR + 1e-4, 0.0, 0.0), Vec3(-v, 0.0, 0.0)));
+  sys.add_wall(Wall{Vec3::Zero(), Vec3::UnitX(), 0});
+  run_impact(sys);
+  const double e_star = 1.0 / (2.0 * (1.0 - kNu * kNu) / kE), m = kRho * 4.0 / 3.0 * M_PI * std::pow(kR, 3);
+  const double cap = p * 4.0 * kR * kR, d_y = HertzMindlinLaw{}.elastic_overlap(e_star, kR, cap);
+  const double kinetic = 0.5 * m * v * v, w_y = hertz_energy(e_star, kR, d_y);
+  ASSERT_LT(w_y, 0.3 * kinetic) << "the impact is well into the plastic range";
+  EXPECT_NEAR(sys.particles().v[0].x() / v, std::sqrt(w_y / kinetic), 1e-3);
+  const EnergyReport e = sys.energy();
+  EXPECT_NEAR(e.crushing, kinetic - w_y, 1e-3 * kinetic);
+  EXPECT_LT(std::abs(e.residual), 1e-6 * kinetic);
 }
 
 namespace {

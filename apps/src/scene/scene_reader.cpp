@@ -103,6 +103,11 @@ void read_materials(Scene& scene, const toml::table& root, toml::table& resolved
     m.friction = r.number("friction");
     m.temperature = r.number("temperature");
     m.crushing_pressure = r.number("crushing_pressure");
+    if (std::isfinite(m.crushing_pressure)) {
+      m.crushing_face = r.string("crushing_area") == "face";
+    } else {
+      r.unused({"crushing_area"});
+    }
     r.finish(scene.unused_keys);
     scene.materials.push_back(m);
   }

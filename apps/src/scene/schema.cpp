@@ -171,8 +171,13 @@ void add_materials_contact(std::vector<Section>& s) {
            num("friction", Required{}, non_negative(), "Coulomb friction coefficient"),
            num("temperature", -5.0, {-273.15, 0.0, false, false}, "°C (the abrasion law's T)"),
            num("crushing_pressure", kInf, positive(),
-               "Pa; local crushing: a contact's normal force is capped at p_c·πR*δ and the overlap beyond "
+               "Pa; local crushing: a contact's normal force is capped at p_c·A (crushing_area) and the overlap beyond "
                "is plastic (the smaller p_c of a pair; docs/physics-choices.md \"Local crushing\"); inf = elastic"),
+           word(
+               "crushing_area", std::string("face"), {"face", "contact"},
+               "the area p_c acts on: the face of the cell a sphere stands for, (2R)², or the contact's πR*δ "
+               "(Thornton's elastic–plastic sphere)",
+               "crushing_pressure < inf"),
            flag("rigid", false, "no compliance in contacts; only walls may be rigid"),
        }});
   s.push_back(

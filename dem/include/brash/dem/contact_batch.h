@@ -42,8 +42,9 @@ struct ContactBatch {
   alignas(64) double tix[kCapacity], tiy[kCapacity], tiz[kCapacity], tjx[kCapacity], tjy[kCapacity],
       tjz[kCapacity];
   alignas(64) double fn[kCapacity], sn[kCapacity], dissipated[kCapacity];
-  // Crushing: the plastic overlap δ_p (read, and replaced by its update), p_c, the crushing work.
-  alignas(64) double plastic[kCapacity], crush[kCapacity], crushed[kCapacity];
+  // Crushing: the plastic overlap δ_p (read, and replaced by its update), p_c, the cap's area (0:
+  // the contact's), the crushing work.
+  alignas(64) double plastic[kCapacity], crush[kCapacity], crush_area[kCapacity], crushed[kCapacity];
 
   // A pair of spheres: centres, radii, inverse masses (pair_geometry completes the geometry).
   void push_pair(int t, int i, int j, const Vec3& xi_pos, const Vec3& xj_pos, double r_i, double r_j,
@@ -54,7 +55,8 @@ struct ContactBatch {
     const Vec3 d = xj_pos - xi_pos;
     nx[c] = d.x(), ny[c] = d.y(), nz[c] = d.z();
     lever_i[c] = r_i, lever_j[c] = r_j, m_star[c] = inv_m_i, r_star[c] = inv_m_j;
-    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap);
+    const double r_min = r_i < r_j ? r_i : r_j;
+    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap, 4.0 * r_min * r_min);
   }
   // A contact whose geometry and effective body are known (a wall: lever_j = 0, j at rest).
   void push_contact(int t, int i, int j, const ContactGeometry& g, const ContactBody& b, const Vec3& v_i,
@@ -65,7 +67,7 @@ struct ContactBatch {
     nx[c] = g.normal.x(), ny[c] = g.normal.y(), nz[c] = g.normal.z();
     overlap[c] = g.overlap, lever_i[c] = g.lever_i, lever_j[c] = g.lever_j;
     m_star[c] = b.m_star, r_star[c] = b.r_star;
-    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap);
+    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap, b.face_area);
   }
 
   Vec3 normal(int c) const { return Vec3(nx[c], ny[c], nz[c]); }
@@ -86,7 +88,7 @@ struct ContactBatch {
 
  private:
   void set_rest(int c, const Vec3& v_i, const Vec3& w_i, const Vec3& v_j, const Vec3& w_j, const Vec3& h,
-                const PairParams& p, double plastic_overlap) {
+                const PairParams& p, double plastic_overlap, double face_area) {
     vix[c] = v_i.x(), viy[c] = v_i.y(), viz[c] = v_i.z();
     wix[c] = w_i.x(), wiy[c] = w_i.y(), wiz[c] = w_i.z();
     vjx[c] = v_j.x(), vjy[c] = v_j.y(), vjz[c] = v_j.z();
@@ -94,7 +96,7 @@ struct ContactBatch {
     xix[c] = h.x(), xiy[c] = h.y(), xiz[c] = h.z();
     e_star[c] = p.e_star, g_star[c] = p.g_star, gamma[c] = p.gamma, friction[c] = p.friction;
     tds[c] = p.tangential_damping_scale;
-    plastic[c] = plastic_overlap, crush[c] = p.crush_pressure;
+    plastic[c] = plastic_overlap, crush[c] = p.crush_pressure, crush_area[c] = p.crush_face ? face_area : 0.0;
   }
 };
 

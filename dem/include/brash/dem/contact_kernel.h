@@ -13,13 +13,14 @@
 //             C_r = 2η_r√(I_r k_r), switched off while the spring torque is at its limit.
 // Crushing:   where the pair has a crushing pressure p_c (docs/physics-choices.md "Local
 //             crushing"), the elastic force acts on the elastic overlap δ − δ_p and is capped at
-//             p_c·πR*δ, the crushing pressure times the contact's area πa² = πR*δ: the loading
-//             branch of Thornton's elastic–perfectly plastic sphere (Thornton 1997, J. Appl. Mech.
-//             64:383–386), the local crushing of FEM–DEM ice codes (Hopkins 1992; Paavilainen,
-//             Tuhkuri & Polojärvi 2009, Comput. Geotech. 36:1314; review: Tuhkuri & Polojärvi
-//             2018, Phil. Trans. R. Soc. A 376:20170335). At the cap the plastic overlap δ_p grows
-//             so that f_el(δ − δ_p) = p_c·πR*δ, and p_c·πR*·δ_mid·Δδ_p is dissipated (crushing;
-//             δ_mid = δ − ½δ̇·dt, the middle of the step's closure); unloading is elastic on δ − δ_p.
+//             p_c·A: A = the face of the cell the spheres stand for, (2·min R)² ("face"), or the
+//             contact's area πa² = πR*δ ("contact": the loading branch of Thornton's elastic–
+//             perfectly plastic sphere, Thornton 1997, J. Appl. Mech. 64:383–386); the local
+//             crushing of FEM–DEM ice codes (Hopkins 1992; Paavilainen, Tuhkuri & Polojärvi 2009,
+//             Comput. Geotech. 36:1314; review: Tuhkuri & Polojärvi 2018, Phil. Trans. R. Soc. A
+//             376:20170335). At the cap the plastic overlap δ_p grows so that f_el(δ − δ_p) = p_c·A,
+//             and p_c·A_mid·Δδ_p is dissipated (crushing; A_mid at δ − ½δ̇·dt, the middle of the
+//             step's closure); unloading is elastic on δ − δ_p.
 #include <cmath>
 
 #include "brash/dem/contact_params.h"
@@ -54,6 +55,7 @@ struct ContactBody {
   double m_star = 0.0;           // effective mass
   double r_star = 0.0;           // effective radius
   double rolling_inertia = 0.0;  // I_r of Ai et al.; only read with rolling resistance
+  double face_area = 0.0;        // (2·min R)², m²: the crushing area "face"; only read with crushing
 };
 
 struct ContactResult {
@@ -93,6 +95,7 @@ struct CoreContact {
   kernel::V3 v_i, w_i, v_j, w_j;                                     // as ContactKinematics
   double e_star, g_star, gamma, friction, tangential_damping_scale;  // as PairParams
   double crush_pressure;  // p_c, Pa (read only by the crushing kernel)
+  double crush_area;      // A, m², of the cap p_c·A; 0: the contact's area πR*δ
 };
 struct CoreResult {
   kernel::V3 force_i, torque_i, torque_j;
@@ -112,12 +115,14 @@ template <class Law>
   const double de_raw = c.overlap - dp;
   const double de = de_raw > 0.0 ? de_raw : 0.0;
   const NormalElastic el = law.normal(c.e_star, c.g_star, c.r_star, de);
-  const double cap = c.crush_pressure * (M_PI * c.r_star * c.overlap);
+  const bool face = c.crush_area > 0.0;
+  const double cap = c.crush_pressure * (face ? c.crush_area : M_PI * c.r_star * c.overlap);
   const bool yield = el.force > cap;
   const double de_cap = law.elastic_overlap(c.e_star, c.r_star, yield ? cap : 0.0);
   const NormalElastic at_cap = law.normal(c.e_star, c.g_star, c.r_star, de_cap);
   const double dp_new = yield ? c.overlap - de_cap : dp;
-  const double w = (c.crush_pressure * (M_PI * c.r_star * (c.overlap - 0.5 * closure))) * (dp_new - dp);
+  const double area_mid = face ? c.crush_area : M_PI * c.r_star * (c.overlap - 0.5 * closure);
+  const double w = (c.crush_pressure * area_mid) * (dp_new - dp);
   work = (yield & !fresh) ? w : 0.0;
   plastic = dp_new;
   return yield ? at_cap : el;
@@ -232,10 +237,23 @@ template <class Law>
                                                  const ContactBody& b, double dt, ContactHistory& h,
                                                  ContactResult& out) {
   using kernel::v3;
-  const CoreContact c{v3(g.normal),    g.overlap, g.lever_i, g.lever_j,  b.m_star,
-                      b.r_star,        v3(k.v_i), v3(k.w_i), v3(k.v_j),  v3(k.w_j),
-                      p.e_star,        p.g_star,  p.gamma,   p.friction, p.tangential_damping_scale,
-                      p.crush_pressure};
+  const CoreContact c{v3(g.normal),
+                      g.overlap,
+                      g.lever_i,
+                      g.lever_j,
+                      b.m_star,
+                      b.r_star,
+                      v3(k.v_i),
+                      v3(k.w_i),
+                      v3(k.v_j),
+                      v3(k.w_j),
+                      p.e_star,
+                      p.g_star,
+                      p.gamma,
+                      p.friction,
+                      p.tangential_damping_scale,
+                      p.crush_pressure,
+                      p.crush_face ? b.face_area : 0.0};
   kernel::V3 xi = v3(h.xi);
   const CoreResult r =
       p.crushing() ? contact_core<Law, true>(law, c, dt, xi, h.plastic) : contact_core(law, c, dt, xi);

@@ -29,7 +29,8 @@ struct PairParams {
   double tangential_damping_scale = 0.0;  // √(k_t/S_n): hertz √(4G*/E*), linear √κ
   // p_c, Pa: local crushing (contact_kernel.h), the smaller of the two materials'; ∞ = elastic
   double crush_pressure = std::numeric_limits<double>::infinity();
-  bool valid = false;  // false for two rigid materials (no finite stiffness)
+  bool crush_face = true;  // the cap's area: the cell's face (true) or the contact's πR*δ
+  bool valid = false;      // false for two rigid materials (no finite stiffness)
   bool crushing() const { return crush_pressure < std::numeric_limits<double>::infinity(); }
 };
 

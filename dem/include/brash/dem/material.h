@@ -17,6 +17,9 @@ struct Material {
   // p_c, Pa: the pressure at which the material crushes locally in a contact (contact_kernel.h,
   // "Crushing"); ∞ = elastic contacts.
   double crushing_pressure = std::numeric_limits<double>::infinity();
+  // The area the crushing pressure acts on: the face of the cell a sphere stands for, (2R)²
+  // (true), or the spheres' contact area πR*δ (false: Thornton's elastic–plastic sphere).
+  bool crushing_face = true;
 
   // Compliance terms of the effective moduli: (1−ν²)/E and 2(2−ν)(1+ν)/E; zero for a rigid material.
   double normal_compliance() const {
