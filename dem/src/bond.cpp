@@ -30,6 +30,24 @@ BondFailure yield_in_compression(Bond& bond, const BondParams& p, double yield_s
   return -plastic >= p.plastic_shortening * bond.length0 ? BondFailure::compression : BondFailure::none;
 }
 
+// A bond whose outer-fibre tensile stress `sigma` (of its elastic forces) reached σ_t: without a
+// fracture energy it breaks (returns false). A softening bond raises κ to σ/E where that is past its
+// largest so far, and its damage with it; the work (D_new − D_old)·U (U: the elastic energy of its
+// undamaged forces) is `work`. Returns false once D reaches 1 (it breaks).
+bool soften(Bond& bond, const BondParams& p, double sigma, double& work) {
+  if (!(p.fracture_energy > 0.0)) return false;
+  const double kappa = sigma / p.youngs_modulus;
+  if (kappa > bond.kappa) {
+    const double d_old = bond.damage;
+    bond.damage = 0.0;  // bond_energy of the undamaged forces
+    const double undamaged = bond_energy(bond);
+    bond.kappa = kappa;
+    bond.damage = softening_damage(p, bond.length0, kappa);
+    work += (bond.damage - d_old) * undamaged;
+  }
+  return bond.damage < 1.0;
+}
+
 }  // namespace
 
 Bond make_bond(ParticleId a, ParticleId b, int params, const BondParams& p, double r_a, double r_b,
@@ -52,6 +70,16 @@ Bond make_bond(ParticleId a, ParticleId b, int params, const BondParams& p, doub
   return bond;
 }
 
+double softening_damage(const BondParams& p, double length0, double kappa) {
+  const double kappa_t = p.tensile_strength / p.youngs_modulus;
+  // κ_f = 2G_f/(σ_t·L₀), at least κ_t (a bond longer than 2E·G_f/σ_t² cannot soften: it breaks at σ_t)
+  const double kappa_f = std::max(kappa_t, 2.0 * p.fracture_energy / (p.tensile_strength * length0));
+  if (kappa <= kappa_t) return 0.0;
+  if (kappa >= kappa_f) return 1.0;
+  const double stress = p.tensile_strength * (kappa_f - kappa) / (kappa_f - kappa_t);
+  return 1.0 - stress / (p.youngs_modulus * kappa);
+}
+
 double bond_energy(const Bond& b) {
   if (b.broken) return 0.0;
   double e = 0.0;
@@ -59,7 +87,7 @@ double bond_energy(const Bond& b) {
   if (b.k_s > 0.0) e += 0.5 * b.shear_force.squaredNorm() / b.k_s;
   if (b.k_b > 0.0) e += 0.5 * b.bend_moment.squaredNorm() / b.k_b;
   if (b.k_t > 0.0) e += 0.5 * b.twist_moment * b.twist_moment / b.k_t;
-  return e;
+  return (1.0 - b.damage) * e;
 }
 
 namespace {
@@ -162,8 +190,10 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   //    The normal and bending terms are formed once for σ and σ_c (same values as bond_sigma and
   //    bond_sigma_compressive).
   const double sigma_n = normal_stress(bond), bending = bending_stress(bond);
-  if (sigma_n + bending >= p.tensile_strength) {
+  if (sigma_n + bending >= p.tensile_strength && !soften(bond, p, sigma_n + bending, r.softened)) {
     r.failure = BondFailure::tension;
+  } else if (bond.damage > 0.0) {
+    // softening: no other test until it has broken (shear and crushing act on intact bonds)
   } else {
     const double tau = shear_stress(bond), sigma_c = -sigma_n + bending;
     if (tau >= std::max(0.0, c.cohesion_lo - sigma_n * c.tan_friction) || sigma_c >= c.compressive_lo) {
@@ -178,7 +208,7 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   }
   if (r.failure != BondFailure::none) {
     r.released = bond_energy(bond);
-    r.dissipated = r.crushed + r.released;
+    r.dissipated = r.crushed + r.softened + r.released;
     bond.broken = true;
     return r;
   }
@@ -194,11 +224,12 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   const Vec3 f_damp = (c_n * vn) * n + c_s * vt;
   const Vec3 m_damp = c_b * wt + (c_t * wn) * n;
   r.dissipated = dt * (c_n * vn * vn + c_s * vt.squaredNorm() + c_b * wt.squaredNorm() + c_t * wn * wn);
-  r.dissipated += r.crushed;
+  r.dissipated += r.crushed + r.softened;
 
   BondForces& f = r.forces;
-  f.force_a = bond.normal_force * n + bond.shear_force + f_damp;
-  const Vec3 moment_a = bond.bend_moment + bond.twist_moment * n + m_damp;
+  const double intact = 1.0 - bond.damage;  // 1 unless softening (forces: (1 − D)× the elastic ones)
+  f.force_a = intact * (bond.normal_force * n + bond.shear_force) + f_damp;
+  const Vec3 moment_a = intact * (bond.bend_moment + bond.twist_moment * n) + m_damp;
   const Vec3 lever_torque = lever_a.cross(f.force_a);
   f.torque_a = lever_torque + moment_a;
   f.torque_b = lever_torque - moment_a;

@@ -131,7 +131,7 @@ void DemSystem::archive_state(StateArchive& ar) {
   // Bonds (their reference state: L₀, frame and elastic forces) and their events.
   std::vector<std::int64_t> ends, flags;
   std::vector<double> rec;
-  constexpr int kWidth = 22;
+  constexpr int kWidth = 24;
   if (!ar.loading()) {
     for (const Bond& b : net_.bonds) {
       ends.insert(ends.end(), {b.a, b.b, b.params});
@@ -157,7 +157,9 @@ void DemSystem::archive_state(StateArchive& ar) {
                              b.bend_moment.z(),
                              b.twist_moment,
                              b.strain_rate,
-                             b.plastic});
+                             b.plastic,
+                             b.kappa,
+                             b.damage});
     }
   }
   ar.integers("bonds/ends", ends);
@@ -180,6 +182,8 @@ void DemSystem::archive_state(StateArchive& ar) {
       b.twist_moment = r[19];
       b.strain_rate = r[20];
       b.plastic = r[21];
+      b.kappa = r[22];
+      b.damage = r[23];
     }
   }
   std::vector<double> ev;

@@ -306,9 +306,9 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
     net_.forces[k] = r.forces;
     diss += r.dissipated;
     crush += r.crushed;
+    fracture += r.softened + r.released;
     if (r.failure != BondFailure::none) {
       net_.failure[k] = r.failure;
-      fracture += r.released;
       ++breaks;
     }
   };
@@ -339,7 +339,8 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
     }
     const Bond& bond = net_.bonds[k];
     if (bond.broken) continue;  // its forces stay zero from the step it broke (update_bond)
-    if (!(increment_dt > 0.0) || bond.plastic != 0.0) {  // the batch has no plastic shortening
+    // The batch has neither plastic shortening nor damage: those bonds one by one.
+    if (!(increment_dt > 0.0) || bond.plastic != 0.0 || bond.damage > 0.0) {
       one_by_one(k);
       continue;
     }

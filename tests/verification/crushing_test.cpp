@@ -1,5 +1,4 @@
-// Local crushing contacts and plastic bonds (docs/physics-choices.md "Local crushing", "Plastic
-// bonds"; contact_kernel.h, bond.h).
+// Local crushing contacts (docs/physics-choices.md "Local crushing"; contact_kernel.h).
 // - Quasi-static cycle of a crushing Hertz contact: F = Hertz(δ) up to the yield overlap
 //   δ_y = R*(3πp_c/(4E*))², then F = πp_c·R*·δ (Thornton 1997's loading branch, 1e-12), unloading
 //   on Hertz(δ − δ_p,max) to zero at δ_p,max (1e-12); the crushing work booked equals the closed
@@ -11,14 +10,10 @@
 // - With the face area A = (2R)² the cap is the constant p_c·A: a quasi-static cycle follows Hertz
 //   to f_el(δ_y) = p_c·A, stays there, unloads on Hertz(δ − δ_p) and books p_c·A·(δ_max − δ_y)
 //   (1e-9); an impact rebounds with e² = W_H(δ_y)/(½m*v²) (1e-3).
-// - A plastic bond under slow shortening: F = k_n·u to u_y = σ_c·L₀/E, then σ_c·A flat until the
-//   plastic shortening reaches ε_p·L₀, where it breaks; the plastic work σ_c·A·ε_p·L₀ (one
-//   increment); unloading from the plateau is elastic with slope k_n and a permanent set.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "brash/dem/bond.h"
 #include "brash/dem/contact_kernel.h"
 #include "brash/dem/dem_system.h"
 #include "brash/dem/laws/hertz_mindlin.h"
@@ -242,104 +237,4 @@ TEST(LocalCrushing, FaceAreaImpactReboundsAsTheEnergiesGive) {
   const EnergyReport e = sys.energy();
   EXPECT_NEAR(e.crushing, kinetic - w_y, 1e-3 * kinetic);
   EXPECT_LT(std::abs(e.residual), 1e-6 * kinetic);
-}
-
-namespace {
-
-struct BondRig {
-  BondParams p;
-  Bond bond;
-  double dt = 1e-4;
-  BondRig(double plastic_shortening) {
-    p.youngs_modulus = 1e9;
-    p.shear_modulus = 4e8;
-    p.damping_ratio = 0.0;
-    p.compressive_strength = 2e6;
-    p.plastic_shortening = plastic_shortening;
-    bond = make_bond(0, 1, 0, p, 0.05, 0.05, Vec3::Zero(), Vec3(0.1, 0.0, 0.0));
-  }
-  // b moved to L₀ − u, its velocity over the step (u − u_prev)/dt towards a.
-  BondResult to(double u, double u_prev) {
-    BondKinematics k;
-    k.x_a = Vec3::Zero();
-    k.x_b = Vec3(bond.length0 - u, 0.0, 0.0);
-    const Vec3 vb(-(u - u_prev) / dt, 0.0, 0.0);
-    k.v_a = k.w_a = k.w_b = k.v_a_damp = k.w_a_damp = k.w_b_damp = Vec3::Zero();
-    k.v_b = k.v_b_damp = vb;
-    k.inv_mass_a = k.inv_mass_b = 1.0;
-    k.inv_inertia_a = k.inv_inertia_b = 1.0;
-    return update_bond(bond, p, k, dt);
-  }
-};
-
-}  // namespace
-
-TEST(PlasticBond, ForceShorteningCurveAndBreak) {
-  BondRig rig(0.05);
-  const double area = rig.bond.area, L0 = rig.bond.length0, k_n = rig.bond.k_n;
-  const double f_y = rig.p.compressive_strength * area, u_y = f_y / k_n, u_break = u_y + 0.05 * L0;
-  const double du = 1e-3 * u_break;
-  double work = 0.0, u_prev = 0.0, broke_at = -1.0;
-  for (int k = 1; k <= 2000; ++k) {
-    const double u = k * du;
-    const BondResult r = rig.to(u, u_prev);
-    work += r.crushed;
-    if (r.failure != BondFailure::none) {
-      EXPECT_EQ(r.failure, BondFailure::compression);
-      broke_at = u;
-      break;
-    }
-    const double f = -rig.bond.normal_force;  // compressive force
-    if (u < u_y * (1 - 1e-9)) {
-      EXPECT_NEAR(f, k_n * u, 1e-9 * f_y) << u;
-    } else {
-      EXPECT_NEAR(f, f_y, 1e-9 * f_y) << "the plateau at σ_c·A, u = " << u;
-    }
-    u_prev = u;
-  }
-  ASSERT_GT(broke_at, 0.0) << "it broke";
-  EXPECT_NEAR(broke_at, u_break, 1.5 * du);  // at the first increment past it
-  EXPECT_NEAR(work, f_y * 0.05 * L0, 1.5 * f_y * du);
-}
-
-TEST(PlasticBond, UnloadsElasticallyWithAPermanentSet) {
-  BondRig rig(0.05);
-  const double k_n = rig.bond.k_n, f_y = rig.p.compressive_strength * rig.bond.area;
-  const double u_y = f_y / k_n, u_max = u_y + 0.02 * rig.bond.length0;
-  const int n = 1000;
-  double u_prev = 0.0;
-  for (int k = 1; k <= n; ++k) {
-    const double u = u_max * k / n;
-    ASSERT_EQ(rig.to(u, u_prev).failure, BondFailure::none);
-    u_prev = u;
-  }
-  const double set = -rig.bond.plastic;
-  EXPECT_NEAR(set, u_max - u_y, 1e-12);
-  for (int k = n - 1; k >= 0; --k) {  // back to the start: the bond ends in tension by k_n·set
-    const double u = u_max * k / n;
-    const BondResult r = rig.to(u, u_prev);
-    ASSERT_EQ(r.failure, BondFailure::none);
-    EXPECT_EQ(r.crushed, 0.0);
-    EXPECT_NEAR(rig.bond.normal_force, k_n * (set - u), 1e-9 * f_y) << u;
-    u_prev = u;
-  }
-  EXPECT_EQ(-rig.bond.plastic, set);
-}
-
-TEST(PlasticBond, WithoutPlasticShorteningItBreaksAtItsStrength) {
-  BondRig rig(0.0);
-  const double f_y = rig.p.compressive_strength * rig.bond.area, u_y = f_y / rig.bond.k_n;
-  double u_prev = 0.0;
-  for (int k = 1; k <= 2000; ++k) {
-    const double u = k * 1e-3 * u_y;
-    const BondResult r = rig.to(u, u_prev);
-    if (r.failure != BondFailure::none) {
-      EXPECT_NEAR(u, u_y, 1e-3 * u_y);
-      EXPECT_EQ(r.crushed, 0.0);
-      EXPECT_NEAR(r.released, 0.5 * f_y * u_y, 2e-3 * f_y * u_y);
-      return;
-    }
-    u_prev = u;
-  }
-  FAIL() << "it did not break";
 }

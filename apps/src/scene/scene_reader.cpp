@@ -299,6 +299,9 @@ void read_bonds(Scene& scene, TableReader& r, IceSpec& body) {
     b.cohesion = br.number("cohesion");
     b.compressive_strength = br.number("compressive_strength");
     b.plastic_shortening = br.number("plastic_shortening");
+    b.fracture_energy = br.number("fracture_energy");
+    if (b.fracture_energy > 0.0 && !std::isfinite(b.tensile_strength))
+      br.fail("fracture_energy", "makes a bond soften past tensile_strength, which is unlimited");
     if (b.plastic_shortening > 0.0 && !std::isfinite(b.compressive_strength))
       br.fail("plastic_shortening", "makes a bond yield at compressive_strength, which is unlimited");
     b.friction_angle = br.number("friction_angle") * M_PI / 180.0;

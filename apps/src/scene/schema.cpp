@@ -285,6 +285,10 @@ void add_ice_details(std::vector<Section>& s) {
            num("plastic_shortening", 0.0, {0.0, 1.0, false, false},
                "ε_p: 0 = a bond breaks at compressive_strength; above, it yields there and carries it over a "
                "plastic shortening of ε_p·L₀ before it breaks (docs/physics-choices.md \"Plastic bonds\")"),
+           num("fracture_energy", 0.0, non_negative(),
+               "G_f, J/m²: 0 = a bond breaks at tensile_strength; above, it softens linearly to zero at the "
+               "outer-fibre strain 2G_f/(σ_t·L₀), so that breaking it takes G_f·A whatever the sphere size "
+               "(docs/physics-choices.md \"Softening bonds\")"),
            num("friction_angle", 0.0, {0.0, 90.0, false, true}, "degrees"),
            num("radius_ratio", 1.0, {0.0, 1.0, true, false}, "bond radius / sphere radius"),
            num("damping_ratio", 0.1, non_negative(), ""),

@@ -31,6 +31,11 @@ struct BondParams {
   // shortens plastically, and it breaks once the plastic shortening reaches ε_p·L₀ (or when bending
   // alone reaches σ_c). With rate dependence the yield stress is σ_c·rate_factor(ε̇): viscoplastic.
   double plastic_shortening = 0.0;
+  // G_f, J/m² (docs/physics-choices.md "Softening bonds"): 0 = a bond breaks at σ_t. Above 0 it
+  // softens instead: past the outer-fibre strain κ_t = σ_t/E its forces and moments are scaled by
+  // 1 − D, D rising so that the outer-fibre stress falls linearly to 0 at κ_f = 2G_f/(σ_t·L₀), where
+  // it breaks. The work of breaking it is G_f·A whatever L₀ (the crack band: Bažant & Oh 1983).
+  double fracture_energy = 0.0;
   // Strain-rate dependence of the compressive strength σ_c and the cohesion c (ours,
   // docs/physics-choices.md §31): both are multiplied by rate_factor(ε̇) of the bond's low-pass
   // filtered axial strain rate. rate_transition = ε̇_t > 0 switches it on (0: rate-independent).
@@ -61,6 +66,8 @@ struct Bond {
   double twist_moment = 0.0;        // on a, along n
   double strain_rate = 0.0;         // low-pass filtered axial strain rate, 1/s (> 0 extending)
   double plastic = 0.0;  // plastic change of length ΔL_p ≤ 0, m: F_n = k_n·(L − L₀ − ΔL_p)
+  double kappa = 0.0;    // largest outer-fibre tensile strain past κ_t (softening), else 0
+  double damage = 0.0;   // D of a softening bond: its forces are (1 − D)× the elastic ones
   bool broken = false;
 };
 
@@ -85,9 +92,10 @@ struct BondForces {
 
 struct BondResult {
   BondForces forces;
-  double dissipated =
-      0.0;                // J, dashpots and plastic work over this step (and the released energy of a break)
+  // J, dashpots, plastic and softening work over this step (and the released energy of a break)
+  double dissipated = 0.0;
   double crushed = 0.0;   // J, of dissipated: plastic work of a yielding bond over this step
+  double softened = 0.0;  // J, of dissipated: work of a softening bond's damage over this step
   double released = 0.0;  // J, of dissipated: the elastic energy released by a break
   BondFailure failure = BondFailure::none;
 };
@@ -121,7 +129,11 @@ inline BondResult update_bond(Bond& bond, const BondParams& p, const BondKinemat
                      dt);
 }
 
-// Elastic energy stored in an intact bond, J.
+// The damage of a softening bond at outer-fibre strain κ ≥ κ_t: D = 1 − σ(κ)/(E·κ), σ(κ) falling
+// linearly from σ_t at κ_t to 0 at κ_f (bond.h, fracture_energy); 1 at and beyond κ_f.
+double softening_damage(const BondParams& p, double length0, double kappa);
+
+// Elastic energy stored in an intact bond ((1 − D)× that of its elastic forces), J.
 double bond_energy(const Bond& bond);
 
 // Outer-fibre stresses of the current state: σ_max = F_n/A + |M_b|·R_b/I, τ_max = |F_s|/A + |M_t|·R_b/J.

@@ -1,0 +1,198 @@
+// Bonds that fail with a law instead of at once (docs/physics-choices.md "Plastic bonds",
+// "Softening bonds"; bond.h).
+// - A plastic bond under slow shortening: F = k_n·u to u_y = σ_c·L₀/E, then σ_c·A flat until the
+//   plastic shortening reaches ε_p·L₀, where it breaks; the plastic work σ_c·A·ε_p·L₀ (one
+//   increment); unloading from the plateau is elastic with slope k_n and a permanent set.
+// - A softening bond under slow extension, for two sphere radii: the force rises as k_n·u to σ_t·A,
+//   then falls linearly to zero at u_f = 2G_f/σ_t (1e-6 of σ_t·A); the work of breaking it is G_f·A
+//   for both radii (2e-3: one increment of 10³), where a brittle bond's (½σ_t²·A·L₀/E) doubles with
+//   the radius; the force is (1 − D)× the elastic one on unloading (secant) and the damage stays.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "brash/dem/bond.h"
+
+using namespace brash::dem;
+
+namespace {
+
+struct BondRig {
+  BondParams p;
+  Bond bond;
+  double dt = 1e-4;
+  explicit BondRig(double plastic_shortening, double fracture_energy = 0.0, double radius = 0.05) {
+    p.youngs_modulus = 1e9;
+    p.shear_modulus = 4e8;
+    p.damping_ratio = 0.0;
+    p.compressive_strength = 2e6;
+    p.plastic_shortening = plastic_shortening;
+    if (fracture_energy > 0.0) {
+      p.tensile_strength = 0.6e6;
+      p.fracture_energy = fracture_energy;
+    }
+    bond = make_bond(0, 1, 0, p, radius, radius, Vec3::Zero(), Vec3(2.0 * radius, 0.0, 0.0));
+  }
+  // b moved to L₀ − u, its velocity over the step (u − u_prev)/dt towards a.
+  BondResult to(double u, double u_prev) {
+    BondKinematics k;
+    k.x_a = Vec3::Zero();
+    k.x_b = Vec3(bond.length0 - u, 0.0, 0.0);
+    const Vec3 vb(-(u - u_prev) / dt, 0.0, 0.0);
+    k.v_a = k.w_a = k.w_b = k.v_a_damp = k.w_a_damp = k.w_b_damp = Vec3::Zero();
+    k.v_b = k.v_b_damp = vb;
+    k.inv_mass_a = k.inv_mass_b = 1.0;
+    k.inv_inertia_a = k.inv_inertia_b = 1.0;
+    return update_bond(bond, p, k, dt);
+  }
+};
+
+}  // namespace
+
+TEST(PlasticBond, ForceShorteningCurveAndBreak) {
+  BondRig rig(0.05);
+  const double area = rig.bond.area, L0 = rig.bond.length0, k_n = rig.bond.k_n;
+  const double f_y = rig.p.compressive_strength * area, u_y = f_y / k_n, u_break = u_y + 0.05 * L0;
+  const double du = 1e-3 * u_break;
+  double work = 0.0, u_prev = 0.0, broke_at = -1.0;
+  for (int k = 1; k <= 2000; ++k) {
+    const double u = k * du;
+    const BondResult r = rig.to(u, u_prev);
+    work += r.crushed;
+    if (r.failure != BondFailure::none) {
+      EXPECT_EQ(r.failure, BondFailure::compression);
+      broke_at = u;
+      break;
+    }
+    const double f = -rig.bond.normal_force;  // compressive force
+    if (u < u_y * (1 - 1e-9)) {
+      EXPECT_NEAR(f, k_n * u, 1e-9 * f_y) << u;
+    } else {
+      EXPECT_NEAR(f, f_y, 1e-9 * f_y) << "the plateau at σ_c·A, u = " << u;
+    }
+    u_prev = u;
+  }
+  ASSERT_GT(broke_at, 0.0) << "it broke";
+  EXPECT_NEAR(broke_at, u_break, 1.5 * du);  // at the first increment past it
+  EXPECT_NEAR(work, f_y * 0.05 * L0, 1.5 * f_y * du);
+}
+
+TEST(PlasticBond, UnloadsElasticallyWithAPermanentSet) {
+  BondRig rig(0.05);
+  const double k_n = rig.bond.k_n, f_y = rig.p.compressive_strength * rig.bond.area;
+  const double u_y = f_y / k_n, u_max = u_y + 0.02 * rig.bond.length0;
+  const int n = 1000;
+  double u_prev = 0.0;
+  for (int k = 1; k <= n; ++k) {
+    const double u = u_max * k / n;
+    ASSERT_EQ(rig.to(u, u_prev).failure, BondFailure::none);
+    u_prev = u;
+  }
+  const double set = -rig.bond.plastic;
+  EXPECT_NEAR(set, u_max - u_y, 1e-12);
+  for (int k = n - 1; k >= 0; --k) {  // back to the start: the bond ends in tension by k_n·set
+    const double u = u_max * k / n;
+    const BondResult r = rig.to(u, u_prev);
+    ASSERT_EQ(r.failure, BondFailure::none);
+    EXPECT_EQ(r.crushed, 0.0);
+    EXPECT_NEAR(rig.bond.normal_force, k_n * (set - u), 1e-9 * f_y) << u;
+    u_prev = u;
+  }
+  EXPECT_EQ(-rig.bond.plastic, set);
+}
+
+TEST(PlasticBond, WithoutPlasticShorteningItBreaksAtItsStrength) {
+  BondRig rig(0.0);
+  const double f_y = rig.p.compressive_strength * rig.bond.area, u_y = f_y / rig.bond.k_n;
+  double u_prev = 0.0;
+  for (int k = 1; k <= 2000; ++k) {
+    const double u = k * 1e-3 * u_y;
+    const BondResult r = rig.to(u, u_prev);
+    if (r.failure != BondFailure::none) {
+      EXPECT_NEAR(u, u_y, 1e-3 * u_y);
+      EXPECT_EQ(r.crushed, 0.0);
+      EXPECT_NEAR(r.released, 0.5 * f_y * u_y, 2e-3 * f_y * u_y);
+      return;
+    }
+    u_prev = u;
+  }
+  FAIL() << "it did not break";
+}
+
+namespace {
+
+// Pulls the softening bond of radius R to extension u_to in n increments from u_from; sums the work
+// of the force on the extension (trapezoid) and the bond's softening and release; returns whether it
+// broke.
+struct Pull {
+  double work = 0.0, softened = 0.0, released = 0.0, peak = 0.0;
+  bool broke = false;
+};
+Pull pull(BondRig& rig, double u_from, double u_to, int n,
+          double (*expected)(const BondRig&, double) = nullptr) {
+  Pull out;
+  double u_prev = u_from, f_prev = rig.bond.normal_force * (1.0 - rig.bond.damage);
+  for (int k = 1; k <= n && !out.broke; ++k) {
+    const double u = u_from + (u_to - u_from) * k / n;
+    const BondResult r = rig.to(-u, -u_prev);  // BondRig::to shortens by its argument
+    out.softened += r.softened;
+    out.released += r.released;
+    out.broke = r.failure != BondFailure::none;
+    const double f = out.broke ? 0.0 : rig.bond.normal_force * (1.0 - rig.bond.damage);
+    out.work += 0.5 * (f + f_prev) * (u - u_prev);
+    out.peak = std::max(out.peak, f);
+    if (expected && !out.broke)
+      EXPECT_NEAR(f, expected(rig, u), 1e-6 * rig.p.tensile_strength * rig.bond.area) << u;
+    u_prev = u;
+    f_prev = f;
+  }
+  return out;
+}
+
+// The closed form of the monotonic pull: k_n·u to u_t = σ_t·L₀/E, then σ_t·A·(u_f − u)/(u_f − u_t).
+double softening_force(const BondRig& rig, double u) {
+  const double a = rig.bond.area, s = rig.p.tensile_strength, l0 = rig.bond.length0;
+  const double u_t = s * l0 / rig.p.youngs_modulus, u_f = 2.0 * rig.p.fracture_energy / s;
+  return u <= u_t ? rig.bond.k_n * u : std::max(0.0, s * a * (u_f - u) / (u_f - u_t));
+}
+
+}  // namespace
+
+TEST(SofteningBond, BreakingTakesItsFractureEnergyWhateverTheRadius) {
+  const double g_f = 50.0;  // J/m²: u_f = 2G_f/σ_t = 0.17 mm against u_t = 0.06 mm at R = 0.05 m
+  for (const double radius : {0.05, 0.1}) {
+    BondRig rig(0.0, g_f, radius);
+    const double u_f = 2.0 * g_f / rig.p.tensile_strength;
+    const Pull p = pull(rig, 0.0, 1.2 * u_f, 1200, softening_force);
+    ASSERT_TRUE(p.broke) << "R = " << radius;
+    EXPECT_NEAR(p.peak, rig.p.tensile_strength * rig.bond.area, 2e-3 * p.peak);
+    const double g = g_f * rig.bond.area;
+    EXPECT_NEAR(p.work, g, 2e-3 * g) << "the work of breaking it is G_f·A, R = " << radius;
+    EXPECT_NEAR(p.softened + p.released, p.work, 2e-3 * g) << "and the bond booked it";
+  }
+  // Without it, the work per area of a bond is its elastic energy at σ_t, ½σ_t²·L₀/E: ∝ R.
+  double per_area[2];
+  for (int k = 0; k < 2; ++k) {
+    BondRig rig(0.0, 0.0, 0.05 * (k + 1));
+    rig.p.tensile_strength = 0.6e6;
+    const Pull p = pull(rig, 0.0, 2.0 * 0.6e6 * rig.bond.length0 / rig.p.youngs_modulus, 2000);
+    ASSERT_TRUE(p.broke);
+    per_area[k] = p.released / rig.bond.area;
+  }
+  EXPECT_NEAR(per_area[1] / per_area[0], 2.0, 0.01);
+}
+
+TEST(SofteningBond, UnloadsOnTheSecantAndKeepsItsDamage) {
+  BondRig rig(0.0, 50.0);
+  const double u_f = 2.0 * 50.0 / rig.p.tensile_strength;
+  ASSERT_FALSE(pull(rig, 0.0, 0.5 * u_f, 500).broke);
+  const double damage = rig.bond.damage;
+  ASSERT_GT(damage, 0.1);
+  ASSERT_LT(damage, 0.9);
+  const Pull back = pull(rig, 0.5 * u_f, 0.25 * u_f, 250);
+  EXPECT_FALSE(back.broke);
+  EXPECT_EQ(back.softened, 0.0) << "no damage on unloading";
+  EXPECT_EQ(rig.bond.damage, damage);
+  EXPECT_NEAR(rig.bond.normal_force * (1.0 - damage), (1.0 - damage) * rig.bond.k_n * 0.25 * u_f,
+              1e-9 * rig.p.tensile_strength * rig.bond.area);
+}
