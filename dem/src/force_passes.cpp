@@ -46,6 +46,16 @@ void DemSystem::clear_bond_faces(std::size_t k, bool on_a, bool on_b) {
   if (on_b) particles_.faces[net_.ib[k]] &= std::uint8_t(~(1u << opposite_face(net_.face_a[k])));
 }
 
+double DemSystem::released_overlap(int slot) const {
+  // A pair a bond held at an overlap was closed through the bond (its crushing was the bond's): its
+  // contact starts free of stress, δ_p = δ, not on the crushing cap (which would create energy).
+  const int i = list_.first[std::size_t(slot)], j = list_.second[std::size_t(slot)];
+  const Vec3 x_j =
+      list_.shift.empty() ? particles_.x[j] : Vec3(particles_.x[j] + list_.shift[std::size_t(slot)]);
+  const double overlap = particles_.radius[i] + particles_.radius[j] - (x_j - particles_.x[i]).norm();
+  return overlap > 0.0 ? overlap : kFreshContact;
+}
+
 void DemSystem::record_breaks(double time) {
   // In bond order, after the parallel pass, visiting only the blocks where bonds failed: the events
   // and the faces do not depend on threads.
@@ -57,7 +67,10 @@ void DemSystem::record_breaks(double time) {
       const int ia = net_.ia[k], ib = net_.ib[k];
       net_.events.push_back(BondEvent{time, 0.5 * (particles_.x[ia] + particles_.x[ib]), net_.failure[k],
                                       net_.bonds[k].a, net_.bonds[k].b});
-      if (net_.slot[k] >= 0) net_.pair_bonded[net_.slot[k]] = 0;
+      if (const int slot = net_.slot[k]; slot >= 0) {
+        net_.pair_bonded[slot] = 0;
+        if (crushing_) pair_plastic_[slot] = released_overlap(slot);
+      }
       clear_bond_faces(k, true, true);
       net_.failure[k] = BondFailure::none;
       ++net_.broken;

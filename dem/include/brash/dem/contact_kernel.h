@@ -30,8 +30,8 @@ namespace brash::dem {
 
 // History kept per contact across steps and neighbour rebuilds.
 // The plastic overlap of a contact not yet formed: at its first step δ_p starts from 0 and a yield
-// then is not counted as crushing work (a pair released by a bond at an overlap was not loaded
-// through it; the bond's energy was counted at its break).
+// then is not counted as crushing work. (A pair released by a bond at an overlap starts instead
+// from δ_p = δ, free of stress: DemSystem::released_overlap.)
 constexpr double kFreshContact = -1.0;
 
 struct ContactHistory {

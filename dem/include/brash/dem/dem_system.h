@@ -152,6 +152,7 @@ class DemSystem {
   template <class Law>
   void gather_block(const Law& law, const ForceStep& s, std::int64_t b, ContactBatch& B);
   void record_breaks(double time);
+  double released_overlap(int slot) const;  // the plastic overlap a contact released by a bond starts at
   // Clears the face bits bond k covers, on end a and/or end b.
   void clear_bond_faces(std::size_t k, bool on_a, bool on_b);
   double particle_energy(std::size_t i) const;  // kinetic + rotational + gravity + buoyancy
