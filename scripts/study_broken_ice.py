@@ -39,15 +39,27 @@ def fmt(m, ci):
     return f"{m:.4g}" if math.isnan(ci) else f"{m:.4g} ± {ci:.2g}"
 
 
+# runs.csv columns of the F_x statistics (brash study writes the statistics of `brash stats`).
+ROW_STATS = {"mean": "Fx_mean", "significant": "Fx_significant", "maximum": "Fx_max",
+             "time_mean": "Fx_time_mean", "peaks": "Fx_peaks", "peaks_per_minute": "Fx_peaks_per_minute",
+             "loaded_fraction": "Fx_loaded_fraction"}
+
+
 def load(study):
-    """{part: {v: [(runs.csv row, run dir, F_x statistics)]}} for the runs that finished."""
+    """{part: {v: [(runs.csv row, run dir, F_x statistics)]}} for the runs that finished. A run whose
+    directory is on this machine is read again with `brash stats`; one made elsewhere (its row
+    committed to docs/data and copied in by study_broken_ice.sh) is read from its runs.csv row."""
     out = {}
     for part in PARTS:
         for path in sorted(glob.glob(os.path.join(study, part, "v*", "runs.csv"))):
             v = float(os.path.basename(os.path.dirname(path))[1:])
             for row in read_csv(path):
                 d = os.path.join(os.path.dirname(path), "runs", f"{int(row['setting']):03d}_seed{row['seed']}")
-                out.setdefault(part, {}).setdefault(v, []).append((row, d, brash_stats(d)["x"]))
+                if os.path.exists(os.path.join(d, "history.h5")):
+                    st = brash_stats(d)["x"]
+                else:
+                    st = {k: float(row[c]) for k, c in ROW_STATS.items()}
+                out.setdefault(part, {}).setdefault(v, []).append((row, d, st))
     return out
 
 
@@ -140,20 +152,29 @@ def table_targets(data, part):
     print(f"| peaks per minute grow with speed | {' → '.join(f'{p:.0f}' for p in ppm)} | {'yes' if grows else 'no'} |")
 
 
+def local_run(runs, name):
+    """The directory of the first run (in seed order) whose `name` is on this machine, or None."""
+    return next((d for _, d, _ in runs if glob.glob(os.path.join(d, name))), None)
+
+
 def figure_histories(data, path):
     parts = [p for p in ("reference", "final") if p in data]
-    vs = sorted({v for p in parts for v in data[p]})
+    vs = sorted({v for p in parts for v in data[p] if local_run(data[p][v], "history.h5")})
+    if not vs:
+        print(f"(no run history on this machine: {path} kept)")
+        return
     fig, axes = plt.subplots(len(vs), 1, figsize=(9, 2.6 * len(vs)), sharex=True, squeeze=False)
     for ax, v in zip(axes[:, 0], vs):
         for p in parts:
-            if v not in data[p]:
+            run = local_run(data[p].get(v, []), "history.h5")
+            if run is None:
                 continue
-            with h5py.File(os.path.join(data[p][v][0][1], "history.h5"), "r") as h:
+            with h5py.File(os.path.join(run, "history.h5"), "r") as h:
                 ax.plot(h["/time"][:], h["/ice_load/force"][:, 0] / 1e3, lw=0.5, label=LABEL[p], alpha=0.85)
         for val, ls in zip(MEASURED.get(v, ()), (":", "--", "-.")):
             ax.axhline(val / 1e3, color="k", ls=ls, lw=0.8)
         ax.set_ylabel("F_x (kN)")
-        ax.set_title(f"v = {v} m/s, first seed (black: measured mean, significant, maximum)", fontsize=9)
+        ax.set_title(f"v = {v} m/s, first seed here (black: measured mean, significant, maximum)", fontsize=9)
         ax.legend(loc="upper right", fontsize=8)
     axes[-1, 0].set_xlabel("time (s)")
     fig.tight_layout()
@@ -179,11 +200,15 @@ def figure_field(data, path):
     """Top view at the end of the first run of the reference (and the pushed part) at the highest speed."""
     import vtk  # noqa: E402 (Debian's python3-vtk9)
     from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
-    parts = [p for p in ("reference", "field2x", "pushed", "final") if p in data]
+    parts = [p for p in ("reference", "field2x", "pushed", "final")
+             if p in data and local_run(data[p][max(data[p])], "vtk/particles_*.vtu")]
+    if not parts:
+        print(f"(no VTK frames on this machine: {path} kept)")
+        return
     fig, axes = plt.subplots(len(parts), 1, figsize=(10, 3.6 * len(parts)), squeeze=False)
     for ax, p in zip(axes[:, 0], parts):
         v = max(data[p])
-        run = data[p][v][0][1]
+        run = local_run(data[p][v], "vtk/particles_*.vtu")
         frames = sorted(glob.glob(os.path.join(run, "vtk", "particles_*.vtu")))
         reader = vtk.vtkXMLUnstructuredGridReader()
         reader.SetFileName(frames[-1])
@@ -197,7 +222,8 @@ def figure_field(data, path):
         ax.set_aspect("equal")
         ax.set_xlim(x[:, 0].min() - 0.5, min(x[:, 0].max(), 8.0) + 0.5)
         ax.set_ylim(x[:, 1].min() - 0.2, x[:, 1].max() + 0.2)
-        ax.set_title(f"{LABEL[p]}, v = {v} m/s, first seed, t = end of run (colour: speed, m/s)", fontsize=9)
+        ax.set_title(f"{LABEL[p]}, v = {v} m/s, seed {os.path.basename(run).split('seed')[-1]}, t = end of run "
+                     "(colour: speed, m/s)", fontsize=9)
         fig.colorbar(sc, ax=ax, shrink=0.8)
     axes[-1, 0].set_xlabel("x (m)")
     fig.tight_layout()
