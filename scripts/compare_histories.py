@@ -4,8 +4,8 @@
 Usage: scripts/compare_histories.py [--added NAME,...] [--skip NAME,...] A B
   A, B: two history.h5 files, or two directories; for directories every */history.h5 under A is
   compared with the file at the same relative path under B.
-  --added: root attributes B may have that A lacks (a version that records more); every
-  attribute A has must still be equal.
+  --added: root attributes or datasets (as energy/crushing) B may have that A lacks (a version that
+  records more); every attribute and dataset A has must still be equal.
   --skip: root attributes not compared (the resolved `scene` of a version whose schema gained keys:
   its text lists their defaults).
 
@@ -52,8 +52,9 @@ def compare(fa, fb):
         if problem:
             return "root " + problem
         da, db = items(a), items(b)
-        if set(da) != set(db):
-            return f"datasets differ: {sorted(set(da) ^ set(db))}"
+        kb = set(db) - (ADDED - set(da))
+        if set(da) != kb:
+            return f"datasets differ: {sorted(set(da) ^ kb)}"
         for name in sorted(da):
             x, y = da[name][()], db[name][()]
             if x.shape != y.shape or x.dtype != y.dtype:
