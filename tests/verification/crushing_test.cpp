@@ -134,6 +134,34 @@ TEST(LocalCrushing, QuasiStaticCycleFollowsThorntonsLoadingAndElasticUnloading) 
   EXPECT_NEAR(crushed, w_load - w_el, 1e-4 * (w_load - w_el));
 }
 
+TEST(LocalCrushing, AnOpenedContactReleasesItsTangentialSpring) {
+  // Crushed, then opened (δ < δ_p) while the spheres slide 0.1 m past each other, then closed
+  // again: the slide stores nothing (k_t = 0 while open), so the reload books no more than its work.
+  const double e_star = 1e9, r_star = 0.05, p = 2e6, dt = 1e-4;
+  PairParams pp = crushing_params(e_star, p);
+  pp.friction = 0.5;
+  const HertzMindlinLaw law;
+  const ContactBody body{1.0, r_star, 0.0};
+  ContactHistory h;
+  auto at = [&](double d, double v_t) {
+    ContactResult r;
+    contact_force(law, pp, ContactGeometry{Vec3::UnitX(), d, 0.05, 0.05},
+                  ContactKinematics{Vec3(0.0, v_t, 0.0), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}, body, dt,
+                  h, r);
+    return r;
+  };
+  const double d_max = 1e-3;
+  for (int k = 1; k <= 100; ++k) at(d_max * k / 100, 0.0);
+  const double dp = h.plastic;
+  ASSERT_GT(dp, 0.5 * d_max);
+  for (int k = 0; k < 1000; ++k) at(0.9 * dp, 1.0);
+  EXPECT_EQ(h.xi.norm(), 0.0) << "no tangential spring while open";
+  const ContactResult r = at(d_max, 1.0);
+  EXPECT_LT(r.dissipated,
+            (r.normal_force * 0.5 + r.normal_force) * 1.0 * dt + p * M_PI * r_star * d_max * (d_max - dp))
+      << "the reload dissipates at most its slip and crushing work";
+}
+
 TEST(LocalCrushing, AFreshContactYieldsWithoutBookingWork) {
   // A pair released by a bond at a large overlap: the first step puts it on the cap, no work.
   const double e_star = 1e9, r_star = 0.05, p = 2e6, d = 0.01;

@@ -158,6 +158,10 @@ template <class Law, bool kCrush = false>
   // Tangential spring–dashpot–slider.
   const double kt = el.tangential_stiffness;
   const double c_t = c_n * c.tangential_damping_scale;  // = damp·√(k_t m*): k_t/S_n is constant
+  // A crushed contact opened elastically (δ ≤ δ_p) carries nothing: its tangential spring is
+  // released, or ξ would grow without bound while k_t = 0 and be charged as slip at the reload.
+  const bool open = kCrush && !(c.overlap > plastic);
+  if constexpr (kCrush) xi = open ? V3{0.0, 0.0, 0.0} : xi;
   // ξ rotated into the current tangent plane, keeping its length.
   const double xi2_0 = dot(xi, xi);
   V3 x = xi - dot(n, xi) * n;
@@ -178,7 +182,7 @@ template <class Law, bool kCrush = false>
   const double xi_scale = ft_max / (kt * (rescale ? xi_len : 1.0));
   x = (rescale ? xi_scale : 1.0) * x;
   const double e_t_after = 0.5 * kt * dot(x, x);
-  xi = x;
+  xi = open ? V3{0.0, 0.0, 0.0} : x;
 
   CoreResult out;
   out.force_i = (-fn) * n + ft;
