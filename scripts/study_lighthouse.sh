@@ -3,6 +3,9 @@
 # (R = 0.125 m: a 9 m × 0.5 m × 0.5 m beam on an 8 m span, a 1 × 1 × 2 m prism), then level ice
 # 0.5 m thick on the 7.2 m lighthouse at 0.05, 0.1 and 0.2 m/s.
 #   scripts/study_lighthouse.sh          # THREADS=1, about 45 min here
+# SETS="key=value;key=value" adds --set overrides to every run (the crushing model of the page:
+# SETS="materials.ice.crushing_pressure=1.55e6;ice.0.bonds.plastic_shortening=0.05"); DURATION
+# sets run.duration; VELOCITIES the speeds.
 # Then: /usr/bin/python3 scripts/study_lighthouse.py STUDY_DIR docs/studies
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -22,9 +25,12 @@ bonds=(--set ice.0.bonds.youngs_modulus=1.27e9 --set ice.0.bonds.tensile_strengt
   --set 'ice.0.region={ x = [0.0, 1.0], y = [0.0, 1.0] }' --set ice.0.thickness=2.0 \
   "${bonds[@]}" > "$out/calibration_compression.log" 2>&1
 grep -h "modulus\|strength" "$out"/calibration_*.log
+extra=()
+while IFS= read -r s; do [ -n "$s" ] && extra+=(--set "$s"); done < <(printf '%s\n' "${SETS:-}" | tr ';' '\n')
+[ -n "${DURATION:-}" ] && extra+=(--set "run.duration=$DURATION")
 for v in ${VELOCITIES:-0.05 0.1 0.2}; do
   echo "== v = $v $(date +%T)"
-  "$brash" run "$scene" -o "$out/v$v" --threads "$threads" --set "water.current=[$v, 0.0, 0.0]" \
+  "$brash" run "$scene" -o "$out/v$v" --threads "$threads" --set "water.current=[$v, 0.0, 0.0]" "${extra[@]}" \
     > "$out/v$v.log" 2>&1 || { echo "run v = $v failed (exit $?), see $out/v$v.log"; }
 done
 echo "== done $(date +%T)"
