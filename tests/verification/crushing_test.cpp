@@ -74,6 +74,15 @@ Material crushing_material(bool face = false, double p = kP) {
   return m;
 }
 
+// No gravity, a step of 1 µs (t_c/1000 and finer), a skin of 2 mm.
+DemSettings impact_settings() {
+  DemSettings s;
+  s.gravity = Vec3::Zero();
+  s.dt = 1e-6;
+  s.skin = 0.002;
+  return s;
+}
+
 // Steps until the contact is over; returns the system for its state and energy.
 void run_impact(DemSystem& sys) {
   sys.initialize();
@@ -177,10 +186,7 @@ TEST(LocalCrushing, AFreshContactYieldsWithoutBookingWork) {
 }
 
 TEST(LocalCrushing, SphereOnAWallReboundsAsTheEnergiesGive) {
-  DemSettings s;
-  s.gravity = Vec3::Zero();
-  s.dt = 1e-6;
-  s.skin = 0.002;
+  const DemSettings s = impact_settings();
   const double v = 0.5;
   DemSystem sys({crushing_material()}, s);
   sys.add_sphere(sphere(0, Vec3(kR + 1e-4, 0.0, 0.0), Vec3(-v, 0.0, 0.0)));
@@ -197,10 +203,7 @@ TEST(LocalCrushing, SphereOnAWallReboundsAsTheEnergiesGive) {
 }
 
 TEST(LocalCrushing, TwoSpheresHeadOnReboundAsTheEnergiesGive) {
-  DemSettings s;
-  s.gravity = Vec3::Zero();
-  s.dt = 1e-6;
-  s.skin = 0.002;
+  const DemSettings s = impact_settings();
   const double v = 0.5;  // each, towards the other
   DemSystem sys({crushing_material()}, s);
   sys.add_sphere(sphere(0, Vec3(-kR - 5e-5, 0.0, 0.0), Vec3(v, 0.0, 0.0)));
@@ -247,10 +250,7 @@ TEST(LocalCrushing, FaceAreaCapsTheForceAtPressureTimesTheCellFace) {
 }
 
 TEST(LocalCrushing, FaceAreaImpactReboundsAsTheEnergiesGive) {
-  DemSettings s;
-  s.gravity = Vec3::Zero();
-  s.dt = 1e-6;
-  s.skin = 0.002;
+  const DemSettings s = impact_settings();
   const double v = 0.5;
   const double p = 1250.0;  // a cap of 0.5 N: about a tenth of the impact energy stays elastic
   DemSystem sys({crushing_material(true, p)}, s);
