@@ -1,4 +1,4 @@
-// Bonds that fail with a law instead of at once (docs/physics-choices.md "Plastic bonds",
+// Bonds that fail with a law instead of at once (docs/failure-laws.md "Plastic bonds",
 // "Softening bonds"; bond.h).
 // - A plastic bond under slow shortening: F = k_n·u to u_y = σ_c·L₀/E, then σ_c·A flat until the
 //   plastic shortening reaches ε_p·L₀, where it breaks; the plastic work σ_c·A·ε_p·L₀ (one

@@ -1,4 +1,4 @@
-// Local crushing contacts (docs/physics-choices.md "Local crushing"; contact_kernel.h).
+// Local crushing contacts (docs/failure-laws.md "Local crushing"; contact_kernel.h).
 // - Quasi-static cycle of a crushing Hertz contact: F = Hertz(δ) up to the yield overlap
 //   δ_y = R*(3πp_c/(4E*))², then F = πp_c·R*·δ (Thornton 1997's loading branch, 1e-12), unloading
 //   on Hertz(δ − δ_p,max) to zero at δ_p,max (1e-12); the crushing work booked equals the closed

@@ -172,7 +172,7 @@ void add_materials_contact(std::vector<Section>& s) {
            num("temperature", -5.0, {-273.15, 0.0, false, false}, "°C (the abrasion law's T)"),
            num("crushing_pressure", kInf, positive(),
                "Pa; local crushing: a contact's normal force is capped at p_c·A (crushing_area) and the overlap beyond "
-               "is plastic (the smaller p_c of a pair; docs/physics-choices.md \"Local crushing\"); inf = elastic"),
+               "is plastic (the smaller p_c of a pair; docs/failure-laws.md \"Local crushing\"); inf = elastic"),
            word(
                "crushing_area", std::string("face"), {"face", "contact"},
                "the area p_c acts on: the face of the cell a sphere stands for, (2R)², or the contact's πR*δ "
@@ -284,11 +284,11 @@ void add_ice_details(std::vector<Section>& s) {
                "Pa; crushing of the bond (docs/physics-choices.md §29)"),
            num("plastic_shortening", 0.0, {0.0, 1.0, false, false},
                "ε_p: 0 = a bond breaks at compressive_strength; above, it yields there and carries it over a "
-               "plastic shortening of ε_p·L₀ before it breaks (docs/physics-choices.md \"Plastic bonds\")"),
+               "plastic shortening of ε_p·L₀ before it breaks (docs/failure-laws.md \"Plastic bonds\")"),
            num("fracture_energy", 0.0, non_negative(),
                "G_f, J/m²: 0 = a bond breaks at tensile_strength; above, it softens linearly to zero at the "
                "outer-fibre strain 2G_f/(σ_t·L₀), so that breaking it takes G_f·A whatever the sphere size "
-               "(docs/physics-choices.md \"Softening bonds\")"),
+               "(docs/failure-laws.md \"Softening bonds\")"),
            num("friction_angle", 0.0, {0.0, 90.0, false, true}, "degrees"),
            num("radius_ratio", 1.0, {0.0, 1.0, true, false}, "bond radius / sphere radius"),
            num("damping_ratio", 0.1, non_negative(), ""),

@@ -26,12 +26,12 @@ struct BondParams {
   double friction_angle = 0.0;                                        // φ, rad
   // σ_c, Pa (ours, docs/physics-choices.md §29): crushing when −F_n/A + |M_b|·R_b/I ≥ σ_c
   double compressive_strength = std::numeric_limits<double>::infinity();
-  // ε_p (ours, docs/physics-choices.md "Plastic bonds"): 0 = a bond breaks at σ_c. Above 0 it
+  // ε_p (ours, docs/failure-laws.md "Plastic bonds"): 0 = a bond breaks at σ_c. Above 0 it
   // yields there instead: its compressive axial force is held at (σ_c − |M_b|·R_b/I)·A while it
   // shortens plastically, and it breaks once the plastic shortening reaches ε_p·L₀ (or when bending
   // alone reaches σ_c). With rate dependence the yield stress is σ_c·rate_factor(ε̇): viscoplastic.
   double plastic_shortening = 0.0;
-  // G_f, J/m² (docs/physics-choices.md "Softening bonds"): 0 = a bond breaks at σ_t. Above 0 it
+  // G_f, J/m² (docs/failure-laws.md "Softening bonds"): 0 = a bond breaks at σ_t. Above 0 it
   // softens instead: past the outer-fibre strain κ_t = σ_t/E its forces and moments are scaled by
   // 1 − D, D rising so that the outer-fibre stress falls linearly to 0 at κ_f = 2G_f/(σ_t·L₀), where
   // it breaks. The work of breaking it is G_f·A whatever L₀ (the crack band: Bažant & Oh 1983).

@@ -11,7 +11,7 @@
 // Rolling:    Ai, Chen, Rotter & Ooi (2011), Powder Technol. 206:269, model C (elastic–plastic
 //             spring–dashpot): k_r = 2.25 k_n μ_r² R*², |M_k| ≤ μ_r R* F_n, damping
 //             C_r = 2η_r√(I_r k_r), switched off while the spring torque is at its limit.
-// Crushing:   where the pair has a crushing pressure p_c (docs/physics-choices.md "Local
+// Crushing:   where the pair has a crushing pressure p_c (docs/failure-laws.md "Local
 //             crushing"), the elastic force acts on the elastic overlap δ − δ_p and is capped at
 //             p_c·A: A = the face of the cell the spheres stand for, (2·min R)² ("face"), or the
 //             contact's area πa² = πR*δ ("contact": the loading branch of Thornton's elastic–
