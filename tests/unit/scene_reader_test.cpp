@@ -151,6 +151,60 @@ strain_rate_transition = 0.06
   EXPECT_NE(e.find("ice.0.bonds.brittle_ratio"), std::string::npos) << e;
 }
 
+// The failure-law keys (docs/failure-laws.md): read where given, and each refused with its key and
+// the reason where it has nothing to act on or is out of range.
+TEST(SceneReader, FailureLawKeys) {
+  const std::string level = R"(
+[run]
+duration = 0.01
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e9
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.2
+crushing_pressure = 1.5e6
+[[ice]]
+kind = "level"
+material = "ice"
+region = { x = [-1.0, 0.0], y = [-0.5, 0.5] }
+thickness = 0.2
+[ice.bonds]
+tensile_strength = 0.6e6
+compressive_strength = 2.5e6
+plastic_shortening = 0.05
+fracture_energy = 50.0
+)";
+  const auto dir = test::fresh_dir("scene_reader_failure");
+  const app::Scene sc = app::read_scene(test::write_file(dir / "scene.toml", level), {});
+  EXPECT_EQ(sc.materials[0].crushing_pressure, 1.5e6);
+  EXPECT_TRUE(sc.materials[0].crushing_face) << "the face area is the default";
+  EXPECT_EQ(sc.ice[0].bonds.plastic_shortening, 0.05);
+  EXPECT_EQ(sc.ice[0].bonds.fracture_energy, 50.0);
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = level;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  std::string e = error_of(replaced("compressive_strength = 2.5e6\n", ""));
+  EXPECT_NE(e.find("ice.0.bonds.plastic_shortening"), std::string::npos) << e;
+  EXPECT_NE(e.find("compressive_strength, which is unlimited"), std::string::npos) << e;
+  e = error_of(replaced("tensile_strength = 0.6e6\n", ""));
+  EXPECT_NE(e.find("ice.0.bonds.fracture_energy"), std::string::npos) << e;
+  e = error_of(replaced("plastic_shortening = 0.05", "plastic_shortening = 1.5"));
+  EXPECT_NE(e.find("ice.0.bonds.plastic_shortening"), std::string::npos) << e;
+  e = error_of(replaced("crushing_pressure = 1.5e6", "crushing_pressure = -1.0"));
+  EXPECT_NE(e.find("materials.ice.crushing_pressure"), std::string::npos) << e;
+  e = error_of(replaced("crushing_pressure = 1.5e6", "crushing_pressure = 1.5e6\ncrushing_area = \"edge\""));
+  EXPECT_NE(e.find("materials.ice.crushing_area"), std::string::npos) << e;
+  const app::Scene contact = app::read_scene(
+      test::write_file(
+          dir / "contact.toml",
+          replaced("crushing_pressure = 1.5e6", "crushing_pressure = 1.5e6\ncrushing_area = \"contact\"")),
+      {});
+  EXPECT_FALSE(contact.materials[0].crushing_face);
+}
+
 // [[wall]] velocity: absent is a wall at rest; "current" is the (overridden) current; another string
 // or "current" without [water] is an error naming the key.
 TEST(SceneReader, WallVelocityFollowsTheCurrent) {
