@@ -39,11 +39,9 @@ bool soften(Bond& bond, const BondParams& p, double sigma, double& work) {
   const double kappa = sigma / p.youngs_modulus;
   if (kappa > bond.kappa) {
     const double d_old = bond.damage;
-    bond.damage = 0.0;  // bond_energy of the undamaged forces
-    const double undamaged = bond_energy(bond);
     bond.kappa = kappa;
     bond.damage = softening_damage(p, bond.length0, kappa);
-    work += (bond.damage - d_old) * undamaged;
+    work += (bond.damage - d_old) * elastic_force_energy(bond);
   }
   return bond.damage < 1.0;
 }
@@ -80,15 +78,16 @@ double softening_damage(const BondParams& p, double length0, double kappa) {
   return 1.0 - stress / (p.youngs_modulus * kappa);
 }
 
-double bond_energy(const Bond& b) {
-  if (b.broken) return 0.0;
+double elastic_force_energy(const Bond& b) {
   double e = 0.0;
   if (b.k_n > 0.0) e += 0.5 * b.normal_force * b.normal_force / b.k_n;
   if (b.k_s > 0.0) e += 0.5 * b.shear_force.squaredNorm() / b.k_s;
   if (b.k_b > 0.0) e += 0.5 * b.bend_moment.squaredNorm() / b.k_b;
   if (b.k_t > 0.0) e += 0.5 * b.twist_moment * b.twist_moment / b.k_t;
-  return (1.0 - b.damage) * e;
+  return e;
 }
+
+double bond_energy(const Bond& b) { return b.broken ? 0.0 : (1.0 - b.damage) * elastic_force_energy(b); }
 
 namespace {
 // The terms of the outer-fibre stresses (bond.h): normal F_n/A, bending |M_b|·R_b/I, and

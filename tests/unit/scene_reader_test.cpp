@@ -44,6 +44,12 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
   }
   return "";
 }
+
+// `text` with its first `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
 }  // namespace
 
 TEST(SceneReader, DefaultsAreResolved) {
@@ -75,26 +81,21 @@ TEST(SceneReader, OverridesWithAndWithoutIndex) {
 
 TEST(SceneReader, ErrorsNameTheKey) {
   std::string s = kScene;
-  auto replaced = [&](const std::string& from, const std::string& to) {
-    std::string t = s;
-    t.replace(t.find(from), from.size(), to);
-    return t;
-  };
-  std::string e = error_of(replaced("radius = 0.05\n[[ice.spheres]]", "radius = -0.05\n[[ice.spheres]]"));
+  std::string e = error_of(replaced(s, "radius = 0.05\n[[ice.spheres]]", "radius = -0.05\n[[ice.spheres]]"));
   EXPECT_NE(e.find("ice.0.spheres.0.radius"), std::string::npos) << e;
   EXPECT_NE(e.find("> 0"), std::string::npos) << e;
-  e = error_of(replaced("poisson_ratio = 0.33", "poisson_ratio = 0.5"));
+  e = error_of(replaced(s, "poisson_ratio = 0.33", "poisson_ratio = 0.5"));
   EXPECT_NE(e.find("materials.ice.poisson_ratio"), std::string::npos) << e;
   EXPECT_NE(e.find("scene.toml:8"), std::string::npos) << e;
-  e = error_of(replaced("restitution = 0.3", "restitution = 0.0"));
+  e = error_of(replaced(s, "restitution = 0.3", "restitution = 0.0"));
   EXPECT_NE(e.find("materials.ice.restitution"), std::string::npos) << e;
-  e = error_of(replaced("restitution = 0.3", "restitution = 1.5"));
+  e = error_of(replaced(s, "restitution = 0.3", "restitution = 1.5"));
   EXPECT_NE(e.find("materials.ice.restitution"), std::string::npos) << e;
-  e = error_of(replaced("gravity = 0.0", "gravty = 0.0"));
+  e = error_of(replaced(s, "gravity = 0.0", "gravty = 0.0"));
   EXPECT_NE(e.find("run.gravty: unknown key (did you mean run.gravity?)"), std::string::npos) << e;
-  e = error_of(replaced("duration = 0.01", "duration = \"long\""));
+  e = error_of(replaced(s, "duration = 0.01", "duration = \"long\""));
   EXPECT_NE(e.find("run.duration: expected a number, got a string"), std::string::npos) << e;
-  e = error_of(replaced("material = \"ice\"", "material = \"ise\""));
+  e = error_of(replaced(s, "material = \"ice\"", "material = \"ise\""));
   EXPECT_NE(e.find("did you mean \"ice\""), std::string::npos) << e;
   e = error_of(s + "\n[output]\nmonitor_particles = [5]\n");
   EXPECT_NE(e.find("output.monitor_particles: no particle with id 5"), std::string::npos) << e;
@@ -181,27 +182,23 @@ fracture_energy = 50.0
   EXPECT_TRUE(sc.materials[0].crushing_face) << "the face area is the default";
   EXPECT_EQ(sc.ice[0].bonds.plastic_shortening, 0.05);
   EXPECT_EQ(sc.ice[0].bonds.fracture_energy, 50.0);
-  auto replaced = [&](const std::string& from, const std::string& to) {
-    std::string t = level;
-    t.replace(t.find(from), from.size(), to);
-    return t;
-  };
-  std::string e = error_of(replaced("compressive_strength = 2.5e6\n", ""));
+  std::string e = error_of(replaced(level, "compressive_strength = 2.5e6\n", ""));
   EXPECT_NE(e.find("ice.0.bonds.plastic_shortening"), std::string::npos) << e;
   EXPECT_NE(e.find("compressive_strength, which is unlimited"), std::string::npos) << e;
-  e = error_of(replaced("tensile_strength = 0.6e6\n", ""));
+  e = error_of(replaced(level, "tensile_strength = 0.6e6\n", ""));
   EXPECT_NE(e.find("ice.0.bonds.fracture_energy"), std::string::npos) << e;
-  e = error_of(replaced("plastic_shortening = 0.05", "plastic_shortening = 1.5"));
+  e = error_of(replaced(level, "plastic_shortening = 0.05", "plastic_shortening = 1.5"));
   EXPECT_NE(e.find("ice.0.bonds.plastic_shortening"), std::string::npos) << e;
-  e = error_of(replaced("crushing_pressure = 1.5e6", "crushing_pressure = -1.0"));
+  e = error_of(replaced(level, "crushing_pressure = 1.5e6", "crushing_pressure = -1.0"));
   EXPECT_NE(e.find("materials.ice.crushing_pressure"), std::string::npos) << e;
-  e = error_of(replaced("crushing_pressure = 1.5e6", "crushing_pressure = 1.5e6\ncrushing_area = \"edge\""));
+  e = error_of(
+      replaced(level, "crushing_pressure = 1.5e6", "crushing_pressure = 1.5e6\ncrushing_area = \"edge\""));
   EXPECT_NE(e.find("materials.ice.crushing_area"), std::string::npos) << e;
-  const app::Scene contact = app::read_scene(
-      test::write_file(
-          dir / "contact.toml",
-          replaced("crushing_pressure = 1.5e6", "crushing_pressure = 1.5e6\ncrushing_area = \"contact\"")),
-      {});
+  const app::Scene contact =
+      app::read_scene(test::write_file(dir / "contact.toml",
+                                       replaced(level, "crushing_pressure = 1.5e6",
+                                                "crushing_pressure = 1.5e6\ncrushing_area = \"contact\"")),
+                      {});
   EXPECT_FALSE(contact.materials[0].crushing_face);
 }
 

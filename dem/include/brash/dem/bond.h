@@ -133,6 +133,8 @@ inline BondResult update_bond(Bond& bond, const BondParams& p, const BondKinemat
 // linearly from σ_t at κ_t to 0 at κ_f (bond.h, fracture_energy); 1 at and beyond κ_f.
 double softening_damage(const BondParams& p, double length0, double kappa);
 
+// Energy of a bond's elastic forces, ½F²/k summed over its four modes, J (damage not applied).
+double elastic_force_energy(const Bond& bond);
 // Elastic energy stored in an intact bond ((1 − D)× that of its elastic forces), J.
 double bond_energy(const Bond& bond);
 
