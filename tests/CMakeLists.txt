@@ -97,7 +97,9 @@ brash_test(verification_ice LABEL verification LIBS brash_app brash_test_support
   verification/bonds_test.cpp
   verification/water_test.cpp
   verification/ice_field_test.cpp
-  verification/recycling_test.cpp)
+  verification/recycling_test.cpp
+  verification/extrusion_test.cpp
+  verification/fitted_front_test.cpp)
 brash_test(verification_ice_run LABEL verification_cli LIBS brash_app brash_test_support SOURCES
   verification/calibration_test.cpp
   verification/restart_test.cpp

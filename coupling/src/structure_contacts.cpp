@@ -127,8 +127,12 @@ void StructureContacts::add_forces(const dem::ParticleStore& P, const std::vecto
   double elastic = 0.0;
   records_.clear();
   behind_ = -1;
+  near_ids_.resize(near_.size());
+  near_radius_.resize(near_.size());
   for (std::size_t k = 0; k < near_.size(); ++k) {
     const int i = near_[k];
+    near_ids_[k] = P.id[std::size_t(i)];
+    near_radius_[k] = P.radius[std::size_t(i)];
     if (behind_part_[k] >= 0 && behind_ < 0) behind_ = P.id[i];
     dissipated_ += diss_[k];
     crushed_ += crush_[k];
@@ -414,6 +418,34 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
 }  // namespace brash::coupling
 
 namespace brash::coupling {
+
+std::vector<dem::ParticleId> StructureContacts::take_crushed_through(double fraction,
+                                                                     const std::vector<dem::ParticleId>& keep,
+                                                                     double& elastic) {
+  std::vector<dem::ParticleId> out;
+  elastic = 0.0;
+  if (!(crushed_ > 0.0)) return out;  // no crushing contact has yielded yet
+  for (std::size_t k = 0; k < near_ids_.size(); ++k) {
+    const dem::ParticleId id = near_ids_[k];
+    std::vector<History>& h = history_[std::size_t(id)];
+    const bool through = std::any_of(
+        h.begin(), h.end(), [&](const History& e) { return e.plastic >= fraction * near_radius_[k]; });
+    if (!through || std::binary_search(keep.begin(), keep.end(), id)) continue;
+    out.push_back(id);
+    elastic += elastic_part_[k];
+    h.clear();
+  }
+  if (out.empty()) return out;
+  elastic_ -= elastic;
+  std::vector<dem::ParticleId> sorted = out;
+  std::sort(sorted.begin(), sorted.end());
+  with_history_.erase(std::remove_if(with_history_.begin(), with_history_.end(),
+                                     [&](dem::ParticleId id) {
+                                       return std::binary_search(sorted.begin(), sorted.end(), id);
+                                     }),
+                      with_history_.end());
+  return out;
+}
 
 void StructureContacts::archive_state(dem::StateArchive& ar) {
   // Histories of the particles that have them: (id, count) pairs and the entries in that order.

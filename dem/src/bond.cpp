@@ -94,9 +94,10 @@ namespace {
 // τ = |F_s|/A + |M_t|·R_b/J.
 inline double normal_stress(const Bond& b) { return b.normal_force / b.area; }
 inline double bending_stress(const Bond& b) { return b.bend_moment.norm() * b.radius / b.inertia; }
-inline double shear_stress(const Bond& b) {
-  return b.shear_force.norm() / b.area + std::abs(b.twist_moment) * b.radius / b.polar;
+inline double failure_shear_stress(const Bond& b, double beta) {
+  return b.shear_force.norm() / b.area + beta * std::abs(b.twist_moment) * b.radius / b.polar;
 }
+inline double shear_stress(const Bond& b) { return failure_shear_stress(b, 1.0); }
 }  // namespace
 
 double bond_sigma(const Bond& b) { return normal_stress(b) + bending_stress(b); }
@@ -188,13 +189,13 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   //    factor is evaluated only where the stresses reach the strengths at its smallest value.
   //    The normal and bending terms are formed once for σ and σ_c (same values as bond_sigma and
   //    bond_sigma_compressive).
-  const double sigma_n = normal_stress(bond), bending = bending_stress(bond);
+  const double sigma_n = normal_stress(bond), bending = p.moment_factor * bending_stress(bond);
   if (sigma_n + bending >= p.tensile_strength && !soften(bond, p, sigma_n + bending, r.softened)) {
     r.failure = BondFailure::tension;
   } else if (bond.damage > 0.0) {
     // softening: no other test until it has broken (shear and crushing act on intact bonds)
   } else {
-    const double tau = shear_stress(bond), sigma_c = -sigma_n + bending;
+    const double tau = failure_shear_stress(bond, p.moment_factor), sigma_c = -sigma_n + bending;
     if (tau >= std::max(0.0, c.cohesion_lo - sigma_n * c.tan_friction) || sigma_c >= c.compressive_lo) {
       const double f_rate = rate_factor(p, bond.strain_rate);
       if (tau >= std::max(0.0, f_rate * p.cohesion - sigma_n * c.tan_friction)) {

@@ -64,8 +64,9 @@ struct Arrays {
 
   // 3. Whether it may fail (update_bond's tests at the smallest rate factor).
   const double sigma_n = nf / B.area[c];
-  const double bending = std::sqrt(dot(bm, bm)) * B.radius[c] / B.inertia[c];
-  const double tau = std::sqrt(dot(sf, sf)) / B.area[c] + std::abs(twist) * B.radius[c] / B.polar[c];
+  const double beta = B.moment_factor[c];
+  const double bending = beta * (std::sqrt(dot(bm, bm)) * B.radius[c] / B.inertia[c]);
+  const double tau = std::sqrt(dot(sf, sf)) / B.area[c] + beta * std::abs(twist) * B.radius[c] / B.polar[c];
   const double sigma_c = -sigma_n + bending;
   const bool may_fail = (sigma_n + bending >= B.tensile[c]) |
                         (tau >= std::max(0.0, B.cohesion_lo[c] - sigma_n * B.tan_friction[c])) |

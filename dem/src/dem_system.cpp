@@ -326,18 +326,22 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
   ++rebuilds_;
 }
 
-void DemSystem::remove_particles(const std::vector<std::uint8_t>& remove) {
+void DemSystem::remove_particles(const std::vector<std::uint8_t>& remove, double carried) {
   const std::size_t n = particles_.size();
   if (remove.size() != n) throw std::invalid_argument("remove_particles: one flag per particle expected");
-  PairHistoryCopy history = take_pair_history();
   std::vector<int> keep;
   keep.reserve(n);
   for (std::size_t i = 0; i < n; ++i)
     if (!remove[i]) keep.push_back(int(i));
   if (keep.size() == n) {
-    rebuild_with(std::move(history));
+    rebuild_with(take_pair_history());
     return;
   }
+  auto contact_springs = [this] {
+    return std::visit([this](const auto& law) { return elastic_energy_with(law); }, law_);
+  };
+  const double springs_before = contact_springs();
+  PairHistoryCopy history = take_pair_history();
   // What leaves carries its energy out: booked as (negative) external work, so the balance holds.
   for (std::size_t i = 0; i < n; ++i)
     if (remove[i]) external_work_ -= particle_energy(i);
@@ -369,6 +373,8 @@ void DemSystem::remove_particles(const std::vector<std::uint8_t>& remove) {
   }
   rebuild_with(std::move(history));  // the power-iteration vectors restart: the size changed
   if (!bodies_.empty()) remake_bodies();
+  // The springs of the contacts that went with them (the others keep their histories and positions).
+  external_work_ -= springs_before - contact_springs() + carried;
 }
 
 void DemSystem::insert(const std::vector<SphereInit>& spheres, const std::vector<BondRequest>& bonds) {

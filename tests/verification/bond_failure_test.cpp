@@ -7,6 +7,7 @@
 //   then falls linearly to zero at u_f = 2G_f/σ_t (1e-6 of σ_t·A); the work of breaking it is G_f·A
 //   for both radii (2e-3: one increment of 10³), where a brittle bond's (½σ_t²·A·L₀/E) doubles with
 //   the radius; the force is (1 − D)× the elastic one on unloading (secant) and the damage stays.
+// - The moment factor β: a bond in pure bending or twist fails at the closed-form angle ∝ 1/β.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -141,8 +142,9 @@ Pull pull(BondRig& rig, double u_from, double u_to, int n,
     const double f = out.broke ? 0.0 : rig.bond.normal_force * (1.0 - rig.bond.damage);
     out.work += 0.5 * (f + f_prev) * (u - u_prev);
     out.peak = std::max(out.peak, f);
-    if (expected && !out.broke)
+    if (expected && !out.broke) {
       EXPECT_NEAR(f, expected(rig, u), 1e-6 * rig.p.tensile_strength * rig.bond.area) << u;
+    }
     u_prev = u;
     f_prev = f;
   }
@@ -195,4 +197,60 @@ TEST(SofteningBond, UnloadsOnTheSecantAndKeepsItsDamage) {
   EXPECT_EQ(rig.bond.damage, damage);
   EXPECT_NEAR(rig.bond.normal_force * (1.0 - damage), (1.0 - damage) * rig.bond.k_n * 0.25 * u_f,
               1e-9 * rig.p.tensile_strength * rig.bond.area);
+}
+
+namespace {
+
+// A bond bent (or twisted) by equal and opposite spins ±ω/2 of its spheres about `axis`: no shear
+// force and no turn of its frame, the moment rises as k·ωt. Returns the angle at which it broke
+// (−1 if it did not by `theta_max`) and the failure mode.
+struct Bent {
+  double theta = -1.0;
+  BondFailure mode = BondFailure::none;
+};
+Bent bend(BondParams p, const Vec3& axis, double theta_max, int steps) {
+  const double radius = 0.05, dt = 1e-4, omega = theta_max / (steps * dt);
+  Bond bond = make_bond(0, 1, 0, p, radius, radius, Vec3::Zero(), Vec3(2.0 * radius, 0.0, 0.0));
+  BondKinematics k;
+  k.x_a = Vec3::Zero();
+  k.x_b = Vec3(bond.length0, 0.0, 0.0);
+  k.v_a = k.v_b = k.v_a_damp = k.v_b_damp = Vec3::Zero();
+  k.w_a = k.w_a_damp = -0.5 * omega * axis;
+  k.w_b = k.w_b_damp = 0.5 * omega * axis;
+  k.inv_mass_a = k.inv_mass_b = k.inv_inertia_a = k.inv_inertia_b = 1.0;
+  for (int s = 1; s <= steps; ++s) {
+    const BondResult r = update_bond(bond, p, k, dt);
+    if (r.failure != BondFailure::none) return Bent{s * omega * dt, r.failure};
+  }
+  return Bent{};
+}
+
+}  // namespace
+
+// The moment factor β (bond.h, moment_factor; PFC's linear parallel bond): in pure bending the
+// outer-fibre stress is β·k_b·θ·R_b/I = β·E·θ·R_b/L₀, so a bond breaks in tension at
+// θ_t = σ_t·L₀/(β·E·R_b); in pure twist τ = β·k_t·θ·R_b/J = β·G·θ·R_b/L₀ reaches the cohesion at
+// θ_s = c·L₀/(β·G·R_b). Within one increment of 10³; β = 0 never breaks by moments.
+TEST(MomentFactor, MomentsEnterTheFailureStressesScaledByBeta) {
+  BondParams p;
+  p.youngs_modulus = 1e9;
+  p.shear_modulus = 4e8;
+  p.damping_ratio = 0.0;
+  p.tensile_strength = 0.6e6;
+  p.cohesion = 1.0e6;
+  const double L0 = 0.1, r_b = 0.05;
+  const double theta_t = p.tensile_strength * L0 / (p.youngs_modulus * r_b);
+  const double theta_s = p.cohesion * L0 / (p.shear_modulus * r_b);
+  for (const double beta : {1.0, 0.5, 0.25}) {
+    p.moment_factor = beta;
+    const Bent b = bend(p, Vec3::UnitZ(), 2.0 * theta_t / beta, 2000);
+    EXPECT_EQ(b.mode, BondFailure::tension) << "β = " << beta;
+    EXPECT_NEAR(b.theta, theta_t / beta, 1.5e-3 * theta_t / beta) << "bending, β = " << beta;
+    const Bent t = bend(p, Vec3::UnitX(), 2.0 * theta_s / beta, 2000);
+    EXPECT_EQ(t.mode, BondFailure::shear) << "β = " << beta;
+    EXPECT_NEAR(t.theta, theta_s / beta, 1.5e-3 * theta_s / beta) << "twist, β = " << beta;
+  }
+  p.moment_factor = 0.0;
+  EXPECT_LT(bend(p, Vec3::UnitZ(), 20.0 * theta_t, 2000).theta, 0.0);
+  EXPECT_LT(bend(p, Vec3::UnitX(), 20.0 * theta_s, 2000).theta, 0.0);
 }

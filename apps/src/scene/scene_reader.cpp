@@ -300,6 +300,7 @@ void read_bonds(Scene& scene, TableReader& r, IceSpec& body) {
     b.compressive_strength = br.number("compressive_strength");
     b.plastic_shortening = br.number("plastic_shortening");
     b.fracture_energy = br.number("fracture_energy");
+    b.moment_factor = br.number("moment_factor");
     if (b.fracture_energy > 0.0 && !std::isfinite(b.tensile_strength))
       br.fail("fracture_energy", "makes a bond soften past tensile_strength, which is unlimited");
     if (b.plastic_shortening > 0.0 && !std::isfinite(b.compressive_strength))
@@ -353,6 +354,7 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
     r.resolved().insert_or_assign("velocity", "current");
   }
   body.recycle = r.boolean("recycle");
+  if (body.kind == IceKind::level) body.fit_front = r.string("front") == "fit";
   read_pusher(r, body);
   if (body.rigid_floes) {  // a rigid floe has no bonds
     body.bonded = false;

@@ -236,6 +236,12 @@ void add_ice(std::vector<Section>& s) {
                 "kind = broken, spheres"),
            other("velocity", "[vx, vy, vz] or \"current\"", Computed{"\"current\""},
                  "m/s; \"current\" is zero without [water]", kGenerated),
+           word("front", std::string("lattice"), {"lattice", "fit"},
+                "\"lattice\": the sheet's cells stay on the lattice, so a curved structure meets its front "
+                "with gaps of up to a cell; \"fit\": each row facing the cylinder is drawn out along the "
+                "drift so its front cell stands 0.025 R off the skin, the shift fading over 10 cells "
+                "(docs/physics-choices.md \"Fitted front\")",
+                "kind = level"),
            flag("recycle", false,
                 "a window: ice leaving downstream (along x) comes back upstream as new floes of the same "
                 "statistics; excludes `pusher`",
@@ -289,6 +295,10 @@ void add_ice_details(std::vector<Section>& s) {
                "G_f, J/m²: 0 = a bond breaks at tensile_strength; above, it softens linearly to zero at the "
                "outer-fibre strain 2G_f/(σ_t·L₀), so that breaking it takes G_f·A whatever the sphere size "
                "(docs/failure-laws.md \"Softening bonds\")"),
+           num("moment_factor", 1.0, {0.0, 1.0, false, false},
+               "β: the share of the bending and twisting moments in the failure stresses, σ = F_n/A + "
+               "β·|M_b|·R_b/I, τ = |F_s|/A + β·|M_t|·R_b/J (PFC's moment-contribution factor; "
+               "docs/failure-laws.md \"Bending in the failure test\")"),
            num("friction_angle", 0.0, {0.0, 90.0, false, true}, "degrees"),
            num("radius_ratio", 1.0, {0.0, 1.0, true, false}, "bond radius / sphere radius"),
            num("damping_ratio", 0.1, non_negative(), ""),

@@ -1,7 +1,9 @@
 #include "brash/app/setup/ice_builder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "brash/app/errors.h"
 
@@ -34,6 +36,38 @@ double body_z_bottom(const Scene& scene, const IceSpec& body) {
   const double rho_i = scene.materials[std::size_t(body.material)].density;
   return scene.water.settings.level - rho_i / scene.water.settings.density * body.thickness;
 }
+
+namespace {
+constexpr double kFitGap = 0.025;   // the fitted front cell's gap to the skin, in R
+constexpr double kFitCells = 10.0;  // the shift fades to zero over this many cells behind the front
+
+// front = "fit" (docs/physics-choices.md "Fitted front"): each row of the sheet (cells of one y, all
+// layers) whose front faces the cylinder is drawn out along the drift `dir` (±1 along x): its front
+// cell moves to kFitGap·R off the skin and the cells behind it by a share that falls linearly to 0
+// over kFitCells cells, so the bonds there are longer by at most (gap ≤ one cell)/kFitCells and
+// start free of stress (they are made from these positions). A row whose front lies more than a
+// cell from the skin is not facing it and stays.
+void fit_front(std::vector<dem::SphereInit>& spheres, double R, double skin_radius, double dir) {
+  const double cell = 2.0 * R, reach = skin_radius + (1.0 + kFitGap) * R;
+  std::map<long, double> front;  // row (y / cell) → the front-most centre along the drift
+  auto row = [&](const dem::SphereInit& s) { return std::lround(std::floor(s.position.y() / cell)); };
+  for (const dem::SphereInit& s : spheres) {
+    if (dir * s.position.x() > 0.0) continue;  // downstream of the axis
+    auto [it, fresh] = front.try_emplace(row(s), s.position.x());
+    if (!fresh && dir * (s.position.x() - it->second) > 0.0) it->second = s.position.x();
+  }
+  for (dem::SphereInit& s : spheres) {
+    const auto it = front.find(row(s));
+    const double y = s.position.y();
+    if (it == front.end() || dir * s.position.x() > 0.0 || std::abs(y) >= reach) continue;
+    const double target = -dir * std::sqrt(reach * reach - y * y);
+    const double gap = dir * (target - it->second);
+    if (!(gap > 0.0) || gap > cell) continue;
+    const double behind = dir * (it->second - s.position.x());
+    s.position.x() += dir * gap * std::max(0.0, 1.0 - behind / (kFitCells * cell));
+  }
+}
+}  // namespace
 
 GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::Region2& region,
                             std::uint64_t seed, const Obstacles& obstacles, dem::ParticleId first_id,
@@ -80,6 +114,16 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
   ls.first_id = first_id;
   ls.first_floe = first_floe;
   out.lattice = dem::build_lattice_body(out.field, region, ls);
+  if (body.fit_front) {
+    const double drift = body_velocity(scene, body).x();
+    if (!obstacles.cylinder)
+      throw InputError(body.where + ": front = \"fit\" needs a [structure] cylinder to fit the front to");
+    if (drift == 0.0)
+      throw InputError(body.where +
+                       ": front = \"fit\" needs a drift along x (the body's velocity or "
+                       "water.current has no x component)");
+    fit_front(out.lattice.spheres, R, obstacles.radius, drift > 0.0 ? 1.0 : -1.0);
+  }
   if (body.pusher) {
     // The spheres within one cell of the upstream edge move at the pusher's velocity (docs/design/PHYSICS.md §1.3).
     const dem::Vec3 v = *body.pusher;

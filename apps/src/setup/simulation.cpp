@@ -221,6 +221,8 @@ void initialize(const Scene& scene, Simulation& sim) {
           "another body");
     }
   }
+  sim.monitored.assign(scene.output.monitor_particles.begin(), scene.output.monitor_particles.end());
+  std::sort(sim.monitored.begin(), sim.monitored.end());
   for (IceRecycler& r : sim.recyclers) r.apply(*sim.system, sim.ids, sim.floe_body);
 }
 
@@ -337,11 +339,30 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
   return sim;
 }
 
+namespace {
+// A cell whose plastic overlap with the structure has reached its radius R (its centre has reached the
+// skin) is crushed ice that the contact extrudes (docs/failure-laws.md "Crushed-through cells"): it
+// leaves the run with its energy, booked as outflow.
+constexpr double kCrushedThrough = 1.0;  // δ_p / R
+
+std::int64_t extrude_crushed_through(dem::DemSystem& system, coupling::StructureContacts& contacts,
+                                     const std::vector<dem::ParticleId>& monitored) {
+  double elastic = 0.0;
+  const std::vector<dem::ParticleId> ids = contacts.take_crushed_through(kCrushedThrough, monitored, elastic);
+  if (ids.empty()) return 0;
+  std::vector<std::uint8_t> remove(system.particles().size(), 0);
+  for (dem::ParticleId id : ids) remove[std::size_t(system.index_of(id))] = 1;
+  system.remove_particles(remove, elastic);
+  return std::int64_t(ids.size());
+}
+}  // namespace
+
 void Simulation::step() {
   if (calibration) calibration->drive(*system);
   if (structure) {
     structure->stepper->step();
     structure->waterline->accumulate(structure->contacts->contacts(), system->dt());
+    extruded += extrude_crushed_through(*system, *structure->contacts, monitored);
   } else {
     system->step();
   }
@@ -357,6 +378,7 @@ void Simulation::archive_state(dem::StateArchive& ar) {
   }
   ar.value("simulation/next_id", ids.next_id);
   ar.value("simulation/next_floe", ids.next_floe);
+  ar.value("simulation/extruded", extruded);
   ar.array("simulation/floe_body", floe_body);
   for (std::size_t k = 0; k < recyclers.size(); ++k)
     recyclers[k].archive_state(ar, "recycler/" + std::to_string(k) + "/");

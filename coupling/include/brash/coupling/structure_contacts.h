@@ -58,6 +58,13 @@ class StructureContacts : public dem::ExternalContacts {
   IceLoad take_ice_load();
   // Total impulse of force on the structure since the start (momentum checks).
   const Vec3& total_force_impulse() const { return total_impulse_; }
+  // Cells crushed through against the structure (docs/failure-laws.md "Crushed-through cells"): the
+  // ids, as of the last add_forces, whose plastic overlap at one of their contacts has reached
+  // `fraction`·R, except those in `keep` (sorted). Their histories are dropped and the elastic energy
+  // of their contacts (J) leaves elastic_energy() into `elastic`, for the caller to book with their
+  // removal. Empty without crushing contacts.
+  std::vector<dem::ParticleId> take_crushed_through(double fraction, const std::vector<dem::ParticleId>& keep,
+                                                    double& elastic);
   // A particle found behind the one-sided skin (its id), or −1.
   dem::ParticleId behind_skin() const { return behind_; }
   const std::vector<ContactRecord>& contacts() const { return records_; }
@@ -91,8 +98,10 @@ class StructureContacts : public dem::ExternalContacts {
     std::vector<int> listed;
   };
   std::vector<CandidateList> candidate_lists_;
-  std::vector<int> near_;        // particle indices near the surface this step
-  struct alignas(64) NearPart {  // a thread's share of near_ (own cache lines)
+  std::vector<int> near_;                  // particle indices near the surface this step
+  std::vector<dem::ParticleId> near_ids_;  // their ids (accumulation order)
+  std::vector<double> near_radius_;        // and radii
+  struct alignas(64) NearPart {            // a thread's share of near_ (own cache lines)
     std::vector<int> near;
     dem::ParticleId id_max = -1;
   };

@@ -36,6 +36,11 @@ struct BondParams {
   // 1 − D, D rising so that the outer-fibre stress falls linearly to 0 at κ_f = 2G_f/(σ_t·L₀), where
   // it breaks. The work of breaking it is G_f·A whatever L₀ (the crack band: Bažant & Oh 1983).
   double fracture_energy = 0.0;
+  // β, the moment-contribution factor of PFC's linear parallel bond (Itasca PFC 7 manual, "Linear
+  // Parallel Bond Model"; docs/failure-laws.md "Bending in the failure test"): the bending and twisting
+  // moments enter the failure stresses as σ = F_n/A + β·|M_b|·R_b/I and τ = |F_s|/A + β·|M_t|·R_b/J
+  // (and the yield test). 1 = Potyondy & Cundall (2004); the moments act on the spheres in full whatever β.
+  double moment_factor = 1.0;
   // Strain-rate dependence of the compressive strength σ_c and the cohesion c (ours,
   // docs/physics-choices.md §31): both are multiplied by rate_factor(ε̇) of the bond's low-pass
   // filtered axial strain rate. rate_transition = ε̇_t > 0 switches it on (0: rate-independent).

@@ -32,14 +32,14 @@ struct BondBatch {
   alignas(64) double sx[kCapacity], sy[kCapacity], sz[kCapacity], bx[kCapacity], by[kCapacity], bz[kCapacity];
   alignas(64) double twist[kCapacity], strain_rate[kCapacity], normal_force[kCapacity];
   // Constants of the bond: geometry, stiffnesses, dashpots, and of its parameter set: the tensile
-  // strength, the cohesion and compressive strength at the smallest rate factor, tan φ, and the
-  // strain-rate filter's weight min(1, dt/τ) (rate_on = 0: no rate dependence).
+  // strength, the cohesion and compressive strength at the smallest rate factor, tan φ, the moment
+  // factor β, and the strain-rate filter's weight min(1, dt/τ) (rate_on = 0: no rate dependence).
   alignas(64) double length0[kCapacity], area[kCapacity], radius[kCapacity], inertia[kCapacity],
       polar[kCapacity];
   alignas(64) double k_n[kCapacity], k_s[kCapacity], k_b[kCapacity], k_t[kCapacity];
   alignas(64) double c_n[kCapacity], c_s[kCapacity], c_b[kCapacity], c_t[kCapacity];
   alignas(64) double tensile[kCapacity], cohesion_lo[kCapacity], compressive_lo[kCapacity],
-      tan_friction[kCapacity];
+      tan_friction[kCapacity], moment_factor[kCapacity];
   alignas(64) double rate_weight[kCapacity];
   alignas(64) int rate_on[kCapacity];
   // Results: force on a, torques on a and b, energy dissipated over the step; scalar = 1 where
@@ -77,6 +77,7 @@ inline void BondBatch::push(int t, const Bond& bond, const BondParams& p, const 
   cohesion_lo[c] = k.cohesion_lo;
   compressive_lo[c] = k.compressive_lo;
   tan_friction[c] = k.tan_friction;
+  moment_factor[c] = p.moment_factor;
   rate_on[c] = p.rate_transition > 0.0;
   rate_weight[c] = rate_on[c] ? std::min(1.0, dt / p.rate_time) : 0.0;
 }

@@ -69,7 +69,9 @@ class DemSystem {
 
   // During a run (windowed domains): removes the particles with remove[i] != 0 (current order) with
   // their bonds (not counted as broken), or adds particles and bonds; both rebuild the neighbour list.
-  void remove_particles(const std::vector<std::uint8_t>& remove);
+  // What leaves carries its energy out as (negative) external work: kinetic, rotational, potential,
+  // its bonds' and its contacts' springs, and `carried` J more (its contacts with an outside body).
+  void remove_particles(const std::vector<std::uint8_t>& remove, double carried = 0.0);
   void insert(const std::vector<SphereInit>& spheres, const std::vector<BondRequest>& bonds);
 
   // Checkpoints: saves or loads (ar.loading()) the whole dynamic state: particles in their current

@@ -78,6 +78,7 @@ struct IceSpec {
   double floe_min = 0.0, floe_max = 0.0, floe_exponent = 0.0;  // broken
   std::optional<dem::Vec3> velocity;                           // nullopt = the current
   bool recycle = false;
+  bool fit_front = false;               // front = "fit": the rows facing the cylinder reach its skin (level)
   std::optional<dem::Vec3> pusher;      // prescribed velocity of the upstream edge
   bool pusher_follows_current = false;  // pusher = { velocity = "current" }: *pusher is the current
   bool bonded = true;                   // `bonds = false`: a loose lattice

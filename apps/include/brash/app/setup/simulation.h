@@ -37,8 +37,12 @@ struct Simulation {
   std::vector<IceRecycler> recyclers;
   std::int64_t recycle_every = 0;                 // steps between recycling passes
   std::unique_ptr<CalibrationProbe> calibration;  // [calibration] scenes
-  // One DEM step (and, every `substeps`, a structure step); recycling every `recycle_every` steps; a
-  // calibration loader driven before it.
+  // Cells crushed through against the structure and removed (docs/failure-laws.md "Crushed-through
+  // cells"); the monitored particles (sorted) are never removed.
+  std::int64_t extruded = 0;
+  std::vector<dem::ParticleId> monitored;
+  // One DEM step (and, every `substeps`, a structure step); crushed-through cells removed; recycling
+  // every `recycle_every` steps; a calibration loader driven before it.
   void step();
   // Checkpoints: the DEM system, the structure and its contacts, ids, recyclers and the calibration
   // probe. Load into a Simulation prepared from the same scene.
