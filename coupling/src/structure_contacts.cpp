@@ -382,6 +382,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         body.m_star = 1.0 / P.inv_mass[i];
         body.r_star = R;
         body.face_area = 4.0 * R * R;
+        body.plastic_max = kCrushReach * R;
         if (P.inv_inertia[i] > 0.0)
           body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;
         const dem::ContactKinematics kin{v_pred[i], w_pred[i], vs, Vec3::Zero()};
@@ -419,32 +420,40 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
 
 namespace brash::coupling {
 
-std::vector<dem::ParticleId> StructureContacts::take_crushed_through(double fraction,
-                                                                     const std::vector<dem::ParticleId>& keep,
-                                                                     double& elastic) {
-  std::vector<dem::ParticleId> out;
-  elastic = 0.0;
+std::vector<StructureContacts::AtLimit> StructureContacts::at_crushing_limit() const {
+  std::vector<AtLimit> out;
   if (!(crushed_ > 0.0)) return out;  // no crushing contact has yielded yet
   for (std::size_t k = 0; k < near_ids_.size(); ++k) {
     const dem::ParticleId id = near_ids_[k];
-    std::vector<History>& h = history_[std::size_t(id)];
-    const bool through = std::any_of(
-        h.begin(), h.end(), [&](const History& e) { return e.plastic >= fraction * near_radius_[k]; });
-    if (!through || std::binary_search(keep.begin(), keep.end(), id)) continue;
-    out.push_back(id);
-    elastic += elastic_part_[k];
-    h.clear();
+    for (const History& e : history_[std::size_t(id)]) {
+      if (e.plastic >= kCrushReach * near_radius_[k] * (1.0 - 1e-12)) {
+        out.push_back({id, e.point});
+        break;
+      }
+    }
   }
-  if (out.empty()) return out;
-  elastic_ -= elastic;
-  std::vector<dem::ParticleId> sorted = out;
-  std::sort(sorted.begin(), sorted.end());
-  with_history_.erase(std::remove_if(with_history_.begin(), with_history_.end(),
-                                     [&](dem::ParticleId id) {
-                                       return std::binary_search(sorted.begin(), sorted.end(), id);
-                                     }),
-                      with_history_.end());
   return out;
+}
+
+bool StructureContacts::touching(dem::ParticleId id) const {
+  return std::size_t(id) < history_.size() && !history_[std::size_t(id)].empty();
+}
+
+double StructureContacts::release(const std::vector<dem::ParticleId>& ids) {
+  std::vector<dem::ParticleId> sorted = ids;
+  std::sort(sorted.begin(), sorted.end());
+  auto listed = [&](dem::ParticleId id) { return std::binary_search(sorted.begin(), sorted.end(), id); };
+  double elastic = 0.0;
+  for (std::size_t k = 0; k < near_ids_.size(); ++k) {
+    if (!listed(near_ids_[k])) continue;
+    elastic += elastic_part_[k];
+    elastic_part_[k] = 0.0;
+    history_[std::size_t(near_ids_[k])].clear();
+  }
+  elastic_ -= elastic;
+  with_history_.erase(std::remove_if(with_history_.begin(), with_history_.end(), listed),
+                      with_history_.end());
+  return elastic;
 }
 
 void StructureContacts::archive_state(dem::StateArchive& ar) {

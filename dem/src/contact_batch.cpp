@@ -4,6 +4,7 @@
 #include "brash/dem/contact_batch.h"
 
 #include <cmath>
+#include <limits>
 
 #include "simd_clones.h"
 
@@ -33,7 +34,8 @@ template <class Law, bool kCrush>
                          B.friction[c],
                          B.tds[c],
                          B.crush[c],
-                         B.crush_area[c]};
+                         B.crush_area[c],
+                         std::numeric_limits<double>::infinity()};
     V3 xi{B.xix[c], B.xiy[c], B.xiz[c]};
     double plastic = B.plastic[c];
     const CoreResult r = contact_core<Law, kCrush>(law, in, dt, xi, plastic);

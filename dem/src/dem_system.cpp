@@ -377,6 +377,24 @@ void DemSystem::remove_particles(const std::vector<std::uint8_t>& remove, double
   external_work_ -= springs_before - contact_springs() + carried;
 }
 
+std::vector<std::array<int, 2>> DemSystem::touching(const std::vector<std::uint8_t>& mark) const {
+  std::vector<std::array<int, 2>> out;
+  const ParticleStore& P = particles_;
+  auto add = [&](int i, int j) {
+    if (mark[std::size_t(i)]) out.push_back({i, j});
+    if (mark[std::size_t(j)]) out.push_back({j, i});
+  };
+  for (std::size_t p = 0; p < list_.n_pairs(); ++p) {
+    const int i = list_.first[p], j = list_.second[p];
+    if (!pair_touch_[p] || !(mark[std::size_t(i)] || mark[std::size_t(j)])) continue;
+    const Vec3 x_j = list_.shift.empty() ? P.x[j] : Vec3(P.x[j] + list_.shift[p]);
+    if ((x_j - P.x[i]).norm() < P.radius[i] + P.radius[j]) add(i, j);
+  }
+  for (std::size_t k = 0; k < net_.bonds.size(); ++k)
+    if (!net_.bonds[k].broken) add(net_.ia[k], net_.ib[k]);
+  return out;
+}
+
 void DemSystem::insert(const std::vector<SphereInit>& spheres, const std::vector<BondRequest>& bonds) {
   for (const SphereInit& s : spheres) {
     if (s.material < 0 || s.material >= int(materials_.size()) || materials_[s.material].rigid)

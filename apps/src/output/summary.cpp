@@ -50,6 +50,7 @@ Json run_summary(const Scene& scene, const Simulation& sim, const RunTimes& time
             {"n_walls", scene.walls.size()},
             {"n_bonds", sys.bonds().size()},
             {"n_bonds_broken", sys.n_bonds_broken()},
+            {"n_extruded", sim.extruded},
             {"dt", sim.dt},
             {"dt_crit", sim.estimate.dt_crit},
             {"contact_time", sim.estimate.contact_time},

@@ -340,19 +340,38 @@ Simulation prepare_simulation(const Scene& scene, bool force_dt_flag, std::optio
 }
 
 namespace {
-// A cell whose plastic overlap with the structure has reached its radius R (its centre has reached the
-// skin) is crushed ice that the contact extrudes (docs/failure-laws.md "Crushed-through cells"): it
-// leaves the run with its energy, booked as outflow.
-constexpr double kCrushedThrough = 1.0;  // δ_p / R
+// A cell crushed to its centre against the structure (plastic overlap at kCrushReach·R) is consumed
+// once a cell behind it (touching it, within 60° of the skin's normal at its contact) touches the
+// skin itself: the follower has crushed through the rest of it, and the crushed ice is extruded
+// (docs/failure-laws.md "Crushed-through cells"). It leaves the run with its energy, booked as
+// outflow; monitored particles stay. Checked every kExtrudeEvery steps.
+constexpr std::int64_t kExtrudeEvery = 10;
 
 std::int64_t extrude_crushed_through(dem::DemSystem& system, coupling::StructureContacts& contacts,
                                      const std::vector<dem::ParticleId>& monitored) {
-  double elastic = 0.0;
-  const std::vector<dem::ParticleId> ids = contacts.take_crushed_through(kCrushedThrough, monitored, elastic);
+  const std::vector<coupling::StructureContacts::AtLimit> limit = contacts.at_crushing_limit();
+  if (limit.empty()) return 0;
+  const dem::ParticleStore& P = system.particles();
+  std::vector<std::uint8_t> mark(P.size(), 0);
+  std::vector<dem::Vec3> normal(P.size(), dem::Vec3::Zero());
+  for (const auto& a : limit) {
+    if (std::binary_search(monitored.begin(), monitored.end(), a.id)) continue;
+    const auto i = std::size_t(system.index_of(a.id));
+    mark[i] = 1;
+    normal[i] = (P.x[i] - a.point).normalized();
+  }
+  std::vector<std::uint8_t> remove(P.size(), 0);
+  std::vector<dem::ParticleId> ids;
+  for (const auto& [i, j] : system.touching(mark)) {
+    if (remove[std::size_t(i)] || !contacts.touching(P.id[std::size_t(j)])) continue;
+    const dem::Vec3 d = P.x[std::size_t(j)] - P.x[std::size_t(i)];
+    if (d.dot(normal[std::size_t(i)]) > 0.5 * d.norm()) {
+      remove[std::size_t(i)] = 1;
+      ids.push_back(P.id[std::size_t(i)]);
+    }
+  }
   if (ids.empty()) return 0;
-  std::vector<std::uint8_t> remove(system.particles().size(), 0);
-  for (dem::ParticleId id : ids) remove[std::size_t(system.index_of(id))] = 1;
-  system.remove_particles(remove, elastic);
+  system.remove_particles(remove, contacts.release(ids));
   return std::int64_t(ids.size());
 }
 }  // namespace
@@ -362,7 +381,8 @@ void Simulation::step() {
   if (structure) {
     structure->stepper->step();
     structure->waterline->accumulate(structure->contacts->contacts(), system->dt());
-    extruded += extrude_crushed_through(*system, *structure->contacts, monitored);
+    if (system->step_count() % kExtrudeEvery == 0)
+      extruded += extrude_crushed_through(*system, *structure->contacts, monitored);
   } else {
     system->step();
   }

@@ -58,13 +58,19 @@ class StructureContacts : public dem::ExternalContacts {
   IceLoad take_ice_load();
   // Total impulse of force on the structure since the start (momentum checks).
   const Vec3& total_force_impulse() const { return total_impulse_; }
-  // Cells crushed through against the structure (docs/failure-laws.md "Crushed-through cells"): the
-  // ids, as of the last add_forces, whose plastic overlap at one of their contacts has reached
-  // `fraction`·R, except those in `keep` (sorted). Their histories are dropped and the elastic energy
-  // of their contacts (J) leaves elastic_energy() into `elastic`, for the caller to book with their
-  // removal. Empty without crushing contacts.
-  std::vector<dem::ParticleId> take_crushed_through(double fraction, const std::vector<dem::ParticleId>& keep,
-                                                    double& elastic);
+  // Cells crushed to their centre (docs/failure-laws.md "Crushed-through cells"): a crushing contact's
+  // plastic overlap stops at kCrushReach·R, where the contact turns elastic. at_crushing_limit lists,
+  // as of the last add_forces, the ids that have reached it and the contact's point on the skin;
+  // touching says whether an id touched the structure then; release drops the contacts of ids about
+  // to be removed and takes their elastic energy out of elastic_energy(), returning it (J).
+  static constexpr double kCrushReach = 0.9;
+  struct AtLimit {
+    dem::ParticleId id;
+    Vec3 point;
+  };
+  std::vector<AtLimit> at_crushing_limit() const;
+  bool touching(dem::ParticleId id) const;
+  double release(const std::vector<dem::ParticleId>& ids);
   // A particle found behind the one-sided skin (its id), or −1.
   dem::ParticleId behind_skin() const { return behind_; }
   const std::vector<ContactRecord>& contacts() const { return records_; }

@@ -22,6 +22,7 @@
 //             and p_c·A_mid·Δδ_p is dissipated (crushing; A_mid at δ − ½δ̇·dt, the middle of the
 //             step's closure); unloading is elastic on δ − δ_p.
 #include <cmath>
+#include <limits>
 
 #include "brash/dem/contact_params.h"
 #include "brash/dem/types.h"
@@ -56,6 +57,10 @@ struct ContactBody {
   double r_star = 0.0;           // effective radius
   double rolling_inertia = 0.0;  // I_r of Ai et al.; only read with rolling resistance
   double face_area = 0.0;        // (2·min R)², m²: the crushing area "face"; only read with crushing
+  // The largest plastic overlap δ_p,max, m: past it a crushing contact stays elastic on δ − δ_p,max
+  // (a cell crushed to its centre against the structure; docs/failure-laws.md "Crushed-through
+  // cells"); only read with crushing.
+  double plastic_max = std::numeric_limits<double>::infinity();
 };
 
 struct ContactResult {
@@ -96,6 +101,7 @@ struct CoreContact {
   double e_star, g_star, gamma, friction, tangential_damping_scale;  // as PairParams
   double crush_pressure;  // p_c, Pa (read only by the crushing kernel)
   double crush_area;      // A, m², of the cap p_c·A; 0: the contact's area πR*δ
+  double plastic_max;     // δ_p,max, m (ContactBody; ∞ = no limit)
 };
 struct CoreResult {
   kernel::V3 force_i, torque_i, torque_j;
@@ -120,12 +126,17 @@ template <class Law>
   const bool yield = el.force > cap;
   const double de_cap = law.elastic_overlap(c.e_star, c.r_star, yield ? cap : 0.0);
   const NormalElastic at_cap = law.normal(c.e_star, c.g_star, c.r_star, de_cap);
-  const double dp_new = yield ? c.overlap - de_cap : dp;
+  const double dp_yield = yield ? c.overlap - de_cap : dp;
+  // At δ_p,max the overlap stops being plastic: the contact is elastic on δ − δ_p,max, above the cap.
+  const bool limited = dp_yield > c.plastic_max;
+  const double dp_new = limited ? c.plastic_max : dp_yield;
+  const NormalElastic beyond =
+      law.normal(c.e_star, c.g_star, c.r_star, limited ? c.overlap - c.plastic_max : 0.0);
   const double area_mid = face ? c.crush_area : M_PI * c.r_star * (c.overlap - 0.5 * closure);
   const double w = (c.crush_pressure * area_mid) * (dp_new - dp);
   work = (yield & !fresh) ? w : 0.0;
   plastic = dp_new;
-  return yield ? at_cap : el;
+  return limited ? beyond : (yield ? at_cap : el);
 }
 
 // Normal and tangential spring–damper–slider, without rolling resistance. Written without branches
@@ -257,7 +268,8 @@ template <class Law>
                       p.friction,
                       p.tangential_damping_scale,
                       p.crush_pressure,
-                      p.crush_face ? b.face_area : 0.0};
+                      p.crush_face ? b.face_area : 0.0,
+                      b.plastic_max};
   kernel::V3 xi = v3(h.xi);
   const CoreResult r =
       p.crushing() ? contact_core<Law, true>(law, c, dt, xi, h.plastic) : contact_core(law, c, dt, xi);

@@ -8,6 +8,7 @@
 // particles (rows run in order within a block), else later from the pair's slot, in pair order;
 // reductions run over fixed blocks in a fixed order. A run therefore gives the same bits at any
 // OpenMP thread count (same build, same machine).
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -73,6 +74,9 @@ class DemSystem {
   // its bonds' and its contacts' springs, and `carried` J more (its contacts with an outside body).
   void remove_particles(const std::vector<std::uint8_t>& remove, double carried = 0.0);
   void insert(const std::vector<SphereInit>& spheres, const std::vector<BondRequest>& bonds);
+  // The particles touching a marked one (`mark` by index): overlapping it, or joined to it by an
+  // intact bond; pairs (marked index, other index), a pair of two marked ones both ways.
+  std::vector<std::array<int, 2>> touching(const std::vector<std::uint8_t>& mark) const;
 
   // Checkpoints: saves or loads (ar.loading()) the whole dynamic state: particles in their current
   // order, contact and bond histories, the neighbour list with its reference positions, bonds and
