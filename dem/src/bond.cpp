@@ -16,15 +16,18 @@ double damper(double zeta, double k, double inv_sum) {
 
 // A bond whose compressive outer-fibre stress reached its strength `yield_stress` (bond.h,
 // plastic_shortening): without plasticity it breaks; with it the axial force is returned to the
-// yield surface, F_n = −(σ_y − σ_bending)·A, the plastic shortening takes up the difference and its
-// work F_n·ΔΔL_p is `work`. It breaks when bending alone reaches σ_y or ΔL_p reaches −ε_p·L₀.
+// yield surface, F_n = −(σ_y − σ_bending)·A, and the plastic shortening takes up the difference. Its
+// work is ½(F_old + F_n)·ΔΔL_p, F_old the force of the step before: what the step's work on the bond,
+// ½(F_old + F_n)·ΔL, leaves after the change of the elastic energy, so the balance closes also while
+// the yield stress moves (rate dependence, bending). It breaks when bending alone reaches σ_y or
+// ΔL_p reaches −ε_p·L₀.
 BondFailure yield_in_compression(Bond& bond, const BondParams& p, double yield_stress, double bending,
-                                 double length, double& work) {
+                                 double length, double force_old, double& work) {
   const double axial = yield_stress - bending;  // the compressive axial stress the bond can carry
   if (!(p.plastic_shortening > 0.0) || !(axial > 0.0)) return BondFailure::compression;
   const double force = -axial * bond.area;
   const double plastic = length - bond.length0 - force / bond.k_n;
-  work += force * (plastic - bond.plastic);  // both ≤ 0 while it shortens: positive work
+  work += 0.5 * (force_old + force) * (plastic - bond.plastic);  // both ≤ 0 while it shortens: work > 0
   bond.plastic = plastic;
   bond.normal_force = force;
   return -plastic >= p.plastic_shortening * bond.length0 ? BondFailure::compression : BondFailure::none;
@@ -176,6 +179,7 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
     bond.bend_moment += (bond.k_b * dt) * w_t;
     bond.twist_moment += bond.k_t * dt * w_n;
   }
+  const double force_old = bond.normal_force;
   bond.normal_force = bond.k_n * (length - bond.length0 - bond.plastic);
   if (dt > 0.0 && p.rate_transition > 0.0) {
     // First-order low-pass filter of ε̇ = v_rel·n / L₀ (the signed rate: oscillations average out).
@@ -201,8 +205,8 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
       if (tau >= std::max(0.0, f_rate * p.cohesion - sigma_n * c.tan_friction)) {
         r.failure = BondFailure::shear;
       } else if (sigma_c >= f_rate * p.compressive_strength) {
-        r.failure =
-            yield_in_compression(bond, p, f_rate * p.compressive_strength, bending, length, r.crushed);
+        r.failure = yield_in_compression(bond, p, f_rate * p.compressive_strength, bending, length, force_old,
+                                         r.crushed);
       }
     }
   }

@@ -8,6 +8,7 @@
 //   for both radii (2e-3: one increment of 10³), where a brittle bond's (½σ_t²·A·L₀/E) doubles with
 //   the radius; the force is (1 − D)× the elastic one on unloading (secant) and the damage stays.
 // - The moment factor β: a bond in pure bending or twist fails at the closed-form angle ∝ 1/β.
+// - A plastic bond whose yield stress moves books the work done on it less its elastic energy (1e-9).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -253,4 +254,32 @@ TEST(MomentFactor, MomentsEnterTheFailureStressesScaledByBeta) {
   p.moment_factor = 0.0;
   EXPECT_LT(bend(p, Vec3::UnitZ(), 20.0 * theta_t, 2000).theta, 0.0);
   EXPECT_LT(bend(p, Vec3::UnitX(), 20.0 * theta_s, 2000).theta, 0.0);
+}
+
+// A plastic bond whose yield stress moves (rate dependence: the shortening speed alternates between
+// two values every 50 steps, so the filtered strain rate and σ_c·rate_factor rise and fall): the
+// plastic work it books equals the work done on it, Σ ½(F_old + F)·Δu, less its elastic energy at
+// the end, to round-off (1e-9), where booking F·ΔΔL_p missed the energy released as the yield stress
+// fell.
+TEST(PlasticBond, WorkBalancesWhileTheYieldStressMoves) {
+  BondRig rig(0.05);
+  rig.p.rate_transition = 1.0;  // 1/s; the bond's rate is about 0.1–0.5 /s here
+  rig.p.rate_time = 0.01;
+  const double du_fast = 5e-6, du_slow = 1e-6;
+  double u = 0.0, u_prev = 0.0, f_prev = 0.0, work_in = 0.0, booked = 0.0;
+  int yielded = 0;
+  for (int k = 0; k < 1500; ++k) {  // to 4.5 mm: short of the break at ε_p·L₀ = 5 mm
+    u += (k / 50) % 2 == 0 ? du_fast : du_slow;
+    const BondResult r = rig.to(u, u_prev);
+    ASSERT_EQ(r.failure, BondFailure::none) << k;
+    const double f = -rig.bond.normal_force;
+    work_in += 0.5 * (f_prev + f) * (u - u_prev);
+    booked += r.crushed;
+    yielded += r.crushed > 0.0 ? 1 : 0;
+    u_prev = u;
+    f_prev = f;
+  }
+  ASSERT_GT(yielded, 1000) << "it yielded over most of the loading";
+  const double elastic = 0.5 * f_prev * f_prev / rig.bond.k_n;
+  EXPECT_NEAR(booked, work_in - elastic, 1e-9 * work_in);
 }
