@@ -113,7 +113,7 @@ struct CoreResult {
 // (kFreshContact counts as 0 and its yield as no work); `work` the crushing work of the step, at
 // the cap of the middle of the step's closure `closure` = δ̇·dt. Branch-free like contact_core.
 // With p_c = ∞ the cap is ∞ and the elastic state is law.normal(δ).
-template <class Law>
+template <class Law, bool kLimit = false>
 [[gnu::always_inline]] inline NormalElastic crushing_normal(const Law& law, const CoreContact& c,
                                                             double closure, double& plastic, double& work) {
   const bool fresh = plastic < 0.0;
@@ -127,11 +127,13 @@ template <class Law>
   const double de_cap = law.elastic_overlap(c.e_star, c.r_star, yield ? cap : 0.0);
   const NormalElastic at_cap = law.normal(c.e_star, c.g_star, c.r_star, de_cap);
   const double dp_yield = yield ? c.overlap - de_cap : dp;
-  // At δ_p,max the overlap stops being plastic: the contact is elastic on δ − δ_p,max, above the cap.
-  const bool limited = dp_yield > c.plastic_max;
+  // kLimit (a finite δ_p,max): at δ_p,max the overlap stops being plastic, and the contact is
+  // elastic on δ − δ_p,max, above the cap. Without it (pairs, the batched kernel) nothing is formed.
+  const bool limited = kLimit && dp_yield > c.plastic_max;
   const double dp_new = limited ? c.plastic_max : dp_yield;
-  const NormalElastic beyond =
-      law.normal(c.e_star, c.g_star, c.r_star, limited ? c.overlap - c.plastic_max : 0.0);
+  NormalElastic beyond = el;
+  if constexpr (kLimit)
+    beyond = law.normal(c.e_star, c.g_star, c.r_star, limited ? c.overlap - c.plastic_max : 0.0);
   const double area_mid = face ? c.crush_area : M_PI * c.r_star * (c.overlap - 0.5 * closure);
   const double w = (c.crush_pressure * area_mid) * (dp_new - dp);
   work = (yield & !fresh) ? w : 0.0;
@@ -143,7 +145,7 @@ template <class Law>
 // (every quotient and root is formed, then selected), so that a loop over many contacts vectorizes
 // (contact_batch.h); the selected values are exactly those of the branching form.
 // kCrush: with local crushing (crushing_normal; `plastic` is δ_p), else `plastic` is not read.
-template <class Law, bool kCrush = false>
+template <class Law, bool kCrush = false, bool kLimit = false>
 [[gnu::always_inline]] inline CoreResult contact_core(const Law& law, const CoreContact& c, double dt,
                                                       kernel::V3& xi, double& plastic) {
   using namespace kernel;
@@ -157,7 +159,7 @@ template <class Law, bool kCrush = false>
   const V3 vt = vc - vn * n;
 
   double crushed = 0.0;
-  const NormalElastic el = kCrush ? crushing_normal(law, c, vn * dt, plastic, crushed)
+  const NormalElastic el = kCrush ? crushing_normal<Law, kLimit>(law, c, vn * dt, plastic, crushed)
                                   : law.normal(c.e_star, c.g_star, c.r_star, c.overlap);
 
   // Normal force, clipped at zero.
@@ -271,8 +273,10 @@ template <class Law>
                       p.crush_face ? b.face_area : 0.0,
                       b.plastic_max};
   kernel::V3 xi = v3(h.xi);
-  const CoreResult r =
-      p.crushing() ? contact_core<Law, true>(law, c, dt, xi, h.plastic) : contact_core(law, c, dt, xi);
+  const CoreResult r = !p.crushing() ? contact_core(law, c, dt, xi)
+                       : std::isfinite(b.plastic_max)
+                           ? contact_core<Law, true, true>(law, c, dt, xi, h.plastic)
+                           : contact_core<Law, true>(law, c, dt, xi, h.plastic);
   h.xi = kernel::vec(xi);
   out.force_i = kernel::vec(r.force_i);
   out.torque_i = kernel::vec(r.torque_i);
