@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "brash/coupling/load_transfer.h"
 #include "brash/coupling/sphere_triangle.h"
@@ -372,6 +374,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
           ch.xi = hist[std::size_t(best)].xi;
           ch.rolling = hist[std::size_t(best)].rolling;
           ch.plastic = hist[std::size_t(best)].plastic;
+          ch.brittle = hist[std::size_t(best)].brittle;
         }
         dem::ContactGeometry g;
         g.normal = -nc;
@@ -388,7 +391,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         const dem::ContactKinematics kin{v_pred[i], w_pred[i], vs, Vec3::Zero()};
         dem::ContactResult res;
         contact_force(law, pairs_(P.material[i], material_), g, kin, body, dt, ch, res);
-        new_hist.push_back({p, ch.xi, ch.rolling, ch.plastic});
+        new_hist.push_back({p, ch.xi, ch.rolling, ch.plastic, ch.brittle});
         const Vec3 r_i = g.lever_i * g.normal;
         ContactRecord rec;
         rec.particle = P.id[i];
@@ -457,7 +460,9 @@ double StructureContacts::release(const std::vector<dem::ParticleId>& ids) {
 }
 
 void StructureContacts::archive_state(dem::StateArchive& ar) {
-  // Histories of the particles that have them: (id, count) pairs and the entries in that order.
+  // Histories of the particles that have them: (id, count) pairs and the entries in that order,
+  // kHistoryWidth numbers each (checkpoints before the rate law have 10: no brittle state).
+  constexpr std::size_t kHistoryWidth = 11;
   std::vector<std::int64_t> index;
   std::vector<double> entries;
   if (!ar.loading()) {
@@ -465,8 +470,9 @@ void StructureContacts::archive_state(dem::StateArchive& ar) {
       const std::vector<History>& h = history_[std::size_t(id)];
       index.insert(index.end(), {id, std::int64_t(h.size())});
       for (const History& e : h)
-        entries.insert(entries.end(), {e.point.x(), e.point.y(), e.point.z(), e.xi.x(), e.xi.y(), e.xi.z(),
-                                       e.rolling.x(), e.rolling.y(), e.rolling.z(), e.plastic});
+        entries.insert(entries.end(),
+                       {e.point.x(), e.point.y(), e.point.z(), e.xi.x(), e.xi.y(), e.xi.z(), e.rolling.x(),
+                        e.rolling.y(), e.rolling.z(), e.plastic, e.brittle ? 1.0 : 0.0});
     }
   }
   ar.integers("structure_contacts/history_index", index);
@@ -483,14 +489,22 @@ void StructureContacts::archive_state(dem::StateArchive& ar) {
   if (ar.loading()) {
     for (std::vector<History>& h : history_) h.clear();
     with_history_.clear();
+    std::size_t count = 0;
+    for (std::size_t k = 0; k + 1 < index.size(); k += 2) count += std::size_t(index[k + 1]);
+    const std::size_t width = count > 0 && entries.size() == 10 * count ? 10 : kHistoryWidth;
+    if (entries.size() != width * count)
+      throw std::runtime_error("checkpoint: structure_contacts/history has " +
+                               std::to_string(entries.size()) + " numbers for " + std::to_string(count) +
+                               " contacts");
     std::size_t e = 0;
     for (std::size_t k = 0; k + 1 < index.size(); k += 2) {
       const auto id = std::size_t(index[k]);
       if (history_.size() <= id) history_.resize(id + 1);
       std::vector<History>& h = history_[id];
-      for (std::int64_t c = 0; c < index[k + 1]; ++c, e += 10) {
-        const double* r = &entries.at(e + 9) - 9;
-        h.push_back(History{Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8]), r[9]});
+      for (std::int64_t c = 0; c < index[k + 1]; ++c, e += width) {
+        const double* r = &entries[e];
+        h.push_back(History{Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8]), r[9],
+                            width > 10 && r[10] != 0.0});
       }
       with_history_.push_back(dem::ParticleId(id));
     }

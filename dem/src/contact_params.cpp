@@ -38,7 +38,13 @@ PairTable::PairTable(const std::vector<Material>& materials, const ContactSettin
       }
       p.gamma = damping_for_restitution(settings.law, p.restitution);
       p.crush_pressure = std::min(ma.crushing_pressure, mb.crushing_pressure);
-      p.crush_face = ma.crushing_pressure <= mb.crushing_pressure ? ma.crushing_face : mb.crushing_face;
+      const Material& crusher = ma.crushing_pressure <= mb.crushing_pressure ? ma : mb;
+      p.crush_face = crusher.crushing_face;
+      if (p.crushing()) {
+        p.ductile_pressure = crusher.ductile_pressure;
+        p.creep_speed = crusher.transition_speed;
+        p.creep_exponent = crusher.creep_exponent;
+      }
       p.rolling_friction = settings.rolling_friction;
       p.rolling_damping = settings.rolling_damping;
       p.tangential_damping_scale =

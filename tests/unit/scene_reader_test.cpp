@@ -200,6 +200,29 @@ fracture_energy = 50.0
                                                 "crushing_pressure = 1.5e6\ncrushing_area = \"contact\"")),
                       {});
   EXPECT_FALSE(contact.materials[0].crushing_face);
+  // The rate law: a ductile pressure above the brittle one, with its transition speed.
+  const std::string rate = "crushing_pressure = 1.5e6\nductile_pressure = 3.0e6\ntransition_speed = 0.02";
+  const app::Scene rated = app::read_scene(
+      test::write_file(dir / "rate.toml", replaced(level, "crushing_pressure = 1.5e6", rate)), {});
+  EXPECT_EQ(rated.materials[0].ductile_pressure, 3.0e6);
+  EXPECT_EQ(rated.materials[0].transition_speed, 0.02);
+  EXPECT_EQ(rated.materials[0].creep_exponent, 3.0) << "Glen's n is the default";
+  e = error_of(
+      replaced(level, "crushing_pressure = 1.5e6", "crushing_pressure = 1.5e6\nductile_pressure = 1.0e6"));
+  EXPECT_NE(e.find("materials.ice.ductile_pressure"), std::string::npos) << e;
+  EXPECT_NE(e.find("above crushing_pressure"), std::string::npos) << e;
+  e = error_of(
+      replaced(level, "crushing_pressure = 1.5e6", "crushing_pressure = 1.5e6\nductile_pressure = 3.0e6"));
+  EXPECT_NE(e.find("materials.ice.transition_speed"), std::string::npos) << e;
+  e = error_of(replaced(level, "crushing_pressure = 1.5e6", rate + "\ncreep_exponent = 0.5"));
+  EXPECT_NE(e.find("materials.ice.creep_exponent"), std::string::npos) << e;
+  const app::Scene stray = app::read_scene(
+      test::write_file(dir / "stray.toml",
+                       replaced(level, "crushing_pressure = 1.5e6", "transition_speed = 0.02")),
+      {});
+  EXPECT_NE(std::find(stray.unused_keys.begin(), stray.unused_keys.end(), "materials.ice.transition_speed"),
+            stray.unused_keys.end())
+      << "without a ductile pressure the key does not apply";
 }
 
 // [[wall]] velocity: absent is a wall at rest; "current" is the (overridden) current; another string

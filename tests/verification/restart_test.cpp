@@ -95,6 +95,17 @@ TEST(Restart, RateDependentBondsAreBitIdentical) {
       7000);
 }
 
+TEST(Restart, RateDependentCrushingIsBitIdentical) {
+  // The sheet crushing on the pile under the rate law (docs/failure-laws.md "Rate-dependent
+  // crushing"): each structure contact's failure state is state; closure at 0.2 m/s against a
+  // transition at 0.1 m/s fails contacts brittly, and those the sheet's bouncing slows creep again.
+  check_restart(
+      "restart_rate_crushing", test::scenes_dir() / "level_ice_pile.toml",
+      "--set run.duration=0.5 --set ice.0.bonds.tensile_strength=3e6 --set materials.ice.crushing_pressure=0.5e6 "
+      "--set materials.ice.ductile_pressure=1e6 --set materials.ice.transition_speed=0.1",
+      7000);
+}
+
 TEST(Restart, RecycledWindowIsBitIdentical) {
   const std::filesystem::path dir = test::fresh_dir("restart_window_scene");
   const std::filesystem::path scene = test::write_file(dir / "window.toml", R"(

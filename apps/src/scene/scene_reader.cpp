@@ -105,8 +105,18 @@ void read_materials(Scene& scene, const toml::table& root, toml::table& resolved
     m.crushing_pressure = r.number("crushing_pressure");
     if (std::isfinite(m.crushing_pressure)) {
       m.crushing_face = r.string("crushing_area") == "face";
+      m.ductile_pressure = r.number("ductile_pressure");
+      if (std::isfinite(m.ductile_pressure)) {
+        if (!(m.ductile_pressure > m.crushing_pressure))
+          r.fail("ductile_pressure", "expected a pressure above crushing_pressure (" +
+                                         std::to_string(m.crushing_pressure) + " Pa), the brittle branch");
+        m.transition_speed = r.required_number("transition_speed");
+        m.creep_exponent = r.number("creep_exponent");
+      } else {
+        r.unused({"transition_speed", "creep_exponent"});
+      }
     } else {
-      r.unused({"crushing_area"});
+      r.unused({"crushing_area", "ductile_pressure", "transition_speed", "creep_exponent"});
     }
     r.finish(scene.unused_keys);
     scene.materials.push_back(m);

@@ -178,6 +178,16 @@ void add_materials_contact(std::vector<Section>& s) {
                "the area p_c acts on: the face of the cell a sphere stands for, (2R)², or the contact's πR*δ "
                "(Thornton's elastic–plastic sphere)",
                "crushing_pressure < inf"),
+           num("ductile_pressure", kInf, positive(),
+               "Pa, > crushing_pressure; rate-dependent crushing against the structure: the failed zone creeps, "
+               "fails brittly at this pressure and crushes on at crushing_pressure (docs/failure-laws.md "
+               "\"Rate-dependent crushing\"); inf = no rate law",
+               "crushing_pressure < inf"),
+           num("transition_speed", Required{}, positive(),
+               "m/s; the closure speed at which the failed zone creeps at ductile_pressure (4·D·ε̇_t)",
+               "ductile_pressure < inf"),
+           num("creep_exponent", 3.0, {1.0, 10.0, false, false}, "n of the creep law (Glen 1955)",
+               "ductile_pressure < inf"),
            flag("rigid", false, "no compliance in contacts; only walls may be rigid"),
        }});
   s.push_back(

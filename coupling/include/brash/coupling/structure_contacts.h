@@ -83,6 +83,7 @@ class StructureContacts : public dem::ExternalContacts {
   struct History {
     Vec3 point, xi, rolling;
     double plastic = dem::kFreshContact;  // δ_p of a crushing contact (contact_kernel.h)
+    bool brittle = false;                 // its failure state under the rate law
   };
   struct Scratch;  // a thread's narrow-phase scratch (structure_contacts.cpp)
   template <class Law>

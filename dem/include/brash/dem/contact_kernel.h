@@ -21,6 +21,14 @@
 //             376:20170335). At the cap the plastic overlap δ_p grows so that f_el(δ − δ_p) = p_c·A,
 //             and p_c·A_mid·Δδ_p is dissipated (crushing; A_mid at δ − ½δ̇·dt, the middle of the
 //             step's closure); unloading is elastic on δ − δ_p.
+// Rate:       with a ductile pressure p_d (structure contacts only; docs/failure-laws.md
+//             "Rate-dependent crushing"), the overlap also creeps, δ̇_p = v_t·(F/(p_d·A))^n (power-law
+//             creep of the failed zone; n = 3, Glen 1955), so that steady closure at c < v_t carries
+//             p_d·(c/v_t)^(1/n). A contact whose force reaches p_d·A fails brittly: its cap falls to
+//             p_c·A until its force drops below that cap (its closure slower than the creep at p_c),
+//             when it creeps again. The plastic steps are taken at the step's overlap, so the work
+//             dissipated is the elastic energy they release.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -39,6 +47,7 @@ struct ContactHistory {
   Vec3 xi = Vec3::Zero();          // accumulated tangential displacement of i relative to j, m
   Vec3 rolling = Vec3::Zero();     // rolling spring moment on i, N·m
   double plastic = kFreshContact;  // δ_p, m, with a crushing pressure (kFreshContact: new)
+  bool brittle = false;            // with a ductile pressure: failed brittly, at the cap p_c·A
 };
 
 struct ContactGeometry {
@@ -102,6 +111,11 @@ struct CoreContact {
   double crush_pressure;  // p_c, Pa (read only by the crushing kernel)
   double crush_area;      // A, m², of the cap p_c·A; 0: the contact's area πR*δ
   double plastic_max;     // δ_p,max, m (ContactBody; ∞ = no limit)
+  // The rate law (the header's "Rate"; read only with a finite δ_p,max): p_d, Pa (∞: none), the
+  // creep speed v_t at p_d, m/s, and the creep exponent n.
+  double ductile_pressure = std::numeric_limits<double>::infinity();
+  double creep_speed = 0.0;
+  double creep_exponent = 3.0;
 };
 struct CoreResult {
   kernel::V3 force_i, torque_i, torque_j;
@@ -141,13 +155,56 @@ template <class Law, bool kLimit = false>
   return limited ? beyond : (yield ? at_cap : el);
 }
 
+// The normal elastic state with the rate law (the header's "Rate"): `plastic` is δ_p and `brittle`
+// the contact's failure state, both updated; `work` the crushing work of the step (none at a
+// contact's first step, as in crushing_normal): F·Δδ_p at the step's force, as crushing_normal books
+// the cap, and at a brittle failure the elastic energy the drop releases. Past δ_p,max the contact is
+// elastic on δ − δ_p,max.
+template <class Law>
+inline NormalElastic rate_crushing_normal(const Law& law, const CoreContact& c, double& plastic,
+                                          bool& brittle, double dt, double& work) {
+  const bool fresh = plastic < 0.0;
+  const double dp_old = fresh ? 0.0 : plastic;
+  double dp = dp_old;
+  const double area = c.crush_area > 0.0 ? c.crush_area : M_PI * c.r_star * c.overlap;
+  const double f_ductile = c.ductile_pressure * area, f_brittle = c.crush_pressure * area;
+  auto elastic = [&](double p) {
+    return law.normal(c.e_star, c.g_star, c.r_star, std::max(c.overlap - p, 0.0));
+  };
+  NormalElastic el = elastic(dp);
+  const double loaded = el.energy;
+  if (el.force > 0.0 && dp < c.plastic_max) {  // creep of the failed zone
+    const double creep = dt * c.creep_speed * std::pow(el.force / f_ductile, c.creep_exponent);
+    dp = std::min(dp + creep, c.overlap);
+    el = elastic(dp);
+  }
+  const bool fails = !brittle && el.force > f_ductile;
+  if (fails)
+    brittle = true;  // brittle failure: the cap falls to p_c·A
+  else if (brittle && !(el.force > f_brittle))
+    brittle = false;  // below its cap: the failed zone creeps again
+  if (brittle && el.force > f_brittle) {
+    dp = c.overlap - law.elastic_overlap(c.e_star, c.r_star, f_brittle);
+    el = elastic(dp);
+  }
+  if (dp > c.plastic_max) {  // crushed through (crushing_normal's kLimit)
+    dp = std::max(c.plastic_max, dp_old);
+    el = elastic(dp);
+  }
+  work = fresh ? 0.0 : fails ? loaded - el.energy : el.force * (dp - dp_old);
+  plastic = dp;
+  return el;
+}
+
 // Normal and tangential spring–damper–slider, without rolling resistance. Written without branches
 // (every quotient and root is formed, then selected), so that a loop over many contacts vectorizes
 // (contact_batch.h); the selected values are exactly those of the branching form.
 // kCrush: with local crushing (crushing_normal; `plastic` is δ_p), else `plastic` is not read.
+// kLimit: a finite δ_p,max, and the rate law where c has a ductile pressure (`brittle` its state).
 template <class Law, bool kCrush = false, bool kLimit = false>
 [[gnu::always_inline]] inline CoreResult contact_core(const Law& law, const CoreContact& c, double dt,
-                                                      kernel::V3& xi, double& plastic) {
+                                                      kernel::V3& xi, double& plastic,
+                                                      bool* brittle = nullptr) {
   using namespace kernel;
   const V3& n = c.normal;
 
@@ -159,8 +216,15 @@ template <class Law, bool kCrush = false, bool kLimit = false>
   const V3 vt = vc - vn * n;
 
   double crushed = 0.0;
-  const NormalElastic el = kCrush ? crushing_normal<Law, kLimit>(law, c, vn * dt, plastic, crushed)
-                                  : law.normal(c.e_star, c.g_star, c.r_star, c.overlap);
+  NormalElastic el;
+  if constexpr (kLimit) {
+    el = brittle && c.ductile_pressure < std::numeric_limits<double>::infinity()
+             ? rate_crushing_normal(law, c, plastic, *brittle, dt, crushed)
+             : crushing_normal<Law, kLimit>(law, c, vn * dt, plastic, crushed);
+  } else {
+    el = kCrush ? crushing_normal<Law, kLimit>(law, c, vn * dt, plastic, crushed)
+                : law.normal(c.e_star, c.g_star, c.r_star, c.overlap);
+  }
 
   // Normal force, clipped at zero.
   const double damp = 2.0 * c.gamma * Law::damping_factor;
@@ -271,11 +335,14 @@ template <class Law>
                       p.tangential_damping_scale,
                       p.crush_pressure,
                       p.crush_face ? b.face_area : 0.0,
-                      b.plastic_max};
+                      b.plastic_max,
+                      p.ductile_pressure,
+                      p.creep_speed,
+                      p.creep_exponent};
   kernel::V3 xi = v3(h.xi);
   const CoreResult r = !p.crushing() ? contact_core(law, c, dt, xi)
                        : std::isfinite(b.plastic_max)
-                           ? contact_core<Law, true, true>(law, c, dt, xi, h.plastic)
+                           ? contact_core<Law, true, true>(law, c, dt, xi, h.plastic, &h.brittle)
                            : contact_core<Law, true>(law, c, dt, xi, h.plastic);
   h.xi = kernel::vec(xi);
   out.force_i = kernel::vec(r.force_i);

@@ -30,7 +30,11 @@ struct PairParams {
   // p_c, Pa: local crushing (contact_kernel.h), the smaller of the two materials'; ∞ = elastic
   double crush_pressure = std::numeric_limits<double>::infinity();
   bool crush_face = true;  // the cap's area: the cell's face (true) or the contact's πR*δ
-  bool valid = false;      // false for two rigid materials (no finite stiffness)
+  // The rate law of the crushing material (Material; read by structure contacts only)
+  double ductile_pressure = std::numeric_limits<double>::infinity();
+  double creep_speed = 0.0;
+  double creep_exponent = 3.0;
+  bool valid = false;  // false for two rigid materials (no finite stiffness)
   bool crushing() const { return crush_pressure < std::numeric_limits<double>::infinity(); }
 };
 

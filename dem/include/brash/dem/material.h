@@ -20,6 +20,12 @@ struct Material {
   // The area the crushing pressure acts on: the face of the cell a sphere stands for, (2R)²
   // (true), or the spheres' contact area πR*δ (false: Thornton's elastic–plastic sphere).
   bool crushing_face = true;
+  // Rate-dependent crushing against a structure (contact_kernel.h, "Rate"): the pressure p_d at the
+  // ductile–brittle transition (∞ = none; then crushing_pressure is the brittle branch), the creep
+  // speed v_t at p_d, m/s, and the creep exponent n.
+  double ductile_pressure = std::numeric_limits<double>::infinity();
+  double transition_speed = 0.0;
+  double creep_exponent = 3.0;
 
   // Compliance terms of the effective moduli: (1−ν²)/E and 2(2−ν)(1+ν)/E; zero for a rigid material.
   double normal_compliance() const {
