@@ -100,7 +100,8 @@ brash_test(verification_ice LABEL verification LIBS brash_app brash_test_support
   verification/ice_field_test.cpp
   verification/recycling_test.cpp
   verification/extrusion_test.cpp
-  verification/fitted_front_test.cpp)
+  verification/fitted_front_test.cpp
+  verification/kinematic_sides_test.cpp)
 brash_test(verification_ice_run LABEL verification_cli LIBS brash_app brash_test_support SOURCES
   verification/calibration_test.cpp
   verification/restart_test.cpp

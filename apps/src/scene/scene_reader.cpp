@@ -270,7 +270,7 @@ bool read_velocity_or_current(TableReader& r, dem::Vec3& v) {
   return false;
 }
 
-// ice.N.pusher: { velocity = [vx, vy, vz] or "current" }.
+// ice.N.pusher: { velocity = [vx, vy, vz] or "current", sides = false }.
 void read_pusher(TableReader& r, IceSpec& body) {
   if (const toml::node* n = r.node("pusher")) {
     if (!n->is_table())
@@ -280,6 +280,7 @@ void read_pusher(TableReader& r, IceSpec& body) {
     dem::Vec3 v;
     body.pusher_follows_current = read_velocity_or_current(pr, v);
     body.pusher = v;
+    body.pusher_sides = pr.boolean("sides");
     std::vector<std::string> unused;
     pr.finish(unused);
   }

@@ -280,6 +280,10 @@ void add_ice(std::vector<Section>& s) {
        {
            other("velocity", "[vx, vy, vz] or \"current\"", Required{},
                  "m/s; \"current\": the water current (one `--set water.current=…` drives ice and pusher)"),
+           flag(
+               "sides", false,
+               "also the cells within one cell of the two edges along the push: the kinematic sides of a sheet "
+               "much wider than the domain (level ice)"),
        }});
 }
 

@@ -132,8 +132,19 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
         v[axis] >= 0.0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
     for (const dem::SphereInit& s : out.lattice.spheres)
       front = v[axis] >= 0.0 ? std::min(front, s.position[axis]) : std::max(front, s.position[axis]);
+    // With sides, also the first and last rows across the push (the sheet's side edges).
+    const int across = 1 - axis;
+    double side_low = std::numeric_limits<double>::infinity(), side_high = -side_low;
+    for (const dem::SphereInit& s : out.lattice.spheres) {
+      side_low = std::min(side_low, s.position[across]);
+      side_high = std::max(side_high, s.position[across]);
+    }
+    auto on_side = [&](const dem::SphereInit& s) {
+      return body.pusher_sides &&
+             (s.position[across] - side_low < 0.5 * cell || side_high - s.position[across] < 0.5 * cell);
+    };
     for (dem::SphereInit& s : out.lattice.spheres) {
-      if (std::abs(s.position[axis] - front) < 0.5 * cell) {  // the first column of cells
+      if (std::abs(s.position[axis] - front) < 0.5 * cell || on_side(s)) {  // the first column of cells
         s.fixed = true;
         s.rigid = false;  // it pushes its rigid floe by contact
         s.velocity = v;

@@ -81,6 +81,7 @@ struct IceSpec {
   bool fit_front = false;               // front = "fit": the rows facing the cylinder reach its skin (level)
   std::optional<dem::Vec3> pusher;      // prescribed velocity of the upstream edge
   bool pusher_follows_current = false;  // pusher = { velocity = "current" }: *pusher is the current
+  bool pusher_sides = false;            // the pusher also holds the two side edges (kinematic sides)
   bool bonded = true;                   // `bonds = false`: a loose lattice
   bool rigid_floes = false;             // floes = "rigid": each floe one rigid body (no bonds)
   dem::BondParams bonds;  // [ice.bonds], in the DEM's own terms (G from E and ν, the angle in rad)
