@@ -26,8 +26,8 @@
 //             creep of the failed zone; n = 3, Glen 1955), so that steady closure at c < v_t carries
 //             p_d·(c/v_t)^(1/n). A contact whose force reaches p_d·A fails brittly: its cap falls to
 //             p_c·A until its force drops below that cap (its closure slower than the creep at p_c),
-//             when it creeps again. The plastic steps are taken at the step's overlap, so the work
-//             dissipated is the elastic energy they release.
+//             when it creeps again. The plastic steps are taken at the step's overlap; the work
+//             booked is F·Δδ_p, and at a failure the elastic energy the drop releases.
 #include <algorithm>
 #include <cmath>
 #include <limits>
