@@ -146,7 +146,8 @@ std::vector<std::string> TriangleMesh::group_names() const {
 
 // gmsh 4.8's reader crashes or exhausts memory (instead of throwing) on some malformed files; the
 // fuzzer (tests/fuzz/fuzz_mesh) found a $PhysicalNames dimension outside 0–3 (a crash) and a broken
-// $MeshFormat section followed by numbers (gigabytes allocated); both are kept in
+// $MeshFormat section followed by numbers (gigabytes allocated), and a $PhysicalNames header with
+// bytes after the keyword (read by gmsh as the section; a crash); all are kept in
 // tests/regression/mesh/. So the file is checked first: the $MeshFormat section exactly as gmsh
 // writes it (version 2.2 or 4.x, file type 0 or 1, data size 8), physical-name dimensions 0 to 3, and
 // no count in a section header larger than the file could hold.
@@ -176,10 +177,12 @@ static void check_msh_structure(std::istream& in, const std::string& path, std::
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty() || line[0] != '$' || line.rfind("$End", 0) == 0) continue;
-    const std::string section = line.substr(0, line.find_first_of(" \r"));
-    if (section != "$PhysicalNames" && section != "$Entities" && section != "$Nodes" &&
-        section != "$Elements")
-      continue;
+    // gmsh matches a section by its keyword's first characters (whatever follows on the line), so
+    // a header such as "$PhysicalNames<garbage>" is read as $PhysicalNames and is checked as one.
+    std::string section;
+    for (const char* keyword : {"$PhysicalNames", "$Entities", "$Nodes", "$Elements"})
+      if (line.rfind(keyword, 0) == 0) section = keyword;
+    if (section.empty()) continue;
     ++line_no;
     if (!std::getline(in, line)) fail(line_no, section + ": missing its header line");
     std::istringstream header(line);
