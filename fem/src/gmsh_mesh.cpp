@@ -177,12 +177,15 @@ static void check_msh_structure(std::istream& in, const std::string& path, std::
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty() || line[0] != '$' || line.rfind("$End", 0) == 0) continue;
-    // gmsh matches a section by its keyword's first characters (whatever follows on the line), so
-    // a header such as "$PhysicalNames<garbage>" is read as $PhysicalNames and is checked as one.
+    // gmsh matches a section by its keyword's first characters, whatever follows on the line, so a
+    // header such as "$PhysicalNames<bytes>" would be read as that section: the keyword must stand
+    // alone on its line, as gmsh writes it.
     std::string section;
     for (const char* keyword : {"$PhysicalNames", "$Entities", "$Nodes", "$Elements"})
       if (line.rfind(keyword, 0) == 0) section = keyword;
     if (section.empty()) continue;
+    const std::string rest = line.substr(section.size());
+    if (!rest.empty() && rest != "\r") fail(line_no, "expected " + section + " alone on its line");
     ++line_no;
     if (!std::getline(in, line)) fail(line_no, section + ": missing its header line");
     std::istringstream header(line);
@@ -196,13 +199,21 @@ static void check_msh_structure(std::istream& in, const std::string& path, std::
     }
     if (n == 0) fail(line_no, section + ": expected counts on its header line");
     if (section == "$PhysicalNames") {
-      for (long long k = 0; k < (long long)v; ++k) {
+      // Every line up to $EndPhysicalNames, not only the count's: gmsh reads the names as a stream
+      // of numbers and strings, so a line the count leaves out may still be read as a name.
+      const std::string expected = "$PhysicalNames: expected 'dimension tag \"name\"' with dimension 0 to 3";
+      long long k = 0;
+      while (true) {
         ++line_no;
+        if (!std::getline(in, line)) fail(line_no, "$PhysicalNames: missing $EndPhysicalNames");
+        if (line.rfind("$EndPhysicalNames", 0) == 0) break;
         long long dim = -1, tag = 0;
-        if (!std::getline(in, line) || !(std::istringstream(line) >> dim >> tag) || dim < 0 || dim > 3) {
-          fail(line_no, "$PhysicalNames: expected 'dimension tag \"name\"' with dimension 0 to 3");
-        }
+        if (!(std::istringstream(line) >> dim >> tag) || dim < 0 || dim > 3 ||
+            line.find('\0') != std::string::npos)
+          fail(line_no, expected);
+        ++k;
       }
+      if (k < (long long)v) fail(line_no, "$PhysicalNames: fewer names than its count");
     }
   }
 }
