@@ -371,10 +371,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         }
         if (best >= 0) {
           used[std::size_t(best)] = 1;
-          ch.xi = hist[std::size_t(best)].xi;
-          ch.rolling = hist[std::size_t(best)].rolling;
-          ch.plastic = hist[std::size_t(best)].plastic;
-          ch.brittle = hist[std::size_t(best)].brittle;
+          ch = hist[std::size_t(best)].state;
         }
         dem::ContactGeometry g;
         g.normal = -nc;
@@ -391,7 +388,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         const dem::ContactKinematics kin{v_pred[i], w_pred[i], vs, Vec3::Zero()};
         dem::ContactResult res;
         contact_force(law, pairs_(P.material[i], material_), g, kin, body, dt, ch, res);
-        new_hist.push_back({p, ch.xi, ch.rolling, ch.plastic, ch.brittle});
+        new_hist.push_back({p, ch});
         const Vec3 r_i = g.lever_i * g.normal;
         ContactRecord rec;
         rec.particle = P.id[i];
@@ -429,7 +426,7 @@ std::vector<StructureContacts::AtLimit> StructureContacts::at_crushing_limit() c
   for (std::size_t k = 0; k < near_ids_.size(); ++k) {
     const dem::ParticleId id = near_ids_[k];
     for (const History& e : history_[std::size_t(id)]) {
-      if (e.plastic >= kCrushReach * near_radius_[k] * (1.0 - 1e-12)) {
+      if (e.state.plastic >= kCrushReach * near_radius_[k] * (1.0 - 1e-12)) {
         out.push_back({id, e.point});
         break;
       }
@@ -470,9 +467,9 @@ void StructureContacts::archive_state(dem::StateArchive& ar) {
       const std::vector<History>& h = history_[std::size_t(id)];
       index.insert(index.end(), {id, std::int64_t(h.size())});
       for (const History& e : h)
-        entries.insert(entries.end(),
-                       {e.point.x(), e.point.y(), e.point.z(), e.xi.x(), e.xi.y(), e.xi.z(), e.rolling.x(),
-                        e.rolling.y(), e.rolling.z(), e.plastic, e.brittle ? 1.0 : 0.0});
+        entries.insert(entries.end(), {e.point.x(), e.point.y(), e.point.z(), e.state.xi.x(), e.state.xi.y(),
+                                       e.state.xi.z(), e.state.rolling.x(), e.state.rolling.y(),
+                                       e.state.rolling.z(), e.state.plastic, e.state.brittle ? 1.0 : 0.0});
     }
   }
   ar.integers("structure_contacts/history_index", index);
@@ -503,8 +500,9 @@ void StructureContacts::archive_state(dem::StateArchive& ar) {
       std::vector<History>& h = history_[id];
       for (std::int64_t c = 0; c < index[k + 1]; ++c, e += width) {
         const double* r = &entries[e];
-        h.push_back(History{Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8]), r[9],
-                            width > 10 && r[10] != 0.0});
+        h.push_back(History{Vec3(r[0], r[1], r[2]),
+                            dem::ContactHistory{Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8]), r[9],
+                                                width > 10 && r[10] != 0.0}});
       }
       with_history_.push_back(dem::ParticleId(id));
     }

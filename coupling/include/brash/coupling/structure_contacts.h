@@ -81,9 +81,8 @@ class StructureContacts : public dem::ExternalContacts {
 
  private:
   struct History {
-    Vec3 point, xi, rolling;
-    double plastic = dem::kFreshContact;  // δ_p of a crushing contact (contact_kernel.h)
-    bool brittle = false;                 // its failure state under the rate law
+    Vec3 point;                 // the contact point it was taken at
+    dem::ContactHistory state;  // the contact law's history (contact_kernel.h)
   };
   struct Scratch;  // a thread's narrow-phase scratch (structure_contacts.cpp)
   template <class Law>
