@@ -33,18 +33,21 @@ BondFailure yield_in_compression(Bond& bond, const BondParams& p, double yield_s
   return -plastic >= p.plastic_shortening * bond.length0 ? BondFailure::compression : BondFailure::none;
 }
 
-// A bond whose outer-fibre tensile stress `sigma` (of its elastic forces) reached σ_t: without a
-// fracture energy it breaks (returns false). A softening bond raises κ to σ/E where that is past its
-// largest so far, and its damage with it; the work (D_new − D_old)·U (U: the elastic energy of its
-// undamaged forces) is `work`. Returns false once D reaches 1 (it breaks).
+// A bond whose outer-fibre tensile stress `sigma` (of its elastic forces) reached σ_t, or a softening
+// bond already past its onset: without a fracture energy it breaks (returns false). A softening bond
+// takes its onset e₀ where the stress first reaches σ_t (e scaled back by σ_t/σ to the crossing, exact
+// for a proportional path), raises κ to e where that is past its largest so far, and its damage with
+// it; the work (D_new − D_old)·U is `work`. Returns false once D reaches 1 (it breaks).
 bool soften(Bond& bond, const BondParams& p, double sigma, double& work) {
   if (!(p.fracture_energy > 0.0)) return false;
-  const double kappa = sigma / p.youngs_modulus;
-  if (kappa > bond.kappa) {
+  const double u = elastic_force_energy(bond);
+  const double e = std::sqrt(2.0 * u / (p.youngs_modulus * bond.area * bond.length0));
+  if (!(bond.onset > 0.0)) bond.onset = sigma > p.tensile_strength ? e * p.tensile_strength / sigma : e;
+  if (e > bond.kappa) {
     const double d_old = bond.damage;
-    bond.kappa = kappa;
-    bond.damage = softening_damage(p, bond.length0, kappa);
-    work += (bond.damage - d_old) * elastic_force_energy(bond);
+    bond.kappa = e;
+    bond.damage = std::max(d_old, softening_damage(p, bond.length0, bond.onset, e));
+    work += (bond.damage - d_old) * u;
   }
   return bond.damage < 1.0;
 }
@@ -71,14 +74,14 @@ Bond make_bond(ParticleId a, ParticleId b, int params, const BondParams& p, doub
   return bond;
 }
 
-double softening_damage(const BondParams& p, double length0, double kappa) {
-  const double kappa_t = p.tensile_strength / p.youngs_modulus;
-  // κ_f = 2G_f/(σ_t·L₀), at least κ_t (a bond longer than 2E·G_f/σ_t² cannot soften: it breaks at σ_t)
-  const double kappa_f = std::max(kappa_t, 2.0 * p.fracture_energy / (p.tensile_strength * length0));
-  if (kappa <= kappa_t) return 0.0;
-  if (kappa >= kappa_f) return 1.0;
-  const double stress = p.tensile_strength * (kappa_f - kappa) / (kappa_f - kappa_t);
-  return 1.0 - stress / (p.youngs_modulus * kappa);
+double softening_damage(const BondParams& p, double length0, double onset, double e) {
+  // e_f = 2G_f/(E·e₀·L₀): the triangle under E·e(1 − D) against e is G_f/L₀ (per volume), so the work
+  // of breaking is G_f·A. At least e₀: a bond whose elastic energy at the onset already exceeds G_f·A
+  // cannot soften and breaks there.
+  const double e_f = std::max(onset, 2.0 * p.fracture_energy / (p.youngs_modulus * onset * length0));
+  if (e <= onset) return 0.0;
+  if (e >= e_f) return 1.0;
+  return 1.0 - onset * (e_f - e) / (e * (e_f - onset));
 }
 
 double elastic_force_energy(const Bond& b) {
@@ -194,7 +197,8 @@ BondResult update_bond(Bond& bond, const BondParams& p, const BondConstants& c, 
   //    The normal and bending terms are formed once for σ and σ_c (same values as bond_sigma and
   //    bond_sigma_compressive).
   const double sigma_n = normal_stress(bond), bending = p.moment_factor * bending_stress(bond);
-  if (sigma_n + bending >= p.tensile_strength && !soften(bond, p, sigma_n + bending, r.softened)) {
+  if ((bond.onset > 0.0 || sigma_n + bending >= p.tensile_strength) &&
+      !soften(bond, p, sigma_n + bending, r.softened)) {
     r.failure = BondFailure::tension;
   } else if (bond.damage > 0.0) {
     // softening: no other test until it has broken (shear and crushing act on intact bonds)

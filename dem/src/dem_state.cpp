@@ -131,7 +131,8 @@ void DemSystem::archive_state(StateArchive& ar) {
   // Bonds (their reference state: L₀, frame and elastic forces) and their events.
   std::vector<std::int64_t> ends, flags;
   std::vector<double> rec;
-  constexpr int kWidth = 24;
+  constexpr std::size_t kWidth = 25, kOldWidth = 24;  // 24: checkpoints written before `onset`
+  std::size_t width = kWidth;
   if (!ar.loading()) {
     for (const Bond& b : net_.bonds) {
       ends.insert(ends.end(), {b.a, b.b, b.params});
@@ -159,7 +160,8 @@ void DemSystem::archive_state(StateArchive& ar) {
                              b.strain_rate,
                              b.plastic,
                              b.kappa,
-                             b.damage});
+                             b.damage,
+                             b.onset});
     }
   }
   ar.integers("bonds/ends", ends);
@@ -167,12 +169,13 @@ void DemSystem::archive_state(StateArchive& ar) {
   ar.doubles("bonds/state", rec);
   ar.array("bonds/face_a", net_.face_a);
   if (ar.loading()) {
+    if (!flags.empty() && rec.size() == kOldWidth * flags.size()) width = kOldWidth;
     net_.bonds.resize(flags.size());
     for (std::size_t k = 0; k < net_.bonds.size(); ++k) {
       Bond& b = net_.bonds[k];
       b.a = ends[3 * k], b.b = ends[3 * k + 1], b.params = int(ends[3 * k + 2]);
       b.broken = flags[k] != 0;
-      const double* r = &rec[k * kWidth];
+      const double* r = &rec[k * width];
       b.length0 = r[0], b.radius = r[1], b.area = r[2], b.inertia = r[3], b.polar = r[4];
       b.k_n = r[5], b.k_s = r[6], b.k_b = r[7], b.k_t = r[8];
       b.normal = Vec3(r[9], r[10], r[11]);
@@ -184,6 +187,9 @@ void DemSystem::archive_state(StateArchive& ar) {
       b.plastic = r[21];
       b.kappa = r[22];
       b.damage = r[23];
+      // Checkpoints before the energy-equivalent softening law have no onset: a bond damaged then
+      // continues from e₀ = σ_t/E (its old onset in tension).
+      b.onset = width > 24 ? r[24] : 0.0;
     }
   }
   std::vector<double> ev;
@@ -229,7 +235,7 @@ void DemSystem::archive_state(StateArchive& ar) {
     const std::size_t n = P.size();
     if (P.x.size() != n || v_pred_.size() != n || x_ref_.size() != n || list_.row_start.size() != n + 1 ||
         pair_touch_.size() != list_.n_pairs() || ends.size() != 3 * net_.bonds.size() ||
-        rec.size() != kWidth * net_.bonds.size())
+        rec.size() != width * net_.bonds.size())
       throw std::runtime_error("checkpoint: inconsistent DEM state (array sizes differ)");
     ParticleId id_max = -1;
     for (ParticleId id : P.id) id_max = std::max(id_max, id);

@@ -66,6 +66,13 @@ position = [0.0, 0.0, )"
   return os.str();
 }
 
+double summary_number(const std::filesystem::path& dir, const std::string& key) {
+  std::ifstream in(dir / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t k = text.find("\"" + key + "\": ");
+  return k == std::string::npos ? std::nan("") : std::strtod(text.c_str() + k + key.size() + 4, nullptr);
+}
+
 std::filesystem::path scenes_dir() { return std::filesystem::path(BRASH_SOURCE_DIR) / "apps" / "scenes"; }
 
 double crossing_time(const std::vector<double>& t, const std::vector<double>& y, std::size_t k) {

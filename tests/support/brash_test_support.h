@@ -32,6 +32,8 @@ std::string sphere_on_floor_scene(double duration, double history_interval = 1e-
 
 // The repository's apps/scenes directory.
 std::filesystem::path scenes_dir();
+// The first number under `key` in DIR/summary.json, or NaN where the key is missing.
+double summary_number(const std::filesystem::path& dir, const std::string& key);
 
 struct Dataset {
   std::vector<double> values;

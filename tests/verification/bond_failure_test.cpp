@@ -283,3 +283,75 @@ TEST(PlasticBond, WorkBalancesWhileTheYieldStressMoves) {
   const double elastic = 0.5 * f_prev * f_prev / rig.bond.k_n;
   EXPECT_NEAR(booked, work_in - elastic, 1e-9 * work_in);
 }
+
+namespace {
+
+// A softening bond (R = `radius`, L₀ = 2R) stretched by u and bent by θ in proportion, u = s·u_max and
+// θ = s·θ_max for s rising to 1 in `steps` increments (θ: equal and opposite spins of its spheres about z,
+// no shear force). Sums the work of the applied force and moment, F·Δu + M·Δθ (trapezoid), and what
+// the bond booked (softened + released), until it breaks.
+struct Loaded {
+  double work = 0.0, booked = 0.0;
+  bool broke = false;
+};
+Loaded stretch_and_bend(const BondParams& p, double radius, double u_max, double theta_max, int steps) {
+  const double dt = 1e-4;
+  Bond bond = make_bond(0, 1, 0, p, radius, radius, Vec3::Zero(), Vec3(2.0 * radius, 0.0, 0.0));
+  const double L0 = bond.length0, du = u_max / steps, dtheta = theta_max / steps;
+  Loaded out;
+  double f_prev = 0.0, m_prev = 0.0;
+  for (int s = 1; s <= steps && !out.broke; ++s) {
+    BondKinematics k;
+    k.x_a = Vec3::Zero();
+    k.x_b = Vec3(L0 + s * du, 0.0, 0.0);
+    k.v_a = k.v_a_damp = Vec3::Zero();
+    k.v_b = k.v_b_damp = Vec3(du / dt, 0.0, 0.0);
+    k.w_a = k.w_a_damp = Vec3(0.0, 0.0, -0.5 * dtheta / dt);
+    k.w_b = k.w_b_damp = Vec3(0.0, 0.0, 0.5 * dtheta / dt);
+    k.inv_mass_a = k.inv_mass_b = k.inv_inertia_a = k.inv_inertia_b = 1.0;
+    const BondResult r = update_bond(bond, p, k, dt);
+    out.booked += r.softened + r.released;
+    out.broke = r.failure != BondFailure::none;
+    const double intact = out.broke ? 0.0 : 1.0 - bond.damage;
+    const double f = intact * bond.normal_force, m = intact * bond.bend_moment.norm();
+    out.work += 0.5 * (f_prev + f) * du + 0.5 * (m_prev + m) * dtheta;
+    f_prev = f;
+    m_prev = m;
+  }
+  return out;
+}
+
+}  // namespace
+
+// The work of breaking a softening bond is G_f·A whatever the mix of stretch and bending (bond.h,
+// fracture_energy: the damage follows the energy-equivalent strain e = √(2U/(E·A·L₀)), whose
+// softening triangle has the area G_f/L₀). In pure bending with β = 1 the onset is at the outer-fibre
+// strain σ_t/E, where e₀ = σ_t/(2E), and it breaks at θ_f = 2L₀·e_f/R_b with e_f = 2G_f/(E·e₀·L₀);
+// a law on the outer-fibre strain instead took a third of G_f·A in a notched beam. Two radii, pure
+// bending and stretch with bending at u/L₀ = θ·R_b/L₀ (equal outer-fibre strains); within 2e-3
+// (one increment of 4·10³ over the softening branch's length).
+TEST(SofteningBond, BreakingTakesItsFractureEnergyInBendingToo) {
+  BondParams p;
+  p.youngs_modulus = 1e9;
+  p.shear_modulus = 4e8;
+  p.damping_ratio = 0.0;
+  p.tensile_strength = 0.6e6;
+  p.cohesion = 1e9;  // no shear failure
+  p.fracture_energy = 50.0;
+  for (const double radius : {0.05, 0.1}) {
+    const double L0 = 2.0 * radius, area = M_PI * radius * radius;
+    const double e0 = p.tensile_strength / (2.0 * p.youngs_modulus);
+    const double theta_f = 2.0 * L0 * (2.0 * p.fracture_energy / (p.youngs_modulus * e0 * L0)) / radius;
+    const Loaded bent = stretch_and_bend(p, radius, 0.0, 1.2 * theta_f, 4800);
+    ASSERT_TRUE(bent.broke) << "R = " << radius;
+    EXPECT_NEAR(bent.work, p.fracture_energy * area, 2e-3 * p.fracture_energy * area)
+        << "bending, R = " << radius;
+    EXPECT_NEAR(bent.booked, bent.work, 2e-3 * bent.work) << "bending, R = " << radius;
+    const double theta = 0.5 * theta_f;  // mixed: u/L₀ = θ·R/L₀
+    const Loaded mixed = stretch_and_bend(p, radius, theta * radius, theta, 4800);
+    ASSERT_TRUE(mixed.broke) << "R = " << radius;
+    EXPECT_NEAR(mixed.work, p.fracture_energy * area, 2e-3 * p.fracture_energy * area)
+        << "mixed, R = " << radius;
+    EXPECT_NEAR(mixed.booked, mixed.work, 2e-3 * mixed.work) << "mixed, R = " << radius;
+  }
+}

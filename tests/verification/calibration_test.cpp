@@ -108,3 +108,79 @@ TEST(Calibration, RateDependentCompressiveStrength) {
                       "--set calibration.rate=0.01 --set ice.0.bonds.brittle_ratio=0.6" + common + "0.001");
   EXPECT_NEAR(b.peak / (factor * kSigmaC * 0.6), 1.0, 0.02) << "brittle branch";
 }
+
+// The notched beam (apps/scenes/calibration_notched.toml; docs/calibration.md "Fracture toughness"):
+// W = 0.4 m deep, b = 0.1 m, a pre-crack a = W/2, S = 1.65 m (1.7 m with R = 0.05 m), softening bonds with G_f = 25 J/m²,
+// β = 1; 8 layers of R = 0.025 m and 4 layers of R = 0.05 m. The closed form of the lattice (cells of
+// 4R², λ = 1): its fracture energy is G = (π/4)·G_f whatever R, since a straight crack through the
+// ligament breaks one bond of area πR² per cell, each taking G_f·πR² (the bond's law,
+// bond_failure_test.cpp, whatever its mix of stretch and bending; the first law, on the outer-fibre
+// strain, gave a third of it here). Checked:
+//  - every break lies in the ligament (the mid-span plane above the notch);
+//  - the fracture energy booked over the ligament is G within 2 % (the run stops with the last bonds
+//    below 1 % of the peak load) for both radii;
+//  - the loader is the only work input: the work of fracture (its work over the ligament, RILEM
+//    50-FMC) is at least G (to 1 %), the excess the bonds' dashpots, and the energy balance closes
+//    to 1 % of that work;
+//  - summary.json's K_Q is Srawley's (1976) calibration at the peak load.
+// K_Q itself depends on the beam's depth and on R (docs/calibration.md: the peak is set by the
+// discrete crack tip as much as by G) and is not asserted against a closed form.
+TEST(Calibration, NotchedBeamFractureEnergyIsTheLatticesWhateverTheRadius) {
+  const double b = 0.1, W = 0.4, a = 0.2, g_f = 25.0;
+  const double g_lattice = M_PI / 4.0 * g_f, ligament = b * (W - a);
+  for (const int layers : {8, 4}) {
+    const double R = W / (2.0 * layers);
+    const std::filesystem::path dir = test::fresh_dir("calib_notched_" + std::to_string(layers));
+    const test::CommandResult r =
+        test::run_brash("run " + (test::scenes_dir() / "calibration_notched.toml").string() + " -o " +
+                        dir.string() + " --threads 2 --set ice.0.layers=" + std::to_string(layers));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    ASSERT_NE(r.output.find("calibration test complete"), std::string::npos) << "not broken through:\n"
+                                                                             << r.output;
+    const std::filesystem::path h5 = dir / "history.h5";
+    const auto ev = test::read_dataset(h5, "/bonds/events");
+    ASSERT_GE(ev.values.size(), 5u) << layers << " layers: no break";
+    for (std::size_t k = 0; k + 4 < ev.values.size(); k += 5) {
+      EXPECT_NEAR(ev.values[k + 1], 0.9, 0.25 * R)
+          << layers << " layers: break " << k / 5 << " off the ligament";
+      EXPECT_GT(ev.values[k + 3], a - 0.5 * W - R) << layers << " layers: break " << k / 5 << " in the notch";
+    }
+    const double fracture = test::read_dataset(h5, "/energy/fracture").values.back();
+    const double work = test::read_dataset(h5, "/energy/external_work").values.back();
+    const double residual = test::read_dataset(h5, "/energy/residual").values.back();
+    EXPECT_NEAR(fracture / (g_lattice * ligament), 1.0, 0.02) << layers << " layers";
+    EXPECT_GE(work, 0.99 * g_lattice * ligament) << layers << " layers";
+    EXPECT_LT(std::abs(residual), 0.01 * work) << layers << " layers";
+    EXPECT_NEAR(test::summary_number(dir, "fracture_energy"), fracture / ligament, 1e-9 * g_lattice);
+    EXPECT_NEAR(test::summary_number(dir, "work_of_fracture"), work / ligament, 1e-9 * g_lattice);
+    const auto force = test::read_dataset(h5, "/calibration/force");
+    const double f_max = *std::max_element(force.values.begin(), force.values.end()), al = a / W;
+    const double f_al = 3.0 * std::sqrt(al) * (1.99 - al * (1.0 - al) * (2.15 - 3.93 * al + 2.7 * al * al)) /
+                        (2.0 * (1.0 + 2.0 * al) * std::pow(1.0 - al, 1.5));
+    const double S = test::summary_number(dir, "span");  // the support columns nearest 2W either side
+    EXPECT_NEAR(S / W, 4.0, 2.0 * R / W) << layers << " layers";
+    const double k_q = f_max * S / (b * std::pow(W, 1.5)) * f_al;
+    EXPECT_NEAR(test::summary_number(dir, "fracture_toughness"), k_q, 1e-6 * k_q) << layers << " layers";
+  }
+}
+
+// A notched beam that cannot be set up is refused before the run, naming the key and what was
+// expected (exit 2): a notch of no layer or of the whole depth, an odd number of columns (no
+// mid-span plane between two), a span far from Srawley's four depths.
+TEST(Calibration, NotchedBeamRefusesAnImpossibleSpecimen) {
+  const std::string scene = (test::scenes_dir() / "calibration_notched.toml").string();
+  const struct {
+    std::string sets, expected;
+  } cases[] = {
+      {"--set calibration.notch_depth=0.01", "calibration.notch_depth"},
+      {"--set calibration.notch_depth=0.4", "expected 1 to 7 layers"},
+      {"--set ice.0.region.x=[0.0,1.85]", "even number of columns"},
+      {"--set calibration.span=1.0", "expected 3.5–4.5 depths"},
+  };
+  for (const auto& c : cases) {
+    const std::filesystem::path dir = test::fresh_dir("calib_notched_bad");
+    const test::CommandResult r = test::run_brash("run " + scene + " -o " + dir.string() + " " + c.sets);
+    EXPECT_EQ(r.exit_code, 2) << c.sets << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.sets << "\n" << r.output;
+  }
+}

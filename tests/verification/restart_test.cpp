@@ -23,20 +23,12 @@ using namespace brash;
 
 namespace {
 
-// A number of DIR/summary.json, or NaN where the key is missing.
-double summary_number(const std::filesystem::path& dir, const std::string& key) {
-  std::ifstream in(dir / "summary.json");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t k = text.find("\"" + key + "\": ");
-  return k == std::string::npos ? std::nan("") : std::strtod(text.c_str() + k + key.size() + 4, nullptr);
-}
-
 // summary.json's throughput counts the steps this process made in its wall time (a restarted run's
 // from its checkpoint's step, which it names).
 void expect_throughput_of_this_process(const std::filesystem::path& dir, double first_step) {
-  const double steps = summary_number(dir, "n_steps"), n = summary_number(dir, "n_particles");
-  const double wall = summary_number(dir, "wall_time"),
-               rate = summary_number(dir, "particle_steps_per_second");
+  const double steps = test::summary_number(dir, "n_steps"), n = test::summary_number(dir, "n_particles");
+  const double wall = test::summary_number(dir, "wall_time"),
+               rate = test::summary_number(dir, "particle_steps_per_second");
   ASSERT_GT(wall, 0.0);
   EXPECT_NEAR(rate, n * (steps - first_step) / wall, 1e-8 * rate) << dir;
 }
@@ -55,9 +47,9 @@ void check_restart(const std::string& name, const std::filesystem::path& scene, 
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("restarting from"), std::string::npos);
   test::expect_same_history(full, cut);
-  EXPECT_TRUE(std::isnan(summary_number(full, "restarted_at_step")));
+  EXPECT_TRUE(std::isnan(test::summary_number(full, "restarted_at_step")));
   expect_throughput_of_this_process(full, 0.0);
-  EXPECT_EQ(summary_number(cut, "restarted_at_step"), double(at));
+  EXPECT_EQ(test::summary_number(cut, "restarted_at_step"), double(at));
   expect_throughput_of_this_process(cut, double(at));
 }
 
@@ -234,7 +226,7 @@ TEST(Restart, CheckpointOfAnotherBuildContinuesWithItsStep) {
                               far = test::fresh_dir("other_build_far");
   test::CommandResult r = test::run_brash("run " + scene.string() + sets + full.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const double dt_own = summary_number(full, "dt");
+  const double dt_own = test::summary_number(full, "dt");
   for (const auto& dir : {near, far}) {
     r = test::run_brash("run " + scene.string() + sets + dir.string() + " --interrupt-at-step 1000");
     ASSERT_EQ(r.exit_code, 130) << r.output;
@@ -250,8 +242,8 @@ TEST(Restart, CheckpointOfAnotherBuildContinuesWithItsStep) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("a checkpoint of another build"), std::string::npos) << r.output;
   const double dt = dt_own * factor;
-  EXPECT_NEAR(summary_number(near, "dt"), dt, 1e-9 * dt);  // summary.json has 10 digits
-  EXPECT_EQ(summary_number(near, "n_steps"), double(std::llround(0.3 / dt)));
+  EXPECT_NEAR(test::summary_number(near, "dt"), dt, 1e-9 * dt);  // summary.json has 10 digits
+  EXPECT_EQ(test::summary_number(near, "n_steps"), double(std::llround(0.3 / dt)));
   // After the checkpoint, samples every llround(2e-3 / dt) steps of the checkpoint's dt, as the
   // build that wrote it sampled before (here, the samples before it have this build's dt).
   const test::Dataset t = test::read_dataset(near / "history.h5", "/time");

@@ -124,15 +124,28 @@ void create_output_dir(const std::filesystem::path& dir) {
 }
 
 void print_calibration(const CalibrationResult& c) {
-  const bool bending = c.test == "bending";
+  const bool bending = c.test != "compression", notched = c.test == "notched_bending";
   std::cout.precision(4);
-  std::cout << "calibration (" << (bending ? "three-point bending" : "uniaxial compression") << "): specimen "
-            << (bending ? c.span : c.gauge) << " m " << (bending ? "span" : "gauge") << ", " << c.width
-            << " m x " << (bending ? c.height : c.depth) << " m section\n"
-            << "  Young's modulus      " << c.youngs_modulus / 1e9 << " GPa\n"
-            << "  " << (bending ? "flexural strength    " : "compressive strength ") << c.strength / 1e6
-            << " MPa at strain " << c.strain_at_peak << (c.failed ? "" : " (no failure: the peak so far)")
-            << "\n  bonds broken         " << c.bonds_broken << "\n";
+  std::cout << "calibration ("
+            << (notched   ? "notched three-point bending"
+                : bending ? "three-point bending"
+                          : "uniaxial compression")
+            << "): specimen " << (bending ? c.span : c.gauge) << " m " << (bending ? "span" : "gauge") << ", "
+            << c.width << " m x " << (bending ? c.height : c.depth) << " m section";
+  if (notched) std::cout << ", notch " << c.notch_depth << " m";
+  std::cout << "\n  " << (notched ? "apparent modulus     " : "Young's modulus      ")
+            << c.youngs_modulus / 1e9 << " GPa\n  "
+            << (notched   ? "nominal strength     "
+                : bending ? "flexural strength    "
+                          : "compressive strength ")
+            << c.strength / 1e6 << " MPa at strain " << c.strain_at_peak
+            << (c.failed ? "" : " (no failure: the peak so far)") << "\n";
+  if (notched) {
+    std::cout << "  fracture toughness   " << c.fracture_toughness / 1e6 << " MPa m^0.5 (K_Q, Srawley 1976)\n"
+              << "  work of fracture     " << c.work_of_fracture << " J/m^2 over the ligament " << c.ligament
+              << " m (of which bond fracture " << c.fracture_energy << ")\n";
+  }
+  std::cout << "  bonds broken         " << c.bonds_broken << "\n";
 }
 
 RunReport make_report(const Simulation& sim, const RunTimes& times,

@@ -84,11 +84,21 @@ Json run_summary(const Scene& scene, const Simulation& sim, const RunTimes& time
                         {"height", c.height},
                         {"gauge", c.gauge},
                         {"youngs_modulus", c.youngs_modulus},
-                        {bending ? "flexural_strength" : "compressive_strength", c.strength},
+                        {bending                       ? "flexural_strength"
+                         : c.test == "notched_bending" ? "nominal_strength"
+                                                       : "compressive_strength",
+                         c.strength},
                         {"peak_force", c.peak_force},
                         {"strain_at_peak", c.strain_at_peak},
                         {"failed", c.failed},
                         {"bonds_broken", c.bonds_broken}};
+    if (c.test == "notched_bending") {
+      j["calibration"]["notch_depth"] = c.notch_depth;
+      j["calibration"]["ligament"] = c.ligament;
+      j["calibration"]["fracture_toughness"] = c.fracture_toughness;
+      j["calibration"]["work_of_fracture"] = c.work_of_fracture;
+      j["calibration"]["fracture_energy"] = c.fracture_energy;
+    }
   }
   return j;
 }

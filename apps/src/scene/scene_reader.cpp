@@ -692,7 +692,8 @@ void read_calibration(Scene& scene, const toml::table& root, toml::table& resolv
   c.rate = r.number("rate");
   c.ramp_time = r.number("ramp_time");
   r.applies("test", c.test);
-  if (c.test == "bending") c.span = r.number("span");
+  if (c.test == "bending" || c.test == "notched_bending") c.span = r.number("span");
+  if (c.test == "notched_bending") c.notch_depth = r.number("notch_depth");
   r.finish(scene.unused_keys);
   if (scene.ice.size() != 1 || scene.ice[0].kind != IceKind::level) {
     throw InputError(c.where +

@@ -306,9 +306,10 @@ void add_ice_details(std::vector<Section>& s) {
                "ε_p: 0 = a bond breaks at compressive_strength; above, it yields there and carries it over a "
                "plastic shortening of ε_p·L₀ before it breaks (docs/failure-laws.md \"Plastic bonds\")"),
            num("fracture_energy", 0.0, non_negative(),
-               "G_f, J/m²: 0 = a bond breaks at tensile_strength; above, it softens linearly to zero at the "
-               "outer-fibre strain 2G_f/(σ_t·L₀), so that breaking it takes G_f·A whatever the sphere size "
-               "(docs/failure-laws.md \"Softening bonds\")"),
+               "G_f, J/m²: 0 = a bond breaks at tensile_strength; above, it softens from there linearly "
+               "to zero in its energy-equivalent strain, so that breaking it takes G_f·A whatever the "
+               "sphere size and the mix of stretch and bending (docs/failure-laws.md \"Softening "
+               "bonds\")"),
            num("moment_factor", 1.0, {0.0, 1.0, false, false},
                "β: the share of the bending and twisting moments in the failure stresses, σ = F_n/A + "
                "β·|M_b|·R_b/I, τ = |F_s|/A + β·|M_t|·R_b/J (PFC's moment-contribution factor; "
@@ -471,11 +472,17 @@ void add_structure_parts(std::vector<Section>& s) {
        "or pusher; set run.gravity = 0). The run writes /calibration/* and stops once the load has "
        "fallen below half its peak after a bond broke; see docs/calibration.md.",
        {
-           word("test", Required{}, {"bending", "compression"},
-                "three-point bending along x, or uniaxial compression (bottom layer held, top moved)"),
+           word("test", Required{}, {"bending", "notched_bending", "compression"},
+                "three-point bending along x, the same with a pre-crack at mid-span (fracture "
+                "toughness and work of fracture), or uniaxial compression (bottom layer held, top "
+                "moved)"),
            num("rate", Required{}, positive(), "m/s, the loader's speed"),
            num("ramp_time", 0.1, non_negative(), "s, a smooth (1 − cos) start"),
-           num("span", Required{}, positive(), "m", "test = bending"),
+           num("span", Required{}, positive(), "m", "test = bending, notched_bending"),
+           num("notch_depth", Required{}, positive(),
+               "m, the pre-crack's depth from the bottom face, in whole layers (bonds across "
+               "mid-span cut)",
+               "test = notched_bending"),
        }});
 }
 

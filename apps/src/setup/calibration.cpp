@@ -65,11 +65,24 @@ CalibrationProbe::CalibrationProbe(const CalibrationSpec& spec, double radius, d
     return;
   }
   // Three-point bending along x.
+  const bool notched = spec.test == "notched_bending";
   const double xc = 0.5 * (cx.front() + cx.back());
+  // The loaded columns: the middle one, or with an even number of columns (notched_bending) the two
+  // either side of mid-span, between which the pre-crack lies.
   const double x_mid = nearest(cx, xc);
-  // Supports symmetric about the loaded column (with an even number of columns it is the one just below
-  // the centre).
-  const double x_a = nearest(cx, x_mid - 0.5 * spec.span), x_b = nearest(cx, x_mid + 0.5 * spec.span);
+  if (notched && cx.size() % 2 != 0) {
+    std::ostringstream os;
+    os << spec.where
+       << ": calibration.test = \"notched_bending\" needs an even number of columns along x, so "
+       << "that mid-span falls between two (the sample has " << cx.size() << "; make the region's x length "
+       << "an even number of sphere diameters)";
+    throw InputError(os.str());
+  }
+  auto loaded = [&](double x) { return notched ? std::abs(x - xc) < 1.5 * radius : same(x, x_mid); };
+  // Supports symmetric about mid-span (bending: about the loaded column, with an even number of
+  // columns the one just below the centre).
+  const double centre = notched ? xc : x_mid;
+  const double x_a = nearest(cx, centre - 0.5 * spec.span), x_b = nearest(cx, 2.0 * centre - x_a);
   span_ = x_b - x_a;
   if (!(x_a > cx.front() - tol && x_b < cx.back() + tol) || spec.span > cx.back() - cx.front() + tol ||
       span_ < 4.0 * radius) {
@@ -78,6 +91,44 @@ CalibrationProbe::CalibrationProbe(const CalibrationSpec& spec, double radius, d
        << " m does not fit the sample (column centres from " << cx.front() << " to " << cx.back()
        << " m along x); expected a span between 4R and the sample's length";
     throw InputError(os.str());
+  }
+  if (notched) {
+    // The pre-crack: the bonds across mid-span of the layers whose centres lie within notch_depth of the
+    // bottom face. Srawley's K calibration (result()) is for S/W = 4.
+    notch_layers_ = int(std::lround(spec.notch_depth / (2.0 * radius)));
+    const int n_layers = int(cz.size());
+    if (notch_layers_ < 1 || notch_layers_ > n_layers - 1) {
+      std::ostringstream os;
+      os << spec.where << ": calibration.notch_depth: " << spec.notch_depth << " m is " << notch_layers_
+         << " of the sample's " << n_layers << " layers (" << 2.0 * radius << " m each); expected 1 to "
+         << n_layers - 1 << " layers";
+      throw InputError(os.str());
+    }
+    if (span_ / height_ < 3.5 || span_ / height_ > 4.5) {
+      std::ostringstream os;
+      os << spec.where << ": calibration.span: the supports are " << span_ << " m apart, " << span_ / height_
+         << " × the depth " << height_ << " m; notched_bending uses the K calibration of a span of 4 depths "
+         << "(Srawley 1976), expected 3.5–4.5 depths";
+      throw InputError(os.str());
+    }
+    notch_ = double(notch_layers_) * 2.0 * radius;
+    const double z_cut = z_bot - radius + notch_;
+    dem::ParticleId max_id = 0;
+    for (const dem::SphereInit& s : sample.spheres) max_id = std::max(max_id, s.id);
+    const auto n_ids = std::size_t(max_id) + 1;
+    std::vector<char> below(n_ids, 0), left(n_ids, 0), right(n_ids, 0);
+    for (const dem::SphereInit& s : sample.spheres) {
+      const auto k = std::size_t(s.id);
+      below[k] = s.position.z() < z_cut;
+      left[k] = same(s.position.x(), xc - radius);
+      right[k] = same(s.position.x(), xc + radius);
+    }
+    const std::size_t before = sample.bonds.size();
+    std::erase_if(sample.bonds, [&](const dem::BondRequest& b) {
+      const auto a = std::size_t(b.a), c = std::size_t(b.b);
+      return below[a] && below[c] && ((left[a] && right[c]) || (left[c] && right[a]));
+    });
+    notch_bonds_ = std::int64_t(before - sample.bonds.size());
   }
   std::vector<dem::SphereInit> added;
   auto fixture = [&](const dem::SphereInit& s, double dz) {
@@ -92,16 +143,17 @@ CalibrationProbe::CalibrationProbe(const CalibrationSpec& spec, double radius, d
   };
   for (const dem::SphereInit& s : sample.spheres) {
     const bool bottom = same(s.position.z(), z_bot), top = same(s.position.z(), z_top);
-    if (bottom && same(s.position.x(), x_mid)) mid_.push_back(s.id);
+    if (bottom && loaded(s.position.x())) mid_.push_back(s.id);
     if (bottom && (same(s.position.x(), x_a) || same(s.position.x(), x_b))) {
       support_.push_back(s.id);
       fixture(s, -2.0 * s.radius);
     }
-    if (top && same(s.position.x(), x_mid)) loader_.push_back(fixture(s, 2.0 * s.radius));
+    if (top && loaded(s.position.x())) loader_.push_back(fixture(s, 2.0 * s.radius));
   }
   sample.spheres.insert(sample.spheres.end(), added.begin(), added.end());
   ref_a_ = z_bot;  // both measured groups start on the bottom layer
   ref_b_ = z_bot;
+  loader_z0_ = z_top + 2.0 * radius;
 }
 
 void CalibrationProbe::drive(dem::DemSystem& system) const {
@@ -135,7 +187,20 @@ CalibrationProbe::Sample CalibrationProbe::measure(const dem::DemSystem& system)
     peak_ = r.stress;
     peak_at_ = samples_.size() - 1;
   }
-  if (system.n_bonds_broken() > 0 && peak_ > 0.0 && r.stress < 0.5 * peak_) done_ = true;
+  if (spec_.test == "notched_bending") {
+    // Broken through: the load has stayed below 1 % of its peak over a quarter of the loader's travel
+    // at the peak (the work of fracture needs the whole tail; a moment without contact is not the end).
+    const double travel = loader_z0_ - mean_z(system, loader_);
+    if (r.stress >= peak_ && peak_ > 0.0) peak_travel_ = travel;
+    if (system.n_bonds_broken() == 0 || peak_ <= 0.0 || r.stress >= 0.01 * peak_) {
+      quiet_from_ = -1.0;
+    } else {
+      if (quiet_from_ < 0.0) quiet_from_ = travel;
+      if (travel - quiet_from_ >= 0.25 * peak_travel_) done_ = true;
+    }
+  } else if (system.n_bonds_broken() > 0 && peak_ > 0.0 && r.stress < 0.5 * peak_) {
+    done_ = true;
+  }
   return r;
 }
 
@@ -168,6 +233,20 @@ CalibrationResult CalibrationProbe::result(const dem::DemSystem& system) const {
   }
   const double den = n * sxx - sx * sx;
   c.youngs_modulus = n >= 3 && den > 0.0 ? (n * sxy - sx * sy) / den : 0.0;
+  if (spec_.test == "notched_bending") {
+    c.notch_depth = notch_;
+    c.ligament = height_ - notch_;
+    // K_Q = F_max·S/(b·W^{3/2})·f(α), α = a/W, the single-edge-notched beam in three-point bending at
+    // S/W = 4 (Srawley 1976, Int. J. Fract. 12:475–476; ASTM E399), and the work of fracture
+    // G_F = W/(b·(W − a)) with W the loader's whole work (RILEM TC 50-FMC 1985, Hillerborg).
+    const double a = notch_ / height_;
+    const double f = 3.0 * std::sqrt(a) * (1.99 - a * (1.0 - a) * (2.15 - 3.93 * a + 2.7 * a * a)) /
+                     (2.0 * (1.0 + 2.0 * a) * std::pow(1.0 - a, 1.5));
+    c.fracture_toughness = c.peak_force * span_ / (width_ * std::pow(height_, 1.5)) * f;
+    const dem::EnergyReport e = system.energy();
+    c.work_of_fracture = e.external_work / (width_ * c.ligament);
+    c.fracture_energy = e.fracture / (width_ * c.ligament);
+  }
   return c;
 }
 
@@ -186,6 +265,10 @@ void CalibrationProbe::archive_state(dem::StateArchive& ar) {
   ar.value("calibration/peak_at", at);
   peak_at_ = std::size_t(at);
   ar.value("calibration/done", done_);
+  if (spec_.test == "notched_bending") {
+    ar.value("calibration/quiet_from", quiet_from_);
+    ar.value("calibration/peak_travel", peak_travel_);
+  }
 }
 
 }  // namespace brash::app

@@ -32,9 +32,11 @@ struct BondParams {
   // alone reaches σ_c). With rate dependence the yield stress is σ_c·rate_factor(ε̇): viscoplastic.
   double plastic_shortening = 0.0;
   // G_f, J/m² (docs/failure-laws.md "Softening bonds"): 0 = a bond breaks at σ_t. Above 0 it
-  // softens instead: past the outer-fibre strain κ_t = σ_t/E its forces and moments are scaled by
-  // 1 − D, D rising so that the outer-fibre stress falls linearly to 0 at κ_f = 2G_f/(σ_t·L₀), where
-  // it breaks. The work of breaking it is G_f·A whatever L₀ (the crack band: Bažant & Oh 1983).
+  // softens instead: once its outer-fibre stress reaches σ_t its forces and moments are scaled by
+  // 1 − D, D driven by the energy-equivalent strain e = √(2U/(E·A·L₀)) (U: the elastic energy of its
+  // undamaged forces) so that E·e·(1 − D) falls linearly from its value at the onset e₀ to 0 at
+  // e_f = 2G_f/(E·e₀·L₀), where it breaks. The work of breaking it is G_f·A whatever L₀ and whatever
+  // the mix of stretch, bending, shear and twist (the crack band: Bažant & Oh 1983).
   double fracture_energy = 0.0;
   // β, the moment-contribution factor of PFC's linear parallel bond (Itasca PFC 7 manual, "Linear
   // Parallel Bond Model"; docs/failure-laws.md "Bending in the failure test"): the bending and twisting
@@ -71,7 +73,8 @@ struct Bond {
   double twist_moment = 0.0;        // on a, along n
   double strain_rate = 0.0;         // low-pass filtered axial strain rate, 1/s (> 0 extending)
   double plastic = 0.0;  // plastic change of length ΔL_p ≤ 0, m: F_n = k_n·(L − L₀ − ΔL_p)
-  double kappa = 0.0;    // largest outer-fibre tensile strain past κ_t (softening), else 0
+  double kappa = 0.0;    // softening: largest energy-equivalent strain e since the onset, else 0
+  double onset = 0.0;    // softening: e₀, the energy-equivalent strain at the onset (0: not begun)
   double damage = 0.0;   // D of a softening bond: its forces are (1 − D)× the elastic ones
   bool broken = false;
 };
@@ -134,9 +137,10 @@ inline BondResult update_bond(Bond& bond, const BondParams& p, const BondKinemat
                      dt);
 }
 
-// The damage of a softening bond at outer-fibre strain κ ≥ κ_t: D = 1 − σ(κ)/(E·κ), σ(κ) falling
-// linearly from σ_t at κ_t to 0 at κ_f (bond.h, fracture_energy); 1 at and beyond κ_f.
-double softening_damage(const BondParams& p, double length0, double kappa);
+// The damage of a softening bond at energy-equivalent strain e ≥ e₀ (its onset): D = 1 − σ(e)/(E·e),
+// σ(e) falling linearly from E·e₀ at e₀ to 0 at e_f = max(e₀, 2G_f/(E·e₀·L₀)) (bond.h,
+// fracture_energy); 1 at and beyond e_f.
+double softening_damage(const BondParams& p, double length0, double onset, double e);
 
 // Energy of a bond's elastic forces, ½F²/k summed over its four modes, J (damage not applied).
 double elastic_force_energy(const Bond& bond);

@@ -155,10 +155,11 @@ struct StructureSpec {
 // [calibration]: the scene's one `level` body becomes a virtual test specimen (brash/app/setup/calibration.h).
 struct CalibrationSpec {
   bool present = false;
-  std::string test;        // "bending" (three-point) | "compression" (uniaxial)
-  double rate = 0.0;       // m/s, loader speed after the ramp
-  double ramp_time = 0.0;  // s, smooth start of the loader
-  double span = 0.0;       // m, bending: distance of the supports
+  std::string test;          // "bending" (three-point) | "notched_bending" | "compression" (uniaxial)
+  double rate = 0.0;         // m/s, loader speed after the ramp
+  double ramp_time = 0.0;    // s, smooth start of the loader
+  double span = 0.0;         // m, bending and notched_bending: distance of the supports
+  double notch_depth = 0.0;  // m, notched_bending: the pre-crack at mid-span, from the bottom face
   std::string where;
 };
 

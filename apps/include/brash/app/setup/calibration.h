@@ -8,6 +8,9 @@
 //   loader row above the top layer at the middle column moving down; δ = deflection of the mid
 //   column's bottom spheres relative to those over the supports; σ = 3FS/(2bh²), ε = 6δh/S²
 //   (outer fibre, Euler–Bernoulli), E = slope of σ(ε).
+// notched_bending: the same beam (an even number of columns) with the bonds across mid-span cut in the
+//   bottom layers to notch_depth, loaded on the two columns beside mid-span; reports K_Q and the work
+//   of fracture, and stops once the load has stayed below 1 % of its peak.
 // compression: the bottom layer held, the top layer moving down; σ = F/(b·w), ε = shortening over
 //   the centre distance of the two layers.
 #include <string>
@@ -28,6 +31,11 @@ struct CalibrationResult {
   double strain_at_peak = 0.0;
   bool failed = false;  // the load fell below half its peak after bonds broke
   std::int64_t bonds_broken = 0;
+  // notched_bending:
+  double notch_depth = 0.0, ligament = 0.0;  // m, a and W − a
+  double fracture_toughness = 0.0;           // Pa·√m, K_Q from the peak load (Srawley 1976, S/W = 4)
+  double work_of_fracture = 0.0;             // J/m², the loader's work over the ligament (RILEM 50-FMC)
+  double fracture_energy = 0.0;              // J/m², /energy/fracture over the ligament
 };
 
 class CalibrationProbe {
@@ -59,6 +67,12 @@ class CalibrationProbe {
   std::vector<dem::ParticleId> mid_, support_;  // bending: bottom spheres at mid-span / over supports
   std::vector<dem::ParticleId> top_, bottom_;   // compression: the platen layers
   double ref_a_ = 0.0, ref_b_ = 0.0;            // their mean z at the start
+  double loader_z0_ = 0.0;                      // the loader's z at the start (bending)
+  int notch_layers_ = 0;                        // notched_bending: layers cut, their depth, bonds cut
+  double notch_ = 0.0;
+  std::int64_t notch_bonds_ = 0;
+  double quiet_from_ = -1.0;  // loader travel since which the load has stayed below 1 % of the peak
+  double peak_travel_ = 0.0;  // loader travel at the peak
   std::vector<Sample> samples_;
   double peak_ = 0.0;
   std::size_t peak_at_ = 0;
