@@ -1,6 +1,7 @@
 # The shell FEM module: knows nothing of dem/ or of files, except meshes read and made through gmsh.
 add_library(brash_fem
   src/gmsh_mesh.cpp
+  src/msh_check.cpp
   src/modal_solver.cpp
   src/shell_model.cpp
   src/transient.cpp

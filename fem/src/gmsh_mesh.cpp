@@ -13,6 +13,7 @@
 #endif
 
 #include "brash/fem/mesh.h"
+#include "msh_check.h"
 
 namespace brash::fem {
 namespace {
@@ -144,80 +145,6 @@ std::vector<std::string> TriangleMesh::group_names() const {
   return out;
 }
 
-// gmsh 4.8's reader crashes or exhausts memory (instead of throwing) on some malformed files; the
-// fuzzer (tests/fuzz/fuzz_mesh) found a $PhysicalNames dimension outside 0–3 (a crash) and a broken
-// $MeshFormat section followed by numbers (gigabytes allocated), and a $PhysicalNames header with
-// bytes after the keyword (read by gmsh as the section; a crash); all are kept in
-// tests/regression/mesh/. So the file is checked first: the $MeshFormat section exactly as gmsh
-// writes it (version 2.2 or 4.x, file type 0 or 1, data size 8), physical-name dimensions 0 to 3, and
-// no count in a section header larger than the file could hold.
-static void check_msh_structure(std::istream& in, const std::string& path, std::uintmax_t file_bytes) {
-  auto fail = [&](int line, const std::string& what) {
-    throw MeshError(path + ":" + std::to_string(line) + ": " + what);
-  };
-  std::string line;
-  int line_no = 1;  // the $MeshFormat line was read by the caller
-  {
-    double version = 0.0;
-    int file_type = -1, data_size = 0;
-    ++line_no;
-    if (!std::getline(in, line) || !(std::istringstream(line) >> version >> file_type >> data_size) ||
-        !((version >= 2.2 && version < 3.0) || (version >= 4.0 && version < 5.0)) ||
-        (file_type != 0 && file_type != 1) || data_size != 8) {
-      fail(
-          line_no,
-          "$MeshFormat: expected 'version file-type data-size' (version 2.2 or 4.x, file type 0 or 1, size 8)");
-    }
-    ++line_no;
-    if (!std::getline(in, line) || line.rfind("$EndMeshFormat", 0) != 0)
-      fail(line_no, "expected $EndMeshFormat");
-    if (file_type == 1) return;  // binary sections: gmsh's own checks
-  }
-  const double bound = 10.0 * double(file_bytes) + 1000.0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty() || line[0] != '$' || line.rfind("$End", 0) == 0) continue;
-    // gmsh matches a section by its keyword's first characters, whatever follows on the line, so a
-    // header such as "$PhysicalNames<bytes>" would be read as that section: the keyword must stand
-    // alone on its line, as gmsh writes it.
-    std::string section;
-    for (const char* keyword : {"$PhysicalNames", "$Entities", "$Nodes", "$Elements"})
-      if (line.rfind(keyword, 0) == 0) section = keyword;
-    if (section.empty()) continue;
-    const std::string rest = line.substr(section.size());
-    if (!rest.empty() && rest != "\r") fail(line_no, "expected " + section + " alone on its line");
-    ++line_no;
-    if (!std::getline(in, line)) fail(line_no, section + ": missing its header line");
-    std::istringstream header(line);
-    double v = 0.0;
-    int n = 0;
-    while (header >> v) {
-      ++n;
-      if (!(std::abs(v) <= bound))
-        fail(line_no, section + ": a count of " + std::to_string(v) + " in a file of " +
-                          std::to_string(file_bytes) + " bytes");
-    }
-    if (n == 0) fail(line_no, section + ": expected counts on its header line");
-    if (section == "$PhysicalNames") {
-      // Every line up to $EndPhysicalNames, not only the count's: gmsh reads the names as a stream
-      // of numbers and strings, so a line the count leaves out may still be read as a name.
-      const std::string expected = "$PhysicalNames: expected 'dimension tag \"name\"' with dimension 0 to 3";
-      long long k = 0;
-      while (true) {
-        ++line_no;
-        if (!std::getline(in, line)) fail(line_no, "$PhysicalNames: missing $EndPhysicalNames");
-        if (line.rfind("$EndPhysicalNames", 0) == 0) break;
-        long long dim = -1, tag = 0;
-        if (!(std::istringstream(line) >> dim >> tag) || dim < 0 || dim > 3 ||
-            line.find('\0') != std::string::npos)
-          fail(line_no, expected);
-        ++k;
-      }
-      if (k < (long long)v) fail(line_no, "$PhysicalNames: fewer names than its count");
-    }
-  }
-}
-
 TriangleMesh read_gmsh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw MeshError(path + ": no such mesh file");
   {
@@ -226,7 +153,7 @@ TriangleMesh read_gmsh(const std::string& path) {
     std::getline(in, first);
     if (first.rfind("$MeshFormat", 0) != 0)
       throw MeshError(path + ": not a gmsh .msh file (no $MeshFormat header)");
-    check_msh_structure(in, path, std::filesystem::file_size(path));
+    check_msh_file(in, path, std::filesystem::file_size(path));
   }
   GmshSession session;
   try {
