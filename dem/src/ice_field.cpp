@@ -138,6 +138,36 @@ FloeField generate_level_sheet(const Region2& region, double cell, const ColumnB
   return field;
 }
 
+TurnedSheet generate_turned_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked,
+                                        double angle) {
+  TurnedSheet out;
+  out.pivot = Vec2(0.5 * (region.x0 + region.x1), 0.5 * (region.y0 + region.y1));
+  const Eigen::Rotation2Dd turn(angle);
+  // The turned frame's region: the bounding box of the region's corners turned back, about the pivot.
+  Region2& L = out.lattice_region;
+  L = Region2{1e300, -1e300, 1e300, -1e300};
+  for (const Vec2& c : {Vec2(region.x0, region.y0), Vec2(region.x1, region.y0), Vec2(region.x1, region.y1),
+                        Vec2(region.x0, region.y1)}) {
+    const Vec2 p = out.pivot + turn.inverse() * (c - out.pivot);
+    L.x0 = std::min(L.x0, p.x()), L.x1 = std::max(L.x1, p.x());
+    L.y0 = std::min(L.y0, p.y()), L.y1 = std::max(L.y1, p.y());
+  }
+  const Vec2 pivot = out.pivot;
+  const ColumnBlocked turned = [&region, &blocked, turn, pivot](double x, double y) {
+    const Vec2 p = pivot + turn * (Vec2(x, y) - pivot);
+    return !region.contains(p.x(), p.y()) || (blocked && blocked(p.x(), p.y()));
+  };
+  out.field = generate_level_sheet(L, cell, turned);
+  out.field.ice_fraction = double(out.field.n_cells) * cell * cell / region.area();
+  if (!out.field.floes.empty()) {
+    Floe& f = out.field.floes.front();
+    f.polygon = {Vec2(region.x0, region.y0), Vec2(region.x1, region.y0), Vec2(region.x1, region.y1),
+                 Vec2(region.x0, region.y1)};
+    f.polygon_area = region.area();
+  }
+  return out;
+}
+
 FloeField generate_broken_field(const FloeFieldSpec& spec) {
   const Region2& R = spec.region;
   const double c = spec.concentration, cell = spec.cell;
@@ -295,18 +325,22 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
   LatticeBody body;
   const double R = spec.radius, cell = 2.0 * R;
   const double mass = spec.density * cell * cell * cell;
+  const Eigen::Rotation2Dd turn(spec.angle);
+  const Quat axes(Eigen::AngleAxisd(spec.angle, Vec3::UnitZ()));
   ParticleId id = spec.first_id;
   for (std::size_t f = 0; f < field.floes.size(); ++f) {
     const Floe& floe = field.floes[f];
     const ParticleId floe_first = id;
     for (const auto& c : floe.cells) {
-      const Vec2 p = lattice_centre(region, cell, c[0], c[1]);
+      Vec2 p = lattice_centre(region, cell, c[0], c[1]);
+      if (spec.angle != 0.0) p = spec.pivot + turn * (p - spec.pivot);
       for (int k = 0; k < spec.layers; ++k) {
         SphereInit s;
         s.id = id++;
         s.position = Vec3(p.x(), p.y(), spec.z_bottom + R + cell * k);
         s.velocity = spec.velocity;
         s.radius = R;
+        if (spec.angle != 0.0) s.orientation = axes;
         s.mass = mass;
         s.inertia = 2.0 / 3.0 * mass * R * R;  // the cell's: (2R)²·m/6 = 2/3·m·R²
         s.material = spec.material;

@@ -9,7 +9,7 @@ void ParticleStore::add(const SphereInit& s) {
   w.push_back(s.angular_velocity);
   f.push_back(Vec3::Zero());
   t.push_back(Vec3::Zero());
-  q.push_back(Quat::Identity());
+  q.push_back(s.orientation);
   radius.push_back(s.radius);
   inv_mass.push_back(s.fixed || s.mass <= 0.0 ? 0.0 : 1.0 / s.mass);
   inv_inertia.push_back(s.fixed || s.inertia <= 0.0 ? 0.0 : 1.0 / s.inertia);

@@ -152,6 +152,44 @@ strain_rate_transition = 0.06
   EXPECT_NE(e.find("ice.0.bonds.brittle_ratio"), std::string::npos) << e;
 }
 
+// lattice_angle (docs/physics-choices.md "Turned lattice"): read for a level sheet, refused outside
+// [−45°, 45°] and with what assumes the lattice's rows along x (the fitted front, the pusher's
+// column, the recycler), each naming the key.
+TEST(SceneReader, LatticeAngle) {
+  const std::string level = R"(
+[run]
+duration = 0.01
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e9
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.2
+[water]
+density = 1025.0
+current = [0.07, 0.0, 0.0]
+[[ice]]
+kind = "level"
+material = "ice"
+region = { x = [-1.0, 0.0], y = [-0.5, 0.5] }
+thickness = 0.2
+lattice_angle = 45.0
+[ice.bonds]
+cohesion = 1.0e6
+)";
+  const auto dir = test::fresh_dir("scene_reader_lattice_angle");
+  EXPECT_EQ(app::read_scene(test::write_file(dir / "scene.toml", level), {}).ice[0].lattice_angle, 45.0);
+  std::string e = error_of(level, {"ice.0.lattice_angle=60.0"});
+  EXPECT_NE(e.find("ice.0.lattice_angle"), std::string::npos) << e;
+  e = error_of(level, {"ice.0.front=\"fit\""});
+  EXPECT_NE(e.find("ice.0.lattice_angle"), std::string::npos) << e;
+  EXPECT_NE(e.find("front = \"fit\""), std::string::npos) << e;
+  e = error_of(level, {"ice.0.pusher={ velocity = \"current\" }"});
+  EXPECT_NE(e.find("[ice.pusher]"), std::string::npos) << e;
+  e = error_of(level, {"ice.0.recycle=true"});
+  EXPECT_NE(e.find("recycle"), std::string::npos) << e;
+}
+
 // The failure-law keys (docs/failure-laws.md): read where given, and each refused with its key and
 // the reason where it has nothing to act on or is out of range.
 TEST(SceneReader, FailureLawKeys) {

@@ -145,31 +145,109 @@ TEST(IceField, LatticeBodyHasFaceNeighbourBondsWithinFloesOnly) {
   }
 }
 
+// A turned lattice (lattice_angle; docs/physics-choices.md "Turned lattice"): the cells of a lattice
+// turned by θ about the region's centre whose centres lie in the region. Every centre lies in the
+// region and outside the blocked disc; the count is the region's free area over the cell's to within
+// one cell per cell of perimeter (the staircase edge); every in-plane bond is one cell long along
+// (cos θ, sin θ) or (−sin θ, cos θ); every cell's axes are turned by θ (its faces, for the water's
+// drag). θ = 0 gives the unturned sheet exactly.
+TEST(IceField, TurnedLevelSheetFillsTheRegionWithTurnedCells) {
+  const Region2 region{-4.0, 0.0, -2.0, 2.0};
+  const double cell = 0.1, r_hole = 0.5;
+  const ColumnBlocked blocked = [&](double x, double y) { return std::hypot(x, y) < r_hole + 0.5 * cell; };
+  for (const double deg : {30.0, 45.0, -10.0}) {
+    const double th = deg * M_PI / 180.0;
+    const TurnedSheet t = generate_turned_level_sheet(region, cell, blocked, th);
+    LatticeBodySpec b;
+    b.radius = 0.5 * cell;
+    b.layers = 2;
+    b.angle = th;
+    b.pivot = t.pivot;
+    const LatticeBody body = build_lattice_body(t.field, t.lattice_region, b);
+    ASSERT_EQ(std::int64_t(body.spheres.size()), 2 * t.field.n_cells);
+    for (const SphereInit& s : body.spheres) {
+      EXPECT_TRUE(region.contains(s.position.x(), s.position.y())) << deg << "°: " << s.position.transpose();
+      EXPECT_GE(std::hypot(s.position.x(), s.position.y()), r_hole + 0.5 * cell - 1e-9) << deg << "°";
+      const Vec3 ex = s.orientation * Vec3::UnitX();
+      EXPECT_NEAR(ex.x(), std::cos(th), 1e-12);
+      EXPECT_NEAR(ex.y(), std::sin(th), 1e-12);
+    }
+    const double free_area = region.area() - 0.5 * M_PI * std::pow(r_hole + 0.5 * cell, 2);
+    const double perimeter = 2.0 * (4.0 + 4.0) + M_PI * r_hole;
+    EXPECT_NEAR(double(t.field.n_cells), free_area / (cell * cell), perimeter / cell) << deg << "°";
+    EXPECT_NEAR(t.field.ice_fraction, double(t.field.n_cells) * cell * cell / region.area(), 1e-12);
+    int in_plane = 0;
+    for (const BondRequest& r : body.bonds) {
+      const Vec3 d = body.spheres[std::size_t(r.b)].position - body.spheres[std::size_t(r.a)].position;
+      EXPECT_NEAR(d.norm(), cell, 1e-12);
+      if (std::abs(d.z()) > 0.5 * cell) continue;
+      ++in_plane;
+      const double along = std::abs(d.x() * std::cos(th) + d.y() * std::sin(th)) / cell;
+      const double across = std::abs(-d.x() * std::sin(th) + d.y() * std::cos(th)) / cell;
+      EXPECT_NEAR(std::max(along, across), 1.0, 1e-12) << deg << "°";
+      EXPECT_NEAR(std::min(along, across), 0.0, 1e-12) << deg << "°";
+    }
+    EXPECT_GT(in_plane, int(1.8 * double(body.spheres.size()))) << "about two in-plane bonds per sphere";
+  }
+  // θ = 0: the sheet of generate_level_sheet, sphere for sphere.
+  const TurnedSheet t0 = generate_turned_level_sheet(region, cell, blocked, 0.0);
+  const FloeField f0 = generate_level_sheet(region, cell, blocked);
+  LatticeBodySpec b;
+  b.radius = 0.5 * cell;
+  const LatticeBody a = build_lattice_body(t0.field, t0.lattice_region, b),
+                    c = build_lattice_body(f0, region, b);
+  ASSERT_EQ(a.spheres.size(), c.spheres.size());
+  for (std::size_t k = 0; k < a.spheres.size(); ++k)
+    EXPECT_NEAR((a.spheres[k].position - c.spheres[k].position).norm(), 0.0, 1e-12);
+}
+
+// Also turned by 30° (lattice_angle): bonds along the turned axes start free of stress, the bonded
+// faces are the cells' own (turned) faces, so the water sees the same exposed faces, and the sheet
+// stays as still.
 TEST(IceField, BondedFloatingSheetAtEquilibriumStaysStill) {
-  Material ice{"ice", 910, 1e9, 0.33, 0.3, 0.2, false, -5};
-  DemSettings st;
-  st.gravity = Vec3(0, 0, -9.81);
-  st.water.enabled = true;
-  st.water.density = 1025;
-  DemSystem sys({ice}, st);
-  const Region2 region{0, 0.6, 0, 0.6};
-  BondParams bp;
-  bp.youngs_modulus = 1e8;
-  bp.shear_modulus = 1e8 / 2.66;
-  bp.damping_ratio = 0.2;
-  bp.tensile_strength = 0.6e6;
-  bp.cohesion = 1.0e6;
-  bp.friction_angle = 30 * M_PI / 180;
-  LatticeBodySpec spec;
-  spec.radius = 0.05;
-  spec.layers = 2;
-  spec.z_bottom = -910.0 / 1025.0 * 0.2;  // the floating equilibrium
-  spec.bond_params = sys.add_bond_params(bp);
-  const LatticeBody body = build_lattice_body(generate_level_sheet(region, 0.1, {}), region, spec);
-  add_lattice_body(sys, body);
-  sys.initialize();
-  sys.set_dt(0.25 * sys.estimate_time_step(0.1).dt_crit);
-  while (sys.time() < 10.0) sys.step();
-  EXPECT_LT(sys.max_speed(), 1e-4);
-  EXPECT_EQ(sys.n_bonds_broken(), 0);
+  for (const double deg : {0.0, 30.0}) {
+    Material ice{"ice", 910, 1e9, 0.33, 0.3, 0.2, false, -5};
+    DemSettings st;
+    st.gravity = Vec3(0, 0, -9.81);
+    st.water.enabled = true;
+    st.water.density = 1025;
+    DemSystem sys({ice}, st);
+    const Region2 region{0, 0.6, 0, 0.6};
+    BondParams bp;
+    bp.youngs_modulus = 1e8;
+    bp.shear_modulus = 1e8 / 2.66;
+    bp.damping_ratio = 0.2;
+    bp.tensile_strength = 0.6e6;
+    bp.cohesion = 1.0e6;
+    bp.friction_angle = 30 * M_PI / 180;
+    LatticeBodySpec spec;
+    spec.radius = 0.05;
+    spec.layers = 2;
+    spec.z_bottom = -910.0 / 1025.0 * 0.2;  // the floating equilibrium
+    spec.bond_params = sys.add_bond_params(bp);
+    LatticeBody body;
+    if (deg == 0.0) {
+      body = build_lattice_body(generate_level_sheet(region, 0.1, {}), region, spec);
+    } else {
+      const TurnedSheet t = generate_turned_level_sheet(region, 0.1, {}, deg * M_PI / 180.0);
+      spec.angle = deg * M_PI / 180.0;
+      spec.pivot = t.pivot;
+      body = build_lattice_body(t.field, t.lattice_region, spec);
+    }
+    add_lattice_body(sys, body);
+    sys.initialize();
+    // Every bond covers a face of each of its cells: two cells share at most one face pair.
+    std::int64_t covered = 0;
+    for (std::size_t i = 0; i < sys.particles().size(); ++i)
+      covered += std::int64_t(__builtin_popcount(sys.particles().faces[i]));
+    EXPECT_EQ(covered, 2 * std::int64_t(sys.bonds().size())) << deg << "°";
+    for (std::size_t i = 0; i < sys.particles().size(); ++i) {  // the cells' axes, turned
+      const Vec3 ex = sys.particles().q[i] * Vec3::UnitX();
+      EXPECT_NEAR(std::atan2(ex.y(), ex.x()), deg * M_PI / 180.0, 1e-12);
+    }
+    sys.set_dt(0.25 * sys.estimate_time_step(0.1).dt_crit);
+    while (sys.time() < 10.0) sys.step();
+    EXPECT_LT(sys.max_speed(), 1e-4) << deg << "°";
+    EXPECT_EQ(sys.n_bonds_broken(), 0) << deg << "°";
+  }
 }

@@ -365,8 +365,20 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
     r.resolved().insert_or_assign("velocity", "current");
   }
   body.recycle = r.boolean("recycle");
-  if (body.kind == IceKind::level) body.fit_front = r.string("front") == "fit";
+  if (body.kind == IceKind::level) {
+    body.fit_front = r.string("front") == "fit";
+    body.lattice_angle = r.number("lattice_angle");
+    if (body.lattice_angle != 0.0 && body.fit_front)
+      r.fail("lattice_angle",
+             "0 with front = \"fit\" (the fitted front draws the lattice's rows out along x)");
+  }
   read_pusher(r, body);
+  if (body.lattice_angle != 0.0 && body.recycle)
+    r.fail("lattice_angle", "0 with recycle = true (the recycler refills with the unturned lattice)");
+  if (body.lattice_angle != 0.0 && body.pusher)
+    r.fail("lattice_angle",
+           "0 with [ice.pusher] (it holds the lattice's upstream column); a plate pusher ([[wall]] with "
+           "velocity = \"current\") drives a turned sheet");
   if (body.rigid_floes) {  // a rigid floe has no bonds
     body.bonded = false;
     r.unused({"bonds"});
@@ -703,6 +715,9 @@ void read_calibration(Scene& scene, const toml::table& root, toml::table& resolv
     throw InputError(c.where + ": [calibration] runs a specimen on its own; remove [water] and [structure]");
   }
   if (scene.ice[0].pusher) throw InputError(c.where + ": [calibration]: the specimen may not have a pusher");
+  if (scene.ice[0].lattice_angle != 0.0)
+    throw InputError(c.where +
+                     ": [calibration]: the specimen's lattice is not turned (ice.0.lattice_angle = 0)");
 }
 
 }  // namespace

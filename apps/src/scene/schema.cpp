@@ -252,6 +252,12 @@ void add_ice(std::vector<Section>& s) {
                 "drift so its front cell stands 0.025 R off the skin, the shift fading over 10 cells "
                 "(docs/physics-choices.md \"Fitted front\")",
                 "kind = level"),
+           num("lattice_angle", 0.0, {-45.0, 45.0, false, false},
+               "degrees: the sheet's lattice turned about z through the region's centre, its cells those "
+               "of the turned lattice whose centres lie in the region (a square lattice repeats every "
+               "90°); 0 with front = \"fit\", [ice.pusher] or [calibration] (docs/physics-choices.md "
+               "\"Turned lattice\")",
+               "kind = level"),
            flag("recycle", false,
                 "a window: ice leaving downstream (along x) comes back upstream as new floes of the same "
                 "statistics; excludes `pusher`",

@@ -83,8 +83,12 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
       if (obstacles.blocks(dem::Vec3(x, y, z_bottom + R + cell * k), R)) return true;
     return false;
   };
+  dem::TurnedSheet turned;
   try {
-    if (body.kind == IceKind::level) {
+    if (body.kind == IceKind::level && body.lattice_angle != 0.0) {
+      turned = dem::generate_turned_level_sheet(region, cell, blocked, body.lattice_angle * M_PI / 180.0);
+      out.field = std::move(turned.field);
+    } else if (body.kind == IceKind::level) {
       out.field = dem::generate_level_sheet(region, cell, blocked);
     } else {
       dem::FloeFieldSpec fs;
@@ -113,7 +117,12 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
   ls.bond_params = bond_params_index;
   ls.first_id = first_id;
   ls.first_floe = first_floe;
-  out.lattice = dem::build_lattice_body(out.field, region, ls);
+  const bool turn = body.kind == IceKind::level && body.lattice_angle != 0.0;
+  if (turn) {
+    ls.angle = body.lattice_angle * M_PI / 180.0;
+    ls.pivot = turned.pivot;
+  }
+  out.lattice = dem::build_lattice_body(out.field, turn ? turned.lattice_region : region, ls);
   if (body.fit_front) {
     const double drift = body_velocity(scene, body).x();
     if (!obstacles.cylinder)

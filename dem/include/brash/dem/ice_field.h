@@ -81,12 +81,28 @@ struct LatticeBodySpec {
   int bond_params = 0;
   ParticleId first_id = 0;
   int first_floe = 0;  // floe numbers continue across bodies
+  // A turned lattice (generate_turned_level_sheet): its cells' centres and axes turned by `angle` (rad)
+  // about the z axis through `pivot`; 0 = the lattice along x and y.
+  double angle = 0.0;
+  Vec2 pivot = Vec2::Zero();
 };
 
 struct LatticeBody {
   std::vector<SphereInit> spheres;  // in generation order: floes, cells, layers (bottom up)
   std::vector<BondRequest> bonds;
 };
+
+// A level sheet on a lattice turned by `angle` (rad) about the region's centre: the cells of the turned
+// lattice whose centres lie in `region` and are not blocked. Their indices (i, j) are those of the
+// returned field's `lattice_region`, a region of the turned frame; build_lattice_body with that region,
+// spec.angle = angle and spec.pivot = the region's centre places them.
+struct TurnedSheet {
+  FloeField field;
+  Region2 lattice_region;
+  Vec2 pivot = Vec2::Zero();
+};
+TurnedSheet generate_turned_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked,
+                                        double angle);
 
 LatticeBody build_lattice_body(const FloeField& field, const Region2& region, const LatticeBodySpec& spec);
 // Adds the body's spheres and bonds to a system before initialize().

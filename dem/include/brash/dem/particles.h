@@ -14,6 +14,7 @@ struct SphereInit {
   Vec3 position = Vec3::Zero();
   Vec3 velocity = Vec3::Zero();
   Vec3 angular_velocity = Vec3::Zero();
+  Quat orientation = Quat::Identity();  // a lattice cell's axes (its faces) in the world frame
   double radius = 0.0;
   double mass = 0.0;     // kg; 0 with fixed = true
   double inertia = 0.0;  // kg·m², about any axis (spheres and lattice cells are isotropic)
