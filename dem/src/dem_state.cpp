@@ -120,6 +120,11 @@ void DemSystem::archive_state(StateArchive& ar) {
     if (walls_[w].moving()) {  // where it is and where it was at the last rebuild
       ar.value(g + "point", walls_[w].point);
       ar.value(g + "ref", wall_ref_[w]);
+      if (walls_[w].driven()) {  // its speed now and its last step's force
+        ar.value(g + "velocity", walls_[w].velocity);
+        ar.value(g + "speed", walls_[w].speed);
+        ar.value(g + "force", walls_[w].force);
+      }
     } else {
       wall_ref_[w] = walls_[w].point;
     }

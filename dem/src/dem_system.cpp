@@ -100,6 +100,12 @@ void DemSystem::initialize() {
   make_bodies();
   make_pending_bonds();
   compute_forces(0.0, 0.0);
+  for (Wall& w : walls_) {
+    if (!w.driven()) continue;
+    w.force = driven_wall_force(std::size_t(&w - walls_.data()));
+    const double a = (w.drive_force - w.force.dot(w.direction)) / w.mass;
+    w.velocity = std::clamp(w.speed + 0.5 * settings_.dt * a, -w.speed_max, w.speed_max) * w.direction;
+  }
   if (external_) external_->add_forces(particles_, v_pred_, w_pred_, particles_.f, particles_.t, 0.0);
   gather_bodies();
   dissipated_ = 0.0;
@@ -481,7 +487,35 @@ void DemSystem::step() {
     });
   }
   if (!bodies_.empty()) close_bodies(h);
+  drive_walls(dt);
   ++step_;
+}
+
+Vec3 DemSystem::driven_wall_force(std::size_t w) const {
+  const std::size_t n_walls = walls_.size();
+  Vec3 f = Vec3::Zero();
+  if (block_wall_force_.empty()) return f;
+  for (std::size_t b = 0; b < block_wall_force_.size() / n_walls; ++b)
+    f += block_wall_force_[b * n_walls + w];
+  return f;
+}
+
+void DemSystem::drive_walls(double dt) {
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    Wall& wall = walls_[w];
+    if (!wall.driven()) continue;
+    const Vec3 on_particles = driven_wall_force(w);
+    // The pass booked the plate's work as F(t + dt)·u·dt with u its force-time velocity; velocity
+    // Verlet's particles take ½(F(t) + F(t + dt))·Δx from it, Δx = s·e·dt its drift over the step.
+    // The difference is first order in dt once the plate's speed changes, so it is booked here.
+    external_work_ += (0.5 * (wall.force + on_particles).dot(wall.direction) * wall.speed -
+                       on_particles.dot(wall.velocity)) *
+                      dt;
+    wall.force = on_particles;
+    const double a = (wall.drive_force - on_particles.dot(wall.direction)) / wall.mass;
+    wall.speed = std::clamp(wall.speed + dt * a, -wall.speed_max, wall.speed_max);
+    wall.velocity = std::clamp(wall.speed + 0.5 * dt * a, -wall.speed_max, wall.speed_max) * wall.direction;
+  }
 }
 
 bool DemSystem::move_walls(double t, double limit2) {
@@ -491,7 +525,11 @@ bool DemSystem::move_walls(double t, double limit2) {
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Wall& wall = walls_[w];
     if (!wall.moving()) continue;
-    wall.point = wall.origin + wall.velocity * t;
+    if (wall.driven()) {
+      wall.point += (wall.speed * (t - time())) * wall.direction;  // at its half-step speed
+    } else {
+      wall.point = wall.origin + wall.velocity * t;
+    }
     if (!need && (wall.point - wall_ref_[w]).squaredNorm() > limit2) need = true;
   }
   return need;

@@ -97,6 +97,11 @@ void DemSystem::compute_forces_with(const Law& law, double kick_h, double increm
   block_sum_.assign(std::size_t(2 * s.blocks), 0.0);
   block_water_.assign(std::size_t(s.blocks), 0.0);
   block_ext_.assign(std::size_t(s.blocks), 0.0);
+  if (std::any_of(walls_.begin(), walls_.end(), [](const Wall& w) { return w.driven(); })) {
+    block_wall_force_.assign(std::size_t(s.blocks) * walls_.size(), Vec3::Zero());
+  } else {
+    block_wall_force_.clear();
+  }
   bond_block_.assign(std::size_t(bond_blocks), 0.0);
   block_crush_.assign(std::size_t(2 * s.blocks), 0.0);
   bond_crush_.assign(std::size_t(bond_blocks), 0.0);
@@ -384,6 +389,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
   const Vec3 gravity = settings_.gravity;
   const int n_walls = int(walls_.size());
   double diss = 0.0, crush = 0.0, water_w = 0.0, ext_w = 0.0;
+  Vec3* const driven_walls = block_wall_force_.empty() ? nullptr : block_wall_force_.data();
   const std::int64_t i_end = std::min(n, (b + 1) * block);
   // Wall contacts go through the batch like pairs; their results are added to f and t after the
   // cross-block pairs and bonds, in particle and wall order.
@@ -415,6 +421,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
       P.t[i] += res.torque_i;
       diss += res.dissipated;
       ext_w += res.force_i.dot(walls_[wi].velocity) * increment_dt;  // a moving wall's work
+      if (driven_walls) driven_walls[std::size_t(b) * walls_.size() + std::size_t(wi)] += res.force_i;
     }
     B.size = 0;
   };

@@ -298,4 +298,19 @@ material = "ice"
   dry.replace(dry.find("[water]\ncurrent = [0.07, 0.0, 0.0]\n"), 34, "");
   e = error_of(dry + "velocity = \"current\"\n");
   EXPECT_NE(e.find("wall.0.velocity = \"current\" needs a [water] table"), std::string::npos) << e;
+  // A driven wall: drive_force with a mass and a velocity (its top speed); each missing one named.
+  sc = app::read_scene(
+      test::write_file(dir / "driven.toml", base + "velocity = \"current\"\ndrive_force = 1e5\nmass = 2e4\n"),
+      {});
+  EXPECT_EQ(sc.walls[0].drive_force, 1e5);
+  EXPECT_EQ(sc.walls[0].mass, 2e4);
+  e = error_of(base + "drive_force = 1e5\nmass = 2e4\n");
+  EXPECT_NE(e.find("wall.0.drive_force"), std::string::npos) << e;
+  EXPECT_NE(e.find("a velocity as well"), std::string::npos) << e;
+  e = error_of(base + "velocity = \"current\"\ndrive_force = 1e5\n");
+  EXPECT_NE(e.find("a mass as well"), std::string::npos) << e;
+  e = error_of(base + "velocity = \"current\"\nmass = 2e4\n");
+  EXPECT_NE(e.find("wall.0.mass"), std::string::npos) << e;
+  e = error_of(base + "velocity = \"current\"\ndrive_force = -1.0\nmass = 2e4\n");
+  EXPECT_NE(e.find("wall.0.drive_force"), std::string::npos) << e;
 }

@@ -85,3 +85,49 @@ TEST(MovingWall, ElasticPushGivesTwiceTheWallSpeedAndItsWork) {
   EXPECT_NEAR(o.energy.external_work, work, 1e-4 * work);
   EXPECT_LT(std::abs(o.energy.residual), 1e-6 * work);
 }
+
+// Driven walls (docs/physics-choices.md "Driven walls"): a plate of mass M pushed by F_d along its
+// velocity's direction, its speed within ±|velocity|.
+// - Alone, it runs at its top speed: point = p₀ + u·t exactly (the drive only presses it on the cap).
+// - Against a sphere held by a fixed wall it comes to rest where the sphere carries F_d: both
+//   contacts at the Hertz overlap δ = (3F_d/(4E*√R))^(2/3) (E* of the pair), the plate at
+//   x_fixed + 2R − 2δ; to 1e-6 of δ after the damped contacts have settled. The energy balance
+//   closes (the plate's work on the sphere is external work; residual below 1e-6 of it).
+TEST(MovingWall, DrivenPlateRunsAtItsTopSpeedAndHoldsItsDriveForce) {
+  DemSettings s;
+  s.gravity = Vec3::Zero();
+  s.dt = 2e-6;
+  s.skin = 0.002;
+  const double r = 0.01, E = 1e7, nu = 0.3, f_d = 0.5;
+  {  // alone
+    DemSystem sys({Material{"m", 1000.0, E, nu, 0.3, 0.0, false, -5}}, s);
+    sys.add_sphere(sphere(Vec3(1.0, 0.0, 0.0), Vec3::Zero(), r));
+    Wall plate{Vec3::Zero(), Vec3::UnitX(), 0, Vec3(0.2, 0.0, 0.0)};
+    plate.drive_force = f_d;
+    plate.mass = 0.01;
+    sys.add_wall(plate);
+    sys.initialize();
+    for (int k = 0; k < 1000; ++k) sys.step();
+    EXPECT_NEAR(sys.walls()[0].point.x(), 0.2 * sys.time(), 1e-12);
+    EXPECT_EQ(sys.walls()[0].velocity.x(), 0.2);
+  }
+  // Held: fixed wall at x = 0 (normal +x), the sphere touching it, the plate coming from x = 2R + 1 mm
+  // (normal −x) at 0.05 m/s at most.
+  DemSystem sys({Material{"m", 1000.0, E, nu, 0.3, 0.0, false, -5}}, s);
+  sys.add_sphere(sphere(Vec3(r, 0.0, 0.0), Vec3::Zero(), r));
+  sys.add_wall(Wall{Vec3::Zero(), Vec3::UnitX(), 0});
+  Wall plate{Vec3(2.0 * r + 0.001, 0.0, 0.0), -Vec3::UnitX(), 0, Vec3(-0.05, 0.0, 0.0)};
+  plate.drive_force = f_d;
+  plate.mass = 0.01;
+  sys.add_wall(plate);
+  sys.initialize();
+  while (sys.time() < 2.0) sys.step();
+  const double e_star = 1.0 / (2.0 * (1.0 - nu * nu) / E);
+  const double delta = std::pow(3.0 * f_d / (4.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+  EXPECT_NEAR(sys.walls()[1].point.x(), 2.0 * r - 2.0 * delta, 1e-6 * delta);
+  EXPECT_NEAR(sys.particles().x[0].x(), r - delta, 1e-6 * delta);
+  EXPECT_LT(std::abs(sys.walls()[1].velocity.x()), 1e-9);
+  const EnergyReport e = sys.energy();
+  EXPECT_GT(e.external_work, 0.0);
+  EXPECT_LT(std::abs(e.residual), 1e-6 * e.external_work);
+}

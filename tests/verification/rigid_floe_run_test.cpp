@@ -319,6 +319,29 @@ TEST(RigidFloeRun, PlatePushesAPeriodicFieldAndRestartsBitIdentical) {
   EXPECT_LT(std::abs(residual.values.back()), 0.01 * work.values.back());
 }
 
+// The same plate driven (drive_force 200 N, mass 500 kg, its top speed 1 m/s): it slows as the field
+// pushes back, and the run restarts bit for bit (its speed, its drift speed and its last force are
+// state); the balance closes to 2 % of its work.
+TEST(RigidFloeRun, DrivenPlatePushesAPeriodicFieldAndRestartsBitIdentical) {
+  const auto dir = test::fresh_dir("driven_field_scene");
+  std::string text = kPeriodicField;
+  const std::string axes = "periodic = [\"x\", \"y\"]\nx = [-3.0, 3.0]\n";
+  text.replace(text.find(axes), axes.size(), "periodic = [\"y\"]\n");
+  text +=
+      "[[wall]]\npoint = [-3.05, 0.0, 0.0]\nnormal = [1.0, 0.0, 0.0]\nmaterial = \"steel\"\n"
+      "velocity = [1.0, 0.0, 0.0]\ndrive_force = 200.0\nmass = 500.0\n";
+  const auto scene = test::write_file(dir / "driven.toml", text);
+  check_restart("driven_field", scene, "", 1501);
+  const auto h = dir.parent_path() / "driven_field_full" / "history.h5";
+  const test::Dataset work = test::read_dataset(h, "/energy/external_work");
+  const test::Dataset residual = test::read_dataset(h, "/energy/residual");
+  ASSERT_FALSE(work.values.empty());
+  EXPECT_GT(work.values.back(), 1.0) << "the plate pushed the field (J)";
+  // The floes' own collisions leave about 1.5 J (0.3 J before the plate touches them, as in the
+  // kinematic run above); the plate's booking alone closes to 1e-6 (moving_wall_test.cpp).
+  EXPECT_LT(std::abs(residual.values.back()), 0.02 * work.values.back());
+}
+
 // What a periodic box refuses, with exit 2 naming the key: bonds, recycling, bounds missing, a
 // structure too close to a face, a box shorter than three neighbour cells.
 TEST(RigidFloeRun, PeriodicDomainRefusesWhatWouldSpanAFace) {

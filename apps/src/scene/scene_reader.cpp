@@ -445,6 +445,15 @@ void read_walls(Scene& scene, const toml::table& root, toml::table& resolved, co
       spec.normal = n.normalized();
       spec.material = material_index(scene, r, "material");
       if (r.node("velocity")) spec.follows_current = read_velocity_or_current(r, spec.velocity);
+      if (r.node("drive_force")) {
+        spec.drive_force = r.number("drive_force");
+        if (!r.node("velocity"))
+          r.fail("drive_force", "a velocity as well (the driven plate's top speed and direction)");
+        if (!r.node("mass")) r.fail("drive_force", "a mass as well (kg, the driven plate's)");
+        spec.mass = r.number("mass");
+      } else if (r.node("mass")) {
+        r.fail("mass", "drive_force as well (a wall without it moves at its velocity whatever its mass)");
+      }
       r.finish(scene.unused_keys);
       scene.walls.push_back(spec);
     }

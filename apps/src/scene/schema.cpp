@@ -350,6 +350,11 @@ void add_ice_details(std::vector<Section>& s) {
                    other("velocity", "[vx, vy, vz] or \"current\"", dem::Vec3(dem::Vec3::Zero()),
                          "m/s: the wall moves without turning (point + velocity·t), a plate that pushes "
                          "(its work is /energy/external_work); \"current\": the water current"),
+                   num("drive_force", Computed{"none: the wall keeps its velocity"}, positive(),
+                       "N: the wall is a plate of `mass` pushed along its velocity by this force against "
+                       "the particles' push, its speed within ±|velocity| (docs/physics-choices.md "
+                       "\"Driven walls\")"),
+                   num("mass", Computed{"none"}, positive(), "kg, of a driven wall (with drive_force)"),
                }});
   s.push_back(
       {"water",

@@ -166,8 +166,15 @@ void place_bodies(const Scene& scene, const Obstacles& obstacles, Simulation& si
     else
       place_listed_spheres(scene, scene.ice[bi], obstacles, sim);
   }
-  for (const WallSpec& w : scene.walls)
-    sim.system->add_wall(dem::Wall{w.point, w.normal, w.material, w.velocity});
+  for (const WallSpec& w : scene.walls) {
+    dem::Wall wall{w.point, w.normal, w.material, w.velocity};
+    wall.drive_force = w.drive_force;
+    wall.mass = w.mass;
+    if (wall.driven() && !(wall.velocity.norm() > 0.0))
+      throw InputError("wall." + std::to_string(&w - scene.walls.data()) +
+                       ".drive_force: expected a non-zero velocity (the driven plate's top speed)");
+    sim.system->add_wall(wall);
+  }
 }
 
 // 4. The structure's contact surface, contacts, waterline monitor and monitor nodes, before the

@@ -53,8 +53,16 @@ class DemSystem {
   // 1. Build the system.
   void add_sphere(const SphereInit& s) { particles_.add(s); }
   // A moving wall's origin is set so that it is at w.point now (at t = 0 for a scene's walls).
+  // A driven wall (w.drive_force > 0, w.mass > 0, a non-zero velocity) starts at its velocity.
   void add_wall(Wall w) {
     w.origin = w.point - w.velocity * time();
+    if (w.driven()) {
+      if (!(w.mass > 0.0) || !(w.velocity.norm() > 0.0))
+        throw std::invalid_argument("a driven wall needs a mass > 0 and a velocity (its top speed)");
+      w.speed_max = w.velocity.norm();
+      w.direction = w.velocity / w.speed_max;
+      w.speed = w.speed_max;
+    }
     walls_.push_back(w);
   }
   // Bond parameters (index returned) and bonds; the bonds are made at initialize() from the positions
@@ -163,14 +171,16 @@ class DemSystem {
   void clear_bond_faces(std::size_t k, bool on_a, bool on_b);
   double particle_energy(std::size_t i) const;  // kinetic + rotational + gravity + buoyancy
   // Rigid floes (rigid_floes.cpp).
-  void make_bodies();                          // a body for each rigid floe without one, by floe id
-  void remake_bodies();                        // after a removal: each body from its remaining spheres
-  std::vector<int> body_groups() const;        // per particle: its floe id if rigid, else −1
-  bool open_bodies(double dt, double limit2);  // half kick, drift, spheres placed; true: rebuild
-  bool move_walls(double t, double limit2);    // moving walls to time t; true: rebuild
-  void close_bodies(double h);                 // forces summed, half kick, spheres' velocities
-  void gather_bodies();                        // each body's force and torque from its spheres
-  void archive_bodies(StateArchive& ar);       // the bodies and the spheres' rigid flags (dem_state.cpp)
+  void make_bodies();                           // a body for each rigid floe without one, by floe id
+  void remake_bodies();                         // after a removal: each body from its remaining spheres
+  std::vector<int> body_groups() const;         // per particle: its floe id if rigid, else −1
+  bool open_bodies(double dt, double limit2);   // half kick, drift, spheres placed; true: rebuild
+  bool move_walls(double t, double limit2);     // moving walls to time t; true: rebuild
+  void drive_walls(double dt);                  // driven walls' speeds from this step's forces
+  Vec3 driven_wall_force(std::size_t w) const;  // wall w's force on the particles, this step
+  void close_bodies(double h);                  // forces summed, half kick, spheres' velocities
+  void gather_bodies();                         // each body's force and torque from its spheres
+  void archive_bodies(StateArchive& ar);        // the bodies and the spheres' rigid flags (dem_state.cpp)
   // Sphere positions and orientations (with `place`) and velocities from body b; v_pred and w_pred
   // from the velocity `vp` and angular momentum `Lp` predicted for the force time.
   void move_members(const RigidBody& b, bool place, const Vec3& vp, const Vec3& Lp);
@@ -209,6 +219,7 @@ class DemSystem {
   std::int64_t block_ = 1024;              // particles per fixed block (block_size, index_cross_pairs)
   std::vector<double> block_sum_;          // fixed-block partial sums (determinism)
   std::vector<double> block_water_, block_ext_, bond_block_;
+  std::vector<Vec3> block_wall_force_;  // per block and wall: the driven walls' forces on the particles
   std::vector<double> block_crush_, bond_crush_, bond_fracture_;  // crushing and fracture, the same way
   // The threads' blocks in pass 1, the bond pass and pass 2, by measured time (speed only).
   BlockSchedule pair_schedule_, bond_schedule_, gather_schedule_;

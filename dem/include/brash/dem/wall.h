@@ -1,6 +1,11 @@
 #pragma once
 // Analytic plane walls. The normal points into the particles' side. A wall with a velocity moves
 // rigidly, without turning: its point is origin + velocity·t (a plate pushing a field's edge).
+// A driven wall (drive_force > 0) is a plate of mass `mass` pushed along its velocity's direction e
+// by the constant force `drive_force` against what the particles push back with, its speed s along e
+// kept within ±|velocity| (docs/physics-choices.md "Driven walls"): m·ds/dt = F_d − F_p·e, integrated
+// as the particles are (leapfrog speeds for the drift, the half-step speed plus half a step of the
+// last acceleration at the force time).
 #include "brash/dem/types.h"
 
 namespace brash::dem {
@@ -9,11 +14,19 @@ struct Wall {
   Vec3 point = Vec3::Zero();    // where the wall is now (origin + velocity·t)
   Vec3 normal = Vec3::UnitZ();  // unit
   int material = 0;
-  Vec3 velocity = Vec3::Zero();  // m/s; zero: immovable
-  Vec3 origin = Vec3::Zero();    // the point at t = 0
+  Vec3 velocity = Vec3::Zero();   // m/s; zero: immovable
+  Vec3 origin = Vec3::Zero();     // the point at t = 0
+  double drive_force = 0.0;       // N; > 0: a driven wall
+  double mass = 0.0;              // kg, of a driven wall
+  Vec3 direction = Vec3::Zero();  // a driven wall's e (its velocity's at the start)
+  double speed_max = 0.0;         // m/s, |velocity| at the start
+  Vec3 force = Vec3::Zero();      // a driven wall's force on the particles at the last step
+  double speed = 0.0;             // a driven wall's half-step speed along e (its drift over a step);
+                                  // `velocity` is then its velocity at the force time
 
   double distance(const Vec3& x) const { return (x - point).dot(normal); }
-  bool moving() const { return velocity.squaredNorm() > 0.0; }
+  bool driven() const { return drive_force > 0.0; }
+  bool moving() const { return driven() || velocity.squaredNorm() > 0.0; }
 };
 
 }  // namespace brash::dem

@@ -96,6 +96,8 @@ struct WallSpec {
   int material = 0;
   dem::Vec3 velocity = dem::Vec3::Zero();
   bool follows_current = false;  // velocity = "current": filled once [water] is read
+  double drive_force = 0.0;      // N; > 0: a plate of `mass` pushed by it, |velocity| its top speed
+  double mass = 0.0;             // kg
 };
 
 // [water]: the DEM's own settings, filled by the reader (gravity from run.gravity).
