@@ -209,16 +209,24 @@ struct Bent {
   double theta = -1.0;
   BondFailure mode = BondFailure::none;
 };
-Bent bend(BondParams p, const Vec3& axis, double theta_max, int steps) {
-  const double radius = 0.05, dt = 1e-4, omega = theta_max / (steps * dt);
-  Bond bond = make_bond(0, 1, 0, p, radius, radius, Vec3::Zero(), Vec3(2.0 * radius, 0.0, 0.0));
+// Sphere a at the origin, b at (length, 0, 0) moving away at `stretch_rate`, the two spun at ∓ω/2
+// about `axis`.
+BondKinematics spun(double length, double stretch_rate, const Vec3& axis, double omega) {
   BondKinematics k;
   k.x_a = Vec3::Zero();
-  k.x_b = Vec3(bond.length0, 0.0, 0.0);
-  k.v_a = k.v_b = k.v_a_damp = k.v_b_damp = Vec3::Zero();
+  k.x_b = Vec3(length, 0.0, 0.0);
+  k.v_a = k.v_a_damp = Vec3::Zero();
+  k.v_b = k.v_b_damp = Vec3(stretch_rate, 0.0, 0.0);
   k.w_a = k.w_a_damp = -0.5 * omega * axis;
   k.w_b = k.w_b_damp = 0.5 * omega * axis;
   k.inv_mass_a = k.inv_mass_b = k.inv_inertia_a = k.inv_inertia_b = 1.0;
+  return k;
+}
+
+Bent bend(BondParams p, const Vec3& axis, double theta_max, int steps) {
+  const double radius = 0.05, dt = 1e-4, omega = theta_max / (steps * dt);
+  Bond bond = make_bond(0, 1, 0, p, radius, radius, Vec3::Zero(), Vec3(2.0 * radius, 0.0, 0.0));
+  const BondKinematics k = spun(bond.length0, 0.0, axis, omega);
   for (int s = 1; s <= steps; ++s) {
     const BondResult r = update_bond(bond, p, k, dt);
     if (r.failure != BondFailure::none) return Bent{s * omega * dt, r.failure};
@@ -301,14 +309,7 @@ Loaded stretch_and_bend(const BondParams& p, double radius, double u_max, double
   Loaded out;
   double f_prev = 0.0, m_prev = 0.0;
   for (int s = 1; s <= steps && !out.broke; ++s) {
-    BondKinematics k;
-    k.x_a = Vec3::Zero();
-    k.x_b = Vec3(L0 + s * du, 0.0, 0.0);
-    k.v_a = k.v_a_damp = Vec3::Zero();
-    k.v_b = k.v_b_damp = Vec3(du / dt, 0.0, 0.0);
-    k.w_a = k.w_a_damp = Vec3(0.0, 0.0, -0.5 * dtheta / dt);
-    k.w_b = k.w_b_damp = Vec3(0.0, 0.0, 0.5 * dtheta / dt);
-    k.inv_mass_a = k.inv_mass_b = k.inv_inertia_a = k.inv_inertia_b = 1.0;
+    const BondKinematics k = spun(L0 + s * du, du / dt, Vec3::UnitZ(), dtheta / dt);
     const BondResult r = update_bond(bond, p, k, dt);
     out.booked += r.softened + r.released;
     out.broke = r.failure != BondFailure::none;

@@ -298,48 +298,46 @@ TEST(RigidFloeRun, PeriodicFieldWrapsAndRestartsBitIdentical) {
   EXPECT_GT(largest, 0.0) << "the ice reached the pile";
 }
 
-// A field periodic across the flow pushed at its upstream edge by a plate (a wall moving at 1 m/s,
-// twice the ice's speed): the plate catches the field and does work on it (/energy/external_work
-// grows, the balance closes to 1 % of it), and the run restarts bit for bit (the wall's place is state).
-TEST(RigidFloeRun, PlatePushesAPeriodicFieldAndRestartsBitIdentical) {
-  const auto dir = test::fresh_dir("pushed_field_scene");
+// A field periodic across the flow pushed at its upstream edge by a plate at 1 m/s (twice the ice's
+// speed; `wall_keys` add to its [[wall]]), restarted at step 1501 against the run in one go; returns
+// the plate's work and the balance's residual at the end.
+namespace {
+std::pair<double, double> push_periodic_field(const std::string& name, const std::string& wall_keys) {
+  const auto dir = test::fresh_dir(name + "_scene");
   std::string text = kPeriodicField;
   const std::string axes = "periodic = [\"x\", \"y\"]\nx = [-3.0, 3.0]\n";
   text.replace(text.find(axes), axes.size(), "periodic = [\"y\"]\n");
   text +=
       "[[wall]]\npoint = [-3.05, 0.0, 0.0]\nnormal = [1.0, 0.0, 0.0]\nmaterial = \"steel\"\n"
-      "velocity = [1.0, 0.0, 0.0]\n";
-  const auto scene = test::write_file(dir / "pushed.toml", text);
-  check_restart("pushed_field", scene, "", 1501);
-  const auto h = dir.parent_path() / "pushed_field_full" / "history.h5";
+      "velocity = [1.0, 0.0, 0.0]\n" +
+      wall_keys;
+  check_restart(name, test::write_file(dir / (name + ".toml"), text), "", 1501);
+  const auto h = dir.parent_path() / (name + "_full") / "history.h5";
   const test::Dataset work = test::read_dataset(h, "/energy/external_work");
   const test::Dataset residual = test::read_dataset(h, "/energy/residual");
-  ASSERT_FALSE(work.values.empty());
-  EXPECT_GT(work.values.back(), 1.0) << "the plate pushed the field (J)";
-  EXPECT_LT(std::abs(residual.values.back()), 0.01 * work.values.back());
+  EXPECT_FALSE(work.values.empty());
+  if (work.values.empty()) return {0.0, 0.0};
+  return {work.values.back(), residual.values.back()};
+}
+}  // namespace
+
+// The plate catches the field and does work on it (/energy/external_work grows, the balance closes
+// to 1 % of it), and the run restarts bit for bit (the wall's place is state).
+TEST(RigidFloeRun, PlatePushesAPeriodicFieldAndRestartsBitIdentical) {
+  const auto [work, residual] = push_periodic_field("pushed_field", "");
+  EXPECT_GT(work, 1.0) << "the plate pushed the field (J)";
+  EXPECT_LT(std::abs(residual), 0.01 * work);
 }
 
 // The same plate driven (drive_force 200 N, mass 500 kg, its top speed 1 m/s): it slows as the field
 // pushes back, and the run restarts bit for bit (its speed, its drift speed and its last force are
-// state); the balance closes to 2 % of its work.
+// state). The floes' own collisions leave about 1.5 J in the balance (0.3 J before the plate touches
+// them, as in the kinematic run); the plate's booking alone closes to 1e-6 (moving_wall_test.cpp), so
+// the balance closes to 2 % of the plate's smaller work here.
 TEST(RigidFloeRun, DrivenPlatePushesAPeriodicFieldAndRestartsBitIdentical) {
-  const auto dir = test::fresh_dir("driven_field_scene");
-  std::string text = kPeriodicField;
-  const std::string axes = "periodic = [\"x\", \"y\"]\nx = [-3.0, 3.0]\n";
-  text.replace(text.find(axes), axes.size(), "periodic = [\"y\"]\n");
-  text +=
-      "[[wall]]\npoint = [-3.05, 0.0, 0.0]\nnormal = [1.0, 0.0, 0.0]\nmaterial = \"steel\"\n"
-      "velocity = [1.0, 0.0, 0.0]\ndrive_force = 200.0\nmass = 500.0\n";
-  const auto scene = test::write_file(dir / "driven.toml", text);
-  check_restart("driven_field", scene, "", 1501);
-  const auto h = dir.parent_path() / "driven_field_full" / "history.h5";
-  const test::Dataset work = test::read_dataset(h, "/energy/external_work");
-  const test::Dataset residual = test::read_dataset(h, "/energy/residual");
-  ASSERT_FALSE(work.values.empty());
-  EXPECT_GT(work.values.back(), 1.0) << "the plate pushed the field (J)";
-  // The floes' own collisions leave about 1.5 J (0.3 J before the plate touches them, as in the
-  // kinematic run above); the plate's booking alone closes to 1e-6 (moving_wall_test.cpp).
-  EXPECT_LT(std::abs(residual.values.back()), 0.02 * work.values.back());
+  const auto [work, residual] = push_periodic_field("driven_field", "drive_force = 200.0\nmass = 500.0\n");
+  EXPECT_GT(work, 1.0) << "the plate pushed the field (J)";
+  EXPECT_LT(std::abs(residual), 0.02 * work);
 }
 
 // What a periodic box refuses, with exit 2 naming the key: bonds, recycling, bounds missing, a
