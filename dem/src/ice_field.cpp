@@ -222,7 +222,7 @@ FloeField generate_broken_field(const FloeFieldSpec& spec) {
   // 2. Voronoi cells, rank-matched to the targets (largest target to largest cell).
   // Sizes from a power law span a decade: power cells (seed radius ½·target) keep a large floe's
   // cell as large as its target beside small ones; for uniform sizes the Voronoi cells realize the
-  // targets (docs/physics-choices.md, "Floe sizes").
+  // targets (docs/ice-bodies.md, "Floe sizes").
   std::vector<double> seed_r(seed_d.size());
   for (std::size_t k = 0; k < seed_d.size(); ++k) seed_r[k] = 0.5 * seed_d[k];
   const std::vector<std::vector<Vec2>> cells =

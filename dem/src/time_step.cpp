@@ -5,7 +5,7 @@
 // contact normal, 1/m_eff = 1/M + (r×n)·I⁻¹·(r×n) (r from the body's centre), for its stiffness at
 // impact, its duration and its bound k_n·(w_i + w_j); its tangential bound and the walls, the
 // structure and the like-contact bound take the largest such value over the sphere,
-// w_max = 1/M + (|x_i − X| + R_i)²/I₁ (docs/physics-choices.md, "Rigid floes: the time step").
+// w_max = 1/M + (|x_i − X| + R_i)²/I₁ (docs/ice-bodies.md, "Rigid floes: the time step").
 #include <algorithm>
 #include <cmath>
 

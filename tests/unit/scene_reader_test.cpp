@@ -152,7 +152,7 @@ strain_rate_transition = 0.06
   EXPECT_NE(e.find("ice.0.bonds.brittle_ratio"), std::string::npos) << e;
 }
 
-// lattice_angle (docs/physics-choices.md "Turned lattice"): read for a level sheet, refused outside
+// lattice_angle (docs/ice-bodies.md "Turned lattice"): read for a level sheet, refused outside
 // [−45°, 45°] and with what assumes the lattice's rows along x (the fitted front, the pusher's
 // column, the recycler), each naming the key.
 TEST(SceneReader, LatticeAngle) {

@@ -145,7 +145,7 @@ TEST(IceField, LatticeBodyHasFaceNeighbourBondsWithinFloesOnly) {
   }
 }
 
-// A turned lattice (lattice_angle; docs/physics-choices.md "Turned lattice"): the cells of a lattice
+// A turned lattice (lattice_angle; docs/ice-bodies.md "Turned lattice"): the cells of a lattice
 // turned by θ about the region's centre whose centres lie in the region. Every centre lies in the
 // region and outside the blocked disc; the count is the region's free area over the cell's to within
 // one cell per cell of perimeter (the staircase edge); every in-plane bond is one cell long along

@@ -86,7 +86,7 @@ TEST(MovingWall, ElasticPushGivesTwiceTheWallSpeedAndItsWork) {
   EXPECT_LT(std::abs(o.energy.residual), 1e-6 * work);
 }
 
-// Driven walls (docs/physics-choices.md "Driven walls"): a plate of mass M pushed by F_d along its
+// Driven walls (docs/ice-bodies.md "Driven walls"): a plate of mass M pushed by F_d along its
 // velocity's direction, its speed within ±|velocity|.
 // - Alone, it runs at its top speed: point = p₀ + u·t exactly (the drive only presses it on the cap).
 // - Against a sphere held by a fixed wall it comes to rest where the sphere carries F_d: both

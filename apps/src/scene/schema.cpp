@@ -239,11 +239,12 @@ void add_ice(std::vector<Section>& s) {
                  "floe equivalent-area diameters (m); d_min ≥ two lattice cells", "kind = broken"),
            num("floe_size_exponent", 0.0, non_negative(),
                "0: diameters uniform on [d_min, d_max]; > 0: N(>d) ∝ d^−exponent", "kind = broken"),
-           word("floes", std::string("bonded"), {"bonded", "rigid"},
-                "\"bonded\": floes of bonded spheres that can break; \"rigid\": each floe one rigid body of "
-                "its spheres (no bonds, no pairs within a floe; docs/physics-choices.md); listed spheres: "
-                "\"rigid\" makes the block's spheres one rigid body (they may overlap)",
-                "kind = broken, spheres"),
+           word(
+               "floes", std::string("bonded"), {"bonded", "rigid"},
+               "\"bonded\": floes of bonded spheres that can break; \"rigid\": each floe one rigid body of "
+               "its spheres (no bonds, no pairs within a floe; docs/ice-bodies.md \"Rigid floes\"); listed spheres: "
+               "\"rigid\" makes the block's spheres one rigid body (they may overlap)",
+               "kind = broken, spheres"),
            other("velocity", "[vx, vy, vz] or \"current\"", Computed{"\"current\""},
                  "m/s; \"current\" is zero without [water]", kGenerated),
            word("front", std::string("lattice"), {"lattice", "fit"},
@@ -255,7 +256,7 @@ void add_ice(std::vector<Section>& s) {
            num("lattice_angle", 0.0, {-45.0, 45.0, false, false},
                "degrees: the sheet's lattice turned about z through the region's centre, its cells those "
                "of the turned lattice whose centres lie in the region (a square lattice repeats every "
-               "90°); 0 with front = \"fit\", [ice.pusher] or [calibration] (docs/physics-choices.md "
+               "90°); 0 with front = \"fit\", [ice.pusher] or [calibration] (docs/ice-bodies.md "
                "\"Turned lattice\")",
                "kind = level"),
            flag("recycle", false,
@@ -352,7 +353,7 @@ void add_ice_details(std::vector<Section>& s) {
                          "(its work is /energy/external_work); \"current\": the water current"),
                    num("drive_force", Computed{"none: the wall keeps its velocity"}, positive(),
                        "N: the wall is a plate of `mass` pushed along its velocity by this force against "
-                       "the particles' push, its speed within ±|velocity| (docs/physics-choices.md "
+                       "the particles' push, its speed within ±|velocity| (docs/ice-bodies.md "
                        "\"Driven walls\")"),
                    num("mass", Computed{"none"}, positive(), "kg, of a driven wall (with drive_force)"),
                }});

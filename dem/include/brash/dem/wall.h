@@ -3,7 +3,7 @@
 // rigidly, without turning: its point is origin + velocity·t (a plate pushing a field's edge).
 // A driven wall (drive_force > 0) is a plate of mass `mass` pushed along its velocity's direction e
 // by the constant force `drive_force` against what the particles push back with, its speed s along e
-// kept within ±|velocity| (docs/physics-choices.md "Driven walls"): m·ds/dt = F_d − F_p·e, integrated
+// kept within ±|velocity| (docs/ice-bodies.md "Driven walls"): m·ds/dt = F_d − F_p·e, integrated
 // as the particles are (leapfrog speeds for the drift, the half-step speed plus half a step of the
 // last acceleration at the force time).
 #include "brash/dem/types.h"
