@@ -180,7 +180,8 @@ void nodes2(Reader& r, const std::vector<long long>& header, std::unordered_set<
   for (long long k = 0; k < header[0]; ++k) {
     r.need(line, "$Nodes");
     const std::vector<double> v = r.numbers(line, "$Nodes");
-    if (v.size() != 4 || v[0] < 1 || v[0] != std::floor(v[0])) r.fail("$Nodes: expected 'tag x y z'");
+    if (v.size() != 4 || !(v[0] >= 1 && v[0] <= 9e18) || v[0] != std::floor(v[0]))
+      r.fail("$Nodes: expected 'tag x y z'");
     tags.insert((long long)v[0]);
   }
 }
@@ -192,7 +193,7 @@ void elements2(Reader& r, const std::vector<long long>& header, const std::unord
   for (long long k = 0; k < header[0]; ++k) {
     r.need(line, "$Elements");
     const std::vector<long long> e = r.integers(line, "$Elements");
-    if (e.size() < 3 || e[2] < 0 || e.size() < std::size_t(3 + e[2]) + 1)
+    if (e.size() < 3 || e[2] < 0 || e[2] > (long long)e.size() || e.size() < std::size_t(3 + e[2]) + 1)
       r.fail("$Elements: expected 'tag type number-of-tags tags… nodes…'");
     const int per = nodes_of_type(e[1]);
     const std::size_t first = std::size_t(3 + e[2]);
