@@ -35,13 +35,19 @@ BondFailure yield_in_compression(Bond& bond, const BondParams& p, double yield_s
 
 // A bond whose outer-fibre tensile stress `sigma` (of its elastic forces) reached σ_t, or a softening
 // bond already past its onset: without a fracture energy it breaks (returns false). A softening bond
+// drives its damage by e of the energy of its forces less a compressive axial force's; it
 // takes its onset e₀ where the stress first reaches σ_t (e scaled back by σ_t/σ to the crossing, exact
 // for a proportional path), raises κ to e where that is past its largest so far, and its damage with
 // it; the work (D_new − D_old)·U is `work`. Returns false once D reaches 1 (it breaks).
 bool soften(Bond& bond, const BondParams& p, double sigma, double& work) {
   if (!(p.fracture_energy > 0.0)) return false;
   const double u = elastic_force_energy(bond);
-  const double e = std::sqrt(2.0 * u / (p.youngs_modulus * bond.area * bond.length0));
+  // e counts the axial energy only in tension: a crack does not grow by being closed.
+  const double closing = bond.normal_force < 0.0 && bond.k_n > 0.0
+                             ? 0.5 * bond.normal_force * bond.normal_force / bond.k_n
+                             : 0.0;
+  const double e =
+      std::sqrt(2.0 * std::max(0.0, u - closing) / (p.youngs_modulus * bond.area * bond.length0));
   if (!(bond.onset > 0.0)) bond.onset = sigma > p.tensile_strength ? e * p.tensile_strength / sigma : e;
   if (e > bond.kappa) {
     const double d_old = bond.damage;

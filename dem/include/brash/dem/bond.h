@@ -34,7 +34,7 @@ struct BondParams {
   // G_f, J/m² (docs/failure-laws.md "Softening bonds"): 0 = a bond breaks at σ_t. Above 0 it
   // softens instead: once its outer-fibre stress reaches σ_t its forces and moments are scaled by
   // 1 − D, D driven by the energy-equivalent strain e = √(2U/(E·A·L₀)) (U: the elastic energy of its
-  // undamaged forces) so that E·e·(1 − D) falls linearly from its value at the onset e₀ to 0 at
+  // undamaged forces, less a compressive axial force's) so that E·e·(1 − D) falls linearly from its value at the onset e₀ to 0 at
   // e_f = 2G_f/(E·e₀·L₀), where it breaks. The work of breaking it is G_f·A whatever L₀ and whatever
   // the mix of stretch, bending, shear and twist (the crack band: Bažant & Oh 1983).
   double fracture_energy = 0.0;
