@@ -273,6 +273,9 @@ void add_ice(std::vector<Section>& s) {
            other("spheres", "array of tables", Required{}, "the listed spheres, `[[ice.spheres]]`",
                  "kind = spheres"),
        }});
+}
+
+void add_ice_region_pusher(std::vector<Section>& s) {
   s.push_back({"ice.N.region",
                "`[ice.region]`",
                "",
@@ -504,6 +507,7 @@ std::vector<Section> make_sections() {
   add_domain_statistics(s);
   add_materials_contact(s);
   add_ice(s);
+  add_ice_region_pusher(s);
   add_ice_details(s);
   add_structure(s);
   add_structure_parts(s);
