@@ -10,6 +10,14 @@
 #include "brash/dem/parallel.h"
 
 namespace brash::dem {
+
+namespace {
+// A driven wall's velocity at the force time: its half-step speed plus half a step of acceleration a,
+// within its top speed.
+Vec3 force_time_velocity(const Wall& w, double a, double dt) {
+  return std::clamp(w.speed + 0.5 * dt * a, -w.speed_max, w.speed_max) * w.direction;
+}
+}  // namespace
 namespace {
 
 // Fixed reduction blocks: sums run over blocks of this many particles (or bonds) in a fixed order,
@@ -103,8 +111,7 @@ void DemSystem::initialize() {
   for (Wall& w : walls_) {
     if (!w.driven()) continue;
     w.force = driven_wall_force(std::size_t(&w - walls_.data()));
-    const double a = (w.drive_force - w.force.dot(w.direction)) / w.mass;
-    w.velocity = std::clamp(w.speed + 0.5 * settings_.dt * a, -w.speed_max, w.speed_max) * w.direction;
+    w.velocity = force_time_velocity(w, (w.drive_force - w.force.dot(w.direction)) / w.mass, settings_.dt);
   }
   if (external_) external_->add_forces(particles_, v_pred_, w_pred_, particles_.f, particles_.t, 0.0);
   gather_bodies();
@@ -514,7 +521,7 @@ void DemSystem::drive_walls(double dt) {
     wall.force = on_particles;
     const double a = (wall.drive_force - on_particles.dot(wall.direction)) / wall.mass;
     wall.speed = std::clamp(wall.speed + dt * a, -wall.speed_max, wall.speed_max);
-    wall.velocity = std::clamp(wall.speed + 0.5 * dt * a, -wall.speed_max, wall.speed_max) * wall.direction;
+    wall.velocity = force_time_velocity(wall, a, dt);
   }
 }
 

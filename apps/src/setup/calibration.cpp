@@ -95,11 +95,11 @@ CalibrationProbe::CalibrationProbe(const CalibrationSpec& spec, double radius, d
   if (notched) {
     // The pre-crack: the bonds across mid-span of the layers whose centres lie within notch_depth of the
     // bottom face. Srawley's K calibration (result()) is for S/W = 4.
-    notch_layers_ = int(std::lround(spec.notch_depth / (2.0 * radius)));
+    const int notch_layers = int(std::lround(spec.notch_depth / (2.0 * radius)));
     const int n_layers = int(cz.size());
-    if (notch_layers_ < 1 || notch_layers_ > n_layers - 1) {
+    if (notch_layers < 1 || notch_layers > n_layers - 1) {
       std::ostringstream os;
-      os << spec.where << ": calibration.notch_depth: " << spec.notch_depth << " m is " << notch_layers_
+      os << spec.where << ": calibration.notch_depth: " << spec.notch_depth << " m is " << notch_layers
          << " of the sample's " << n_layers << " layers (" << 2.0 * radius << " m each); expected 1 to "
          << n_layers - 1 << " layers";
       throw InputError(os.str());
@@ -111,7 +111,7 @@ CalibrationProbe::CalibrationProbe(const CalibrationSpec& spec, double radius, d
          << "(Srawley 1976), expected 3.5–4.5 depths";
       throw InputError(os.str());
     }
-    notch_ = double(notch_layers_) * 2.0 * radius;
+    notch_ = double(notch_layers) * 2.0 * radius;
     const double z_cut = z_bot - radius + notch_;
     dem::ParticleId max_id = 0;
     for (const dem::SphereInit& s : sample.spheres) max_id = std::max(max_id, s.id);
@@ -123,12 +123,10 @@ CalibrationProbe::CalibrationProbe(const CalibrationSpec& spec, double radius, d
       left[k] = same(s.position.x(), xc - radius);
       right[k] = same(s.position.x(), xc + radius);
     }
-    const std::size_t before = sample.bonds.size();
     std::erase_if(sample.bonds, [&](const dem::BondRequest& b) {
       const auto a = std::size_t(b.a), c = std::size_t(b.b);
       return below[a] && below[c] && ((left[a] && right[c]) || (left[c] && right[a]));
     });
-    notch_bonds_ = std::int64_t(before - sample.bonds.size());
   }
   std::vector<dem::SphereInit> added;
   auto fixture = [&](const dem::SphereInit& s, double dz) {

@@ -68,9 +68,7 @@ class CalibrationProbe {
   std::vector<dem::ParticleId> top_, bottom_;   // compression: the platen layers
   double ref_a_ = 0.0, ref_b_ = 0.0;            // their mean z at the start
   double loader_z0_ = 0.0;                      // the loader's z at the start (bending)
-  int notch_layers_ = 0;                        // notched_bending: layers cut, their depth, bonds cut
-  double notch_ = 0.0;
-  std::int64_t notch_bonds_ = 0;
+  double notch_ = 0.0;                          // notched_bending: the pre-crack's depth (whole layers)
   double quiet_from_ = -1.0;  // loader travel since which the load has stayed below 1 % of the peak
   double peak_travel_ = 0.0;  // loader travel at the peak
   std::vector<Sample> samples_;
