@@ -98,6 +98,7 @@ brash_test(verification_ice LABEL verification LIBS brash_app brash_test_support
   verification/bonds_test.cpp
   verification/water_test.cpp
   verification/ice_field_test.cpp
+  verification/hexagonal_sheet_test.cpp
   verification/recycling_test.cpp
   verification/extrusion_test.cpp
   verification/fitted_front_test.cpp

@@ -10,6 +10,7 @@
 
 #include "brash/coupling/load_transfer.h"
 #include "brash/coupling/sphere_triangle.h"
+#include "brash/dem/cell_shape.h"
 #include "brash/dem/parallel.h"
 
 namespace brash::coupling {
@@ -381,7 +382,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         dem::ContactBody body;
         body.m_star = 1.0 / P.inv_mass[i];
         body.r_star = R;
-        body.face_area = 4.0 * R * R;
+        body.face_area = dem::cell_base_area(P.lattice[i], R);
         body.plastic_max = kCrushReach * R;
         if (P.inv_inertia[i] > 0.0)
           body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;

@@ -133,9 +133,9 @@ void DemSystem::make_pending_bonds() {
       throw std::invalid_argument("bond between unknown or identical particles");
     if (P.rigid[ia] && P.rigid[ib] && P.floe[ia] == P.floe[ib]) {
       // Within one rigid floe: no bond, the faces between the two are covered for good.
-      const int face = face_of_direction(P.q[ia].conjugate() * (P.x[ib] - P.x[ia]));
+      const int face = face_of_direction(P.lattice[ia], P.q[ia].conjugate() * (P.x[ib] - P.x[ia]));
       particles_.faces[ia] |= std::uint8_t(1u << face);
-      particles_.faces[ib] |= std::uint8_t(1u << opposite_face(face));
+      particles_.faces[ib] |= std::uint8_t(1u << opposite_face(P.lattice[ia], face));
       continue;
     }
     // Any other bond could come to span a periodic face.
@@ -145,10 +145,10 @@ void DemSystem::make_pending_bonds() {
       throw std::invalid_argument("bond with unknown parameters");
     net_.bonds.push_back(
         make_bond(r.a, r.b, r.params, net_.params[r.params], P.radius[ia], P.radius[ib], P.x[ia], P.x[ib]));
-    const int face = face_of_direction(P.q[ia].conjugate() * (P.x[ib] - P.x[ia]));
+    const int face = face_of_direction(P.lattice[ia], P.q[ia].conjugate() * (P.x[ib] - P.x[ia]));
     net_.face_a.push_back(std::uint8_t(face));
     particles_.faces[ia] |= std::uint8_t(1u << face);
-    particles_.faces[ib] |= std::uint8_t(1u << opposite_face(face));
+    particles_.faces[ib] |= std::uint8_t(1u << opposite_face(P.lattice[ia], face));
   }
   net_.pending.clear();
   index_list();
@@ -432,7 +432,7 @@ double DemSystem::particle_energy(std::size_t i) const {
   const ParticleStore& P = particles_;
   if (P.inv_mass[i] == 0.0) return 0.0;
   double e = 0.5 * P.v[i].squaredNorm() / P.inv_mass[i] - settings_.gravity.dot(P.x[i]) / P.inv_mass[i] +
-             buoyancy_potential(settings_.water, P.lattice[i] != 0, P.radius[i], P.x[i].z());
+             buoyancy_potential(settings_.water, P.lattice[i], P.radius[i], P.x[i].z());
   if (P.inv_inertia[i] > 0.0) e += 0.5 * P.w[i].squaredNorm() / P.inv_inertia[i];
   return e;
 }
@@ -609,7 +609,7 @@ EnergyReport DemSystem::energy() const {
     if (P.inv_mass[i] > 0.0) {
       if (own_motion) r.kinetic += 0.5 * P.v[i].squaredNorm() / P.inv_mass[i];
       r.potential -= settings_.gravity.dot(P.x[i]) / P.inv_mass[i];
-      r.potential += buoyancy_potential(settings_.water, P.lattice[i] != 0, P.radius[i], P.x[i].z());
+      r.potential += buoyancy_potential(settings_.water, P.lattice[i], P.radius[i], P.x[i].z());
     }
     if (own_motion && P.inv_inertia[i] > 0.0) r.rotational += 0.5 * P.w[i].squaredNorm() / P.inv_inertia[i];
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "brash/dem/bond_batch.h"
+#include "brash/dem/cell_shape.h"
 #include "brash/dem/contact_batch.h"
 #include "brash/dem/dem_system.h"
 #include "brash/dem/parallel.h"
@@ -43,7 +44,9 @@ void DemSystem::compute_forces(double kick_h, double increment_dt) {
 
 void DemSystem::clear_bond_faces(std::size_t k, bool on_a, bool on_b) {
   if (on_a) particles_.faces[net_.ia[k]] &= std::uint8_t(~(1u << net_.face_a[k]));
-  if (on_b) particles_.faces[net_.ib[k]] &= std::uint8_t(~(1u << opposite_face(net_.face_a[k])));
+  if (on_b)
+    particles_.faces[net_.ib[k]] &=
+        std::uint8_t(~(1u << opposite_face(particles_.lattice[net_.ib[k]], net_.face_a[k])));
 }
 
 double DemSystem::released_overlap(int slot) const {
@@ -182,6 +185,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
   const int* const second = list_.second.data();
   const Vec3* const x = P.x.data();
   const double* const radius = P.radius.data();
+  const std::uint8_t* const cell = P.lattice.data();
   const double* const inv_mass = P.inv_mass.data();
   const int* const material = P.material.data();
   const Vec3* const vp = v_pred_.data();
@@ -289,8 +293,12 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
       }
       touch[p] = 1;
       if (B.full()) flush();
+      // The crushing cap's face: the smaller of the two cells' base areas (cell_shape.h).
+      const double face =
+          crushing ? std::min(cell_base_area(cell[i], r_i), cell_base_area(cell[j], radius[j])) : 0.0;
       B.push_pair(p, int(i), j, x_i, x_j, r_i, radius[j], inv_m_i, inv_mass[j], vp[i], wp[i], vp[j], wp[j],
-                  xi[p], pair_table[material[i] * n_materials + material[j]], crushing ? plastic[p] : 0.0);
+                  xi[p], pair_table[material[i] * n_materials + material[j]], crushing ? plastic[p] : 0.0,
+                  face);
     }
   }
   flush();
@@ -443,7 +451,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     ContactBody body;
     body.m_star = 1.0 / P.inv_mass[i];
     body.r_star = P.radius[i];
-    body.face_area = 4.0 * P.radius[i] * P.radius[i];
+    body.face_area = cell_base_area(P.lattice[i], P.radius[i]);
     wall_touch_[wi][i] = 1;
     if (B.full()) flush_walls();
     B.push_contact(wi, int(i), -1, g, body, v_pred_[i], w_pred_[i], wall.velocity, Vec3::Zero(),
@@ -493,8 +501,8 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     if (inv_m > 0.0) {
       F += gravity / inv_m;
       if (water.enabled) {
-        const WaterLoad wl = water_load(water, P.lattice[i] != 0, P.radius[i], P.x[i], v_pred_[i], w_pred_[i],
-                                        P.q[i], P.faces[i]);
+        const WaterLoad wl =
+            water_load(water, P.lattice[i], P.radius[i], P.x[i], v_pred_[i], w_pred_[i], P.q[i], P.faces[i]);
         F += wl.force;
         T += wl.torque;
         double power = wl.drag.dot(v_pred_[i]) + wl.torque.dot(w_pred_[i]);

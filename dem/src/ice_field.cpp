@@ -1,4 +1,4 @@
-// Broken floe fields and level sheets on a simple-cubic lattice (see ice_field.h).
+// Broken floe fields and level sheets on a simple-cubic or hexagonal lattice (see ice_field.h).
 #include "brash/dem/ice_field.h"
 
 #include <algorithm>
@@ -6,6 +6,8 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+
+#include "brash/dem/cell_shape.h"
 
 namespace brash::dem {
 namespace {
@@ -55,24 +57,25 @@ struct Lattice {
   double cell;
   int nx, ny;
   std::vector<std::uint8_t> blocked;  // per column
+  bool hexagonal = false;
   int index(int i, int j) const { return i + nx * j; }
 };
 
-Lattice make_lattice(const Region2& r, double cell, const ColumnBlocked& blocked) {
-  Lattice L{r,
-            cell,
-            int(std::floor((r.x1 - r.x0) / cell + 1e-9)),
-            int(std::floor((r.y1 - r.y0) / cell + 1e-9)),
-            {}};
+Lattice make_lattice(const Region2& r, double cell, const ColumnBlocked& blocked, bool hexagonal = false) {
+  const double rows =
+      hexagonal ? ((r.y1 - r.y0) / cell - 1.0) / (0.5 * std::sqrt(3.0)) + 1.0 : (r.y1 - r.y0) / cell;
+  Lattice L{r,  cell,     int(std::floor((r.x1 - r.x0) / cell + 1e-9)), int(std::floor(rows + 1e-9)),
+            {}, hexagonal};
   L.nx = std::max(L.nx, 0);
   L.ny = std::max(L.ny, 0);
   L.blocked.assign(std::size_t(L.nx) * L.ny, 0);
-  if (blocked)
-    for (int j = 0; j < L.ny; ++j)
-      for (int i = 0; i < L.nx; ++i) {
-        const Vec2 c = lattice_centre(r, cell, i, j);
-        L.blocked[L.index(i, j)] = blocked(c.x(), c.y()) ? 1 : 0;
-      }
+  for (int j = 0; j < L.ny; ++j)
+    for (int i = 0; i < L.nx; ++i) {
+      const Vec2 c = lattice_centre(r, cell, i, j, hexagonal);
+      // A shifted row of the hexagonal lattice holds one cell fewer when the last would stick out.
+      const bool outside = hexagonal && c.x() + 0.5 * cell > r.x1 + 1e-9 * cell;
+      L.blocked[L.index(i, j)] = outside || (blocked && blocked(c.x(), c.y())) ? 1 : 0;
+    }
   return L;
 }
 
@@ -121,9 +124,11 @@ struct Candidate {
 
 double Floe::diameter(double cell) const { return cell * std::sqrt(4.0 * double(cells.size()) / M_PI); }
 
-FloeField generate_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked) {
-  const Lattice L = make_lattice(region, cell, blocked);
+FloeField generate_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked,
+                               bool hexagonal) {
+  const Lattice L = make_lattice(region, cell, blocked, hexagonal);
   FloeField field;
+  field.hexagonal = hexagonal;
   Floe floe;
   for (int j = 0; j < L.ny; ++j)
     for (int i = 0; i < L.nx; ++i)
@@ -132,14 +137,14 @@ FloeField generate_level_sheet(const Region2& region, double cell, const ColumnB
                   Vec2(region.x0, region.y1)};
   floe.polygon_area = region.area();
   field.n_cells = std::int64_t(floe.cells.size());
-  field.ice_fraction = double(field.n_cells) * cell * cell / region.area();
+  field.ice_fraction = double(field.n_cells) * cell_plan_area(cell, hexagonal) / region.area();
   field.polygon_fraction = 1.0;
   if (!floe.cells.empty()) field.floes.push_back(std::move(floe));
   return field;
 }
 
 TurnedSheet generate_turned_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked,
-                                        double angle) {
+                                        double angle, bool hexagonal) {
   TurnedSheet out;
   out.pivot = Vec2(0.5 * (region.x0 + region.x1), 0.5 * (region.y0 + region.y1));
   const Eigen::Rotation2Dd turn(angle);
@@ -157,8 +162,8 @@ TurnedSheet generate_turned_level_sheet(const Region2& region, double cell, cons
     const Vec2 p = pivot + turn * (Vec2(x, y) - pivot);
     return !region.contains(p.x(), p.y()) || (blocked && blocked(p.x(), p.y()));
   };
-  out.field = generate_level_sheet(L, cell, turned);
-  out.field.ice_fraction = double(out.field.n_cells) * cell * cell / region.area();
+  out.field = generate_level_sheet(L, cell, turned, hexagonal);
+  out.field.ice_fraction = double(out.field.n_cells) * cell_plan_area(cell, hexagonal) / region.area();
   if (!out.field.floes.empty()) {
     Floe& f = out.field.floes.front();
     f.polygon = {Vec2(region.x0, region.y0), Vec2(region.x1, region.y0), Vec2(region.x1, region.y1),
@@ -324,7 +329,9 @@ FloeField generate_broken_field(const FloeFieldSpec& spec) {
 LatticeBody build_lattice_body(const FloeField& field, const Region2& region, const LatticeBodySpec& spec) {
   LatticeBody body;
   const double R = spec.radius, cell = 2.0 * R;
-  const double mass = spec.density * cell * cell * cell;
+  const bool hex = field.hexagonal;
+  const std::uint8_t shape = hex ? kHexCell : kCubeCell;
+  const double mass = hex ? spec.density * cell_volume(shape, R) : spec.density * cell * cell * cell;
   const Eigen::Rotation2Dd turn(spec.angle);
   const Quat axes(Eigen::AngleAxisd(spec.angle, Vec3::UnitZ()));
   ParticleId id = spec.first_id;
@@ -332,7 +339,7 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
     const Floe& floe = field.floes[f];
     const ParticleId floe_first = id;
     for (const auto& c : floe.cells) {
-      Vec2 p = lattice_centre(region, cell, c[0], c[1]);
+      Vec2 p = lattice_centre(region, cell, c[0], c[1], hex);
       if (spec.angle != 0.0) p = spec.pivot + turn * (p - spec.pivot);
       for (int k = 0; k < spec.layers; ++k) {
         SphereInit s;
@@ -342,10 +349,11 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
         s.radius = R;
         if (spec.angle != 0.0) s.orientation = axes;
         s.mass = mass;
-        s.inertia = 2.0 / 3.0 * mass * R * R;  // the cell's: (2R)²·m/6 = 2/3·m·R²
+        s.inertia = cell_inertia_factor(shape) * mass * R * R;  // the cell's (cube: (2R)²·m/6 = 2/3·m·R²)
         s.material = spec.material;
         s.floe = spec.first_floe + int(f);
         s.lattice = true;
+        s.hexagonal = hex;
         s.rigid = spec.rigid;
         body.spheres.push_back(s);
       }
@@ -365,13 +373,15 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
       for (int k = 0; k < spec.layers; ++k) {
         const ParticleId self = floe_first + ParticleId(n) * spec.layers + k;
         if (k + 1 < spec.layers) body.bonds.push_back(BondRequest{self, self + 1, spec.bond_params});
-        const int east = find(i + 1, j), north = find(i, j + 1);
-        if (east >= 0)
-          body.bonds.push_back(
-              BondRequest{self, floe_first + ParticleId(east) * spec.layers + k, spec.bond_params});
-        if (north >= 0)
-          body.bonds.push_back(
-              BondRequest{self, floe_first + ParticleId(north) * spec.layers + k, spec.bond_params});
+        // Each in-plane neighbour once: east and north (square); east, north-east and north-west
+        // (hexagonal: the row above is shifted by +R when j is odd, −R when even).
+        const int odd = j & 1;
+        const int neighbours[3] = {find(i + 1, j), hex ? find(i + odd, j + 1) : find(i, j + 1),
+                                   hex ? find(i + odd - 1, j + 1) : -1};
+        for (int nb : neighbours)
+          if (nb >= 0)
+            body.bonds.push_back(
+                BondRequest{self, floe_first + ParticleId(nb) * spec.layers + k, spec.bond_params});
       }
     }
   }

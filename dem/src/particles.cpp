@@ -1,5 +1,7 @@
 #include "brash/dem/particles.h"
 
+#include "brash/dem/cell_shape.h"
+
 namespace brash::dem {
 
 void ParticleStore::add(const SphereInit& s) {
@@ -15,7 +17,7 @@ void ParticleStore::add(const SphereInit& s) {
   inv_inertia.push_back(s.fixed || s.inertia <= 0.0 ? 0.0 : 1.0 / s.inertia);
   material.push_back(s.material);
   floe.push_back(s.floe);
-  lattice.push_back(s.lattice ? 1 : 0);
+  lattice.push_back(!s.lattice ? kSphereCell : s.hexagonal ? kHexCell : kCubeCell);
   faces.push_back(0);
   rigid.push_back(s.rigid ? 1 : 0);
 }

@@ -6,8 +6,8 @@
 
 namespace brash::dem {
 
-double submerged_volume(bool lattice, double radius, double h) {
-  if (lattice) return 4.0 * radius * radius * h;  // (2R)³ · h/(2R)
+double submerged_volume(std::uint8_t cell, double radius, double h) {
+  if (cell != kSphereCell) return cell_base_area(cell, radius) * h;  // A_c·2R · h/(2R)
   return M_PI * h * h * (3.0 * radius - h) / 3.0;
 }
 
@@ -18,16 +18,17 @@ double segment_area(double radius, double h) {
   return radius * radius * std::acos(c / radius) - c * std::sqrt(std::max(0.0, 2.0 * radius * h - h * h));
 }
 
-double buoyancy_potential(const WaterSettings& w, bool lattice, double radius, double z) {
+double buoyancy_potential(const WaterSettings& w, std::uint8_t cell, double radius, double z) {
   if (!w.enabled) return 0.0;
   const double h = w.level - z + radius;  // unclamped depth of the particle's bottom
   if (h <= 0.0) return 0.0;
   const double R = radius, hc = std::min(h, 2.0 * R);
   // Φ(h) = ∫₀^h V_sub(s) ds, linear beyond full submersion.
   double phi;
-  if (lattice) {
-    phi = 2.0 * R * R * hc * hc;
-    if (h > hc) phi += 8.0 * R * R * R * (h - hc);
+  if (cell != kSphereCell) {
+    const double A = cell_base_area(cell, R);
+    phi = 0.5 * A * hc * hc;
+    if (h > hc) phi += A * 2.0 * R * (h - hc);
   } else {
     phi = M_PI * (R * hc * hc * hc / 3.0 - hc * hc * hc * hc / 12.0);
     if (h > hc) phi += 4.0 / 3.0 * M_PI * R * R * R * (h - hc);
@@ -35,7 +36,31 @@ double buoyancy_potential(const WaterSettings& w, bool lattice, double radius, d
   return w.density * w.gravity * phi;
 }
 
-WaterLoad water_load(const WaterSettings& w, bool lattice, double radius, const Vec3& x, const Vec3& v,
+namespace {
+// The drag on one face of a cell with outward normal nf (world frame): form drag where the relative
+// flow approaches it (w·n_f < 0) on its wetted area, plus skin drag on an exposed bottom face (ours;
+// docs/physics-choices.md). A top face is wet only when the cell is under water, a bottom face as soon
+// as it touches the water, a side face over the submerged depth (`side_wet`).
+// Adds to `drag` in that order.
+void add_face_drag(const WaterSettings& w, const Vec3& rel, const Vec3& nf, double base, double side_wet,
+                   bool submerged, Vec3& drag) {
+  const double rho = w.density;
+  double area;
+  if (nf.z() > 0.5) {
+    area = submerged ? base : 0.0;
+  } else if (nf.z() < -0.5) {
+    area = base;
+    const Vec3 tangential = rel - rel.dot(nf) * nf;
+    drag += (0.5 * rho * w.skin_drag * base * tangential.norm()) * tangential;
+  } else {
+    area = side_wet;
+  }
+  const double wn = rel.dot(nf);
+  if (wn < 0.0 && area > 0.0) drag += (0.5 * rho * w.form_drag * area * wn * wn) * (-nf);
+}
+}  // namespace
+
+WaterLoad water_load(const WaterSettings& w, std::uint8_t cell, double radius, const Vec3& x, const Vec3& v,
                      const Vec3& omega, const Quat& q, std::uint8_t bonded_faces) {
   WaterLoad load;
   if (!w.enabled) return load;
@@ -43,16 +68,14 @@ WaterLoad water_load(const WaterSettings& w, bool lattice, double radius, const 
   const double h = submerged_depth(w, x.z(), R);
   if (h <= 0.0) return load;
   const double rho = w.density;
-  const double volume = lattice ? 8.0 * R * R * R : 4.0 / 3.0 * M_PI * R * R * R;
-  load.submerged_volume = submerged_volume(lattice, R, h);
+  const double volume = cell != kSphereCell ? cell_volume(cell, R) : 4.0 / 3.0 * M_PI * R * R * R;
+  load.submerged_volume = submerged_volume(cell, R, h);
   load.added_mass = w.added_mass * rho * load.submerged_volume;
   const Vec3 rel = w.current - v;  // w = u − v
   Vec3 drag = Vec3::Zero();
-  if (!lattice) {
+  if (cell == kSphereCell) {
     drag = (0.5 * rho * w.drag * segment_area(R, h) * rel.norm()) * rel;
-  } else {
-    // Form drag on the exposed, submerged faces the relative flow approaches (w·n_f < 0), plus skin
-    // drag on an exposed bottom face (ours; docs/physics-choices.md).
+  } else if (cell == kCubeCell) {
     const double face = 4.0 * R * R;
     const double side_fraction = h / (2.0 * R);
     // The cell's axes in the world frame, each rotated once: the normal q·(−e_a) of face 2a+1 is
@@ -63,18 +86,14 @@ WaterLoad water_load(const WaterSettings& w, bool lattice, double radius, const 
     for (int k = 0; k < 6; ++k) {
       if (bonded_faces & (1u << k)) continue;
       const Vec3 nf = (k & 1) ? Vec3(-axes[k / 2]) : axes[k / 2];
-      double area;
-      if (nf.z() > 0.5) {
-        area = h >= 2.0 * R ? face : 0.0;  // top face: wet only when the cell is under water
-      } else if (nf.z() < -0.5) {
-        area = face;  // bottom face: wet as soon as h > 0
-        const Vec3 tangential = rel - rel.dot(nf) * nf;
-        drag += (0.5 * rho * w.skin_drag * face * tangential.norm()) * tangential;
-      } else {
-        area = face * side_fraction;
-      }
-      const double wn = rel.dot(nf);
-      if (wn < 0.0 && area > 0.0) drag += (0.5 * rho * w.form_drag * area * wn * wn) * (-nf);
+      add_face_drag(w, rel, nf, face, face * side_fraction, h >= 2.0 * R, drag);
+    }
+  } else {
+    // The hexagonal prism: the same face drag on its six sides and its top and bottom.
+    const double base = cell_base_area(cell, R), side = cell_side_area(cell, R) * (h / (2.0 * R));
+    for (int k = 0; k < face_count(cell); ++k) {
+      if (bonded_faces & (1u << k)) continue;
+      add_face_drag(w, rel, q * face_normal(cell, k), base, side, h >= 2.0 * R, drag);
     }
   }
   load.drag = drag;

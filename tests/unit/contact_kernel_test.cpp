@@ -110,7 +110,7 @@ void expect_batch_equals_scalar(const Law& law, bool crushing = false) {
     }
     const double plastic_before = h.plastic;
     batch.push_pair(c, 0, 1, xi_pos, xj_pos, ri, rj, inv_mi, inv_mj, k.v_i, k.w_i, k.v_j, k.w_j, h.xi, p,
-                    h.plastic);
+                    h.plastic, 4.0 * std::min(ri, rj) * std::min(ri, rj));
     // The same contact through the pair loop's formulas and the one-contact kernel.
     const Vec3 d = xj_pos - xi_pos;
     const double dd = d.norm();

@@ -190,6 +190,54 @@ cohesion = 1.0e6
   EXPECT_NE(e.find("recycle"), std::string::npos) << e;
 }
 
+// packing (docs/ice-bodies.md "Hexagonal packing"): read for a level sheet, with lattice_angle too;
+// refused with another value, with front = "fit", with recycle and with a calibration specimen, each
+// naming the key.
+TEST(SceneReader, Packing) {
+  const std::string level = R"(
+[run]
+duration = 0.01
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e9
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.2
+[water]
+density = 1025.0
+current = [0.07, 0.0, 0.0]
+[[ice]]
+kind = "level"
+material = "ice"
+region = { x = [-1.0, 0.0], y = [-0.5, 0.5] }
+thickness = 0.2
+packing = "hexagonal"
+lattice_angle = 20.0
+[ice.bonds]
+cohesion = 1.0e6
+)";
+  const auto dir = test::fresh_dir("scene_reader_packing");
+  const app::Scene sc = app::read_scene(test::write_file(dir / "scene.toml", level), {});
+  EXPECT_TRUE(sc.ice[0].hexagonal);
+  EXPECT_EQ(sc.ice[0].lattice_angle, 20.0);
+  EXPECT_FALSE(app::read_scene(dir / "scene.toml", {"ice.0.packing=\"cubic\""}).ice[0].hexagonal);
+  std::string e = error_of(level, {"ice.0.packing=\"random\""});
+  EXPECT_NE(e.find("ice.0.packing"), std::string::npos) << e;
+  e = error_of(level, {"ice.0.front=\"fit\"", "ice.0.lattice_angle=0.0"});
+  EXPECT_NE(e.find("ice.0.packing"), std::string::npos) << e;
+  EXPECT_NE(e.find("front = \"fit\""), std::string::npos) << e;
+  e = error_of(level, {"ice.0.recycle=true", "ice.0.lattice_angle=0.0"});
+  EXPECT_NE(e.find("ice.0.packing"), std::string::npos) << e;
+  EXPECT_NE(e.find("recycle"), std::string::npos) << e;
+  const std::filesystem::path bending = test::scenes_dir() / "calibration_bending.toml";
+  try {
+    app::read_scene(bending, {"ice.0.packing=\"hexagonal\""});
+    ADD_FAILURE() << "a hexagonal calibration specimen was accepted";
+  } catch (const app::InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("ice.0.packing"), std::string::npos) << err.what();
+  }
+}
+
 // The failure-law keys (docs/failure-laws.md): read where given, and each refused with its key and
 // the reason where it has nothing to act on or is out of range.
 TEST(SceneReader, FailureLawKeys) {

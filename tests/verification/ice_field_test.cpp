@@ -9,6 +9,7 @@
 #include <cmath>
 #include <set>
 
+#include "brash/dem/cell_shape.h"
 #include "brash/dem/dem_system.h"
 #include "brash/dem/ice_field.h"
 
@@ -203,9 +204,9 @@ TEST(IceField, TurnedLevelSheetFillsTheRegionWithTurnedCells) {
 
 // Also turned by 30° (lattice_angle): bonds along the turned axes start free of stress, the bonded
 // faces are the cells' own (turned) faces, so the water sees the same exposed faces, and the sheet
-// stays as still.
+// stays as still. So does a hexagonal sheet (packing = "hexagonal"), unturned and turned by 20°.
 TEST(IceField, BondedFloatingSheetAtEquilibriumStaysStill) {
-  for (const double deg : {0.0, 30.0}) {
+  for (const auto& [deg, hex] : {std::pair{0.0, false}, {30.0, false}, {0.0, true}, {20.0, true}}) {
     Material ice{"ice", 910, 1e9, 0.33, 0.3, 0.2, false, -5};
     DemSettings st;
     st.gravity = Vec3(0, 0, -9.81);
@@ -227,9 +228,9 @@ TEST(IceField, BondedFloatingSheetAtEquilibriumStaysStill) {
     spec.bond_params = sys.add_bond_params(bp);
     LatticeBody body;
     if (deg == 0.0) {
-      body = build_lattice_body(generate_level_sheet(region, 0.1, {}), region, spec);
+      body = build_lattice_body(generate_level_sheet(region, 0.1, {}, hex), region, spec);
     } else {
-      const TurnedSheet t = generate_turned_level_sheet(region, 0.1, {}, deg * M_PI / 180.0);
+      const TurnedSheet t = generate_turned_level_sheet(region, 0.1, {}, deg * M_PI / 180.0, hex);
       spec.angle = deg * M_PI / 180.0;
       spec.pivot = t.pivot;
       body = build_lattice_body(t.field, t.lattice_region, spec);
@@ -241,13 +242,15 @@ TEST(IceField, BondedFloatingSheetAtEquilibriumStaysStill) {
     for (std::size_t i = 0; i < sys.particles().size(); ++i)
       covered += std::int64_t(__builtin_popcount(sys.particles().faces[i]));
     EXPECT_EQ(covered, 2 * std::int64_t(sys.bonds().size())) << deg << "°";
+    for (std::size_t i = 0; i < sys.particles().size(); ++i)
+      EXPECT_EQ(sys.particles().lattice[i], hex ? kHexCell : kCubeCell);
     for (std::size_t i = 0; i < sys.particles().size(); ++i) {  // the cells' axes, turned
       const Vec3 ex = sys.particles().q[i] * Vec3::UnitX();
       EXPECT_NEAR(std::atan2(ex.y(), ex.x()), deg * M_PI / 180.0, 1e-12);
     }
     sys.set_dt(0.25 * sys.estimate_time_step(0.1).dt_crit);
     while (sys.time() < 10.0) sys.step();
-    EXPECT_LT(sys.max_speed(), 1e-4) << deg << "°";
+    EXPECT_LT(sys.max_speed(), 1e-4) << deg << "°" << (hex ? " hexagonal" : "");
     EXPECT_EQ(sys.n_bonds_broken(), 0) << deg << "°";
   }
 }

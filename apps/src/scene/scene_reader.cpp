@@ -371,6 +371,12 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
     if (body.lattice_angle != 0.0 && body.fit_front)
       r.fail("lattice_angle",
              "0 with front = \"fit\" (the fitted front draws the lattice's rows out along x)");
+    body.hexagonal = r.string("packing") == "hexagonal";
+    if (body.hexagonal && body.fit_front)
+      r.fail("packing",
+             "\"cubic\" with front = \"fit\" (the fitted front draws the square lattice's rows out)");
+    if (body.hexagonal && body.recycle)
+      r.fail("packing", "\"cubic\" with recycle = true (the recycler refills with the square lattice)");
   }
   read_pusher(r, body);
   if (body.lattice_angle != 0.0 && body.recycle)
@@ -727,6 +733,11 @@ void read_calibration(Scene& scene, const toml::table& root, toml::table& resolv
   if (scene.ice[0].lattice_angle != 0.0)
     throw InputError(c.where +
                      ": [calibration]: the specimen's lattice is not turned (ice.0.lattice_angle = 0)");
+  if (scene.ice[0].hexagonal)
+    throw InputError(c.where +
+                     ": [calibration]: the specimens are square-lattice beams and cylinders (ice.0.packing = "
+                     "\"cubic\"); docs/ice-bodies.md \"Hexagonal packing\" gives the hexagonal sheet's "
+                     "modulus and strength from the same bonds");
 }
 
 }  // namespace

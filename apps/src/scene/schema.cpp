@@ -259,6 +259,12 @@ void add_ice(std::vector<Section>& s) {
                "90°); 0 with front = \"fit\", [ice.pusher] or [calibration] (docs/ice-bodies.md "
                "\"Turned lattice\")",
                "kind = level"),
+           word("packing", std::string("cubic"), {"cubic", "hexagonal"},
+                "the sheet's cells: \"cubic\", a simple-cubic lattice (cubes of edge 2R, four neighbours in "
+                "the layer); \"hexagonal\", hexagonal prisms on a triangular lattice (six neighbours 2R "
+                "away at 60° steps), whose in-plane stiffness is the same in every direction; \"cubic\" with "
+                "front = \"fit\", recycle or [calibration] (docs/ice-bodies.md \"Hexagonal packing\")",
+                "kind = level"),
            flag("recycle", false,
                 "a window: ice leaving downstream (along x) comes back upstream as new floes of the same "
                 "statistics; excludes `pusher`",

@@ -86,10 +86,11 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
   dem::TurnedSheet turned;
   try {
     if (body.kind == IceKind::level && body.lattice_angle != 0.0) {
-      turned = dem::generate_turned_level_sheet(region, cell, blocked, body.lattice_angle * M_PI / 180.0);
+      turned = dem::generate_turned_level_sheet(region, cell, blocked, body.lattice_angle * M_PI / 180.0,
+                                                body.hexagonal);
       out.field = std::move(turned.field);
     } else if (body.kind == IceKind::level) {
-      out.field = dem::generate_level_sheet(region, cell, blocked);
+      out.field = dem::generate_level_sheet(region, cell, blocked, body.hexagonal);
     } else {
       dem::FloeFieldSpec fs;
       fs.region = region;
@@ -152,8 +153,11 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
       return body.pusher_sides &&
              (s.position[across] - side_low < 0.5 * cell || side_high - s.position[across] < 0.5 * cell);
     };
+    // The first column of cells: within half a cell of the front, or 3/4 of a cell on a hexagonal
+    // sheet (whose rows are staggered by half a cell along x).
+    const double reach = (body.hexagonal ? 0.75 : 0.5) * cell;
     for (dem::SphereInit& s : out.lattice.spheres) {
-      if (std::abs(s.position[axis] - front) < 0.5 * cell || on_side(s)) {  // the first column of cells
+      if (std::abs(s.position[axis] - front) < reach || on_side(s)) {
         s.fixed = true;
         s.rigid = false;  // it pushes its rigid floe by contact
         s.velocity = v;

@@ -46,17 +46,18 @@ struct ContactBatch {
   // the contact's), the crushing work.
   alignas(64) double plastic[kCapacity], crush[kCapacity], crush_area[kCapacity], crushed[kCapacity];
 
-  // A pair of spheres: centres, radii, inverse masses (pair_geometry completes the geometry).
+  // A pair of spheres: centres, radii, inverse masses (pair_geometry completes the geometry);
+  // `face_area` the crushing cap's face (read only with crushing).
   void push_pair(int t, int i, int j, const Vec3& xi_pos, const Vec3& xj_pos, double r_i, double r_j,
                  double inv_m_i, double inv_m_j, const Vec3& v_i, const Vec3& w_i, const Vec3& v_j,
-                 const Vec3& w_j, const Vec3& history, const PairParams& p, double plastic_overlap = 0.0) {
+                 const Vec3& w_j, const Vec3& history, const PairParams& p, double plastic_overlap = 0.0,
+                 double face_area = 0.0) {
     const int c = size++;
     tag[c] = t, tag_i[c] = i, tag_j[c] = j;
     const Vec3 d = xj_pos - xi_pos;
     nx[c] = d.x(), ny[c] = d.y(), nz[c] = d.z();
     lever_i[c] = r_i, lever_j[c] = r_j, m_star[c] = inv_m_i, r_star[c] = inv_m_j;
-    const double r_min = r_i < r_j ? r_i : r_j;
-    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap, 4.0 * r_min * r_min);
+    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap, face_area);
   }
   // A contact whose geometry and effective body are known (a wall: lever_j = 0, j at rest).
   void push_contact(int t, int i, int j, const ContactGeometry& g, const ContactBody& b, const Vec3& v_i,

@@ -1,5 +1,5 @@
 #pragma once
-// Ice bodies built from a simple-cubic lattice of spheres (docs/design/PHYSICS.md §1 "Represented volume", §1.2):
+// Ice bodies built from a simple-cubic (or, for level sheets, hexagonal) lattice of spheres (docs/design/PHYSICS.md §1 "Represented volume", §1.2):
 // a broken floe field (a Voronoi tessellation of the region, cells shrunk and thinned to the requested
 // concentration and floe sizes) or a level sheet filling the region; each filled with lattice spheres
 // in `layers` layers and bonded within the floe. Reproducible from the seed.
@@ -8,6 +8,7 @@
 // x0 + (i + ½)·2R, y0 + (j + ½)·2R): a cell belongs to at most one floe, so floes never overlap, and
 // concentration is counted exactly in lattice cells.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -46,6 +47,10 @@ struct Floe {
 
 struct FloeField {
   std::vector<Floe> floes;
+  // The cells' lattice: simple-cubic (square in plan, pitch 2R), or hexagonal (a triangular lattice
+  // in plan: rows √3·R apart, every other row shifted by R, each cell's six neighbours 2R away;
+  // level sheets only; docs/ice-bodies.md "Hexagonal packing").
+  bool hexagonal = false;
   double ice_fraction = 0.0;      // lattice cell area / region area
   double polygon_fraction = 0.0;  // floe polygon area / region area
   std::int64_t n_cells = 0;
@@ -64,17 +69,19 @@ std::vector<std::vector<Vec2>> power_cells(const std::vector<Vec2>& seeds, const
 // Throws std::invalid_argument (with what was asked and what is reachable) when the concentration cannot
 // be met with floes in the size range.
 FloeField generate_broken_field(const FloeFieldSpec& spec);
-// Every unblocked lattice cell of the region, one floe.
-FloeField generate_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked);
+// Every unblocked lattice cell of the region, one floe; `hexagonal`: on the hexagonal lattice, the
+// cells whose hexagons' inscribed circles lie in the region.
+FloeField generate_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked,
+                               bool hexagonal = false);
 
 struct LatticeBodySpec {
   double radius = 0.0;  // R = thickness / (2·layers)
   int layers = 2;
   double z_bottom = 0.0;   // bottom of the lowest layer
-  double density = 910.0;  // mass ρ·(2R)³ and inertia 2/3·m·R² per sphere
+  double density = 910.0;  // mass ρ·V_c and inertia per sphere (the cell's, cell_shape.h)
   int material = 0;
   Vec3 velocity = Vec3::Zero();
-  bool bonded = true;  // bond the six face neighbours within each floe
+  bool bonded = true;  // bond the face neighbours within each floe (six, or eight on a hexagonal sheet)
   // Each floe one rigid body (its spheres `rigid`): the face neighbours are requested as bonds all
   // the same, which the system turns into covered faces (DemSystem::bodies), whatever `bonded` says.
   bool rigid = false;
@@ -102,15 +109,21 @@ struct TurnedSheet {
   Vec2 pivot = Vec2::Zero();
 };
 TurnedSheet generate_turned_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked,
-                                        double angle);
+                                        double angle, bool hexagonal = false);
 
 LatticeBody build_lattice_body(const FloeField& field, const Region2& region, const LatticeBodySpec& spec);
 // Adds the body's spheres and bonds to a system before initialize().
 void add_lattice_body(DemSystem& system, const LatticeBody& body);
 
-// Centre of lattice cell (i, j).
-inline Vec2 lattice_centre(const Region2& r, double cell, int i, int j) {
+// Centre of lattice cell (i, j): square, or hexagonal (row j at y0 + R + j·√3·R, odd rows shifted by R).
+inline Vec2 lattice_centre(const Region2& r, double cell, int i, int j, bool hexagonal = false) {
+  if (hexagonal)
+    return Vec2(r.x0 + (i + 0.5 + 0.5 * (j & 1)) * cell, r.y0 + (0.5 + 0.5 * std::sqrt(3.0) * j) * cell);
   return Vec2(r.x0 + (i + 0.5) * cell, r.y0 + (j + 0.5) * cell);
+}
+// The plan area of one cell: cell² (square) or (√3/2)·cell² (hexagonal).
+inline double cell_plan_area(double cell, bool hexagonal) {
+  return hexagonal ? 0.5 * std::sqrt(3.0) * cell * cell : cell * cell;
 }
 
 // Portable pseudo-random numbers (splitmix64): the same field from the same seed on any platform.

@@ -19,10 +19,11 @@ struct SphereInit {
   double mass = 0.0;     // kg; 0 with fixed = true
   double inertia = 0.0;  // kg·m², about any axis (spheres and lattice cells are isotropic)
   int material = 0;
-  int floe = -1;         // -1: not part of a floe
-  bool lattice = false;  // stands for one cell of a simple-cubic lattice (buoyancy and drag of the cell)
-  bool fixed = false;    // all 6 DOF held (inverse mass and inertia zero); moves at `velocity`
-  bool rigid = false;    // a sphere of a rigid floe (floe ≥ 0): moves with its floe's rigid body
+  int floe = -1;           // -1: not part of a floe
+  bool lattice = false;    // stands for one cell of a simple-cubic lattice (buoyancy and drag of the cell)
+  bool hexagonal = false;  // with lattice: a cell of a hexagonal sheet, a hexagonal prism (cell_shape.h)
+  bool fixed = false;      // all 6 DOF held (inverse mass and inertia zero); moves at `velocity`
+  bool rigid = false;      // a sphere of a rigid floe (floe ≥ 0): moves with its floe's rigid body
 };
 
 class ParticleStore {
@@ -38,9 +39,11 @@ class ParticleStore {
   std::vector<Quat> q;        // orientation
   std::vector<double> radius, inv_mass, inv_inertia;
   std::vector<int> material, floe;
-  std::vector<std::uint8_t> lattice;  // 1: a lattice cell (docs/design/PHYSICS.md §1, "Represented volume")
-  std::vector<std::uint8_t> faces;    // lattice cells: bit k set = face k has an intact bond (water.h)
-  std::vector<std::uint8_t> rigid;    // 1: a sphere of a rigid floe (dem/rigid_body.h)
+  // The CellShape (cell_shape.h): 0 a free sphere, 1 a cubic lattice cell, 2 a hexagonal prism
+  // (docs/design/PHYSICS.md §1, "Represented volume").
+  std::vector<std::uint8_t> lattice;
+  std::vector<std::uint8_t> faces;  // lattice cells: bit k set = face k has an intact bond (cell_shape.h)
+  std::vector<std::uint8_t> rigid;  // 1: a sphere of a rigid floe (dem/rigid_body.h)
 };
 
 // Reorders any per-particle array as ParticleStore::permute does; `order` may also select a subset

@@ -1,10 +1,12 @@
 #pragma once
 // Water on particles (docs/design/PHYSICS.md §1.3): buoyancy, drag on the relative velocity w = u − v, rotational
 // drag and added mass, for free spheres and for lattice spheres (which stand for one cell of a
-// simple-cubic lattice, a prism of height 2R; docs/design/PHYSICS.md §1 "Represented volume").
+// simple-cubic lattice or of a hexagonal sheet, a prism of height 2R; cell_shape.h). `cell` is the
+// particle's CellShape (kSphereCell: a free sphere).
 #include <cmath>
 #include <cstdint>
 
+#include "brash/dem/cell_shape.h"
 #include "brash/dem/types.h"
 
 namespace brash::dem {
@@ -22,15 +24,6 @@ struct WaterSettings {
   double added_mass = 0.0;       // C_a on ρ_w·V_sub
 };
 
-// Faces of a lattice cell in its own frame: bit k of a face mask is face k (+x, −x, +y, −y, +z, −z).
-inline int face_of_direction(const Vec3& d) {
-  int axis = 0;
-  if (std::abs(d.y()) > std::abs(d[axis])) axis = 1;
-  if (std::abs(d.z()) > std::abs(d[axis])) axis = 2;
-  return 2 * axis + (d[axis] < 0.0 ? 1 : 0);
-}
-inline int opposite_face(int face) { return face ^ 1; }
-
 struct WaterLoad {
   Vec3 force = Vec3::Zero();  // buoyancy + drag
   Vec3 drag = Vec3::Zero();   // the drag part of `force`
@@ -45,17 +38,17 @@ inline double submerged_depth(const WaterSettings& w, double z, double radius) {
   return h < 0.0 ? 0.0 : (h > 2.0 * radius ? 2.0 * radius : h);
 }
 
-// Submerged volume: the spherical cap π·h²·(3R − h)/3, or the lattice prism (2R)³·h/(2R).
-double submerged_volume(bool lattice, double radius, double h);
+// Submerged volume: the spherical cap π·h²·(3R − h)/3, or the cell's prism A_c·h (cell_shape.h).
+double submerged_volume(std::uint8_t cell, double radius, double h);
 // The submerged part of a free sphere's cross-section (circular segment of depth h).
 double segment_area(double radius, double h);
 // Buoyancy potential U(z) with F_z = −dU/dz = ρ_w·g·V_sub, zero for a particle clear of the water.
-double buoyancy_potential(const WaterSettings& w, bool lattice, double radius, double z);
+double buoyancy_potential(const WaterSettings& w, std::uint8_t cell, double radius, double z);
 
 // The water's load on one particle at position x, velocity v, angular velocity ω, orientation q
 // (lattice cells: faces rotate with q; bit k of `bonded_faces` set = face k is covered by a bonded
 // neighbour and gets no form drag).
-WaterLoad water_load(const WaterSettings& w, bool lattice, double radius, const Vec3& x, const Vec3& v,
+WaterLoad water_load(const WaterSettings& w, std::uint8_t cell, double radius, const Vec3& x, const Vec3& v,
                      const Vec3& omega, const Quat& q, std::uint8_t bonded_faces);
 
 }  // namespace brash::dem

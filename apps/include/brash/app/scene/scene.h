@@ -80,6 +80,7 @@ struct IceSpec {
   bool recycle = false;
   bool fit_front = false;               // front = "fit": the rows facing the cylinder reach its skin (level)
   double lattice_angle = 0.0;           // degrees: the level sheet's lattice turned about z
+  bool hexagonal = false;               // packing = "hexagonal": the level sheet's cells hexagonal prisms
   std::optional<dem::Vec3> pusher;      // prescribed velocity of the upstream edge
   bool pusher_follows_current = false;  // pusher = { velocity = "current" }: *pusher is the current
   bool pusher_sides = false;            // the pusher also holds the two side edges (kinematic sides)
