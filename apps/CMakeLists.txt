@@ -22,6 +22,7 @@ add_library(brash_app STATIC
   src/cli/mesh_command.cpp
   src/cli/modal_command.cpp
   src/cli/progress.cpp
+  src/cli/ranks.cpp
   src/cli/run_command.cpp
   src/cli/run_loop.cpp
   src/cli/run_session.cpp
@@ -51,6 +52,11 @@ set_source_files_properties(src/cli/version.cpp PROPERTIES COMPILE_DEFINITIONS B
 target_link_libraries(brash_app PUBLIC brash_dem brash_fem brash_coupling brash_h5 PkgConfig::TOMLPP
                       nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 brash_target_defaults(brash_app)
+if(BRASH_HAVE_MPI)
+  # MPI stays inside ranks.cpp: the rest of the program knows ranks only through cli/ranks.h.
+  set_property(SOURCE src/cli/ranks.cpp APPEND PROPERTY COMPILE_DEFINITIONS BRASH_HAVE_MPI)
+  target_link_libraries(brash_app PRIVATE MPI::MPI_CXX)
+endif()
 
 add_executable(brash src/cli/main.cpp)
 target_link_libraries(brash PRIVATE brash_app CLI11::CLI11)

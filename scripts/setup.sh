@@ -12,6 +12,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-format libclang-rt-14-dev libomp-14-dev
   nlohmann-json3-dev
+  libopenmpi-dev openmpi-bin
   python3-numpy python3-h5py python3-matplotlib python3-dev pybind11-dev python3-pytest
 )
 missing=()

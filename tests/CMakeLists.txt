@@ -109,6 +109,10 @@ brash_test(verification_ice_run LABEL verification_cli LIBS brash_app brash_test
   verification/rigid_floe_run_test.cpp
   verification/study_test.cpp
   verification/vtk_bonds_test.cpp)
+if(BRASH_HAVE_MPI)
+  # Study.OverRanksGivesTheSerialStudy runs `mpirun --oversubscribe` (issue 32).
+  target_compile_definitions(verification_ice_run PRIVATE BRASH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 
 # The study scripts' statistics (scripts/accuracy_tables.py), with the Debian interpreter that has
 # matplotlib (scripts/setup.sh installs it).

@@ -220,3 +220,70 @@ TEST(Study, ResumeKeepsFinishedRunsAndContinuesACheckpointedOne) {
   EXPECT_EQ(r.output.find("study: run 1 kept"), std::string::npos)
       << "refused before anything ran: " << r.output;
 }
+
+// `mpirun -np N brash study` (issue 32, "Studies over ranks"; docs/commands.md): the runs go
+// round-robin to the ranks, one rank each, and rank 0 gathers their rows. On 3 ranks (4 runs: an
+// uneven share) study.csv and runs.csv equal the serial study's in every column but the wall-clock
+// ones (each run is deterministic, whatever process runs it); no rank file is left. Resumed on 2
+// ranks after its last two rows are dropped, it keeps the first two and runs the others again, to
+// the same runs.csv and the same table within the rounding of the kept rows. Another command on several ranks is refused (exit 2), naming the command.
+TEST(Study, OverRanksGivesTheSerialStudy) {
+#ifndef BRASH_MPIEXEC
+  GTEST_SKIP() << "built without MPI (libopenmpi-dev)";
+#else
+  const std::filesystem::path dir = test::fresh_dir("study_ranks");
+  const std::filesystem::path scene = test::write_file(dir / "scene.toml", kScene);
+  const std::string args =
+      " study " + scene.string() + " --vary materials.ice.friction=0.1,0.4 --seeds 2 -o ";
+  const std::string mpirun = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
+                             BRASH_MPIEXEC + " --oversubscribe -np ";
+  test::CommandResult r = test::run_brash(args + (dir / "serial").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = test::run_command(mpirun + "3 " + BRASH_EXECUTABLE + args + (dir / "ranks").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // `rounding`: the relative tolerance of a statistic over runs read back from runs.csv (6 digits).
+  auto same = [&](const std::string& name, double rounding = 0.0) {
+    const auto a = read_csv(dir / "serial" / name), b = read_csv(dir / "ranks" / name);
+    ASSERT_EQ(a.size(), b.size()) << name;
+    ASSERT_EQ(a[0], b[0]) << name << ": the header";
+    for (std::size_t row = 1; row < a.size(); ++row)
+      for (std::size_t c = 0; c < a[0].size(); ++c) {
+        const std::string& col = a[0][c];
+        if (col.rfind("wall_time", 0) == 0 || col.rfind("particle_steps_per_second", 0) == 0) continue;
+        if (rounding == 0.0 || a[row][c] == b[row][c] || a[row][c] == "nan") {
+          EXPECT_EQ(a[row][c], b[row][c]) << name << ", row " << row << ", " << col;
+        } else {
+          const double x = std::stod(a[row][c]), y = std::stod(b[row][c]);
+          EXPECT_NEAR(y, x, rounding * std::abs(x) + 1e-9) << name << ", row " << row << ", " << col;
+        }
+      }
+  };
+  same("study.csv");
+  same("runs.csv");
+  for (const auto& e : std::filesystem::directory_iterator(dir / "ranks"))
+    EXPECT_EQ(e.path().filename().string().rfind("runs.rank", 0), std::string::npos) << e.path();
+  // Resume on 2 ranks with the last two rows gone.
+  {
+    std::ifstream in(dir / "ranks" / "runs.csv");
+    std::string head, first, second;
+    std::getline(in, head);
+    std::getline(in, first);
+    std::getline(in, second);
+    in.close();
+    std::ofstream(dir / "ranks" / "runs.csv") << head << "\n" << first << "\n" << second << "\n";
+  }
+  std::filesystem::remove_all(dir / "ranks" / "runs" / "001_seed1");
+  std::filesystem::remove_all(dir / "ranks" / "runs" / "001_seed2");
+  r = test::run_command(mpirun + "2 " + BRASH_EXECUTABLE + args + (dir / "ranks").string() + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("run 1 kept from"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("run 2 kept from"), std::string::npos) << r.output;
+  // The kept runs' statistics are those of their 6-digit rows, as in a serial resumed study: the
+  // interval of two values differing by 5e-6 relative moves by up to 1e-5/|difference| of itself.
+  same("study.csv", 2e-3);
+  same("runs.csv");
+  r = test::run_command(mpirun + "2 " + BRASH_EXECUTABLE + " check " + scene.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("only `brash study`"), std::string::npos) << r.output;
+#endif
+}

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "brash/app/cli/commands.h"
+#include "brash/app/cli/ranks.h"
 #include "brash/app/errors.h"
 #include "brash/app/scene/schema.h"
 
@@ -109,6 +110,11 @@ int dispatch(Commands& c) {
   if (!c.restart_file.empty()) c.run.restart = c.restart_file;
   if (!c.modal_dir.empty()) c.modal.output_dir = c.modal_dir;
   if (!c.study_dir.empty()) c.study.common.output_dir = c.study_dir;
+  if (ranks().size > 1 && !*c.study_cmd) {
+    throw InputError("started on " + std::to_string(ranks().size) +
+                     " ranks: only `brash study` spreads its work over ranks (its runs, one rank each); "
+                     "run the other commands without mpirun");
+  }
   if (*c.run_cmd) return run_command(c.run);
   if (*c.check_cmd) return check_command(c.check);
   if (*c.cylinder_cmd) return mesh_cylinder_command(c.cylinder);
@@ -130,8 +136,25 @@ int dispatch(Commands& c) {
 }  // namespace
 }  // namespace brash::app
 
+namespace {
+// The exit code of a command on its rank: with several ranks, an error on one stops them all (the
+// others would wait for it at the study's end); MPI ends after the last collective.
+int finish(int code) {
+  if (code != 0 && brash::app::ranks().size > 1 && code != 3) brash::app::abort_ranks(code);
+  brash::app::stop_ranks();
+  return code;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace brash::app;
+  // 0. The ranks of an MPI launch (one without one).
+  try {
+    start_ranks(&argc, &argv);
+  } catch (const InputError& e) {
+    std::cerr << "brash: error: " << e.what() << "\n";
+    return 2;
+  }
   // 1. The command line.
   CLI::App app{"brash: DEM ice acting on cylindrical offshore structures"};
   app.set_version_flag("--version", std::string(kVersion));
@@ -144,22 +167,22 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return finish(code == 0 ? 0 : 2);
   }
   // 2. The command, its errors mapped to the exit codes of docs/design/INTERFACE.md.
   try {
-    return dispatch(c);
+    return finish(dispatch(c));
   } catch (const InputError& e) {
     std::cerr << "brash: error: " << e.what() << "\n";
-    return 2;
+    return finish(2);
   } catch (const InstabilityError& e) {
     std::cerr << "brash: " << e.what() << "\n";
-    return 3;
+    return finish(3);
   } catch (const OutputError& e) {
     std::cerr << "brash: error: " << e.what() << "\n";
-    return 4;
+    return finish(4);
   } catch (const std::exception& e) {
     std::cerr << "brash: internal error: " << e.what() << "\n";
-    return 1;
+    return finish(1);
   }
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "brash/app/analysis/study_runs.h"
 #include "brash/app/analysis/study_statistics.h"
 #include "brash/app/cli/commands.h"
+#include "brash/app/cli/ranks.h"
 #include "brash/app/errors.h"
 #include "brash/app/output/checkpoint.h"
 #include "brash/app/scene/scene.h"
@@ -98,21 +100,34 @@ std::vector<std::vector<std::string>> setting_grid(const std::vector<Vary>& vary
 class Study {
  public:
   explicit Study(const StudyOptions& o);
-  // --resume: the runs runs.csv already holds are kept (written back first, unchanged).
+  // --resume: the runs runs.csv already holds are kept (written back first, unchanged), and those
+  // of an interrupted study over ranks (runs.rank<r>.csv) with them.
   void resume();
-  // Runs every setting and seed not kept; returns 130/143 when interrupted, else 0.
+  // Runs every setting and seed not kept (on several ranks, this rank's share: run k goes to rank
+  // (k − 1) mod size); returns 130/143 when interrupted, else 0.
   int run_all();
+  // On several ranks: every rank's rows gathered into runs.csv (in setting and seed order) and the
+  // failures summed, on rank 0. Returns false on the other ranks (they write no table).
+  bool gather();
   // study.csv: per setting, mean and 95 % half-width over the seeds (Student's t). Returns the
   // number of failed runs.
   int write_study_csv();
 
  private:
+  // runs.csv or a rank's file, checked to be of this study (columns and settings).
+  FinishedRuns read_checked(const std::filesystem::path& file) const;
+  std::filesystem::path rank_file(int rank) const {
+    return dir_ / ("runs.rank" + std::to_string(rank) + ".csv");
+  }
+  // The rank files in the study directory (of any earlier rank count).
+  std::vector<std::filesystem::path> rank_files() const;
   std::vector<std::string> overrides_of(std::size_t g, int seed) const;
   void write_header();
   // Returns the exit code of an interrupted run (130/143), else 0.
   int run_one(std::size_t g, int seed, std::size_t run_no);
   CommonOptions continuation(CommonOptions c, std::size_t run_no) const;
   void record(std::size_t g, std::int64_t run_seed, const RunReport& r);
+  std::string row_line(std::size_t g, std::int64_t run_seed, const std::vector<double>& q) const;
 
   const StudyOptions& o_;
   std::vector<Vary> vary_;
@@ -123,6 +138,7 @@ class Study {
   std::ofstream runs_csv_;
   std::vector<std::string> columns_;                      // quantity names, from the first run
   std::vector<std::vector<std::vector<double>>> values_;  // [setting][quantity][seed]
+  std::vector<double> own_;  // this rank's runs, each: setting, seed, its quantities (full precision)
   std::vector<int> failed_;
 };
 
@@ -150,39 +166,70 @@ std::vector<std::string> Study::overrides_of(std::size_t g, int seed) const {
   return ov;
 }
 
-void Study::resume() {
-  const std::filesystem::path file = dir_ / "runs.csv";
-  if (o_.resume && std::filesystem::exists(file)) {
-    std::vector<std::string> keys;
-    for (const Vary& v : vary_) keys.push_back(v.key);
-    finished_ = read_runs_csv(file, keys);
-    // The columns a run of this scene reports (loads with a structure, the calibration's results).
-    RunReport probe;
-    probe.has_loads = base_.structure.present;
-    probe.has_calibration = base_.calibration.present;
-    std::vector<std::string> expected;
-    for (const auto& [n, v] : quantities(probe)) expected.push_back(n);
-    if (!finished_.columns.empty() && finished_.columns != expected) {
-      throw InputError(
-          file.string() +
-          ": its columns are not those of this scene's runs; resume into the directory of a study "
-          "of the same scene");
-    }
-    for (const FinishedRun& f : finished_.runs) {
-      if (f.setting >= grid_.size() || f.values != grid_[f.setting]) {
-        throw InputError(
-            file.string() + ": a run of setting " + std::to_string(f.setting) +
-            " whose values are not this study's; resume with the same --vary values, in the same "
-            "order");
-      }
+FinishedRuns Study::read_checked(const std::filesystem::path& file) const {
+  std::vector<std::string> keys;
+  for (const Vary& v : vary_) keys.push_back(v.key);
+  FinishedRuns f = read_runs_csv(file, keys);
+  // The columns a run of this scene reports (loads with a structure, the calibration's results).
+  RunReport probe;
+  probe.has_loads = base_.structure.present;
+  probe.has_calibration = base_.calibration.present;
+  std::vector<std::string> expected;
+  for (const auto& [n, v] : quantities(probe)) expected.push_back(n);
+  if (!f.columns.empty() && f.columns != expected) {
+    throw InputError(file.string() +
+                     ": its columns are not those of this scene's runs; resume into the directory of a study "
+                     "of the same scene");
+  }
+  for (const FinishedRun& r : f.runs) {
+    if (r.setting >= grid_.size() || r.values != grid_[r.setting]) {
+      throw InputError(file.string() + ": a run of setting " + std::to_string(r.setting) +
+                       " whose values are not this study's; resume with the same --vary values, in the same "
+                       "order");
     }
   }
-  runs_csv_.open(file);
-  if (!runs_csv_) throw OutputError(file.string() + ": cannot write");
+  return f;
+}
+
+std::vector<std::filesystem::path> Study::rank_files() const {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir_)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("runs.rank", 0) == 0 && e.path().extension() == ".csv") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void Study::resume() {
+  const std::filesystem::path file = dir_ / "runs.csv";
+  const Ranks& rk = ranks();
+  if (o_.resume) {
+    if (std::filesystem::exists(file)) finished_ = read_checked(file);
+    for (const std::filesystem::path& f : rank_files()) {  // an interrupted study over ranks
+      FinishedRuns more = read_checked(f);
+      if (finished_.columns.empty()) finished_.columns = more.columns;
+      for (FinishedRun& r : more.runs) finished_.runs.push_back(std::move(r));
+    }
+  }
+  // Rank 0 writes runs.csv back with what was kept (and removes the rank files it took in) once
+  // every rank has read them; then every other rank opens its own file.
+  ranks_barrier();
+  if (rk.rank == 0) {
+    runs_csv_.open(file);
+    if (!runs_csv_) throw OutputError(file.string() + ": cannot write");
+    for (const std::filesystem::path& f : rank_files()) std::filesystem::remove(f);
+  }
+  ranks_barrier();
+  if (rk.rank != 0) {
+    runs_csv_.open(rank_file(rk.rank));
+    if (!runs_csv_) throw OutputError(rank_file(rk.rank).string() + ": cannot write");
+  }
   columns_ = finished_.columns;
   if (!columns_.empty()) {
     write_header();
-    for (const FinishedRun& f : finished_.runs) runs_csv_ << f.line << "\n";
+    if (rk.rank == 0)
+      for (const FinishedRun& f : finished_.runs) runs_csv_ << f.line << "\n";
     runs_csv_.flush();
   }
 }
@@ -196,11 +243,63 @@ void Study::write_header() {
 }
 
 int Study::run_all() {
+  const Ranks& rk = ranks();
   std::size_t run_no = 0;
   for (std::size_t g = 0; g < grid_.size(); ++g)
-    for (int seed = 0; seed < o_.seeds; ++seed)
-      if (const int code = run_one(g, seed, ++run_no)) return code;
+    for (int seed = 0; seed < o_.seeds; ++seed) {
+      ++run_no;
+      if (int((run_no - 1) % std::size_t(rk.size)) != rk.rank) continue;
+      if (const int code = run_one(g, seed, run_no)) return code;
+    }
   return 0;
+}
+
+bool Study::gather() {
+  const Ranks& rk = ranks();
+  if (rk.size == 1) return true;
+  runs_csv_.close();
+  failed_ = ranks_sum(failed_);
+  // Every rank's runs at full precision (as the serial study keeps them), with the kept runs' rows.
+  const std::vector<std::vector<double>> runs = ranks_gather(own_);
+  if (rk.rank != 0) return false;
+  if (columns_.empty()) {  // rank 0 ran nothing: the columns a run of this scene reports
+    RunReport probe;
+    probe.has_loads = base_.structure.present;
+    probe.has_calibration = base_.calibration.present;
+    for (const auto& [n, v] : quantities(probe)) columns_.push_back(n);
+  }
+  struct Row {
+    std::size_t setting;
+    std::int64_t seed;
+    std::vector<double> q;
+    std::string line;
+  };
+  std::vector<Row> rows;
+  for (const FinishedRun& f : finished_.runs) rows.push_back({f.setting, f.seed, f.quantities, f.line});
+  const std::size_t width = 2 + columns_.size();
+  for (const std::vector<double>& r : runs)
+    for (std::size_t k = 0; k + width <= r.size(); k += width) {
+      Row row{std::size_t(r[k]), std::int64_t(r[k + 1]), {r.begin() + k + 2, r.begin() + k + width}, {}};
+      row.line = row_line(row.setting, row.seed, row.q);
+      rows.push_back(std::move(row));
+    }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    return a.setting != b.setting ? a.setting < b.setting : a.seed < b.seed;
+  });
+  const std::filesystem::path file = dir_ / "runs.csv";
+  runs_csv_.open(file);
+  if (!runs_csv_) throw OutputError(file.string() + ": cannot write");
+  write_header();
+  for (auto& v : values_) v.clear();
+  for (const Row& row : rows) {
+    runs_csv_ << row.line << "\n";
+    values_[row.setting].resize(columns_.size());
+    for (std::size_t k = 0; k < columns_.size() && k < row.q.size(); ++k)
+      values_[row.setting][k].push_back(row.q[k]);
+  }
+  runs_csv_.close();
+  for (int r = 1; r < rk.size; ++r) std::filesystem::remove(rank_file(r));
+  return true;
 }
 
 // An interrupted run continues from its checkpoint, which must be this run's.
@@ -227,7 +326,9 @@ int Study::run_one(std::size_t g, int seed, std::size_t run_no) {
   for (std::size_t k = 0; k < vary_.size(); ++k)
     label << (k ? ", " : "") << vary_[k].key << " = " << grid_[g][k];
   std::cerr << "study: run " << run_no << " of " << grid_.size() * std::size_t(o_.seeds) << ": "
-            << label.str() << ", seed " << run_seed << "\n";
+            << label.str() << ", seed " << run_seed;
+  if (ranks().size > 1) std::cerr << " (rank " << ranks().rank << " of " << ranks().size << ")";
+  std::cerr << "\n";
   const auto kept = std::find_if(finished_.runs.begin(), finished_.runs.end(),
                                  [&](const FinishedRun& f) { return f.setting == g && f.seed == run_seed; });
   if (kept != finished_.runs.end()) {
@@ -272,12 +373,22 @@ void Study::record(std::size_t g, std::int64_t run_seed, const RunReport& r) {
   }
   values_[g].resize(columns_.size());
   for (std::size_t k = 0; k < columns_.size() && k < q.size(); ++k) values_[g][k].push_back(q[k].second);
-  runs_csv_ << g;
-  for (const std::string& v : grid_[g]) runs_csv_ << "," << csv_field(v);
-  runs_csv_ << "," << run_seed;
-  for (const auto& [n, v] : q) runs_csv_ << "," << num(v);
-  runs_csv_ << "\n";
+  std::vector<double> v;
+  for (const auto& [n, x] : q) v.push_back(x);
+  runs_csv_ << row_line(g, run_seed, v) << "\n";
   runs_csv_.flush();
+  own_.push_back(double(g));
+  own_.push_back(double(run_seed));
+  own_.insert(own_.end(), v.begin(), v.end());
+}
+
+std::string Study::row_line(std::size_t g, std::int64_t run_seed, const std::vector<double>& q) const {
+  std::ostringstream line;
+  line << g;
+  for (const std::string& v : grid_[g]) line << "," << csv_field(v);
+  line << "," << run_seed;
+  for (double v : q) line << "," << num(v);
+  return line.str();
 }
 
 int Study::write_study_csv() {
@@ -315,6 +426,7 @@ int study_command(const StudyOptions& o) {
   Study study(o);
   study.resume();
   if (const int code = study.run_all()) return code;
+  if (!study.gather()) return 0;  // a rank other than 0: rank 0 writes the table
   return study.write_study_csv() == 0 ? 0 : 3;
 }
 
