@@ -152,11 +152,8 @@ strain_rate_transition = 0.06
   EXPECT_NE(e.find("ice.0.bonds.brittle_ratio"), std::string::npos) << e;
 }
 
-// lattice_angle (docs/ice-bodies.md "Turned lattice"): read for a level sheet, refused outside
-// [−45°, 45°] and with what assumes the lattice's rows along x (the fitted front, the pusher's
-// column, the recycler), each naming the key.
-TEST(SceneReader, LatticeAngle) {
-  const std::string level = R"(
+// A level sheet with its lattice turned 45° (the tests of lattice_angle and packing).
+const char* const kTurnedSheet = R"(
 [run]
 duration = 0.01
 [materials.ice]
@@ -177,6 +174,12 @@ lattice_angle = 45.0
 [ice.bonds]
 cohesion = 1.0e6
 )";
+
+// lattice_angle (docs/ice-bodies.md "Turned lattice"): read for a level sheet, refused outside
+// [−45°, 45°] and with what assumes the lattice's rows along x (the fitted front, the pusher's
+// column, the recycler), each naming the key.
+TEST(SceneReader, LatticeAngle) {
+  const std::string level = kTurnedSheet;
   const auto dir = test::fresh_dir("scene_reader_lattice_angle");
   EXPECT_EQ(app::read_scene(test::write_file(dir / "scene.toml", level), {}).ice[0].lattice_angle, 45.0);
   std::string e = error_of(level, {"ice.0.lattice_angle=60.0"});
@@ -194,39 +197,19 @@ cohesion = 1.0e6
 // refused with another value, with front = "fit", with recycle and with a calibration specimen, each
 // naming the key.
 TEST(SceneReader, Packing) {
-  const std::string level = R"(
-[run]
-duration = 0.01
-[materials.ice]
-density = 910.0
-youngs_modulus = 1.0e9
-poisson_ratio = 0.33
-restitution = 0.3
-friction = 0.2
-[water]
-density = 1025.0
-current = [0.07, 0.0, 0.0]
-[[ice]]
-kind = "level"
-material = "ice"
-region = { x = [-1.0, 0.0], y = [-0.5, 0.5] }
-thickness = 0.2
-packing = "hexagonal"
-lattice_angle = 20.0
-[ice.bonds]
-cohesion = 1.0e6
-)";
+  const std::string level = kTurnedSheet;  // with packing = "hexagonal", lattice_angle = 20 below
   const auto dir = test::fresh_dir("scene_reader_packing");
-  const app::Scene sc = app::read_scene(test::write_file(dir / "scene.toml", level), {});
+  const std::vector<std::string> hex = {"ice.0.packing=\"hexagonal\"", "ice.0.lattice_angle=20.0"};
+  const app::Scene sc = app::read_scene(test::write_file(dir / "scene.toml", level), hex);
   EXPECT_TRUE(sc.ice[0].hexagonal);
   EXPECT_EQ(sc.ice[0].lattice_angle, 20.0);
-  EXPECT_FALSE(app::read_scene(dir / "scene.toml", {"ice.0.packing=\"cubic\""}).ice[0].hexagonal);
+  EXPECT_FALSE(app::read_scene(dir / "scene.toml", {}).ice[0].hexagonal);
   std::string e = error_of(level, {"ice.0.packing=\"random\""});
   EXPECT_NE(e.find("ice.0.packing"), std::string::npos) << e;
-  e = error_of(level, {"ice.0.front=\"fit\"", "ice.0.lattice_angle=0.0"});
+  e = error_of(level, {"ice.0.packing=\"hexagonal\"", "ice.0.front=\"fit\"", "ice.0.lattice_angle=0.0"});
   EXPECT_NE(e.find("ice.0.packing"), std::string::npos) << e;
   EXPECT_NE(e.find("front = \"fit\""), std::string::npos) << e;
-  e = error_of(level, {"ice.0.recycle=true", "ice.0.lattice_angle=0.0"});
+  e = error_of(level, {"ice.0.packing=\"hexagonal\"", "ice.0.recycle=true", "ice.0.lattice_angle=0.0"});
   EXPECT_NE(e.find("ice.0.packing"), std::string::npos) << e;
   EXPECT_NE(e.find("recycle"), std::string::npos) << e;
   const std::filesystem::path bending = test::scenes_dir() / "calibration_bending.toml";
