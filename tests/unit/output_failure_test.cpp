@@ -52,8 +52,9 @@ TEST(OutputFailure, FullDiskStopsWithExit4AndKeepsTheHistory) {
   const auto dir = test::fresh_dir("output_full_disk");
   const auto file = test::write_file(dir / "s.toml", scene(0.0, 100.0));
   const auto out = dir / "out";
-  // 4 MiB for every file the run writes; SIGXFSZ ignored so a write past it fails with EFBIG.
-  const std::string cmd = "bash -c 'ulimit -f 4096; trap \"\" XFSZ; exec " + std::string(BRASH_EXECUTABLE) +
+  // 2 MiB for every file the run writes (its history reaches 2.2 MB); SIGXFSZ ignored so a write past
+  // it fails with EFBIG.
+  const std::string cmd = "bash -c 'ulimit -f 2048; trap \"\" XFSZ; exec " + std::string(BRASH_EXECUTABLE) +
                           " run " + file.string() + " -o " + out.string() + "' 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);

@@ -337,6 +337,12 @@ std::uint64_t File::size() const {
   return n;
 }
 
+std::uint64_t File::end_of_allocation() const {
+  haddr_t eoa = 0;
+  if (H5Fget_eoa(id(), &eoa) < 0) fail("reading the end of allocated space failed");
+  return std::uint64_t(eoa);
+}
+
 void File::start_swmr() {
   if (H5Fstart_swmr_write(id()) < 0) fail("starting SWMR write mode failed");
 }

@@ -133,11 +133,12 @@ void HistoryWriter::end_sample() {
 // write that fails inside HDF5 (a full disk, a file-size limit) leaves a file whose recorded end
 // lies beyond its data, which no reader opens. Failing here instead leaves the file as the last
 // flush wrote it, closed cleanly by the caller.
+//
+// The room is counted from HDF5's end of allocated space, not from the file's size: the size
+// includes what the last reservation added ahead, and counting from it grew the file by twice the
+// flush on every flush while the run went on (HDF5 truncated it at the close).
 void HistoryWriter::reserve(std::uint64_t bytes) {
-  const std::uint64_t eoa = file_.size();
-  std::error_code ec;
-  const std::uint64_t eof = std::filesystem::file_size(path_, ec);
-  const std::uint64_t end = std::max<std::uint64_t>(eoa, ec ? 0 : eof);
+  const std::uint64_t end = file_.end_of_allocation();
   if (end + bytes <= reserved_) return;
   const int fd = ::open(path_.string().c_str(), O_WRONLY);
   if (fd < 0)

@@ -111,6 +111,9 @@ class File : public Object {
   std::vector<std::string> datasets(const std::string& group = "/") const;
   // The file's size as the library records it (its end of allocation), bytes.
   std::uint64_t size() const;
+  // HDF5's end of allocated space (EOA): where its next allocation begins, below size() when the
+  // file was extended ahead of it.
+  std::uint64_t end_of_allocation() const;
   void start_swmr();
   void flush();
   // Closes the file; throws if the close (the final flush) fails.
