@@ -143,8 +143,14 @@ void HistoryWriter::reserve(std::uint64_t bytes) {
   const int fd = ::open(path_.string().c_str(), O_WRONLY);
   if (fd < 0)
     throw h5::Error(path_.string(), std::string("cannot open to extend it: ") + std::strerror(errno));
-  const std::uint64_t target = end + 2 * bytes;  // ahead, so most flushes need no reservation
-  const int err = posix_fallocate(fd, 0, off_t(target));
+  // Twice the flush ahead, so most flushes need no reservation; where that much is not to be had,
+  // this flush's room (the run stops only when even that is not).
+  std::uint64_t target = end + 2 * bytes;
+  int err = posix_fallocate(fd, 0, off_t(target));
+  if (err != 0) {
+    target = end + bytes;
+    err = posix_fallocate(fd, 0, off_t(target));
+  }
   ::close(fd);
   if (err != 0) {
     throw h5::Error(path_.string(), "no room for " + std::to_string(bytes) + " more bytes (" +
