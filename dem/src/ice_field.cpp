@@ -57,15 +57,13 @@ struct Lattice {
   double cell;
   int nx, ny;
   std::vector<std::uint8_t> blocked;  // per column
-  bool hexagonal = false;
   int index(int i, int j) const { return i + nx * j; }
 };
 
 Lattice make_lattice(const Region2& r, double cell, const ColumnBlocked& blocked, bool hexagonal = false) {
   const double rows =
       hexagonal ? ((r.y1 - r.y0) / cell - 1.0) / (0.5 * std::sqrt(3.0)) + 1.0 : (r.y1 - r.y0) / cell;
-  Lattice L{r,  cell,     int(std::floor((r.x1 - r.x0) / cell + 1e-9)), int(std::floor(rows + 1e-9)),
-            {}, hexagonal};
+  Lattice L{r, cell, int(std::floor((r.x1 - r.x0) / cell + 1e-9)), int(std::floor(rows + 1e-9)), {}};
   L.nx = std::max(L.nx, 0);
   L.ny = std::max(L.ny, 0);
   L.blocked.assign(std::size_t(L.nx) * L.ny, 0);
@@ -137,7 +135,8 @@ FloeField generate_level_sheet(const Region2& region, double cell, const ColumnB
                   Vec2(region.x0, region.y1)};
   floe.polygon_area = region.area();
   field.n_cells = std::int64_t(floe.cells.size());
-  field.ice_fraction = double(field.n_cells) * cell_plan_area(cell, hexagonal) / region.area();
+  field.ice_fraction =
+      double(field.n_cells) * cell_base_area(hexagonal ? kHexCell : kCubeCell, 0.5 * cell) / region.area();
   field.polygon_fraction = 1.0;
   if (!floe.cells.empty()) field.floes.push_back(std::move(floe));
   return field;
@@ -163,7 +162,8 @@ TurnedSheet generate_turned_level_sheet(const Region2& region, double cell, cons
     return !region.contains(p.x(), p.y()) || (blocked && blocked(p.x(), p.y()));
   };
   out.field = generate_level_sheet(L, cell, turned, hexagonal);
-  out.field.ice_fraction = double(out.field.n_cells) * cell_plan_area(cell, hexagonal) / region.area();
+  out.field.ice_fraction = double(out.field.n_cells) *
+                           cell_base_area(hexagonal ? kHexCell : kCubeCell, 0.5 * cell) / region.area();
   if (!out.field.floes.empty()) {
     Floe& f = out.field.floes.front();
     f.polygon = {Vec2(region.x0, region.y0), Vec2(region.x1, region.y0), Vec2(region.x1, region.y1),

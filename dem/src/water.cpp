@@ -75,25 +75,18 @@ WaterLoad water_load(const WaterSettings& w, std::uint8_t cell, double radius, c
   Vec3 drag = Vec3::Zero();
   if (cell == kSphereCell) {
     drag = (0.5 * rho * w.drag * segment_area(R, h) * rel.norm()) * rel;
-  } else if (cell == kCubeCell) {
-    const double face = 4.0 * R * R;
-    const double side_fraction = h / (2.0 * R);
-    // The cell's axes in the world frame, each rotated once: the normal q·(−e_a) of face 2a+1 is
-    // exactly −(q·e_a) (negation commutes with every rounding), so the bits are those of six rotations.
-    Vec3 axes[3];
-    for (int a = 0; a < 3; ++a)
-      if ((bonded_faces >> (2 * a) & 3u) != 3u) axes[a] = q * Vec3::Unit(a);
-    for (int k = 0; k < 6; ++k) {
-      if (bonded_faces & (1u << k)) continue;
-      const Vec3 nf = (k & 1) ? Vec3(-axes[k / 2]) : axes[k / 2];
-      add_face_drag(w, rel, nf, face, face * side_fraction, h >= 2.0 * R, drag);
-    }
   } else {
-    // The hexagonal prism: the same face drag on its six sides and its top and bottom.
+    // Form and skin drag on each exposed face of the cell (a cube or a hexagonal prism). Each
+    // opposite pair's normal is rotated once: −(q·n) is exactly q·(−n), since negation commutes with
+    // every rounding.
     const double base = cell_base_area(cell, R), side = cell_side_area(cell, R) * (h / (2.0 * R));
-    for (int k = 0; k < face_count(cell); ++k) {
-      if (bonded_faces & (1u << k)) continue;
-      add_face_drag(w, rel, q * face_normal(cell, k), base, side, h >= 2.0 * R, drag);
+    for (int p = 0; p < face_pair_count(cell); ++p) {
+      const int f = pair_face(cell, p), g = opposite_face(cell, f);
+      const bool open_f = !(bonded_faces & (1u << f)), open_g = !(bonded_faces & (1u << g));
+      if (!open_f && !open_g) continue;
+      const Vec3 n = q * face_normal(cell, f);
+      if (open_f) add_face_drag(w, rel, n, base, side, h >= 2.0 * R, drag);
+      if (open_g) add_face_drag(w, rel, Vec3(-n), base, side, h >= 2.0 * R, drag);
     }
   }
   load.drag = drag;

@@ -116,6 +116,7 @@ class Study {
  private:
   // runs.csv or a rank's file, checked to be of this study (columns and settings).
   FinishedRuns read_checked(const std::filesystem::path& file) const;
+  std::vector<std::string> expected_columns() const;  // the quantities a run of this scene reports
   std::filesystem::path rank_file(int rank) const {
     return dir_ / ("runs.rank" + std::to_string(rank) + ".csv");
   }
@@ -166,17 +167,21 @@ std::vector<std::string> Study::overrides_of(std::size_t g, int seed) const {
   return ov;
 }
 
-FinishedRuns Study::read_checked(const std::filesystem::path& file) const {
-  std::vector<std::string> keys;
-  for (const Vary& v : vary_) keys.push_back(v.key);
-  FinishedRuns f = read_runs_csv(file, keys);
+std::vector<std::string> Study::expected_columns() const {
   // The columns a run of this scene reports (loads with a structure, the calibration's results).
   RunReport probe;
   probe.has_loads = base_.structure.present;
   probe.has_calibration = base_.calibration.present;
-  std::vector<std::string> expected;
-  for (const auto& [n, v] : quantities(probe)) expected.push_back(n);
-  if (!f.columns.empty() && f.columns != expected) {
+  std::vector<std::string> out;
+  for (const auto& [n, v] : quantities(probe)) out.push_back(n);
+  return out;
+}
+
+FinishedRuns Study::read_checked(const std::filesystem::path& file) const {
+  std::vector<std::string> keys;
+  for (const Vary& v : vary_) keys.push_back(v.key);
+  FinishedRuns f = read_runs_csv(file, keys);
+  if (!f.columns.empty() && f.columns != expected_columns()) {
     throw InputError(file.string() +
                      ": its columns are not those of this scene's runs; resume into the directory of a study "
                      "of the same scene");
@@ -262,12 +267,7 @@ bool Study::gather() {
   // Every rank's runs at full precision (as the serial study keeps them), with the kept runs' rows.
   const std::vector<std::vector<double>> runs = ranks_gather(own_);
   if (rk.rank != 0) return false;
-  if (columns_.empty()) {  // rank 0 ran nothing: the columns a run of this scene reports
-    RunReport probe;
-    probe.has_loads = base_.structure.present;
-    probe.has_calibration = base_.calibration.present;
-    for (const auto& [n, v] : quantities(probe)) columns_.push_back(n);
-  }
+  if (columns_.empty()) columns_ = expected_columns();  // rank 0 ran nothing
   struct Row {
     std::size_t setting;
     std::int64_t seed;

@@ -32,6 +32,10 @@ inline double cell_side_area(std::uint8_t shape, double R) {
 // axes in its base and (5/9)·m·R² about z, and their mean (16/27)·m·R² is used.
 inline double cell_inertia_factor(std::uint8_t shape) { return shape == kHexCell ? 16.0 / 27.0 : 2.0 / 3.0; }
 inline int face_count(std::uint8_t shape) { return shape == kHexCell ? 8 : 6; }
+// The faces come in opposite pairs; pair p's first face: 2p (cube), p for the sides and 6 for the
+// top (hexagonal). opposite_face gives the other.
+inline int face_pair_count(std::uint8_t shape) { return face_count(shape) / 2; }
+inline int pair_face(std::uint8_t shape, int p) { return shape == kHexCell ? (p < 3 ? p : 6) : 2 * p; }
 
 // The face a direction d (in the cell's frame) passes through.
 inline int face_of_direction(std::uint8_t shape, const Vec3& d) {

@@ -121,10 +121,6 @@ inline Vec2 lattice_centre(const Region2& r, double cell, int i, int j, bool hex
     return Vec2(r.x0 + (i + 0.5 + 0.5 * (j & 1)) * cell, r.y0 + (0.5 + 0.5 * std::sqrt(3.0) * j) * cell);
   return Vec2(r.x0 + (i + 0.5) * cell, r.y0 + (j + 0.5) * cell);
 }
-// The plan area of one cell: cell² (square) or (√3/2)·cell² (hexagonal).
-inline double cell_plan_area(double cell, bool hexagonal) {
-  return hexagonal ? 0.5 * std::sqrt(3.0) * cell * cell : cell * cell;
-}
 
 // Portable pseudo-random numbers (splitmix64): the same field from the same seed on any platform.
 class SplitMix {
