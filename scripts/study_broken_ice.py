@@ -60,6 +60,11 @@ def load(study):
                 else:
                     st = {k: float(row[c]) for k, c in ROW_STATS.items()}
                 out.setdefault(part, {}).setdefault(v, []).append((row, d, st))
+    # A final setting run at 0.075 m/s alone is the reference (study_broken_ice.sh with FINAL_SETS
+    # empty): the reference's runs at the other speeds are its own.
+    if "final" in out and "reference" in out and set(out["final"]) == {0.075}:
+        for v, runs in out["reference"].items():
+            out["final"].setdefault(v, runs)
     return out
 
 

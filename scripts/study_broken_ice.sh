@@ -10,7 +10,8 @@
 #   powerlaw   floe sizes N(>d) ~ d^-1.5 on 0.4-2.4 m
 #   field2x    the field doubled in length and width (24 m x 16 m)
 #   layers3    three layers of spheres instead of two
-#   final      the final setting (FINAL_SETS) at 0.05, 0.075 (blind) and 0.125 m/s
+#   final      the final setting (FINAL_SETS) at 0.05, 0.075 (blind) and 0.125 m/s; with FINAL_SETS
+#              empty it is the reference, run at 0.075 m/s only
 # Every (part, velocity) is one `brash study` in STUDY_DIR/<part>/v<velocity>; WORKERS of them run at
 # once, THREADS threads each. Rerunning continues: finished runs are kept, a run with a checkpoint
 # continues from it (brash study --resume), a larger SEEDS adds seeds. A (part, velocity) with no
@@ -40,11 +41,17 @@ sets_of() {  # the --set arguments of a part, one per line
     powerlaw) echo "ice.0.floe_size=[0.4, 2.4]"; echo "ice.0.floe_size_exponent=1.5" ;;
     field2x) echo "ice.0.region={x = [-24.3, -0.3], y = [-8.0, 8.0]}"; echo "domain.y=[-8.0, 8.0]" ;;
     layers3) echo "ice.0.layers=3" ;;
-    final) [ -n "$final_sets" ] && printf '%s\n' "$final_sets" | tr ';' '\n' ;;
+    final) [ -z "$final_sets" ] || printf '%s\n' "$final_sets" | tr ';' '\n' ;;
     *) echo "unknown part $1 (reference soft pushed powerlaw field2x layers3 final)" >&2; return 2 ;;
   esac
 }
-velocities_of() { if [ "$1" = final ]; then echo "0.05 0.075 0.125"; else echo "0.05 0.125"; fi; }
+# The final setting runs all three speeds; when it is the reference (FINAL_SETS empty) only the blind
+# 0.075 m/s, the reference's 0.05 and 0.125 m/s runs being its own.
+velocities_of() {
+  if [ "$1" != final ]; then echo "0.05 0.125"
+  elif [ -n "$final_sets" ]; then echo "0.05 0.075 0.125"
+  else echo "0.075"; fi
+}
 
 job() {  # PART VELOCITY: one brash study, resumed where it stopped
   local part=$1 v=$2 dir="$out/$1/v$2" args=()
