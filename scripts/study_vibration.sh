@@ -12,9 +12,19 @@ threads="${THREADS:-1}"
 [ -x "$brash" ] || bash "$root/scripts/build.sh"
 mkdir -p "$out"
 "$brash" modal "$scene" -o "$out/modes" > "$out/modes.log" 2>&1
-run() { name=$1; shift; echo "== $name $(date +%T)"
-  "$brash" run "$scene" -o "$out/$name" --threads "$threads" "$@" > "$out/$name.log" 2>&1 ||
-    echo "run $name failed (exit $?), see $out/$name.log"; }
+# A run that finished (summary.json) is kept; one with a checkpoint continues from it (a run stopped
+# by a signal, or killed: its history is first cleared of the open-file mark a killed writer leaves).
+run() { name=$1; shift; local dir="$out/$name"
+  if [ -f "$dir/summary.json" ]; then echo "== $name done before"; return; fi
+  echo "== $name $(date +%T)"
+  if [ -f "$dir/checkpoint.h5" ]; then
+    [ -f "$dir/history.h5" ] && command -v h5clear >/dev/null && h5clear -s -i "$dir/history.h5"
+    "$brash" run --restart "$dir/checkpoint.h5" --threads "$threads" >> "$out/$name.log" 2>&1 ||
+      echo "run $name failed (exit $?), see $out/$name.log"
+  else
+    "$brash" run "$scene" -o "$dir" --threads "$threads" "$@" > "$out/$name.log" 2>&1 ||
+      echo "run $name failed (exit $?), see $out/$name.log"
+  fi; }
 for v in ${VELOCITIES:-0.02 0.05 0.1}; do run "modal_v$v" --set "water.current=[$v, 0.0, 0.0]"; done
 for v in ${SHELL_VELOCITIES:-0.05}; do
   run "shell_v$v" --set "water.current=[$v, 0.0, 0.0]" --set 'structure.model="shell"'
