@@ -86,6 +86,7 @@ brash_test(verification_dem LABEL verification LIBS brash_dem SOURCES
   verification/moving_wall_test.cpp
   verification/crushing_test.cpp
   verification/rate_crushing_test.cpp
+  verification/cell_rolling_test.cpp
   verification/bond_failure_test.cpp)
 brash_test(verification_dem_run LABEL verification_cli LIBS brash_app brash_test_support SOURCES
   verification/chung_ooi_test.cpp

@@ -47,6 +47,7 @@ PairTable::PairTable(const std::vector<Material>& materials, const ContactSettin
       }
       p.rolling_friction = settings.rolling_friction;
       p.rolling_damping = settings.rolling_damping;
+      p.cell_rolling = settings.cell_rolling;
       p.tangential_damping_scale =
           std::visit([&](const auto& l) { return l.tangential_damping_scale(p.e_star, p.g_star); }, law);
       table_[a * n_ + b] = p;

@@ -98,6 +98,9 @@ void DemSystem::archive_state(StateArchive& ar) {
   ar.array("neighbors/near_walls", near_walls_);
   ar.array("pairs/xi", pair_xi_);
   ar.array("pairs/roll", pair_roll_);
+  // A checkpoint of a build without cell rolling has no rolling springs: they start at zero.
+  if (ar.loading() && rolling_ && pair_roll_.size() != pair_xi_.size())
+    pair_roll_.assign(pair_xi_.size(), Vec3::Zero());
   if (crushing_) ar.array("pairs/plastic", pair_plastic_);
   ar.array("pairs/touch", pair_touch_);
   std::int64_t n_walls = std::int64_t(walls_.size());

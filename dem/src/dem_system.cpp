@@ -103,6 +103,7 @@ void DemSystem::initialize() {
   w_pred_.clear();
   kick_inv_mass_.clear();
   if (settings_.water.enabled && settings_.water.added_mass > 0.0) kick_inv_mass_ = particles_.inv_mass;
+  update_rolling();
   rebuild();
   bodies_.clear();
   make_bodies();
@@ -122,6 +123,16 @@ void DemSystem::initialize() {
   external_work_ = 0.0;
   initial_total_ = 0.0;
   initial_total_ = energy().mechanical();
+}
+
+void DemSystem::update_rolling() {
+  // Rolling resistance is on with μ_r > 0, or with cell rolling where a free lattice cell exists
+  // (contact_params.h, rolling_lever); it stays on once on (the pairs keep their rolling springs).
+  bool cells = false;
+  if (settings_.contact.cell_rolling)
+    for (std::size_t i = 0; i < particles_.size() && !cells; ++i)
+      cells = particles_.lattice[i] != 0 && !particles_.rigid[i];
+  rolling_ = rolling_ || cells;
 }
 
 void DemSystem::make_pending_bonds() {
@@ -312,7 +323,7 @@ void DemSystem::rebuild_with(PairHistoryCopy history) {
         auto it = std::lower_bound(old.begin(), old.end(), std::make_pair(key, -1));
         if (it != old.end() && it->first == key) {
           pair_xi_[p] = old_xi[it->second];
-          if (rolling_) pair_roll_[p] = old_roll[it->second];
+          if (rolling_ && !old_roll.empty()) pair_roll_[p] = old_roll[it->second];
           if (crushing_) pair_plastic_[p] = history.plastic[it->second];
           pair_touch_[p] = 1;
         }
@@ -421,6 +432,7 @@ void DemSystem::insert(const std::vector<SphereInit>& spheres, const std::vector
       wall_touch_[w].push_back(0);
     }
   }
+  update_rolling();
   rebuild();
   make_bodies();
   for (const SphereInit& s : spheres) external_work_ += particle_energy(std::size_t(index_of(s.id)));
@@ -562,14 +574,16 @@ template <class Law>
 double DemSystem::elastic_energy_with(const Law& law) const {
   const ParticleStore& P = particles_;
   double e = 0.0;
-  auto spring_energy = [&](const PairParams& pp, double overlap, double r_star, const ContactHistory& h) {
+  auto spring_energy = [&](const PairParams& pp, double overlap, double r_star, const ContactHistory& h,
+                           double lever) {
     // With crushing the normal spring holds the elastic overlap δ − δ_p (contact_kernel.h).
     const double elastic = pp.crushing() && h.plastic > 0.0 ? std::max(0.0, overlap - h.plastic) : overlap;
     const NormalElastic el = law.normal(pp.e_star, pp.g_star, r_star, elastic);
     double s = el.energy + 0.5 * el.tangential_stiffness * h.xi.squaredNorm();
-    if (pp.rolling_friction > 0.0) {
-      const double kr =
-          2.25 * el.normal_stiffness * pp.rolling_friction * pp.rolling_friction * r_star * r_star;
+    if (has_rolling(pp, lever)) {
+      const double kr = lever > 0.0 ? 2.25 * el.normal_stiffness * lever * lever
+                                    : 2.25 * el.normal_stiffness * pp.rolling_friction * pp.rolling_friction *
+                                          r_star * r_star;
       if (kr > 0.0) s += 0.5 * h.rolling.squaredNorm() / kr;
     }
     return s;
@@ -583,15 +597,20 @@ double DemSystem::elastic_energy_with(const Law& law) const {
     if (overlap <= 0.0) continue;
     const ContactHistory hist{pair_xi_[p], rolling_ ? pair_roll_[p] : Vec3::Zero(),
                               crushing_ ? pair_plastic_[p] : kFreshContact};
-    e +=
-        spring_energy(pairs_(P.material[i], P.material[j]), overlap, P.radius[i] * P.radius[j] / r_sum, hist);
+    const PairParams& pp = pairs_(P.material[i], P.material[j]);
+    const double r_star = P.radius[i] * P.radius[j] / r_sum;
+    const bool cells = P.lattice[i] && P.lattice[j] && !P.rigid[i] && !P.rigid[j];
+    e += spring_energy(pp, overlap, r_star, hist,
+                       cell_rolling_lever(pp, cells, std::min(P.radius[i], P.radius[j])));
   }
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (!wall_touch_[w][i]) continue;
       const double overlap = P.radius[i] - walls_[w].distance(P.x[i]);
       if (overlap <= 0.0) continue;
-      e += spring_energy(pairs_(P.material[i], walls_[w].material), overlap, P.radius[i], wall_hist_[w][i]);
+      const PairParams& pp = pairs_(P.material[i], walls_[w].material);
+      e += spring_energy(pp, overlap, P.radius[i], wall_hist_[w][i],
+                         cell_rolling_lever(pp, P.lattice[i] && !P.rigid[i], P.radius[i]));
     }
   }
   return e;

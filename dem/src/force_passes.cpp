@@ -226,7 +226,9 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
         const PairParams& pp = pairs_(P.material[i], P.material[j]);
         ContactBody body;
         body.r_star = B.r_star[c];
-        if (pp.rolling_friction > 0.0) {
+        const bool cells = P.lattice[i] && P.lattice[j] && !P.rigid[i] && !P.rigid[j];
+        body.rolling_lever = cell_rolling_lever(pp, cells, std::min(P.radius[i], P.radius[j]));
+        if (has_rolling(pp, body.rolling_lever)) {
           const double li = B.lever_i[c], lj = B.lever_j[c];
           const double ri =
               P.inv_inertia[i] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[i] + li * li / P.inv_mass[i]) : 0.0;
@@ -418,7 +420,8 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
         const PairParams& pp = pairs_(P.material[i], walls_[wi].material);
         ContactBody body;
         body.r_star = B.r_star[c];
-        if (pp.rolling_friction > 0.0) {
+        body.rolling_lever = cell_rolling_lever(pp, P.lattice[i] && !P.rigid[i], P.radius[i]);
+        if (has_rolling(pp, body.rolling_lever)) {
           if (P.inv_inertia[i] > 0.0)
             body.rolling_inertia = 1.0 / P.inv_inertia[i] + B.lever_i[c] * B.lever_i[c] * B.m_star[c];
           add_rolling_resistance(pp, B.normal(c), B.w_i(c), Vec3::Zero(), body, B.sn[c], dt, hist.rolling,

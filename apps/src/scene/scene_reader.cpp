@@ -137,6 +137,7 @@ void read_contact(Scene& scene, const toml::table& root, toml::table& resolved, 
   }
   scene.contact.rolling_friction = r.number("rolling_friction");
   scene.contact.rolling_damping = r.number("rolling_damping");
+  scene.contact.cell_rolling = r.boolean("cell_rolling");
   toml::array pairs_out;
   if (const toml::array* pairs = array_of_tables(r.node("pair"), file, "contact.pair")) {
     for (std::size_t p = 0; p < pairs->size(); ++p) {

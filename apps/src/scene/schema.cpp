@@ -198,6 +198,11 @@ void add_materials_contact(std::vector<Section>& s) {
            word("law", std::string("hertz"), dem::law_keywords(), "the normal and tangential contact law"),
            num("rolling_friction", 0.0, non_negative(), "μ_r of Ai et al. (2011) model C; 0 = off"),
            num("rolling_damping", 0.3, non_negative(), "η_r"),
+           flag("cell_rolling", true,
+                "lattice cells (not of rigid floes) resist rolling against each other, walls and the "
+                "structure as the cubes or prisms they stand for: the moment is limited at F_n·R and "
+                "its spring is 2.25·k_n·R², model C with μ_r·R* = R (docs/physics-choices.md "
+                "\"Rolling resistance of lattice cells\"); false: rolling_friction for them too"),
            other("pair", "array of tables", Computed{"[]"}, "per-pair overrides, `[[contact.pair]]` below"),
        }});
   add_law_parameters(s.back());

@@ -26,6 +26,7 @@ struct PairParams {
   double gamma = 0.0;        // damping ratio realizing e with clipping
   double rolling_friction = 0.0;
   double rolling_damping = 0.0;
+  bool cell_rolling = false;              // ContactSettings::cell_rolling
   double tangential_damping_scale = 0.0;  // √(k_t/S_n): hertz √(4G*/E*), linear √κ
   // p_c, Pa: local crushing (contact_kernel.h), the smaller of the two materials'; ∞ = elastic
   double crush_pressure = std::numeric_limits<double>::infinity();
@@ -37,6 +38,18 @@ struct PairParams {
   bool valid = false;  // false for two rigid materials (no finite stiffness)
   bool crushing() const { return crush_pressure < std::numeric_limits<double>::infinity(); }
 };
+
+// A lattice cell's rolling lever ℓ_r (ContactBody::rolling_lever; docs/physics-choices.md "Rolling
+// resistance of lattice cells"): with `cells` (two free lattice cells, or one against a wall or the
+// structure) and cell rolling on, the smaller cell's half-width R_cell: a cell stands for a cube (or
+// hexagonal prism) of ice, which tips only once the contact's resultant reaches the edge of its
+// face, M = F_n·R. Otherwise 0: the pair's μ_r·R* (none with μ_r = 0).
+inline double cell_rolling_lever(const PairParams& p, bool cells, double r_cell) {
+  return p.cell_rolling && cells ? r_cell : 0.0;
+}
+inline bool has_rolling(const PairParams& p, double cell_lever) {
+  return cell_lever > 0.0 || p.rolling_friction > 0.0;
+}
 
 class PairTable {
  public:

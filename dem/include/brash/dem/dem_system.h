@@ -148,7 +148,8 @@ class DemSystem {
   void rebuild() { rebuild_with(take_pair_history()); }
   void rebuild_with(PairHistoryCopy old);
   void make_pending_bonds();
-  void wrap_periodic();  // free spheres and rigid floes (by their centre) back into the box
+  void update_rolling();  // rolling_ on where μ_r > 0 or a free lattice cell resists rolling
+  void wrap_periodic();   // free spheres and rigid floes (by their centre) back into the box
   // After the list or the bonds changed: index_bonds, then index_cross_pairs.
   void index_list();
   void index_bonds();        // particle indices, pair slots and per-particle adjacency of the bonds

@@ -37,6 +37,9 @@ struct ContactSettings {
   std::map<std::string, double> parameters;  // the law's parameters by name (absent: the law's fallback)
   double rolling_friction = 0.0;             // μ_r (Ai et al. 2011, model C); 0 = off
   double rolling_damping = 0.3;              // η_r
+  // Lattice cells (free, not of a rigid floe) resist rolling against each other, walls and the
+  // structure as the cubes or prisms they stand for: ℓ_r = their half-width R (rolling_lever()).
+  bool cell_rolling = true;
   double parameter(std::string_view name, double fallback) const {
     const auto it = parameters.find(std::string(name));
     return it == parameters.end() ? fallback : it->second;
