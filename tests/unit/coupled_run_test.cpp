@@ -206,3 +206,38 @@ TEST(CoupledRun, VtkFramesReadBack) {
   for (const char* name : {"contact_pressure", "membrane_forces", "bending_moments"})
     EXPECT_NE(s->GetCellData()->GetArray(name), nullptr) << name;
 }
+
+// The particles' bonded_faces count each intact bond once at each end: over a bonded sheet's first
+// frame Σ bonded_faces = 2 × the bonds with broken = 0 in the bonds frame (an identity, exact), an
+// interior cell of the two-layer sheet has its 4 in-plane and 1 vertical faces bonded, and no cell
+// has more than its 6 faces.
+TEST(CoupledRun, BondedFacesCountEachIntactBondAtBothEnds) {
+  const auto dir = test::fresh_dir("coupled_vtk_bonds");
+  const test::CommandResult r = test::run_brash(
+      "run " + (test::scenes_dir() / "level_ice_pile.toml").string() +
+      " --set run.duration=0.002 --set output.vtk_interval=0.001 -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  vtkNew<vtkXMLUnstructuredGridReader> pr, br;
+  pr->SetFileName((dir / "out" / "vtk" / "particles_00000.vtu").string().c_str());
+  pr->Update();
+  br->SetFileName((dir / "out" / "vtk" / "bonds_00000.vtu").string().c_str());
+  br->Update();
+  vtkDataArray* faces = pr->GetOutput()->GetPointData()->GetArray("bonded_faces");
+  vtkDataArray* broken = br->GetOutput()->GetCellData()->GetArray("broken");
+  ASSERT_NE(faces, nullptr);
+  ASSERT_NE(broken, nullptr);
+  double sum = 0.0, most = 0.0;
+  int five = 0;
+  for (vtkIdType i = 0; i < faces->GetNumberOfTuples(); ++i) {
+    const double f = faces->GetTuple1(i);
+    sum += f;
+    most = std::max(most, f);
+    five += f == 5.0;
+  }
+  double intact = 0.0;
+  for (vtkIdType k = 0; k < broken->GetNumberOfTuples(); ++k) intact += broken->GetTuple1(k) == 0.0;
+  ASSERT_GT(intact, 100.0);
+  EXPECT_EQ(sum, 2.0 * intact);
+  EXPECT_LE(most, 6.0);
+  EXPECT_GT(five, 0);
+}

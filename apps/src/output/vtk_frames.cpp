@@ -1,5 +1,6 @@
 #include "brash/app/output/vtk_frames.h"
 
+#include <bit>
 #include <cstdio>
 
 #include "brash/app/errors.h"
@@ -79,7 +80,7 @@ void VtkFrames::write_particles(const char* name) {
   const auto& P = sim_.system->particles();
   xyz_.clear();
   PointArray id{"id", 1, {}}, radius{"radius", 1, {}}, vel{"velocity", 3, {}}, ang{"angular_velocity", 3, {}},
-      frc{"force", 3, {}}, mat{"material", 1, {}}, floe{"floe_id", 1, {}};
+      frc{"force", 3, {}}, mat{"material", 1, {}}, floe{"floe_id", 1, {}}, bonded{"bonded_faces", 1, {}};
   for (std::size_t i = 0; i < P.size(); ++i) {
     for (int c = 0; c < 3; ++c) {
       xyz_.push_back(P.x[i][c]);
@@ -91,8 +92,10 @@ void VtkFrames::write_particles(const char* name) {
     radius.values.push_back(P.radius[i]);
     mat.values.push_back(double(P.material[i]));
     floe.values.push_back(double(P.floe[i]));
+    // A lattice cell's faces joined by an intact bond (a rigid floe's inner faces count too).
+    bonded.values.push_back(double(std::popcount(unsigned(P.faces[i]))));
   }
-  write_points_vtu(dir_ / name, xyz_, {id, radius, vel, ang, frc, mat, floe});
+  write_points_vtu(dir_ / name, xyz_, {id, radius, vel, ang, frc, mat, floe, bonded});
 }
 
 // Rigid floes as points at their centres: the body frame (principal axes, unit vectors, axis 1 of the
