@@ -11,7 +11,8 @@ belongs to the sheet, a loose pair or a crushed cell does not). Across the cylin
 the nearest sheet cell's face, |x_c| − √((D/2)² − y²) − R along the drift for the cell of the bin
 nearest the skin; a bin with no sheet cell within 5 m counts 5 m. Prints per frame the mean gap and
 the share of bins whose sheet is within one cell of the skin, then their means over the frames.
-Needs the run's vtk/particles_*.vtu (output.vtk_interval > 0) and history.h5 (D, spin-up, times).
+Needs the run's vtk/particles_*.vtu (output.vtk_interval > 0) and history.h5 (D, spin-up, times);
+frames of builds before `bonded_faces` take each particle's intact bonds from vtk/bonds_*.vtu.
 """
 import argparse
 import glob
@@ -37,10 +38,28 @@ def read_frame(path):
     reader.Update()
     g = reader.GetOutput()
     pd = g.GetPointData()
+    x = vtk_to_numpy(g.GetPoints().GetData())
     faces = pd.GetArray("bonded_faces")
-    if faces is None:
-        raise SystemExit(f"{path}: no bonded_faces array (a frame of an older build)")
-    return (vtk_to_numpy(g.GetPoints().GetData()), vtk_to_numpy(pd.GetArray("radius")), vtk_to_numpy(faces))
+    if faces is not None:
+        return x, vtk_to_numpy(pd.GetArray("radius")), vtk_to_numpy(faces)
+    # A frame of a build before bonded_faces: count each particle's intact bonds in the bonds frame of
+    # the same number, whose points are the particles' centres in the same order.
+    bonds_path = path.replace("particles_", "bonds_")
+    if not os.path.exists(bonds_path):
+        raise SystemExit(f"{path}: no bonded_faces array and no {bonds_path}")
+    br = vtk.vtkXMLUnstructuredGridReader()
+    br.SetFileName(bonds_path)
+    br.Update()
+    b = br.GetOutput()
+    bx = vtk_to_numpy(b.GetPoints().GetData())
+    if bx.shape != x.shape or not np.array_equal(bx, x):
+        raise SystemExit(f"{bonds_path}: its points are not the particles of {path}")
+    broken = vtk_to_numpy(b.GetCellData().GetArray("broken"))
+    conn = vtk_to_numpy(b.GetCells().GetConnectivityArray()).reshape(-1, 2)
+    count = np.zeros(len(x))
+    for k in (0, 1):
+        np.add.at(count, conn[broken == 0, k], 1.0)
+    return x, vtk_to_numpy(pd.GetArray("radius")), count
 
 
 def gaps(x, radius, faces, half_width, min_faces, far=5.0):
