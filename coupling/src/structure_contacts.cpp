@@ -387,7 +387,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         if (P.inv_inertia[i] > 0.0)
           body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;
         const dem::PairParams& pp = pairs_(P.material[i], material_);
-        body.rolling_lever = dem::cell_rolling_lever(pp, P.lattice[i] && !P.rigid[i], R);
+        body.rolling_lever = dem::cell_rolling_lever(pp, P, std::size_t(i));
         const dem::ContactKinematics kin{v_pred[i], w_pred[i], vs, Vec3::Zero()};
         dem::ContactResult res;
         contact_force(law, pp, g, kin, body, dt, ch, res);

@@ -127,11 +127,10 @@ void DemSystem::initialize() {
 
 void DemSystem::update_rolling() {
   // Rolling resistance is on with μ_r > 0, or with cell rolling where a free lattice cell exists
-  // (contact_params.h, rolling_lever); it stays on once on (the pairs keep their rolling springs).
+  // (contact_params.h, cell_rolling_lever); it stays on once on (the pairs keep their rolling springs).
   bool cells = false;
   if (settings_.contact.cell_rolling)
-    for (std::size_t i = 0; i < particles_.size() && !cells; ++i)
-      cells = particles_.lattice[i] != 0 && !particles_.rigid[i];
+    for (std::size_t i = 0; i < particles_.size() && !cells; ++i) cells = free_cell(particles_, i);
   rolling_ = rolling_ || cells;
 }
 
@@ -581,9 +580,7 @@ double DemSystem::elastic_energy_with(const Law& law) const {
     const NormalElastic el = law.normal(pp.e_star, pp.g_star, r_star, elastic);
     double s = el.energy + 0.5 * el.tangential_stiffness * h.xi.squaredNorm();
     if (has_rolling(pp, lever)) {
-      const double kr = lever > 0.0 ? 2.25 * el.normal_stiffness * lever * lever
-                                    : 2.25 * el.normal_stiffness * pp.rolling_friction * pp.rolling_friction *
-                                          r_star * r_star;
+      const double kr = rolling_lever(pp, r_star, lever).stiffness(el.normal_stiffness);
       if (kr > 0.0) s += 0.5 * h.rolling.squaredNorm() / kr;
     }
     return s;
@@ -598,10 +595,8 @@ double DemSystem::elastic_energy_with(const Law& law) const {
     const ContactHistory hist{pair_xi_[p], rolling_ ? pair_roll_[p] : Vec3::Zero(),
                               crushing_ ? pair_plastic_[p] : kFreshContact};
     const PairParams& pp = pairs_(P.material[i], P.material[j]);
-    const double r_star = P.radius[i] * P.radius[j] / r_sum;
-    const bool cells = P.lattice[i] && P.lattice[j] && !P.rigid[i] && !P.rigid[j];
-    e += spring_energy(pp, overlap, r_star, hist,
-                       cell_rolling_lever(pp, cells, std::min(P.radius[i], P.radius[j])));
+    e += spring_energy(pp, overlap, P.radius[i] * P.radius[j] / r_sum, hist,
+                       cell_rolling_lever(pp, P, std::size_t(i), std::size_t(j)));
   }
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     for (std::size_t i = 0; i < P.size(); ++i) {
@@ -609,8 +604,7 @@ double DemSystem::elastic_energy_with(const Law& law) const {
       const double overlap = P.radius[i] - walls_[w].distance(P.x[i]);
       if (overlap <= 0.0) continue;
       const PairParams& pp = pairs_(P.material[i], walls_[w].material);
-      e += spring_energy(pp, overlap, P.radius[i], wall_hist_[w][i],
-                         cell_rolling_lever(pp, P.lattice[i] && !P.rigid[i], P.radius[i]));
+      e += spring_energy(pp, overlap, P.radius[i], wall_hist_[w][i], cell_rolling_lever(pp, P, i));
     }
   }
   return e;

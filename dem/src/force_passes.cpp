@@ -226,8 +226,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
         const PairParams& pp = pairs_(P.material[i], P.material[j]);
         ContactBody body;
         body.r_star = B.r_star[c];
-        const bool cells = P.lattice[i] && P.lattice[j] && !P.rigid[i] && !P.rigid[j];
-        body.rolling_lever = cell_rolling_lever(pp, cells, std::min(P.radius[i], P.radius[j]));
+        body.rolling_lever = cell_rolling_lever(pp, P, std::size_t(i), std::size_t(j));
         if (has_rolling(pp, body.rolling_lever)) {
           const double li = B.lever_i[c], lj = B.lever_j[c];
           const double ri =
@@ -420,7 +419,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
         const PairParams& pp = pairs_(P.material[i], walls_[wi].material);
         ContactBody body;
         body.r_star = B.r_star[c];
-        body.rolling_lever = cell_rolling_lever(pp, P.lattice[i] && !P.rigid[i], P.radius[i]);
+        body.rolling_lever = cell_rolling_lever(pp, P, std::size_t(i));
         if (has_rolling(pp, body.rolling_lever)) {
           if (P.inv_inertia[i] > 0.0)
             body.rolling_inertia = 1.0 / P.inv_inertia[i] + B.lever_i[c] * B.lever_i[c] * B.m_star[c];

@@ -288,10 +288,8 @@ inline void add_rolling_resistance(const PairParams& p, const Vec3& n, const Vec
                                    const ContactBody& b, double normal_stiffness, double dt, Vec3& rolling,
                                    ContactResult& out) {
   const double fn = out.normal_force;
-  const double lever = b.rolling_lever;
-  const double kr =
-      lever > 0.0 ? 2.25 * normal_stiffness * lever * lever
-                  : 2.25 * normal_stiffness * p.rolling_friction * p.rolling_friction * b.r_star * b.r_star;
+  const RollingLever lever = rolling_lever(p, b.r_star, b.rolling_lever);
+  const double kr = lever.stiffness(normal_stiffness);
   const Vec3 w_rel = w_i - w_j;
   const Vec3 w_r = w_rel - n * n.dot(w_rel);
   const double m_len0 = rolling.norm();
@@ -300,7 +298,7 @@ inline void add_rolling_resistance(const PairParams& p, const Vec3& n, const Vec
   if (m_len1 > 0.0) rolling *= m_len0 / m_len1;
   const double e_r_before = kr > 0.0 ? 0.5 * rolling.squaredNorm() / kr : 0.0;
   rolling -= kr * dt * w_r;
-  const double m_max = lever > 0.0 ? lever * fn : p.rolling_friction * b.r_star * fn;
+  const double m_max = lever.limit(fn);
   const double m_len = rolling.norm();
   Vec3 m_total;
   if (m_len >= m_max) {
@@ -358,7 +356,7 @@ template <class Law>
   out.elastic_energy = r.elastic_energy;
   out.dissipated = r.dissipated;
   out.crushed = r.crushed;
-  if (p.rolling_friction > 0.0 || b.rolling_lever > 0.0)
+  if (has_rolling(p, b.rolling_lever))
     add_rolling_resistance(p, g.normal, k.w_i, k.w_j, b, r.normal_stiffness, dt, h.rolling, out);
 }
 

@@ -2,12 +2,15 @@
 // Per material pair contact parameters: effective moduli, friction, restitution and the damping
 // ratio that realizes it (docs/design/PHYSICS.md §1.1). Unlike materials take the geometric means of μ and e
 // unless a [[contact.pair]] override names the pair.
+#include <algorithm>
+#include <cstddef>
 #include <limits>
 #include <optional>
 #include <vector>
 
 #include "brash/dem/contact_law.h"
 #include "brash/dem/material.h"
+#include "brash/dem/particles.h"
 
 namespace brash::dem {
 
@@ -47,8 +50,29 @@ struct PairParams {
 inline double cell_rolling_lever(const PairParams& p, bool cells, double r_cell) {
   return p.cell_rolling && cells ? r_cell : 0.0;
 }
+// A free lattice cell: a cell of a sheet or of a floe that is not one rigid body.
+inline bool free_cell(const ParticleStore& P, std::size_t i) { return P.lattice[i] != 0 && !P.rigid[i]; }
+// The lever of particles i and j in contact, and of particle i against a wall or the structure.
+inline double cell_rolling_lever(const PairParams& p, const ParticleStore& P, std::size_t i, std::size_t j) {
+  return cell_rolling_lever(p, free_cell(P, i) && free_cell(P, j), std::min(P.radius[i], P.radius[j]));
+}
+inline double cell_rolling_lever(const PairParams& p, const ParticleStore& P, std::size_t i) {
+  return cell_rolling_lever(p, free_cell(P, i), P.radius[i]);
+}
 inline bool has_rolling(const PairParams& p, double cell_lever) {
   return cell_lever > 0.0 || p.rolling_friction > 0.0;
+}
+// Model C's lever as the product μ·ρ: (μ_r, R*) of the pair, or (1, ℓ_r) with a cell's lever; the
+// spring is 2.25·k_n·μ²·ρ² and the limit μ·ρ·F_n (the factor 1 leaves the cell's products exact).
+struct RollingLever {
+  double mu = 0.0, radius = 0.0;
+  double stiffness(double normal_stiffness) const {
+    return 2.25 * normal_stiffness * mu * mu * radius * radius;
+  }
+  double limit(double normal_force) const { return mu * radius * normal_force; }
+};
+inline RollingLever rolling_lever(const PairParams& p, double r_star, double cell_lever) {
+  return cell_lever > 0.0 ? RollingLever{1.0, cell_lever} : RollingLever{p.rolling_friction, r_star};
 }
 
 class PairTable {
