@@ -83,6 +83,7 @@ brash_test(verification_dem LABEL verification LIBS brash_dem SOURCES
   verification/rigid_body_test.cpp
   verification/rigid_floe_test.cpp
   verification/periodic_test.cpp
+  verification/periodic_bonds_test.cpp
   verification/moving_wall_test.cpp
   verification/crushing_test.cpp
   verification/rate_crushing_test.cpp
@@ -97,6 +98,7 @@ brash_test(verification_dem_run LABEL verification_cli LIBS brash_app brash_test
   verification/extremes/ice_sweep_test.cpp)
 brash_test(verification_ice LABEL verification LIBS brash_app brash_test_support SOURCES
   verification/bonds_test.cpp
+  verification/periodic_sheet_test.cpp
   verification/water_test.cpp
   verification/ice_field_test.cpp
   verification/hexagonal_sheet_test.cpp

@@ -21,14 +21,18 @@ using kernel::V3;
 // Component arrays of the particles (three doubles per particle), read by index.
 struct Arrays {
   const double *x, *v, *w, *v_damp, *w_damp;
+  const double* shift;  // by bond tag, or nullptr (BondParticles::shift)
 };
 [[gnu::always_inline]] inline V3 load3(const double* a, int i) {
   return V3{a[3 * i], a[3 * i + 1], a[3 * i + 2]};
 }
 
+template <bool Periodic>
 [[gnu::always_inline]] inline void update_one(BondBatch& B, const Arrays& P, int c, double dt) {
   const int ia = B.ia[c], ib = B.ib[c];
-  const V3 xa = load3(P.x, ia), xb = load3(P.x, ib);
+  const V3 xa = load3(P.x, ia);
+  V3 xb = load3(P.x, ib);
+  if constexpr (Periodic) xb = xb + load3(P.shift, B.tag[c]);
   const V3 d = xb - xa;
   const double length = std::sqrt(dot(d, d));
   const V3 n{d.x / length, d.y / length, d.z / length};
@@ -106,11 +110,17 @@ struct Arrays {
 
 BRASH_SIMD_CLONES void batch_bond_updates(BondBatch& B, const BondParticles& particles, double dt) {
   if (B.size == 0) return;
-  const Arrays P{particles.x->data(), particles.v->data(), particles.w->data(), particles.v_damp->data(),
-                 particles.w_damp->data()};
+  const Arrays P{particles.x->data(),      particles.v->data(),
+                 particles.w->data(),      particles.v_damp->data(),
+                 particles.w_damp->data(), particles.shift ? particles.shift->data() : nullptr};
   const int n = B.size;
+  if (P.shift) {
 #pragma omp simd
-  for (int c = 0; c < n; ++c) update_one(B, P, c, dt);
+    for (int c = 0; c < n; ++c) update_one<true>(B, P, c, dt);
+  } else {
+#pragma omp simd
+    for (int c = 0; c < n; ++c) update_one<false>(B, P, c, dt);
+  }
 }
 
 }  // namespace brash::dem

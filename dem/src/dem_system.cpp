@@ -148,14 +148,14 @@ void DemSystem::make_pending_bonds() {
       particles_.faces[ib] |= std::uint8_t(1u << opposite_face(P.lattice[ia], face));
       continue;
     }
-    // Any other bond could come to span a periodic face.
-    if (settings_.periodic.any())
-      throw std::invalid_argument("periodic boundaries with bonds: use rigid floes or unbonded ice");
     if (r.params < 0 || r.params >= int(net_.params.size()))
       throw std::invalid_argument("bond with unknown parameters");
+    // Across a periodic face the bond joins b's minimum image (a bond is shorter than half the box,
+    // which holds three neighbour cells along each periodic axis).
+    const Vec3 x_b = P.x[ib] + settings_.periodic.image_shift(P.x[ib] - P.x[ia]);
     net_.bonds.push_back(
-        make_bond(r.a, r.b, r.params, net_.params[r.params], P.radius[ia], P.radius[ib], P.x[ia], P.x[ib]));
-    const int face = face_of_direction(P.lattice[ia], P.q[ia].conjugate() * (P.x[ib] - P.x[ia]));
+        make_bond(r.a, r.b, r.params, net_.params[r.params], P.radius[ia], P.radius[ib], P.x[ia], x_b));
+    const int face = face_of_direction(P.lattice[ia], P.q[ia].conjugate() * (x_b - P.x[ia]));
     net_.face_a.push_back(std::uint8_t(face));
     particles_.faces[ia] |= std::uint8_t(1u << face);
     particles_.faces[ib] |= std::uint8_t(1u << opposite_face(P.lattice[ia], face));
@@ -221,6 +221,7 @@ void DemSystem::index_bonds() {
   net_.ia.resize(nb);
   net_.ib.resize(nb);
   net_.slot.assign(nb, -1);
+  net_.shift.assign(settings_.periodic.any() ? nb : 0, Vec3::Zero());
   net_.dampers.resize(nb);
   net_.forces.assign(nb, BondForces{});
   net_.failure.assign(nb, BondFailure::none);
@@ -235,6 +236,8 @@ void DemSystem::index_bonds() {
           bond_dampers(net_.bonds[k], net_.params[net_.bonds[k].params], P.inv_mass[net_.ia[k]],
                        P.inv_mass[net_.ib[k]], P.inv_inertia[net_.ia[k]], P.inv_inertia[net_.ib[k]]);
     if (net_.bonds[k].broken) continue;
+    if (!net_.shift.empty())  // the particles were wrapped into the box just now (rebuild)
+      net_.shift[k] = settings_.periodic.image_shift(P.x[net_.ib[k]] - P.x[net_.ia[k]]);
     ++net_.offsets[net_.ia[k] + 1];
     ++net_.offsets[net_.ib[k] + 1];
     // The pair's slot in the list (row of the smaller index), so contact skips it while bonded.

@@ -68,8 +68,9 @@ void DemSystem::record_breaks(double time) {
     for (std::size_t k = b * net_.block_size; k < k_end; ++k) {
       if (net_.failure[k] == BondFailure::none) continue;
       const int ia = net_.ia[k], ib = net_.ib[k];
-      net_.events.push_back(BondEvent{time, 0.5 * (particles_.x[ia] + particles_.x[ib]), net_.failure[k],
-                                      net_.bonds[k].a, net_.bonds[k].b});
+      const Vec3 x_b = net_.shift.empty() ? particles_.x[ib] : Vec3(particles_.x[ib] + net_.shift[k]);
+      net_.events.push_back(
+          BondEvent{time, 0.5 * (particles_.x[ia] + x_b), net_.failure[k], net_.bonds[k].a, net_.bonds[k].b});
       if (const int slot = net_.slot[k]; slot >= 0) {
         net_.pair_bonded[slot] = 0;
         if (crushing_) pair_plastic_[slot] = released_overlap(slot);
@@ -322,9 +323,14 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
   const std::int64_t k_end = std::min(n_bonds, (b + 1) * bond_block);
   auto kinematics = [&](std::int64_t k) {
     const int ia = net_.ia[k], ib = net_.ib[k];
-    return BondKinematics{P.x[ia],        P.x[ib],        P.v[ia],           P.w[ia],          P.v[ib],
-                          P.w[ib],        v_pred_[ia],    w_pred_[ia],       v_pred_[ib],      w_pred_[ib],
-                          P.inv_mass[ia], P.inv_mass[ib], P.inv_inertia[ia], P.inv_inertia[ib]};
+    const Vec3 x_b = net_.shift.empty() ? P.x[ib] : Vec3(P.x[ib] + net_.shift[std::size_t(k)]);
+    return BondKinematics{P.x[ia],           x_b,
+                          P.v[ia],           P.w[ia],
+                          P.v[ib],           P.w[ib],
+                          v_pred_[ia],       w_pred_[ia],
+                          v_pred_[ib],       w_pred_[ib],
+                          P.inv_mass[ia],    P.inv_mass[ib],
+                          P.inv_inertia[ia], P.inv_inertia[ib]};
   };
   auto one_by_one = [&](std::int64_t k) {
     Bond& bond = net_.bonds[k];
@@ -340,7 +346,9 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
     }
   };
   auto flush = [&] {
-    batch_bond_updates(BB, BondParticles{P.x.data(), P.v.data(), P.w.data(), v_pred_.data(), w_pred_.data()},
+    batch_bond_updates(BB,
+                       BondParticles{P.x.data(), P.v.data(), P.w.data(), v_pred_.data(), w_pred_.data(),
+                                     net_.shift.empty() ? nullptr : net_.shift.data()},
                        increment_dt);
     for (int c = 0; c < BB.size; ++c) {
       const int k = BB.tag[c];

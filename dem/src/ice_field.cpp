@@ -327,6 +327,12 @@ FloeField generate_broken_field(const FloeFieldSpec& spec) {
 }
 
 LatticeBody build_lattice_body(const FloeField& field, const Region2& region, const LatticeBodySpec& spec) {
+  if ((spec.wrap[0] > 0 || spec.wrap[1] > 0) && (field.hexagonal || spec.angle != 0.0))
+    throw std::invalid_argument("a sheet closed across periodic faces needs the square lattice, not turned");
+  for (int a = 0; a < 2; ++a)
+    if (spec.wrap[a] > 0 && spec.wrap[a] < 3)
+      throw std::invalid_argument(
+          "a sheet closed across periodic faces needs at least 3 cells along the axis");
   LatticeBody body;
   const double R = spec.radius, cell = 2.0 * R;
   const bool hex = field.hexagonal;
@@ -364,6 +370,8 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
     for (std::size_t n = 0; n < floe.cells.size(); ++n) where[n] = {floe.cells[n], int(n)};
     std::sort(where.begin(), where.end());
     auto find = [&](int i, int j) -> int {
+      if (spec.wrap[0] >= 3 && i == spec.wrap[0]) i = 0;  // across a periodic face
+      if (spec.wrap[1] >= 3 && j == spec.wrap[1]) j = 0;
       const auto it =
           std::lower_bound(where.begin(), where.end(), std::make_pair(std::array<int, 2>{i, j}, -1));
       return (it != where.end() && it->first[0] == i && it->first[1] == j) ? it->second : -1;

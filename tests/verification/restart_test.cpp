@@ -169,6 +169,40 @@ TEST(Restart, EditedSceneOrMissingCheckpointIsRefused) {
   EXPECT_NE(r.output.find("no such checkpoint file"), std::string::npos) << r.output;
 }
 
+// A checkpoint written by a build that did not know a key (here contact.cell_rolling, removed from
+// the scene the checkpoint saved): the scene it saved, read by this build, is the scene now, so the
+// run continues with the key at its default, names it, and ends as the run in one go does. A key
+// the saved scene holds at another value than the scene now is still refused.
+TEST(Restart, CheckpointWithoutANewerKeyContinuesAtItsDefault) {
+  const std::filesystem::path scene = test::scenes_dir() / "level_ice_pile.toml";
+  const std::filesystem::path full = test::fresh_dir("restart_newkey_full"),
+                              cut = test::fresh_dir("restart_newkey_cut");
+  const std::string run = "run " + scene.string() + " --set run.duration=0.2 -o ";
+  test::CommandResult r = test::run_brash(run + full.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = test::run_brash(run + cut.string() + " --interrupt-at-step 400");
+  ASSERT_EQ(r.exit_code, 130) << r.output;
+  auto rewrite_saved_scene = [&](const std::string& from, const std::string& to) {
+    h5::File f = h5::File::open(cut / "checkpoint.h5", h5::File::Mode::read_write);
+    std::string text = f.string_attribute("resolved_scene");
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << text;
+    text.replace(at, from.size(), to);
+    ASSERT_GE(H5Adelete(f.id(), "resolved_scene"), 0);
+    f.set_attribute("resolved_scene", text);
+  };
+  rewrite_saved_scene("cell_rolling = true\n", "cell_rolling = false\n");
+  r = test::run_brash("run --restart " + (cut / "checkpoint.h5").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("has changed since the checkpoint"), std::string::npos) << r.output;
+  rewrite_saved_scene("cell_rolling = false\n", "");
+  r = test::run_brash("run --restart " + (cut / "checkpoint.h5").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("written by a build without contact.cell_rolling = true"), std::string::npos)
+      << r.output;
+  test::expect_same_history(full, cut);
+}
+
 TEST(Restart, SigkilledRunRecoversWithTheDocumentedH5clear) {
   // SIGKILL gives the run no chance to close history.h5: the file stays marked open and its recorded
   // end of file is the one written when SWMR writing began. The restart must refuse it with the fix

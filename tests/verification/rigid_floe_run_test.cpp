@@ -340,7 +340,7 @@ TEST(RigidFloeRun, DrivenPlatePushesAPeriodicFieldAndRestartsBitIdentical) {
   EXPECT_LT(std::abs(residual), 0.02 * work);
 }
 
-// What a periodic box refuses, with exit 2 naming the key: bonds, recycling, bounds missing, a
+// What a periodic box refuses, with exit 2 naming the key: recycling, bounds missing, a
 // structure too close to a face, a box shorter than three neighbour cells.
 TEST(RigidFloeRun, PeriodicDomainRefusesWhatWouldSpanAFace) {
   const auto dir = test::fresh_dir("periodic_errors");
@@ -356,7 +356,6 @@ TEST(RigidFloeRun, PeriodicDomainRefusesWhatWouldSpanAFace) {
     t.replace(t.find(from), from.size(), to);
     return t;
   };
-  expect_error("bonded", replaced("floes = \"rigid\"\n", ""), "domain.periodic needs ice without bonds");
   expect_error("recycle", base + "recycle = true\n", "recycle = true and domain.periodic");
   expect_error("bounds", replaced("y = [-2.0, 2.0]\n[water]", "[water]"), "domain.y");
   expect_error("axis", replaced("periodic = [\"x\", \"y\"]", "periodic = [\"x\", \"z\"]"), "domain.periodic");

@@ -3,11 +3,14 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <optional>
 #include <sstream>
+
+#include <toml++/toml.h>
 
 #include "brash/app/analysis/history_statistics.h"
 #include "brash/app/errors.h"
@@ -26,6 +29,72 @@ struct RunStart {
   RunIdentity saved;
   std::optional<double> checkpoint_dt;
 };
+
+std::string text_of(const toml::node& n) {
+  std::ostringstream os;
+  n.visit([&os](auto&& value) { os << value; });
+  return os.str();
+}
+
+// True when the resolved scene `now` holds every key of `saved` at the same value (arrays of tables
+// index by index); the keys of `now` that `saved` lacks go to `added` (dotted, as --set names them),
+// with the toml++ path of each in `paths`.
+bool covers(const toml::node& saved, const toml::node& now, const std::string& key, const std::string& path,
+            std::vector<std::string>& added, std::vector<std::string>& paths) {
+  if (saved.is_table() && now.is_table()) {
+    const toml::table &s = *saved.as_table(), &n = *now.as_table();
+    for (auto&& [k, v] : s)
+      if (!n.get(k.str())) return false;
+    for (auto&& [k, v] : n) {
+      const std::string name(k.str());
+      const std::string sub = key.empty() ? name : key + "." + name,
+                        sub_path = path.empty() ? name : path + "." + name;
+      const toml::node* old = s.get(k.str());
+      if (!old) {
+        added.push_back(sub + " = " + text_of(v));
+        paths.push_back(sub_path);
+      } else if (!covers(*old, v, sub, sub_path, added, paths)) {
+        return false;
+      }
+    }
+    return true;
+  }
+  if (saved.is_array_of_tables() && now.is_array_of_tables()) {
+    const toml::array &s = *saved.as_array(), &n = *now.as_array();
+    if (s.size() != n.size()) return false;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (!covers(s[i], n[i], key + "." + std::to_string(i), path + "[" + std::to_string(i) + "]", added,
+                  paths))
+        return false;
+    return true;
+  }
+  return text_of(saved) == text_of(now);
+}
+
+// A checkpoint written by an earlier build lacks the scene keys added since. The run continues
+// when the scene now holds every key the checkpoint's scene holds, at the same value, and the keys
+// it adds are neither in the scene file nor in its --set overrides (so they hold this build's
+// defaults); the note names them. Returns false otherwise (the scene changed).
+bool same_scene_but_new_defaults(const RunIdentity& saved, const Scene& now) {
+  std::vector<std::string> added, paths;
+  try {
+    const toml::table old = toml::parse(saved.resolved_scene), current = toml::parse(now.resolved_toml);
+    if (!covers(old, current, "", "", added, paths) || added.empty()) return false;
+    const toml::table file = toml::parse_file(saved.scene.string());
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      if (file.at_path(paths[i])) return false;  // set in the file: the earlier build ignored it
+      const std::string key = added[i].substr(0, added[i].find(" = "));
+      for (const std::string& o : saved.overrides)
+        if (o.compare(0, key.size() + 1, key + "=") == 0) return false;
+    }
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+  std::cerr << "brash: note: the checkpoint was written by a build without";
+  for (std::size_t i = 0; i < added.size(); ++i) std::cerr << (i == 0 ? " " : ", ") << added[i];
+  std::cerr << "; the run continues with these defaults of this build\n";
+  return true;
+}
 
 RunStart resolve_start(const CommonOptions& given) {
   RunStart r;
@@ -63,7 +132,8 @@ RunStart resolve_start(const CommonOptions& given) {
   if (o.scene.empty()) throw InputError("run: expected a scene file (or --restart DIR/checkpoint.h5)");
   r.scene = read_scene(o.scene, o.overrides);
   if (o.output_dir) r.scene.output.dir = *o.output_dir;
-  if (r.restart && r.scene.resolved_toml != r.saved.resolved_scene) {
+  if (r.restart && r.scene.resolved_toml != r.saved.resolved_scene &&
+      !same_scene_but_new_defaults(r.saved, r.scene)) {
     throw InputError(
         o.restart->string() + ": the scene " + r.saved.scene.string() +
         " (with its --set overrides) has changed since the checkpoint was written; restore it to "

@@ -123,22 +123,32 @@ void VtkFrames::write_bodies(const char* name) {
   write_points_vtu(dir_ / name, xyz, {floe, mass, vel, ang, a1, a2, a3, moments});
 }
 
-// Bonds as lines between the particle centres: outer-fibre stresses, normal force, broken flag.
+// Bonds as lines between the particle centres: outer-fibre stresses, normal force, broken flag. A
+// bond across a periodic face ends at its far particle's image (a point past the face).
 void VtkFrames::write_bonds(const char* name) {
   const dem::DemSystem& sys = *sim_.system;
   std::vector<std::array<int, 2>> lines;
   PointArray sigma{"sigma_max", 1, {}}, tau{"tau_max", 1, {}}, fn{"normal_force", 1, {}},
       broken{"broken", 1, {}};
   const auto& bonds = sys.bonds();
+  std::vector<double> points;  // xyz_ and the images, filled at the first bond across a face
   for (std::size_t k = 0; k < bonds.size(); ++k) {
-    lines.push_back({sys.bond_index_a(k), sys.bond_index_b(k)});
+    const int end_a = sys.bond_index_a(k), end_b = sys.bond_index_b(k);
+    const dem::Vec3 shift = sys.bond_shift(k);
+    if (shift.isZero(0.0)) {
+      lines.push_back({end_a, end_b});
+    } else {
+      if (points.empty()) points = xyz_;
+      for (int c = 0; c < 3; ++c) points.push_back(xyz_[std::size_t(3 * end_b + c)] + shift[c]);
+      lines.push_back({end_a, int(points.size() / 3) - 1});
+    }
     const bool b = bonds[k].broken;
     sigma.values.push_back(b ? 0.0 : dem::bond_sigma(bonds[k]));
     tau.values.push_back(b ? 0.0 : dem::bond_tau(bonds[k]));
     fn.values.push_back(b ? 0.0 : bonds[k].normal_force);
     broken.values.push_back(b ? 1.0 : 0.0);
   }
-  write_lines_vtu(dir_ / name, xyz_, lines, {sigma, tau, fn, broken});
+  write_lines_vtu(dir_ / name, points.empty() ? xyz_ : points, lines, {sigma, tau, fn, broken});
 }
 
 // The shell warped by its displacement: contact pressure, membrane forces, bending moments.

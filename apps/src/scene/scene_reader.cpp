@@ -813,10 +813,17 @@ Scene read_scene_text(const std::string& text, const std::filesystem::path& path
   if (scene.domain.any()) {  // periodic faces: nothing may span one, nothing may need an open edge
     for (const IceSpec& b : scene.ice) {
       if (b.recycle) throw InputError(b.where + ": recycle = true and domain.periodic exclude each other");
-      if (b.generated() && b.bonded)
-        throw InputError(b.where +
-                         ": domain.periodic needs ice without bonds: floes = \"rigid\" or bonds = false");
-      if (b.pusher) throw InputError(b.where + ": a pusher and domain.periodic exclude each other");
+      if (b.pusher) {  // it pushes along one axis; the sheet may close across the other
+        const dem::Vec3& v = *b.pusher;
+        const int axis = std::abs(v.y()) > std::abs(v.x()) ? 1 : 0;
+        if (scene.domain.periodic[std::size_t(axis)])
+          throw InputError(b.where + ": a pusher along " + (axis == 0 ? "x" : "y") +
+                           " and domain.periodic = \"" + (axis == 0 ? "x" : "y") + "\" exclude each other");
+        if (b.pusher_sides && scene.domain.periodic[std::size_t(1 - axis)])
+          throw InputError(b.where +
+                           ": pusher sides = true and domain.periodic across the push exclude each other "
+                           "(the sheet closes across the periodic faces)");
+      }
     }
   }
   // With listed spheres only the ids are known now (generated ice: checked once it is built).

@@ -110,25 +110,28 @@ void add_top_and_run(std::vector<Section>& s) {
 
 // [domain] and [statistics].
 void add_domain_statistics(std::vector<Section>& s) {
-  s.push_back({"domain",
-               "`[domain]`",
-               "A box with periodic faces: particles and rigid floes leaving one face re-enter at the other "
-               "(wrapped at each neighbour rebuild), contacts meet across the faces at the minimum image, "
-               "the structure stays fixed inside. For a broken-ice field: a channel of ice with no edges "
-               "(region = the box). Not with bonds (`floes = \"rigid\"` or `bonds = false`) nor `recycle`.",
-               {
-                   Key{"periodic",
-                       "[string]",
-                       Computed{"[]"},
-                       {},
-                       {},
-                       {},
-                       {"x", "y"},
-                       "",
-                       "the periodic axes, \"x\" and/or \"y\""},
-                   other("x", "[x0, x1]", Computed{"required when x is periodic"}, "m, the box along x"),
-                   other("y", "[y0, y1]", Computed{"required when y is periodic"}, "m, the box along y"),
-               }});
+  s.push_back(
+      {"domain",
+       "`[domain]`",
+       "A box with periodic faces: particles and rigid floes leaving one face re-enter at the other "
+       "(wrapped at each neighbour rebuild), contacts meet across the faces at the minimum image, "
+       "the structure stays fixed inside. Bonds join their far sphere's minimum image. For a broken-ice "
+       "field: a channel of ice with no edges (region = the box); a level sheet whose region spans the "
+       "box along a periodic axis closes across its faces (a whole number of cells 2R across, square "
+       "lattice). Not with `recycle`, nor an `[ice.pusher]` along a periodic axis.",
+       {
+           Key{"periodic",
+               "[string]",
+               Computed{"[]"},
+               {},
+               {},
+               {},
+               {"x", "y"},
+               "",
+               "the periodic axes, \"x\" and/or \"y\""},
+           other("x", "[x0, x1]", Computed{"required when x is periodic"}, "m, the box along x"),
+           other("y", "[y0, y1]", Computed{"required when y is periodic"}, "m, the box along y"),
+       }});
   s.push_back(
       {"statistics",
        "`[statistics]`",

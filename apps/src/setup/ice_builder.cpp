@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <sstream>
 
 #include "brash/app/errors.h"
 
@@ -67,6 +68,38 @@ void fit_front(std::vector<dem::SphereInit>& spheres, double R, double skin_radi
     s.position.x() += dir * gap * std::max(0.0, 1.0 - behind / (kFitCells * cell));
   }
 }
+// A bonded level sheet whose region reaches both faces of a periodic axis closes on itself there:
+// its last cells bond to its first (docs/ice-bodies.md "Periodic sheets"). The region must then be
+// the box along that axis and hold a whole number of cells, so the seam has the lattice's pitch.
+std::array<int, 2> sheet_wrap(const Scene& scene, const IceSpec& body, const dem::Region2& region,
+                              double cell) {
+  std::array<int, 2> wrap{0, 0};
+  if (body.kind != IceKind::level) return wrap;
+  for (int a = 0; a < 2; ++a) {
+    if (!scene.domain.periodic[std::size_t(a)]) continue;
+    const std::array<double, 2>& box = a == 0 ? scene.domain.x : scene.domain.y;
+    const double lo = a == 0 ? region.x0 : region.y0, hi = a == 0 ? region.x1 : region.y1;
+    if (lo > box[0] + cell || hi < box[1] - cell) continue;  // an open sheet inside the box
+    const char* axis = a == 0 ? "x" : "y";
+    const double length = box[1] - box[0], n = length / cell;
+    std::ostringstream os;
+    os << body.where << ": region_" << axis << " = [" << lo << ", " << hi
+       << "] reaches the periodic faces of domain." << axis << " = [" << box[0] << ", " << box[1] << "]: ";
+    if (!body.bonded) continue;  // loose cells: nothing to close
+    if (body.hexagonal || body.lattice_angle != 0.0)
+      throw InputError(os.str() +
+                       "a sheet closed across them needs packing = \"cubic\" and lattice_angle = 0");
+    const long whole = std::lround(n);
+    if (std::abs(lo - box[0]) > 1e-9 * length || std::abs(hi - box[1]) > 1e-9 * length ||
+        std::abs(n - double(whole)) > 1e-6 || whole < 3) {
+      os << "a sheet across them must span the box exactly and hold a whole number (at least 3) of cells 2R = "
+         << cell << " m (the box holds " << n << "; e.g. " << double(std::max(3L, whole)) * cell << " m)";
+      throw InputError(os.str());
+    }
+    wrap[std::size_t(a)] = int(whole);
+  }
+  return wrap;
+}
 }  // namespace
 
 GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::Region2& region,
@@ -118,6 +151,7 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
   ls.bond_params = bond_params_index;
   ls.first_id = first_id;
   ls.first_floe = first_floe;
+  ls.wrap = sheet_wrap(scene, body, region, cell);
   const bool turn = body.kind == IceKind::level && body.lattice_angle != 0.0;
   if (turn) {
     ls.angle = body.lattice_angle * M_PI / 180.0;

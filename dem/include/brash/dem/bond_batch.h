@@ -103,8 +103,11 @@ inline BondResult BondBatch::result(int c) const {
 // The particles' state the bonds read, as arrays indexed by particle: positions, velocities over the
 // step (the half-step velocities of velocity Verlet), and velocities at the force time for the
 // dashpots (BondKinematics).
+// `shift` (by bond tag; nullptr without periodic faces): the box lengths that bring end b to its
+// minimum image (BondNetwork::shift).
 struct BondParticles {
   const Vec3 *x, *v, *w, *v_damp, *w_damp;
+  const Vec3* shift = nullptr;
 };
 
 // The update of every bond of the batch (see above).

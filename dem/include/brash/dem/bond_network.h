@@ -30,9 +30,12 @@ struct BondNetwork {
   std::vector<BondDampers> dampers;      // per bond, from its spheres' masses (index_bonds)
   std::vector<BondRequest> pending;      // made at initialize() from the positions
   std::vector<Bond> bonds;
-  std::vector<std::uint8_t> face_a;       // face of a (its lattice frame) the bond covers
-  std::vector<int> ia, ib;                // current particle indices of the two ends
-  std::vector<int> slot;                  // pair of the neighbour list, or −1
+  std::vector<std::uint8_t> face_a;  // face of a (its lattice frame) the bond covers
+  std::vector<int> ia, ib;           // current particle indices of the two ends
+  std::vector<int> slot;             // pair of the neighbour list, or −1
+  // Periodic boxes only (else empty): per bond the whole box lengths to add to x[ib] − x[ia] for
+  // its minimum image (set at each rebuild, when the particles are wrapped; index_bonds).
+  std::vector<Vec3> shift;
   std::vector<BondForces> forces;         // of the current step (zero for broken bonds)
   std::vector<BondFailure> failure;       // failure found in the current step's pass
   std::vector<int> block_breaks;          // per fixed block of bonds: failures found in the pass

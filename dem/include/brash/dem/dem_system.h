@@ -42,7 +42,8 @@ struct DemSettings {
   WaterSettings water;  // buoyancy, drag, added mass (off by default)
   // Periodic axes (domain.periodic): particles and rigid floes leaving a face re-enter at the other
   // (wrapped at each neighbour rebuild; between rebuilds they stray less than the skin past it),
-  // contacts meet across the faces. Not with bonds (a bond would have to span a face).
+  // contacts and bonds meet across the faces at their minimum image (a bond's image is fixed at each
+  // rebuild, BondNetwork::shift).
   Periodic periodic;
 };
 
@@ -127,6 +128,9 @@ class DemSystem {
   // Current particle indices of bond k's two ends.
   int bond_index_a(std::size_t k) const { return net_.ia[k]; }
   int bond_index_b(std::size_t k) const { return net_.ib[k]; }
+  // The whole box lengths that bring bond k's end b to its minimum image seen from end a (zero
+  // without periodic faces): the bond joins x_a and x_b + bond_shift(k).
+  Vec3 bond_shift(std::size_t k) const { return net_.shift.empty() ? Vec3::Zero() : net_.shift[k]; }
   const WaterSettings& water() const { return settings_.water; }
   const Periodic& periodic() const { return settings_.periodic; }
   // Index of a particle id in the current (sorted) order, or −1.

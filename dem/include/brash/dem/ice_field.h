@@ -92,6 +92,10 @@ struct LatticeBodySpec {
   // about the z axis through `pivot`; 0 = the lattice along x and y.
   double angle = 0.0;
   Vec2 pivot = Vec2::Zero();
+  // A sheet that closes on itself across periodic faces (square lattice, not turned): wrap[a] = the
+  // number of lattice cells along axis a (at least 3) when the last cell's neighbour along a is the
+  // first; 0 = open edges.
+  std::array<int, 2> wrap{0, 0};
 };
 
 struct LatticeBody {

@@ -1,0 +1,118 @@
+// Level sheets closed across periodic faces (docs/ice-bodies.md "Periodic sheets"): the generator
+// bonds the last cell of each row to the first; a floating sheet drifting through the faces with the
+// current stays intact and unstressed; what cannot close is refused with exit 2 naming the key.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "brash_test_support.h"
+
+namespace {
+
+// A 2 m × 2 m sheet 0.2 m thick in two layers (R = 0.05 m: 20 × 20 cells) floating in a box periodic
+// along y, drifting along y with the current at 0.5 m/s.
+const char* const kSheet = R"(
+[run]
+duration = 0.3
+[output]
+history_interval = 0.01
+[domain]
+periodic = ["y"]
+y = [-1.0, 1.0]
+[water]
+current = [0.0, 0.5, 0.0]
+[materials.ice]
+density = 910.0
+youngs_modulus = 1.0e8
+poisson_ratio = 0.33
+restitution = 0.3
+friction = 0.3
+[[ice]]
+kind = "level"
+material = "ice"
+region = { x = [-1.0, 1.0], y = [-1.0, 1.0] }
+thickness = 0.2
+layers = 2
+velocity = "current"
+[ice.bonds]
+youngs_modulus = 1.0e8
+tensile_strength = 0.5e6
+cohesion = 1.0e6
+friction_angle = 30.0
+)";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+long checked_bonds(const std::string& name, const std::string& text) {
+  const auto dir = brash::test::fresh_dir(name);
+  const brash::test::CommandResult r =
+      brash::test::run_brash("check " + brash::test::write_file(dir / "s.toml", text).string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::smatch m;
+  const std::regex line("ice\\.0: level, 1 floes, 800 spheres [^\\n]*, ([0-9]+) bonds");
+  if (!std::regex_search(r.output, m, line)) {
+    ADD_FAILURE() << "no bond count in: " << r.output;
+    return -1;
+  }
+  return std::stol(m[1]);
+}
+
+}  // namespace
+
+// 20 × 20 cells, 2 layers. Open: per layer 19·20 east + 20·19 north bonds, 400 between the layers,
+// 1,920. Closed along y: each of the 20 columns of each layer gains its bond across the seam, 1,960.
+TEST(PeriodicSheet, TheGeneratorClosesEachColumnAcrossTheSeam) {
+  EXPECT_EQ(checked_bonds("sheet_open", replaced(kSheet, "periodic = [\"y\"]\ny = [-1.0, 1.0]\n", "")), 1920);
+  EXPECT_EQ(checked_bonds("sheet_closed", kSheet), 1960);
+}
+
+// Drifting 0.15 m along y in 0.3 s, the rows nearest the faces pass through them: no bond breaks, the sheet
+// keeps the current's speed (the kinetic energy ½·M·v² to 1e-3, M = 800 cells of 910·(0.1 m)³)
+// and the bonds stay unstressed (elastic energy below 1e-3 J: a bond across the seam measured
+// without its image would be stretched by the box length, 2 m, and break at once).
+TEST(PeriodicSheet, AFloatingClosedSheetDriftsThroughTheFacesIntact) {
+  const auto dir = brash::test::fresh_dir("sheet_drift");
+  const auto out = dir / "out";
+  const brash::test::CommandResult r = brash::test::run_brash(
+      "run " + brash::test::write_file(dir / "s.toml", kSheet).string() + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto h = out / "history.h5";
+  const brash::test::Dataset broken = brash::test::read_dataset(h, "/bonds/broken");
+  const brash::test::Dataset kinetic = brash::test::read_dataset(h, "/energy/kinetic");
+  const brash::test::Dataset elastic = brash::test::read_dataset(h, "/energy/elastic");
+  ASSERT_FALSE(broken.values.empty());
+  EXPECT_EQ(broken.values.back(), 0.0);
+  const double ke = 0.5 * 800.0 * 910.0 * 1e-3 * 0.25;
+  for (double e : kinetic.values) EXPECT_NEAR(e, ke, 1e-3 * ke);
+  for (double e : elastic.values) EXPECT_LT(e, 1e-3);
+}
+
+// What cannot close across the faces, with exit 2 naming the key.
+TEST(PeriodicSheet, WhatCannotCloseIsRefused) {
+  const auto dir = brash::test::fresh_dir("sheet_errors");
+  auto expect_error = [&](const std::string& name, const std::string& text, const std::string& fragment) {
+    const auto file = brash::test::write_file(dir / (name + ".toml"), text);
+    const brash::test::CommandResult r = brash::test::run_brash("check " + file.string());
+    EXPECT_EQ(r.exit_code, 2) << name << ": " << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << name << ": " << r.output;
+  };
+  // 2.05 m is 20.5 cells: the seam would not have the lattice's pitch.
+  expect_error("width", replaced(kSheet, "y = [-1.0, 1.0]\n[water]", "y = [-1.0, 1.05]\n[water]"), "ice.0");
+  expect_error("width_names", replaced(kSheet, "y = [-1.0, 1.0] }", "y = [-1.0, 1.05] }"),
+               "whole number (at least 3) of cells");
+  auto with = [&](const std::string& keys) {
+    return replaced(kSheet, "velocity = \"current\"\n[ice.bonds]",
+                    "velocity = \"current\"\n" + keys + "[ice.bonds]");
+  };
+  expect_error("hexagonal", with("packing = \"hexagonal\"\n"), "packing = \"cubic\"");
+  expect_error("turned", with("lattice_angle = 45.0\n"), "lattice_angle = 0");
+  expect_error("pusher_along", with("pusher = { velocity = [0.0, 0.5, 0.0] }\n"),
+               "a pusher along y and domain.periodic");
+  expect_error("pusher_sides", with("pusher = { velocity = [0.5, 0.0, 0.0], sides = true }\n"),
+               "pusher sides = true and domain.periodic");
+}
