@@ -121,6 +121,8 @@ endif()
 # matplotlib (scripts/setup.sh installs it).
 add_test(NAME scripts.accuracy_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/accuracy_tables_test.py)
 set_tests_properties(scripts.accuracy_tables PROPERTIES LABELS scripts)
+add_test(NAME scripts.break_census COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/break_census_test.py)
+set_tests_properties(scripts.break_census PROPERTIES LABELS scripts)
 # scripts/setup.sh stops before apt would remove a package of the user's (Debian's ParaView).
 add_test(NAME scripts.setup_never_removes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_conflict_test.sh)
 set_tests_properties(scripts.setup_never_removes PROPERTIES LABELS scripts)
