@@ -83,7 +83,7 @@ std::array<int, 2> sheet_wrap(const Scene& scene, const IceSpec& body, const dem
     const char* axis = a == 0 ? "x" : "y";
     const double length = box[1] - box[0], n = length / cell;
     std::ostringstream os;
-    os << body.where << ": region_" << axis << " = [" << lo << ", " << hi
+    os << body.where << ": region." << axis << " = [" << lo << ", " << hi
        << "] reaches the periodic faces of domain." << axis << " = [" << box[0] << ", " << box[1] << "]: ";
     if (!body.bonded) continue;  // loose cells: nothing to close
     if (body.hexagonal || body.lattice_angle != 0.0)
