@@ -67,10 +67,9 @@ void DemSystem::record_breaks(double time) {
     const std::size_t k_end = std::min(net_.bonds.size(), (b + 1) * std::size_t(net_.block_size));
     for (std::size_t k = b * net_.block_size; k < k_end; ++k) {
       if (net_.failure[k] == BondFailure::none) continue;
-      const int ia = net_.ia[k], ib = net_.ib[k];
-      const Vec3 x_b = net_.shift.empty() ? particles_.x[ib] : Vec3(particles_.x[ib] + net_.shift[k]);
-      net_.events.push_back(
-          BondEvent{time, 0.5 * (particles_.x[ia] + x_b), net_.failure[k], net_.bonds[k].a, net_.bonds[k].b});
+      const int ia = net_.ia[k];
+      net_.events.push_back(BondEvent{time, 0.5 * (particles_.x[ia] + bond_x_b(k)), net_.failure[k],
+                                      net_.bonds[k].a, net_.bonds[k].b});
       if (const int slot = net_.slot[k]; slot >= 0) {
         net_.pair_bonded[slot] = 0;
         if (crushing_) pair_plastic_[slot] = released_overlap(slot);
@@ -323,8 +322,7 @@ void DemSystem::bond_block(const ForceStep& s, std::int64_t b, BondBatch& BB) {
   const std::int64_t k_end = std::min(n_bonds, (b + 1) * bond_block);
   auto kinematics = [&](std::int64_t k) {
     const int ia = net_.ia[k], ib = net_.ib[k];
-    const Vec3 x_b = net_.shift.empty() ? P.x[ib] : Vec3(P.x[ib] + net_.shift[std::size_t(k)]);
-    return BondKinematics{P.x[ia],           x_b,
+    return BondKinematics{P.x[ia],           bond_x_b(std::size_t(k)),
                           P.v[ia],           P.w[ia],
                           P.v[ib],           P.w[ib],
                           v_pred_[ia],       w_pred_[ia],

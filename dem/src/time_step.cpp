@@ -125,7 +125,7 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           if (b.broken) continue;
           const int i = net_.ia[k], j = net_.ib[k];
           if (P.inv_mass[i] + P.inv_mass[j] == 0.0) continue;
-          const Vec3 d = P.x[j] + bond_shift(k) - P.x[i];
+          const Vec3 d = bond_x_b(k) - P.x[i];
           const double half = 0.5 * d.norm();
           Spring s{i, j, d.normalized(), half, half, b.k_n, b.k_s, std::max(b.k_b, b.k_t)};
           springs.push_back(s);

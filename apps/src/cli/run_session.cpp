@@ -36,11 +36,16 @@ std::string text_of(const toml::node& n) {
   return os.str();
 }
 
+// A key of the scene now that the checkpoint's scene lacks: dotted as --set names it, its toml++
+// path, its value.
+struct AddedKey {
+  std::string key, path, value;
+};
+
 // True when the resolved scene `now` holds every key of `saved` at the same value (arrays of tables
-// index by index); the keys of `now` that `saved` lacks go to `added` (dotted, as --set names them),
-// with the toml++ path of each in `paths`.
+// index by index); the keys of `now` that `saved` lacks go to `added`.
 bool covers(const toml::node& saved, const toml::node& now, const std::string& key, const std::string& path,
-            std::vector<std::string>& added, std::vector<std::string>& paths) {
+            std::vector<AddedKey>& added) {
   if (saved.is_table() && now.is_table()) {
     const toml::table &s = *saved.as_table(), &n = *now.as_table();
     for (auto&& [k, v] : s)
@@ -51,9 +56,8 @@ bool covers(const toml::node& saved, const toml::node& now, const std::string& k
                         sub_path = path.empty() ? name : path + "." + name;
       const toml::node* old = s.get(k.str());
       if (!old) {
-        added.push_back(sub + " = " + text_of(v));
-        paths.push_back(sub_path);
-      } else if (!covers(*old, v, sub, sub_path, added, paths)) {
+        added.push_back({sub, sub_path, text_of(v)});
+      } else if (!covers(*old, v, sub, sub_path, added)) {
         return false;
       }
     }
@@ -63,8 +67,7 @@ bool covers(const toml::node& saved, const toml::node& now, const std::string& k
     const toml::array &s = *saved.as_array(), &n = *now.as_array();
     if (s.size() != n.size()) return false;
     for (std::size_t i = 0; i < s.size(); ++i)
-      if (!covers(s[i], n[i], key + "." + std::to_string(i), path + "[" + std::to_string(i) + "]", added,
-                  paths))
+      if (!covers(s[i], n[i], key + "." + std::to_string(i), path + "[" + std::to_string(i) + "]", added))
         return false;
     return true;
   }
@@ -76,22 +79,22 @@ bool covers(const toml::node& saved, const toml::node& now, const std::string& k
 // it adds are neither in the scene file nor in its --set overrides (so they hold this build's
 // defaults); the note names them. Returns false otherwise (the scene changed).
 bool same_scene_but_new_defaults(const RunIdentity& saved, const Scene& now) {
-  std::vector<std::string> added, paths;
+  std::vector<AddedKey> added;
   try {
     const toml::table old = toml::parse(saved.resolved_scene), current = toml::parse(now.resolved_toml);
-    if (!covers(old, current, "", "", added, paths) || added.empty()) return false;
+    if (!covers(old, current, "", "", added) || added.empty()) return false;
     const toml::table file = toml::parse_file(saved.scene.string());
-    for (std::size_t i = 0; i < paths.size(); ++i) {
-      if (file.at_path(paths[i])) return false;  // set in the file: the earlier build ignored it
-      const std::string key = added[i].substr(0, added[i].find(" = "));
+    for (const AddedKey& a : added) {
+      if (file.at_path(a.path)) return false;  // set in the file: the earlier build ignored it
       for (const std::string& o : saved.overrides)
-        if (o.compare(0, key.size() + 1, key + "=") == 0) return false;
+        if (o.compare(0, a.key.size() + 1, a.key + "=") == 0) return false;
     }
   } catch (const toml::parse_error&) {
     return false;
   }
   std::cerr << "brash: note: the checkpoint was written by a build without";
-  for (std::size_t i = 0; i < added.size(); ++i) std::cerr << (i == 0 ? " " : ", ") << added[i];
+  for (std::size_t i = 0; i < added.size(); ++i)
+    std::cerr << (i == 0 ? " " : ", ") << added[i].key << " = " << added[i].value;
   std::cerr << "; the run continues with these defaults of this build\n";
   return true;
 }

@@ -80,12 +80,12 @@ std::array<int, 2> sheet_wrap(const Scene& scene, const IceSpec& body, const dem
     const std::array<double, 2>& box = a == 0 ? scene.domain.x : scene.domain.y;
     const double lo = a == 0 ? region.x0 : region.y0, hi = a == 0 ? region.x1 : region.y1;
     if (lo > box[0] + cell || hi < box[1] - cell) continue;  // an open sheet inside the box
+    if (!body.bonded) continue;                              // loose cells: nothing to close
     const char* axis = a == 0 ? "x" : "y";
     const double length = box[1] - box[0], n = length / cell;
     std::ostringstream os;
     os << body.where << ": region." << axis << " = [" << lo << ", " << hi
        << "] reaches the periodic faces of domain." << axis << " = [" << box[0] << ", " << box[1] << "]: ";
-    if (!body.bonded) continue;  // loose cells: nothing to close
     if (body.hexagonal || body.lattice_angle != 0.0)
       throw InputError(os.str() +
                        "a sheet closed across them needs packing = \"cubic\" and lattice_angle = 0");

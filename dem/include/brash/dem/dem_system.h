@@ -189,6 +189,11 @@ class DemSystem {
   // Sphere positions and orientations (with `place`) and velocities from body b; v_pred and w_pred
   // from the velocity `vp` and angular momentum `Lp` predicted for the force time.
   void move_members(const RigidBody& b, bool place, const Vec3& vp, const Vec3& Lp);
+  // Bond k's end b at its minimum image seen from end a (x_b itself without periodic faces).
+  Vec3 bond_x_b(std::size_t k) const {
+    const Vec3& x = particles_.x[std::size_t(net_.ib[k])];
+    return net_.shift.empty() ? x : Vec3(x + net_.shift[k]);
+  }
   const double* kick_inverse_mass() const {
     return kick_inv_mass_.size() == particles_.size() ? kick_inv_mass_.data() : particles_.inv_mass.data();
   }
