@@ -84,6 +84,7 @@ brash_test(verification_dem LABEL verification LIBS brash_dem SOURCES
   verification/rigid_floe_test.cpp
   verification/periodic_test.cpp
   verification/periodic_bonds_test.cpp
+  verification/far_field_wall_test.cpp
   verification/moving_wall_test.cpp
   verification/crushing_test.cpp
   verification/rate_crushing_test.cpp

@@ -127,6 +127,11 @@ void DemSystem::archive_state(StateArchive& ar) {
         ar.value(g + "velocity", walls_[w].velocity);
         ar.value(g + "speed", walls_[w].speed);
         ar.value(g + "force", walls_[w].force);
+        if (walls_[w].far_field()) {
+          ar.value(g + "far_force", walls_[w].far_force);
+          ar.value(g + "impedance", walls_[w].impedance);
+          ar.value(g + "relaxation", walls_[w].relaxation);
+        }
       }
     } else {
       wall_ref_[w] = walls_[w].point;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -108,11 +109,16 @@ void DemSystem::initialize() {
   bodies_.clear();
   make_bodies();
   make_pending_bonds();
+  set_far_field_impedances();
   compute_forces(0.0, 0.0);
   for (Wall& w : walls_) {
     if (!w.driven()) continue;
     w.force = driven_wall_force(std::size_t(&w - walls_.data()));
-    w.velocity = force_time_velocity(w, (w.drive_force - w.force.dot(w.direction)) / w.mass, settings_.dt);
+    if (w.far_field()) {  // the far sheet starts in balance with the push it meets
+      w.far_force = w.force.dot(w.direction);
+    } else {
+      w.velocity = force_time_velocity(w, (w.drive_force - w.force.dot(w.direction)) / w.mass, settings_.dt);
+    }
   }
   if (external_) external_->add_forces(particles_, v_pred_, w_pred_, particles_.f, particles_.t, 0.0);
   gather_bodies();
@@ -533,9 +539,54 @@ void DemSystem::drive_walls(double dt) {
                        on_particles.dot(wall.velocity)) *
                       dt;
     wall.force = on_particles;
+    if (wall.far_field()) {  // s = |v| + (F̄ − F_p·e)/Z, F̄ low-passed over τ (wall.h)
+      const double push = on_particles.dot(wall.direction);
+      wall.far_force += (dt / wall.relaxation) * (push - wall.far_force);
+      wall.speed = wall.speed_max + (wall.far_force - push) / wall.impedance;
+      wall.velocity = wall.speed * wall.direction;
+      continue;
+    }
     const double a = (wall.drive_force - on_particles.dot(wall.direction)) / wall.mass;
     wall.speed = std::clamp(wall.speed + dt * a, -wall.speed_max, wall.speed_max);
     wall.velocity = force_time_velocity(wall, a, dt);
+  }
+}
+
+void DemSystem::set_far_field_impedances() {
+  const ParticleStore& P = particles_;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    Wall& wall = walls_[w];
+    if (!wall.far_field()) continue;
+    // The plane between the first and the second row of spheres behind the plate: the nearest
+    // sphere's distance plus its radius (the rows of a lattice are 2R apart).
+    double near = std::numeric_limits<double>::infinity(), plane = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const double d = wall.distance(P.x[i]);
+      if (d < near) near = d, plane = d + P.radius[i];
+    }
+    // Each chain of masses m joined by springs k crossing it carries long waves along e with
+    // impedance √(k·m) (a dashpot √(k·m) at its end absorbs them) at c = L₀·√(k/m); a bond at an
+    // angle θ to e stiffens the chain along e by k_n·cos²θ. τ = far_length/c, c weighted by Z.
+    double z = 0.0, zc = 0.0;
+    for (std::size_t k = 0; k < net_.bonds.size(); ++k) {
+      const Bond& b = net_.bonds[k];
+      if (b.broken) continue;
+      const int ia = net_.ia[k], ib = net_.ib[k];
+      const Vec3 xa = P.x[std::size_t(ia)], xb = bond_x_b(k);
+      if ((wall.distance(xa) - plane) * (wall.distance(xb) - plane) >= 0.0) continue;
+      const double cos_t = std::abs((xb - xa).normalized().dot(wall.direction));
+      const double inv_m = std::sqrt(P.inv_mass[std::size_t(ia)] * P.inv_mass[std::size_t(ib)]);
+      if (!(inv_m > 0.0)) continue;
+      z += cos_t * std::sqrt(b.k_n / inv_m);
+      zc += cos_t * std::sqrt(b.k_n / inv_m) * b.length0 * cos_t * std::sqrt(b.k_n * inv_m);
+    }
+    if (!(z > 0.0)) {
+      throw std::invalid_argument("wall." + std::to_string(w) +
+                                  ".far_field: no intact bond crosses the row behind the plate; a far-field "
+                                  "wall backs a bonded sheet (it stands for the sheet's continuation)");
+    }
+    wall.impedance = z;
+    wall.relaxation = wall.far_length / (zc / z);
   }
 }
 

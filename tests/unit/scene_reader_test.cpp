@@ -344,4 +344,21 @@ material = "ice"
   EXPECT_NE(e.find("wall.0.mass"), std::string::npos) << e;
   e = error_of(base + "velocity = \"current\"\ndrive_force = -1.0\nmass = 2e4\n");
   EXPECT_NE(e.find("wall.0.drive_force"), std::string::npos) << e;
+  // A far-field wall: { length > 0 } with a velocity, without drive_force; each fault named.
+  sc = app::read_scene(
+      test::write_file(dir / "far.toml", base + "velocity = \"current\"\nfar_field = { length = 30.0 }\n"),
+      {});
+  EXPECT_EQ(sc.walls[0].far_length, 30.0);
+  e = error_of(base + "far_field = { length = 30.0 }\n");
+  EXPECT_NE(e.find("wall.0.far_field"), std::string::npos) << e;
+  EXPECT_NE(e.find("a velocity as well"), std::string::npos) << e;
+  e = error_of(base + "velocity = \"current\"\nfar_field = 30.0\n");
+  EXPECT_NE(e.find("wall.0.far_field: expected a table { length = L }"), std::string::npos) << e;
+  e = error_of(base + "velocity = \"current\"\nfar_field = { length = -1.0 }\n");
+  EXPECT_NE(e.find("wall.0.far_field.length"), std::string::npos) << e;
+  e = error_of(base + "velocity = \"current\"\nfar_field = {}\n");
+  EXPECT_NE(e.find("wall.0.far_field.length"), std::string::npos) << e;
+  e = error_of(base +
+               "velocity = \"current\"\ndrive_force = 1e5\nmass = 2e4\nfar_field = { length = 30.0 }\n");
+  EXPECT_NE(e.find("no drive_force with it"), std::string::npos) << e;
 }

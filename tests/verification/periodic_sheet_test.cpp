@@ -116,3 +116,40 @@ TEST(PeriodicSheet, WhatCannotCloseIsRefused) {
   expect_error("pusher_sides", with("pusher = { velocity = [0.5, 0.0, 0.0], sides = true }\n"),
                "pusher sides = true and domain.periodic");
 }
+
+// The sheet pushed along x into a fixed wall by a far-field plate (docs/ice-bodies.md "Far-field
+// walls"), the current along x (the sheet's last column, 0.85 m, reaches the wall after 0.01 s): the plate does work on it, the energy balance closes to 1 % of that
+// work, and the run restarts bit for bit (the plate's speed, push, low-passed push, Z and τ are
+// state).
+TEST(PeriodicSheet, AFarFieldPlatePushesItAndRestartsBitIdentical) {
+  std::string text = replaced(kSheet, "current = [0.0, 0.5, 0.0]", "current = [0.5, 0.0, 0.0]");
+  text = replaced(text, "duration = 0.3", "duration = 0.06");
+  text += R"(
+[[wall]]
+point = [-1.0, 0.0, 0.0]
+normal = [1.0, 0.0, 0.0]
+material = "ice"
+velocity = "current"
+far_field = { length = 4.0 }
+[[wall]]
+point = [0.905, 0.0, 0.0]
+normal = [-1.0, 0.0, 0.0]
+material = "ice"
+)";
+  namespace t = brash::test;
+  const auto dir = t::fresh_dir("far_field_sheet");
+  const auto scene = t::write_file(dir / "s.toml", text);
+  const auto full = t::fresh_dir("far_field_sheet_full"), cut = t::fresh_dir("far_field_sheet_cut");
+  t::CommandResult r = t::run_brash("run " + scene.string() + " -o " + full.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("wall.0 stands for 4 m more sheet"), std::string::npos) << r.output;
+  r = t::run_brash("run " + scene.string() + " -o " + cut.string() + " --interrupt-at-step 700");
+  ASSERT_EQ(r.exit_code, 130) << r.output;
+  r = t::run_brash("run --restart " + (cut / "checkpoint.h5").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  t::expect_same_history(full, cut);
+  const double work = t::read_dataset(full / "history.h5", "/energy/external_work").values.back();
+  const double residual = t::read_dataset(full / "history.h5", "/energy/residual").values.back();
+  EXPECT_GT(work, 1.0) << "the plate pushed the sheet (J)";
+  EXPECT_LT(std::abs(residual), 0.01 * work);
+}

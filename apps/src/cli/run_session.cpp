@@ -158,6 +158,13 @@ void print_setup(const Scene& scene, const Simulation& sim) {
               << cs->built.model->mesh().triangles.size() << " triangles, " << cs->substeps
               << " DEM steps per structure step (coupling limit " << cs->coupling_limit << " s)\n";
   }
+  for (std::size_t w = 0; w < sys.walls().size(); ++w) {
+    const dem::Wall& wall = sys.walls()[w];
+    if (!wall.far_field()) continue;
+    std::cerr << "brash: wall." << w << " stands for " << wall.far_length
+              << " m more sheet: impedance Z = " << wall.impedance << " N s/m, tau = " << wall.relaxation
+              << " s (wave speed " << wall.far_length / wall.relaxation << " m/s)\n";
+  }
 }
 
 // Loads the checkpoint's state into `sim`, which prepare_simulation built from the same scene (and

@@ -272,7 +272,7 @@ bool read_velocity_or_current(TableReader& r, dem::Vec3& v) {
 }
 
 // ice.N.pusher: { velocity = [vx, vy, vz] or "current", sides = false }.
-void read_pusher(TableReader& r, IceSpec& body) {
+void read_pusher(TableReader& r, IceSpec& body, std::vector<std::string>& unused_keys) {
   if (const toml::node* n = r.node("pusher")) {
     if (!n->is_table())
       r.fail("pusher", "expected a table { velocity = [vx, vy, vz] } or { velocity = \"current\" }");
@@ -282,8 +282,7 @@ void read_pusher(TableReader& r, IceSpec& body) {
     body.pusher_follows_current = read_velocity_or_current(pr, v);
     body.pusher = v;
     body.pusher_sides = pr.boolean("sides");
-    std::vector<std::string> unused;
-    pr.finish(unused);
+    pr.finish(unused_keys);
   }
 }
 
@@ -379,7 +378,7 @@ void read_generated_ice(Scene& scene, TableReader& r, IceSpec& body) {
     if (body.hexagonal && body.recycle)
       r.fail("packing", "\"cubic\" with recycle = true (the recycler refills with the square lattice)");
   }
-  read_pusher(r, body);
+  read_pusher(r, body, scene.unused_keys);
   if (body.lattice_angle != 0.0 && body.recycle)
     r.fail("lattice_angle", "0 with recycle = true (the recycler refills with the unturned lattice)");
   if (body.lattice_angle != 0.0 && body.pusher)
@@ -460,6 +459,18 @@ void read_walls(Scene& scene, const toml::table& root, toml::table& resolved, co
         spec.mass = r.number("mass");
       } else if (r.node("mass")) {
         r.fail("mass", "drive_force as well (a wall without it moves at its velocity whatever its mass)");
+      }
+      if (const toml::node* f = r.node("far_field")) {
+        if (!f->is_table()) r.fail("far_field", "expected a table { length = L }");
+        if (r.node("drive_force"))
+          r.fail("far_field",
+                 "no drive_force with it (a far-field plate's push comes from the sheet beyond)");
+        if (!r.node("velocity"))
+          r.fail("far_field", "a velocity as well (the far sheet's, e.g. velocity = \"current\")");
+        TableReader fr(*f->as_table(), r.file(), r.key_path("far_field"),
+                       child_table(r.resolved(), "far_field"), schema::section("wall.N.far_field"));
+        spec.far_length = fr.number("length");
+        fr.finish(scene.unused_keys);
       }
       r.finish(scene.unused_keys);
       scene.walls.push_back(spec);

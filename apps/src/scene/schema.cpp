@@ -358,6 +358,9 @@ void add_ice_details(std::vector<Section>& s) {
                    other("angular_velocity", "[x, y, z]", dem::Vec3(dem::Vec3::Zero()), "rad/s"),
                    flag("fixed", false, "all six degrees of freedom held; the sphere moves at its velocity"),
                }});
+}
+
+void add_walls_water(std::vector<Section>& s) {
   s.push_back({"wall.N",
                "`[[wall]]`",
                "Plane half-spaces, immovable unless given a velocity.",
@@ -373,7 +376,20 @@ void add_ice_details(std::vector<Section>& s) {
                        "the particles' push, its speed within ±|velocity| (docs/ice-bodies.md "
                        "\"Driven walls\")"),
                    num("mass", Computed{"none"}, positive(), "kg, of a driven wall (with drive_force)"),
+                   other("far_field", "table", Computed{"none"},
+                         "{ length }: the plate stands for that much more of the bonded sheet behind it, "
+                         "pushed at |velocity| at its far end; waves leave through it (docs/ice-bodies.md "
+                         "\"Far-field walls\")"),
                }});
+  s.push_back(
+      {"wall.N.far_field",
+       "`[wall.far_field]`",
+       "",
+       {
+           num("length", Required{}, positive(),
+               "m, L: the plate's speed is |velocity| + (F̄ − F)/Z, F̄ its push low-passed over τ = L/c, "
+               "Z and c the impedance and wave speed of the sheet's bonds behind it"),
+       }});
   s.push_back(
       {"water",
        "`[water]`",
@@ -523,6 +539,7 @@ std::vector<Section> make_sections() {
   add_ice(s);
   add_ice_region_pusher(s);
   add_ice_details(s);
+  add_walls_water(s);
   add_structure(s);
   add_structure_parts(s);
   return s;

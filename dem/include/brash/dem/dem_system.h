@@ -54,11 +54,14 @@ class DemSystem {
   // 1. Build the system.
   void add_sphere(const SphereInit& s) { particles_.add(s); }
   // A moving wall's origin is set so that it is at w.point now (at t = 0 for a scene's walls).
-  // A driven wall (w.drive_force > 0, w.mass > 0, a non-zero velocity) starts at its velocity.
+  // A driven wall (w.drive_force > 0, w.mass > 0, a non-zero velocity) starts at its velocity, as
+  // does a far-field wall (w.far_length > 0, a non-zero velocity; its Z and τ are set at initialize()).
   void add_wall(Wall w) {
     w.origin = w.point - w.velocity * time();
     if (w.driven()) {
-      if (!(w.mass > 0.0) || !(w.velocity.norm() > 0.0))
+      if (w.drive_force > 0.0 && w.far_field())
+        throw std::invalid_argument("a wall is either driven by a force or a far-field wall, not both");
+      if ((w.drive_force > 0.0 && !(w.mass > 0.0)) || !(w.velocity.norm() > 0.0))
         throw std::invalid_argument("a driven wall needs a mass > 0 and a velocity (its top speed)");
       w.speed_max = w.velocity.norm();
       w.direction = w.velocity / w.speed_max;
@@ -182,6 +185,7 @@ class DemSystem {
   bool open_bodies(double dt, double limit2);   // half kick, drift, spheres placed; true: rebuild
   bool move_walls(double t, double limit2);     // moving walls to time t; true: rebuild
   void drive_walls(double dt);                  // driven walls' speeds from this step's forces
+  void set_far_field_impedances();              // far-field walls' Z and τ from the bonds behind them
   Vec3 driven_wall_force(std::size_t w) const;  // wall w's force on the particles, this step
   void close_bodies(double h);                  // forces summed, half kick, spheres' velocities
   void gather_bodies();                         // each body's force and torque from its spheres

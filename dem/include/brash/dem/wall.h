@@ -6,6 +6,13 @@
 // kept within ±|velocity| (docs/ice-bodies.md "Driven walls"): m·ds/dt = F_d − F_p·e, integrated
 // as the particles are (leapfrog speeds for the drift, the half-step speed plus half a step of the
 // last acceleration at the force time).
+// A far-field wall (far_length > 0) stands for a sheet of that length beyond it, pushed at
+// |velocity| at its far end (docs/ice-bodies.md "Far-field walls"). Massless, its speed along e is
+// s = |velocity| + (F̄ − F_p·e)/Z: Z the sheet's longitudinal impedance, F̄ the push low-passed with
+// time constant τ = far_length/c, Z and c those of the bonded chains behind the plate (set at
+// initialize()). A disturbance shorter than τ leaves through it as through a viscous boundary
+// (Lysmer & Kuhlemeyer 1969, "Finite dynamic model for infinite media", J. Eng. Mech. Div. ASCE
+// 95(EM4):859–877); over longer times it is the sheet's spring E·A/far_length in series.
 #include "brash/dem/types.h"
 
 namespace brash::dem {
@@ -23,9 +30,15 @@ struct Wall {
   Vec3 force = Vec3::Zero();      // a driven wall's force on the particles at the last step
   double speed = 0.0;             // a driven wall's half-step speed along e (its drift over a step);
                                   // `velocity` is then its velocity at the force time
+  double far_length = 0.0;        // m; > 0: a far-field wall
+  double relaxation = 0.0;        // τ, s, of a far-field wall (initialize())
+  double impedance = 0.0;         // Z, N·s/m, of a far-field wall (initialize())
+  double far_force = 0.0;         // F̄, N, of a far-field wall
 
   double distance(const Vec3& x) const { return (x - point).dot(normal); }
-  bool driven() const { return drive_force > 0.0; }
+  bool far_field() const { return far_length > 0.0; }
+  // Its speed follows the particles' push (a driven or a far-field wall).
+  bool driven() const { return drive_force > 0.0 || far_field(); }
   bool moving() const { return driven() || velocity.squaredNorm() > 0.0; }
 };
 

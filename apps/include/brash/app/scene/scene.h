@@ -99,6 +99,7 @@ struct WallSpec {
   bool follows_current = false;  // velocity = "current": filled once [water] is read
   double drive_force = 0.0;      // N; > 0: a plate of `mass` pushed by it, |velocity| its top speed
   double mass = 0.0;             // kg
+  double far_length = 0.0;       // m; > 0: a far-field wall (far_field.length)
 };
 
 // [water]: the DEM's own settings, filled by the reader (gravity from run.gravity).
