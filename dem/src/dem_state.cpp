@@ -127,11 +127,8 @@ void DemSystem::archive_state(StateArchive& ar) {
         ar.value(g + "velocity", walls_[w].velocity);
         ar.value(g + "speed", walls_[w].speed);
         ar.value(g + "force", walls_[w].force);
-        if (walls_[w].far_field()) {
-          ar.value(g + "far_force", walls_[w].far_force);
-          ar.value(g + "impedance", walls_[w].impedance);
-          ar.value(g + "relaxation", walls_[w].relaxation);
-        }
+        // Z and τ follow from the scene's bonds at initialize(), before a restart loads this.
+        if (walls_[w].far_field()) ar.value(g + "far_force", walls_[w].far_force);
       }
     } else {
       wall_ref_[w] = walls_[w].point;

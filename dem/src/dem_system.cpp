@@ -566,7 +566,8 @@ void DemSystem::set_far_field_impedances() {
     }
     // Each chain of masses m joined by springs k crossing it carries long waves along e with
     // impedance √(k·m) (a dashpot √(k·m) at its end absorbs them) at c = L₀·√(k/m); a bond at an
-    // angle θ to e stiffens the chain along e by k_n·cos²θ. τ = far_length/c, c weighted by Z.
+    // angle θ to e stiffens the chain along e by k_n·cos²θ. τ = far_length/c, c weighted by Z:
+    // Σ Z_k·c_k = Σ k_n·L₀·cos²θ.
     double z = 0.0, zc = 0.0;
     for (std::size_t k = 0; k < net_.bonds.size(); ++k) {
       const Bond& b = net_.bonds[k];
@@ -578,7 +579,7 @@ void DemSystem::set_far_field_impedances() {
       const double inv_m = std::sqrt(P.inv_mass[std::size_t(ia)] * P.inv_mass[std::size_t(ib)]);
       if (!(inv_m > 0.0)) continue;
       z += cos_t * std::sqrt(b.k_n / inv_m);
-      zc += cos_t * std::sqrt(b.k_n / inv_m) * b.length0 * cos_t * std::sqrt(b.k_n * inv_m);
+      zc += b.k_n * b.length0 * cos_t * cos_t;
     }
     if (!(z > 0.0)) {
       throw std::invalid_argument("wall." + std::to_string(w) +

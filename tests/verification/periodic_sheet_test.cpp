@@ -119,8 +119,8 @@ TEST(PeriodicSheet, WhatCannotCloseIsRefused) {
 
 // The sheet pushed along x into a fixed wall by a far-field plate (docs/ice-bodies.md "Far-field
 // walls"), the current along x (the sheet's last column, 0.85 m, reaches the wall after 0.01 s): the plate does work on it, the energy balance closes to 1 % of that
-// work, and the run restarts bit for bit (the plate's speed, push, low-passed push, Z and τ are
-// state).
+// work, and the run restarts bit for bit (the plate's speed, push and low-passed push are state;
+// Z and τ come again from the scene).
 TEST(PeriodicSheet, AFarFieldPlatePushesItAndRestartsBitIdentical) {
   std::string text = replaced(kSheet, "current = [0.0, 0.5, 0.0]", "current = [0.5, 0.0, 0.0]");
   text = replaced(text, "duration = 0.3", "duration = 0.06");

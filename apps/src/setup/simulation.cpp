@@ -171,12 +171,11 @@ void place_bodies(const Scene& scene, const Obstacles& obstacles, Simulation& si
     wall.drive_force = w.drive_force;
     wall.mass = w.mass;
     wall.far_length = w.far_length;
-    if (wall.far_field() && !(wall.velocity.norm() > 0.0))
-      throw InputError("wall." + std::to_string(&w - scene.walls.data()) +
-                       ".far_field: expected a non-zero velocity (the far sheet's)");
     if (wall.driven() && !(wall.velocity.norm() > 0.0))
       throw InputError("wall." + std::to_string(&w - scene.walls.data()) +
-                       ".drive_force: expected a non-zero velocity (the driven plate's top speed)");
+                       (wall.far_field()
+                            ? ".far_field: expected a non-zero velocity (the far sheet's)"
+                            : ".drive_force: expected a non-zero velocity (the driven plate's top speed)"));
     sim.system->add_wall(wall);
   }
 }
