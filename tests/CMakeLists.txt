@@ -139,11 +139,21 @@ add_test(NAME package.deb_installs_and_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/deb_package_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
 set_tests_properties(package.deb_installs_and_runs PROPERTIES LABELS package)
 
-# docs/scenes.md is generated from the scene schema (`brash schema`): the committed page must be it.
-add_test(NAME docs.scenes_md_is_generated
-         COMMAND ${CMAKE_COMMAND} -DBRASH=$<TARGET_FILE:brash> -DPAGE=${CMAKE_SOURCE_DIR}/docs/scenes.md
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_generated.cmake)
-set_tests_properties(docs.scenes_md_is_generated PROPERTIES LABELS docs_cli)
+# docs/scenes.md, scenes-ice.md and scenes-structure.md are generated from the scene schema
+# (`brash schema --page NAME`): the committed pages must be it.
+foreach(page scenes ice structure)
+  if(page STREQUAL "scenes")
+    set(file ${CMAKE_SOURCE_DIR}/docs/scenes.md)
+    set(test_name docs.scenes_md_is_generated)
+  else()
+    set(file ${CMAKE_SOURCE_DIR}/docs/scenes-${page}.md)
+    set(test_name docs.scenes_${page}_md_is_generated)
+  endif()
+  add_test(NAME ${test_name}
+           COMMAND ${CMAKE_COMMAND} -DBRASH=$<TARGET_FILE:brash> -DPAGE=${file} -DNAME=${page}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_generated.cmake)
+  set_tests_properties(${test_name} PROPERTIES LABELS docs_cli)
+endforeach()
 
 # The application layer reads as thin drivers: no function in apps/ over 80 lines.
 add_test(NAME style.apps_function_lengths

@@ -1,10 +1,10 @@
-# Fails when PAGE differs from what `BRASH schema` prints (docs/scenes.md is generated).
-execute_process(COMMAND ${BRASH} schema OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
+# Fails when PAGE differs from what `BRASH schema --page NAME` prints (docs/scenes*.md are generated).
+execute_process(COMMAND ${BRASH} schema --page ${NAME} OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "brash schema failed (${rc})")
+  message(FATAL_ERROR "brash schema --page ${NAME} failed (${rc})")
 endif()
 file(READ ${PAGE} committed)
 if(NOT generated STREQUAL committed)
-  message(FATAL_ERROR "${PAGE} differs from `brash schema`; regenerate it: build/apps/brash schema > docs/scenes.md")
+  message(FATAL_ERROR "${PAGE} differs from `brash schema --page ${NAME}`; regenerate it: build/apps/brash schema --page ${NAME} > ${PAGE}")
 endif()
 message(STATUS "${PAGE} is the generated page")

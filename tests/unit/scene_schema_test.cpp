@@ -138,13 +138,22 @@ TEST(SceneSchema, KeysThatDoNotApplyAreListedWithTheReason) {
   EXPECT_TRUE(listed("structure.substeps (model = \"rigid\")"));
 }
 
-TEST(SceneSchema, ThePageListsEveryKey) {
-  const std::string page = app::schema::markdown();
+// The three pages together list every key, each section's heading on exactly one page.
+TEST(SceneSchema, ThePagesListEveryKey) {
+  const std::string pages[] = {app::schema::markdown("scenes"), app::schema::markdown("ice"),
+                               app::schema::markdown("structure")};
   int keys = 0;
-  for (const app::schema::Section& s : app::schema::sections())
+  for (const app::schema::Section& s : app::schema::sections()) {
+    int holding = 0;
+    for (const std::string& page : pages) holding += page.find("\n## " + s.title + "\n") != std::string::npos;
+    EXPECT_EQ(holding, 1) << s.path;
     for (const app::schema::Key& k : s.keys) {
-      EXPECT_NE(page.find("| `" + k.name + "` |"), std::string::npos) << s.path << "." << k.name;
+      bool found = false;
+      for (const std::string& page : pages)
+        found = found || page.find("| `" + k.name + "` |") != std::string::npos;
+      EXPECT_TRUE(found) << s.path << "." << k.name;
       ++keys;
     }
+  }
   EXPECT_GT(keys, 100);
 }

@@ -20,6 +20,7 @@ struct Commands {
   MeshCylinderOptions cylinder;
   ViewOptions view;
   std::string view_png;
+  std::string schema_page = "scenes";
   double view_time = -1.0;
   CLI::App *run_cmd = nullptr, *check_cmd = nullptr, *modal_cmd = nullptr, *study_cmd = nullptr,
            *stats_cmd = nullptr, *cylinder_cmd = nullptr, *schema_cmd = nullptr, *view_cmd = nullptr;
@@ -97,8 +98,10 @@ void add_mesh(CLI::App& app, Commands& c) {
   m->add_option("--waterline-band", cyl.waterline_band, "height of a refined band (group waterline), m");
   m->add_option("--waterline-z", cyl.waterline_z, "centre of the waterline band, m");
   m->add_option("-o,--output", cyl.output, "output .msh file")->required();
-  c.schema_cmd =
-      app.add_subcommand("schema", "print every scene key (docs/scenes.md, generated from the schema)");
+  c.schema_cmd = app.add_subcommand(
+      "schema", "print the scene keys of one page (docs/scenes.md, scenes-ice.md, scenes-structure.md)");
+  c.schema_cmd->add_option("--page", c.schema_page, "scenes (default), ice or structure")
+      ->check(CLI::IsMember({"scenes", "ice", "structure"}));
   c.view_cmd = app.add_subcommand("view", "write RUN_DIR/view.py, a ParaView state of the run's VTK series");
   c.view_cmd->add_option("run_dir", c.view.run_dir, "a run directory with vtk/particles.pvd")->required();
   c.view_cmd->add_option("--png", c.view_png, "render a frame to FILE headless through ParaView's pvpython");
@@ -127,7 +130,7 @@ int dispatch(Commands& c) {
     return view_command(c.view);
   }
   if (*c.schema_cmd) {
-    std::cout << schema::markdown();
+    std::cout << schema::markdown(c.schema_page);
     return 0;
   }
   return 0;

@@ -61,7 +61,9 @@ const std::vector<Section>& sections();
 // The section of `path` (dotted, N for an index); throws std::logic_error for an unknown one.
 const Section& section(const std::string& path);
 // docs/scenes.md.
-std::string markdown();
+// The generated key reference, one page: "scenes" (docs/scenes.md: every table but the ice bodies and
+// the structure), "ice" (docs/scenes-ice.md) or "structure" (docs/scenes-structure.md).
+std::string markdown(const std::string& page);
 
 }  // namespace schema
 }  // namespace brash::app
