@@ -100,6 +100,7 @@ brash_test(verification_dem_run LABEL verification_cli LIBS brash_app brash_test
 brash_test(verification_ice LABEL verification LIBS brash_app brash_test_support SOURCES
   verification/bonds_test.cpp
   verification/periodic_sheet_test.cpp
+  verification/turned_periodic_sheet_test.cpp
   verification/water_test.cpp
   verification/ice_field_test.cpp
   verification/hexagonal_sheet_test.cpp

@@ -327,10 +327,12 @@ FloeField generate_broken_field(const FloeFieldSpec& spec) {
 }
 
 LatticeBody build_lattice_body(const FloeField& field, const Region2& region, const LatticeBodySpec& spec) {
-  if ((spec.wrap[0] > 0 || spec.wrap[1] > 0) && (field.hexagonal || spec.angle != 0.0))
-    throw std::invalid_argument("a sheet closed across periodic faces needs the square lattice, not turned");
+  const auto is_period = [](const std::array<int, 2>& p) { return p[0] != 0 || p[1] != 0; };
+  const bool closed = is_period(spec.period[0]) || is_period(spec.period[1]);
+  if (closed && field.hexagonal)
+    throw std::invalid_argument("a sheet closed across periodic faces needs the square lattice");
   for (int a = 0; a < 2; ++a)
-    if (spec.wrap[a] > 0 && spec.wrap[a] < 3)
+    if (is_period(spec.period[a]) && std::hypot(spec.period[a][0], spec.period[a][1]) < 3.0)
       throw std::invalid_argument(
           "a sheet closed across periodic faces needs at least 3 cells along the axis");
   LatticeBody body;
@@ -341,12 +343,38 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
   const Eigen::Rotation2Dd turn(spec.angle);
   const Quat axes(Eigen::AngleAxisd(spec.angle, Vec3::UnitZ()));
   ParticleId id = spec.first_id;
+  const auto world = [&](int i, int j) {
+    const Vec2 p = lattice_centre(region, cell, i, j, hex);
+    return spec.angle != 0.0 ? Vec2(spec.pivot + turn * (p - spec.pivot)) : p;
+  };
   for (std::size_t f = 0; f < field.floes.size(); ++f) {
-    const Floe& floe = field.floes[f];
+    const Floe& whole = field.floes[f];
+    // Lattice index (i, j) → the cell's place in generation order, for the face-neighbour bonds.
+    std::vector<std::pair<std::array<int, 2>, int>> where;
+    const auto find_exact = [&where](int i, int j) -> int {
+      const auto it =
+          std::lower_bound(where.begin(), where.end(), std::make_pair(std::array<int, 2>{i, j}, -1));
+      return (it != where.end() && it->first[0] == i && it->first[1] == j) ? it->second : -1;
+    };
+    const auto index_cells = [&where](const std::vector<std::array<int, 2>>& cells) {
+      where.resize(cells.size());
+      for (std::size_t n = 0; n < cells.size(); ++n) where[n] = {cells[n], int(n)};
+      std::sort(where.begin(), where.end());
+    };
+    Floe trimmed;
+    if (closed) {  // a cell one period above another is its image: left out
+      index_cells(whole.cells);
+      for (const auto& c : whole.cells) {
+        bool image = false;
+        for (const auto& P : spec.period)
+          image = image || (is_period(P) && find_exact(c[0] - P[0], c[1] - P[1]) >= 0);
+        if (!image) trimmed.cells.push_back(c);
+      }
+    }
+    const Floe& floe = closed ? trimmed : whole;
     const ParticleId floe_first = id;
     for (const auto& c : floe.cells) {
-      Vec2 p = lattice_centre(region, cell, c[0], c[1], hex);
-      if (spec.angle != 0.0) p = spec.pivot + turn * (p - spec.pivot);
+      const Vec2 p = world(c[0], c[1]);
       for (int k = 0; k < spec.layers; ++k) {
         SphereInit s;
         s.id = id++;
@@ -365,16 +393,20 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
       }
     }
     if (!spec.bonded && !spec.rigid) continue;
-    // Lattice index (i, j) → the cell's place in generation order, for the face-neighbour bonds.
-    std::vector<std::pair<std::array<int, 2>, int>> where(floe.cells.size());
-    for (std::size_t n = 0; n < floe.cells.size(); ++n) where[n] = {floe.cells[n], int(n)};
-    std::sort(where.begin(), where.end());
+    index_cells(floe.cells);
+    // A neighbour beyond a periodic face of the region is its image's cell, one period back (or on).
+    const double lo[2] = {spec.faces.x0, spec.faces.y0}, hi[2] = {spec.faces.x1, spec.faces.y1};
     auto find = [&](int i, int j) -> int {
-      if (spec.wrap[0] >= 3 && i == spec.wrap[0]) i = 0;  // across a periodic face
-      if (spec.wrap[1] >= 3 && j == spec.wrap[1]) j = 0;
-      const auto it =
-          std::lower_bound(where.begin(), where.end(), std::make_pair(std::array<int, 2>{i, j}, -1));
-      return (it != where.end() && it->first[0] == i && it->first[1] == j) ? it->second : -1;
+      const int n = find_exact(i, j);
+      if (n >= 0 || !closed) return n;
+      const Vec2 p = world(i, j);
+      for (int a = 0; a < 2; ++a) {
+        const std::array<int, 2>& P = spec.period[std::size_t(a)];
+        if (!is_period(P)) continue;
+        if (p[a] > hi[a]) return find_exact(i - P[0], j - P[1]);
+        if (p[a] < lo[a]) return find_exact(i + P[0], j + P[1]);
+      }
+      return -1;
     };
     for (std::size_t n = 0; n < floe.cells.size(); ++n) {
       const int i = floe.cells[n][0], j = floe.cells[n][1];

@@ -110,7 +110,9 @@ TEST(PeriodicSheet, WhatCannotCloseIsRefused) {
                     "velocity = \"current\"\n" + keys + "[ice.bonds]");
   };
   expect_error("hexagonal", with("packing = \"hexagonal\"\n"), "packing = \"cubic\"");
-  expect_error("turned", with("lattice_angle = 45.0\n"), "lattice_angle = 0");
+  // Turned by 45° the 2 m box is 14.14 lattice diagonals (0.1 m·√2): not a lattice vector.
+  expect_error("turned", with("lattice_angle = 45.0\n"), "the box length must be a lattice vector");
+  expect_error("turned_names", with("lattice_angle = 45.0\n"), "n·0.141421 m");
   expect_error("pusher_along", with("pusher = { velocity = [0.0, 0.5, 0.0] }\n"),
                "a pusher along y and domain.periodic");
   expect_error("pusher_sides", with("pusher = { velocity = [0.5, 0.0, 0.0], sides = true }\n"),

@@ -70,11 +70,14 @@ void fit_front(std::vector<dem::SphereInit>& spheres, double R, double skin_radi
 }
 // A bonded level sheet whose region reaches both faces of a periodic axis closes on itself there:
 // its last cells bond to its first (docs/ice-bodies.md "Periodic sheets"). The region must then be
-// the box along that axis and hold a whole number of cells, so the seam has the lattice's pitch.
-std::array<int, 2> sheet_wrap(const Scene& scene, const IceSpec& body, const dem::Region2& region,
-                              double cell) {
-  std::array<int, 2> wrap{0, 0};
-  if (body.kind != IceKind::level) return wrap;
+// the box along that axis, and the box length a lattice vector, so the seam has the lattice's
+// pitch: a whole number of cells 2R, or for a lattice turned by θ, L·cos θ/2R and L·sin θ/2R whole
+// numbers (L = n·2R·√2 at 45°). Returns each periodic axis's lattice step (Δi, Δj).
+std::array<std::array<int, 2>, 2> sheet_period(const Scene& scene, const IceSpec& body,
+                                               const dem::Region2& region, double cell) {
+  std::array<std::array<int, 2>, 2> period{};
+  if (body.kind != IceKind::level) return period;
+  const double theta = body.lattice_angle * M_PI / 180.0;
   for (int a = 0; a < 2; ++a) {
     if (!scene.domain.periodic[std::size_t(a)]) continue;
     const std::array<double, 2>& box = a == 0 ? scene.domain.x : scene.domain.y;
@@ -82,23 +85,35 @@ std::array<int, 2> sheet_wrap(const Scene& scene, const IceSpec& body, const dem
     if (lo > box[0] + cell || hi < box[1] - cell) continue;  // an open sheet inside the box
     if (!body.bonded) continue;                              // loose cells: nothing to close
     const char* axis = a == 0 ? "x" : "y";
-    const double length = box[1] - box[0], n = length / cell;
+    const double length = box[1] - box[0];
     std::ostringstream os;
     os << body.where << ": region." << axis << " = [" << lo << ", " << hi
        << "] reaches the periodic faces of domain." << axis << " = [" << box[0] << ", " << box[1] << "]: ";
-    if (body.hexagonal || body.lattice_angle != 0.0)
-      throw InputError(os.str() +
-                       "a sheet closed across them needs packing = \"cubic\" and lattice_angle = 0");
-    const long whole = std::lround(n);
-    if (std::abs(lo - box[0]) > 1e-9 * length || std::abs(hi - box[1]) > 1e-9 * length ||
-        std::abs(n - double(whole)) > 1e-6 || whole < 3) {
-      os << "a sheet across them must span the box exactly and hold a whole number (at least 3) of cells 2R = "
-         << cell << " m (the box holds " << n << "; e.g. " << double(std::max(3L, whole)) * cell << " m)";
+    if (body.hexagonal) throw InputError(os.str() + "a sheet closed across them needs packing = \"cubic\"");
+    // The box length along the axis in the lattice's frame (turned back by θ), in cells.
+    const double di = (a == 0 ? std::cos(theta) : std::sin(theta)) * length / cell;
+    const double dj = (a == 0 ? -std::sin(theta) : std::cos(theta)) * length / cell;
+    const long wi = std::lround(di), wj = std::lround(dj);
+    const bool whole = std::abs(di - double(wi)) < 1e-6 && std::abs(dj - double(wj)) < 1e-6;
+    if (std::abs(lo - box[0]) > 1e-9 * length || std::abs(hi - box[1]) > 1e-9 * length || !whole ||
+        length / cell < 3.0 - 1e-9) {
+      if (theta == 0.0) {
+        const double n = length / cell;
+        os << "a sheet across them must span the box exactly and hold a whole number (at least 3) of cells 2R = "
+           << cell << " m (the box holds " << n << "; e.g. " << double(std::max(3L, std::lround(n))) * cell
+           << " m)";
+      } else {
+        os << "a sheet turned by lattice_angle = " << body.lattice_angle
+           << " across them must span the box exactly, and the box length must be a lattice vector: L·cos θ/2R "
+              "and L·sin θ/2R whole numbers (here "
+           << std::abs(a == 0 ? di : dj) << " and " << std::abs(a == 0 ? dj : di)
+           << "; at 45°, L = n·2R·√2 = n·" << cell * std::sqrt(2.0) << " m)";
+      }
       throw InputError(os.str());
     }
-    wrap[std::size_t(a)] = int(whole);
+    period[std::size_t(a)] = {int(wi), int(wj)};
   }
-  return wrap;
+  return period;
 }
 }  // namespace
 
@@ -151,7 +166,8 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
   ls.bond_params = bond_params_index;
   ls.first_id = first_id;
   ls.first_floe = first_floe;
-  ls.wrap = sheet_wrap(scene, body, region, cell);
+  ls.period = sheet_period(scene, body, region, cell);
+  ls.faces = region;
   const bool turn = body.kind == IceKind::level && body.lattice_angle != 0.0;
   if (turn) {
     ls.angle = body.lattice_angle * M_PI / 180.0;

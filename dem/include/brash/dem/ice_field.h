@@ -92,10 +92,12 @@ struct LatticeBodySpec {
   // about the z axis through `pivot`; 0 = the lattice along x and y.
   double angle = 0.0;
   Vec2 pivot = Vec2::Zero();
-  // A sheet that closes on itself across periodic faces (square lattice, not turned): wrap[a] = the
-  // number of lattice cells along axis a (at least 3) when the last cell's neighbour along a is the
-  // first; 0 = open edges.
-  std::array<int, 2> wrap{0, 0};
+  // A sheet that closes on itself across periodic faces (square lattice, turned or not): period[a] =
+  // the lattice step (Δi, Δj) from a cell to its image one box length further along world axis a,
+  // {0, 0} = open along a. A face neighbour missing beyond such a face is its image's cell; of two
+  // cells one period apart (both on the region's closed edges) the upper is left out.
+  std::array<std::array<int, 2>, 2> period{};
+  Region2 faces;  // with a period: the region in the world frame, its edges the periodic faces
 };
 
 struct LatticeBody {
