@@ -394,8 +394,11 @@ LatticeBody build_lattice_body(const FloeField& field, const Region2& region, co
     }
     if (!spec.bonded && !spec.rigid) continue;
     index_cells(floe.cells);
-    // A neighbour beyond a periodic face of the region is its image's cell, one period back (or on).
-    const double lo[2] = {spec.faces.x0, spec.faces.y0}, hi[2] = {spec.faces.x1, spec.faces.y1};
+    // A neighbour beyond a periodic face of the region is its image's cell, one period back (or on);
+    // so is one on the upper face (left out above as the image of one on the lower face).
+    const double tol = 1e-9 * cell;
+    const double lo[2] = {spec.faces.x0 + tol, spec.faces.y0 + tol},
+                 hi[2] = {spec.faces.x1 - tol, spec.faces.y1 - tol};
     auto find = [&](int i, int j) -> int {
       const int n = find_exact(i, j);
       if (n >= 0 || !closed) return n;

@@ -98,8 +98,9 @@ TEST(TurnedPeriodicSheet, ClosedSquareLatticesHaveEveryNeighbourAcrossTheFace) {
     const Census closed = census(sheet(k.p, k.q, k.n, true));
     const Census open = census(sheet(k.p, k.q, k.n, false));
     SCOPED_TRACE("lattice step (" + std::to_string(k.p) + ", " + std::to_string(k.q) + ")");
-    std::printf("step (%d, %d): %zu spheres, interior %d, open short %d of %d, closest %.6f\n", k.p, k.q,
-                sheet(k.p, k.q, k.n, true).body.spheres.size(), closed.interior, open.short_of_neighbours,
+    std::printf("step (%d, %d): %zu spheres (open %zu), interior %d, open short %d of %d, closest %.6f\n",
+                k.p, k.q, sheet(k.p, k.q, k.n, true).body.spheres.size(),
+                sheet(k.p, k.q, k.n, false).body.spheres.size(), closed.interior, open.short_of_neighbours,
                 open.interior, closed.closest);
     EXPECT_LT(closed.worst_length, 1e-9 * kCell);
     EXPECT_GT(closed.closest, kCell * (1.0 - 1e-9));
