@@ -143,7 +143,7 @@ FloeField generate_level_sheet(const Region2& region, double cell, const ColumnB
 }
 
 TurnedSheet generate_turned_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked,
-                                        double angle, bool hexagonal) {
+                                        double angle, bool hexagonal, std::array<bool, 2> closed) {
   TurnedSheet out;
   out.pivot = Vec2(0.5 * (region.x0 + region.x1), 0.5 * (region.y0 + region.y1));
   const Eigen::Rotation2Dd turn(angle);
@@ -156,10 +156,26 @@ TurnedSheet generate_turned_level_sheet(const Region2& region, double cell, cons
     L.x0 = std::min(L.x0, p.x()), L.x1 = std::max(L.x1, p.x());
     L.y0 = std::min(L.y0, p.y()), L.y1 = std::max(L.y1, p.y());
   }
+  if (hexagonal && (closed[0] || closed[1])) {
+    // A closed hexagonal sheet is the lattice's cells whose centres lie in the region: the bounding
+    // box grows past it, so that no shortened row or missing top row (make_lattice's fit to the
+    // region) leaves a gap at a seam, and is offset so that unturned (or quarter-turned) rows and
+    // columns lie R/2 and √3R/2 off the faces, away from the round-off at a face.
+    const double R = 0.5 * cell;
+    L.x0 -= 4.5 * R, L.x1 += 2.0 * cell;
+    L.y0 -= R + 1.5 * std::sqrt(3.0) * R, L.y1 += 2.0 * cell;
+  }
+  // Along a closed axis a centre is taken on [lo − tol, hi − tol): of a cell and its image one box
+  // length on, exactly one, whatever the round-off at the faces.
+  const double tol = 1e-9 * cell;
+  const Region2 pick{region.x0 - (closed[0] ? tol : 0.0), region.x1 - (closed[0] ? tol : 0.0),
+                     region.y0 - (closed[1] ? tol : 0.0), region.y1 - (closed[1] ? tol : 0.0)};
   const Vec2 pivot = out.pivot;
-  const ColumnBlocked turned = [&region, &blocked, turn, pivot](double x, double y) {
+  const ColumnBlocked turned = [pick, closed, &blocked, turn, pivot](double x, double y) {
     const Vec2 p = pivot + turn * (Vec2(x, y) - pivot);
-    return !region.contains(p.x(), p.y()) || (blocked && blocked(p.x(), p.y()));
+    const bool inside =
+        pick.contains(p.x(), p.y()) && !(closed[0] && p.x() >= pick.x1) && !(closed[1] && p.y() >= pick.y1);
+    return !inside || (blocked && blocked(p.x(), p.y()));
   };
   out.field = generate_level_sheet(L, cell, turned, hexagonal);
   out.field.ice_fraction = double(out.field.n_cells) *
@@ -329,8 +345,10 @@ FloeField generate_broken_field(const FloeFieldSpec& spec) {
 LatticeBody build_lattice_body(const FloeField& field, const Region2& region, const LatticeBodySpec& spec) {
   const auto is_period = [](const std::array<int, 2>& p) { return p[0] != 0 || p[1] != 0; };
   const bool closed = is_period(spec.period[0]) || is_period(spec.period[1]);
-  if (closed && field.hexagonal)
-    throw std::invalid_argument("a sheet closed across periodic faces needs the square lattice");
+  // On the hexagonal lattice (odd rows shifted by R) a step with an even Δj is a translation.
+  for (const auto& P : spec.period)
+    if (field.hexagonal && (P[1] & 1))
+      throw std::invalid_argument("a hexagonal sheet closed across periodic faces needs an even row step Δj");
   for (int a = 0; a < 2; ++a)
     if (is_period(spec.period[a]) && std::hypot(spec.period[a][0], spec.period[a][1]) < 3.0)
       throw std::invalid_argument(

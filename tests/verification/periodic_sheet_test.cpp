@@ -71,6 +71,34 @@ TEST(PeriodicSheet, TheGeneratorClosesEachColumnAcrossTheSeam) {
   EXPECT_EQ(checked_bonds("sheet_closed", kSheet), 1960);
 }
 
+// The hexagonal sheet across a y box of 12 row pairs (2.078 m = 12·2√3·R): 24 rows of 20 cells in
+// each layer, all bonded across the seam. Per layer 24·19 along the rows and 24·39 between
+// neighbouring rows (each of 20 cells to the two above it, less one at the row's open end), 1,392;
+// with the 480 between the layers, 3,264. It drifts through the faces intact and unstressed, as the
+// square sheet below.
+std::string hexagonal_sheet() {
+  std::string text =
+      replaced(kSheet, "y = [-1.0, 1.0]\n[water]", "y = [-1.03923048454, 1.03923048454]\n[water]");
+  text = replaced(text, "y = [-1.0, 1.0] }", "y = [-1.03923048454, 1.03923048454] }");
+  return replaced(text, "velocity = \"current\"\n[ice.bonds]",
+                  "velocity = \"current\"\npacking = \"hexagonal\"\n[ice.bonds]");
+}
+
+TEST(PeriodicSheet, AHexagonalSheetClosesAcrossTheSeamAndDriftsIntact) {
+  namespace t = brash::test;
+  const auto dir = t::fresh_dir("hex_sheet");
+  const auto scene = t::write_file(dir / "s.toml", hexagonal_sheet());
+  t::CommandResult r = t::run_brash("check " + scene.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ice.0: level, 1 floes, 960 spheres"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(", 3264 bonds"), std::string::npos) << r.output;
+  r = t::run_brash("run " + scene.string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto h = dir / "out" / "history.h5";
+  EXPECT_EQ(t::read_dataset(h, "/bonds/broken").values.back(), 0.0);
+  for (double e : t::read_dataset(h, "/energy/elastic").values) EXPECT_LT(e, 1e-3);
+}
+
 // Drifting 0.15 m along y in 0.3 s, the rows nearest the faces pass through them: no bond breaks, the sheet
 // keeps the current's speed (the kinetic energy ½·M·v² to 1e-3, M = 800 cells of 910·(0.1 m)³)
 // and the bonds stay unstressed (elastic energy below 1e-3 J: a bond across the seam measured
@@ -109,7 +137,9 @@ TEST(PeriodicSheet, WhatCannotCloseIsRefused) {
     return replaced(kSheet, "velocity = \"current\"\n[ice.bonds]",
                     "velocity = \"current\"\n" + keys + "[ice.bonds]");
   };
-  expect_error("hexagonal", with("packing = \"hexagonal\"\n"), "packing = \"cubic\"");
+  // Hexagonal: 2 m is 23.09 rows √3·R, not a whole number of row pairs 2√3·R.
+  expect_error("hexagonal", with("packing = \"hexagonal\"\n"), "even row step");
+  expect_error("hexagonal_names", with("packing = \"hexagonal\"\n"), "L = n·2√3·R = n·0.173205 m");
   // Turned by 45° the 2 m box is 14.14 lattice diagonals (0.1 m·√2): not a lattice vector.
   expect_error("turned", with("lattice_angle = 45.0\n"), "the box length must be a lattice vector");
   expect_error("turned_names", with("lattice_angle = 45.0\n"), "n·0.141421 m");

@@ -89,15 +89,26 @@ std::array<std::array<int, 2>, 2> sheet_period(const Scene& scene, const IceSpec
     std::ostringstream os;
     os << body.where << ": region." << axis << " = [" << lo << ", " << hi
        << "] reaches the periodic faces of domain." << axis << " = [" << box[0] << ", " << box[1] << "]: ";
-    if (body.hexagonal) throw InputError(os.str() + "a sheet closed across them needs packing = \"cubic\"");
-    // The box length along the axis in the lattice's frame (turned back by θ), in cells.
+    // The box length along the axis in the lattice's frame (turned back by θ), in columns 2R and rows
+    // (2R, or √3·R on the hexagonal lattice, where the row step must be even: its odd rows are shifted).
+    const double row = body.hexagonal ? 0.5 * std::sqrt(3.0) * cell : cell;
     const double di = (a == 0 ? std::cos(theta) : std::sin(theta)) * length / cell;
-    const double dj = (a == 0 ? -std::sin(theta) : std::cos(theta)) * length / cell;
+    const double dj = (a == 0 ? -std::sin(theta) : std::cos(theta)) * length / row;
     const long wi = std::lround(di), wj = std::lround(dj);
-    const bool whole = std::abs(di - double(wi)) < 1e-6 && std::abs(dj - double(wj)) < 1e-6;
+    const bool whole = std::abs(di - double(wi)) < 1e-6 && std::abs(dj - double(wj)) < 1e-6 &&
+                       !(body.hexagonal && (wj & 1L));
     if (std::abs(lo - box[0]) > 1e-9 * length || std::abs(hi - box[1]) > 1e-9 * length || !whole ||
         length / cell < 3.0 - 1e-9) {
-      if (theta == 0.0) {
+      if (body.hexagonal) {
+        const double step = a == 0 ? cell : 2.0 * row;  // unturned: columns along x, row pairs along y
+        const double n = length / step;
+        os << "a hexagonal sheet across them must span the box exactly, and the box length must be a lattice "
+              "vector with an even row step: L·cos θ/2R and L·sin θ/(√3·R) whole numbers, the second even "
+              "(here "
+           << std::abs(di) << " and " << std::abs(dj) << "; unturned, L = n·"
+           << (a == 0 ? "2R = n·" : "2√3·R = n·") << step << " m, e.g. "
+           << double(std::max(a == 0 ? 3L : 2L, std::lround(n))) * step << " m)";
+      } else if (theta == 0.0) {
         const double n = length / cell;
         os << "a sheet across them must span the box exactly and hold a whole number (at least 3) of cells 2R = "
            << cell << " m (the box holds " << n << "; e.g. " << double(std::max(3L, std::lround(n))) * cell
@@ -131,11 +142,16 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
       if (obstacles.blocks(dem::Vec3(x, y, z_bottom + R + cell * k), R)) return true;
     return false;
   };
+  const std::array<std::array<int, 2>, 2> period = sheet_period(scene, body, region, cell);
+  const std::array<bool, 2> closed{period[0] != std::array<int, 2>{}, period[1] != std::array<int, 2>{}};
+  // Turned sheets, and hexagonal sheets closed across a face, are the lattice's cells picked by centre.
+  const bool turn = body.kind == IceKind::level &&
+                    (body.lattice_angle != 0.0 || (body.hexagonal && (closed[0] || closed[1])));
   dem::TurnedSheet turned;
   try {
-    if (body.kind == IceKind::level && body.lattice_angle != 0.0) {
+    if (turn) {
       turned = dem::generate_turned_level_sheet(region, cell, blocked, body.lattice_angle * M_PI / 180.0,
-                                                body.hexagonal);
+                                                body.hexagonal, closed);
       out.field = std::move(turned.field);
     } else if (body.kind == IceKind::level) {
       out.field = dem::generate_level_sheet(region, cell, blocked, body.hexagonal);
@@ -166,9 +182,8 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
   ls.bond_params = bond_params_index;
   ls.first_id = first_id;
   ls.first_floe = first_floe;
-  ls.period = sheet_period(scene, body, region, cell);
+  ls.period = period;
   ls.faces = region;
-  const bool turn = body.kind == IceKind::level && body.lattice_angle != 0.0;
   if (turn) {
     ls.angle = body.lattice_angle * M_PI / 180.0;
     ls.pivot = turned.pivot;

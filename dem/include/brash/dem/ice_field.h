@@ -92,8 +92,9 @@ struct LatticeBodySpec {
   // about the z axis through `pivot`; 0 = the lattice along x and y.
   double angle = 0.0;
   Vec2 pivot = Vec2::Zero();
-  // A sheet that closes on itself across periodic faces (square lattice, turned or not): period[a] =
-  // the lattice step (Δi, Δj) from a cell to its image one box length further along world axis a,
+  // A sheet that closes on itself across periodic faces (turned or not): period[a] = the lattice
+  // step (Δi, Δj) from a cell to its image one box length further along world axis a (Δj even on the
+  // hexagonal lattice, whose odd rows are shifted),
   // {0, 0} = open along a. A face neighbour missing beyond such a face is its image's cell; of two
   // cells one period apart (both on the region's closed edges) the upper is left out.
   std::array<std::array<int, 2>, 2> period{};
@@ -114,8 +115,12 @@ struct TurnedSheet {
   Region2 lattice_region;
   Vec2 pivot = Vec2::Zero();
 };
+// `closed` (world x, y): the sheet closes across those faces of the region (LatticeBodySpec::period);
+// its centres are then taken on [lo, hi) along them, and a hexagonal sheet is every lattice cell whose
+// centre lies in the region (at θ = 0 too: build it with this function then).
 TurnedSheet generate_turned_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked,
-                                        double angle, bool hexagonal = false);
+                                        double angle, bool hexagonal = false,
+                                        std::array<bool, 2> closed = {false, false});
 
 LatticeBody build_lattice_body(const FloeField& field, const Region2& region, const LatticeBodySpec& spec);
 // Adds the body's spheres and bonds to a system before initialize().
