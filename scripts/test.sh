@@ -21,7 +21,8 @@ done
 if [ "$sanitize" = 1 ]; then
   cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DBRASH_SANITIZE=ON \
         -DBRASH_BUILD_BENCHMARKS=OFF >/dev/null
-  cmake --build "$root/build-asan" -j "$(nproc)"
+  # Only the programs the unit tests run (the verification programs are not run here).
+  cmake --build "$root/build-asan" -j "$(nproc)" --target unit_tests
   (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
      ctest --output-on-failure -j 2 -L unit)
 fi

@@ -26,9 +26,15 @@ endif()
 # Labels (ctest -L takes a regular expression): unit (fast; also run under the sanitizer build),
 # verification, and unit_cli / verification_cli for those that start the `brash` program, so
 # -L unit, -L verification and -L cli each select what they name.
+# `unit_tests` builds the programs of the unit and unit_cli tests alone (the sanitizer build of
+# scripts/test.sh builds just these).
+add_custom_target(unit_tests)
 function(brash_test name)
   cmake_parse_arguments(T "" "LABEL" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  if(T_LABEL MATCHES "^unit")
+    add_dependencies(unit_tests ${name})
+  endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   brash_target_defaults(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} ENVIRONMENT "${BRASH_TEST_ENV}" DISCOVERY_TIMEOUT 60)
