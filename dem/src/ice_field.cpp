@@ -166,15 +166,16 @@ TurnedSheet generate_turned_level_sheet(const Region2& region, double cell, cons
     L.y0 -= R + 1.5 * std::sqrt(3.0) * R, L.y1 += 2.0 * cell;
   }
   // Along a closed axis a centre is taken on [lo − tol, hi − tol): of a cell and its image one box
-  // length on, exactly one, whatever the round-off at the faces.
+  // length on, exactly one, whatever the round-off at the faces. Along an open one on [lo, hi].
   const double tol = 1e-9 * cell;
-  const Region2 pick{region.x0 - (closed[0] ? tol : 0.0), region.x1 - (closed[0] ? tol : 0.0),
-                     region.y0 - (closed[1] ? tol : 0.0), region.y1 - (closed[1] ? tol : 0.0)};
+  const auto within = [tol](double v, double lo, double hi, bool half_open) {
+    return half_open ? v >= lo - tol && v < hi - tol : v >= lo && v <= hi;
+  };
   const Vec2 pivot = out.pivot;
-  const ColumnBlocked turned = [pick, closed, &blocked, turn, pivot](double x, double y) {
+  const ColumnBlocked turned = [&region, closed, within, &blocked, turn, pivot](double x, double y) {
     const Vec2 p = pivot + turn * (Vec2(x, y) - pivot);
     const bool inside =
-        pick.contains(p.x(), p.y()) && !(closed[0] && p.x() >= pick.x1) && !(closed[1] && p.y() >= pick.y1);
+        within(p.x(), region.x0, region.x1, closed[0]) && within(p.y(), region.y0, region.y1, closed[1]);
     return !inside || (blocked && blocked(p.x(), p.y()));
   };
   out.field = generate_level_sheet(L, cell, turned, hexagonal);

@@ -48,7 +48,7 @@ Sheet make_sheet(bool hex, double deg, double W, std::array<int, 2> step, bool c
   Sheet s;
   s.width = W;
   s.neighbours = hex ? 6 : 4;
-  if (th == 0.0 && !(hex && closed)) {
+  if (th == 0.0 && !closed) {
     s.body = build_lattice_body(generate_level_sheet(region, kCell, {}, hex), region, b);
   } else {
     const TurnedSheet t = generate_turned_level_sheet(region, kCell, {}, th, hex, {false, closed});

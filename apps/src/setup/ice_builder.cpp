@@ -144,9 +144,8 @@ GeneratedBody generate_body(const Scene& scene, const IceSpec& body, const dem::
   };
   const std::array<std::array<int, 2>, 2> period = sheet_period(scene, body, region, cell);
   const std::array<bool, 2> closed{period[0] != std::array<int, 2>{}, period[1] != std::array<int, 2>{}};
-  // Turned sheets, and hexagonal sheets closed across a face, are the lattice's cells picked by centre.
-  const bool turn = body.kind == IceKind::level &&
-                    (body.lattice_angle != 0.0 || (body.hexagonal && (closed[0] || closed[1])));
+  // Turned sheets and sheets closed across a face are the lattice's cells picked by centre.
+  const bool turn = body.kind == IceKind::level && (body.lattice_angle != 0.0 || closed[0] || closed[1]);
   dem::TurnedSheet turned;
   try {
     if (turn) {

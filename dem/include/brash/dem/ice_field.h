@@ -117,7 +117,8 @@ struct TurnedSheet {
 };
 // `closed` (world x, y): the sheet closes across those faces of the region (LatticeBodySpec::period);
 // its centres are then taken on [lo, hi) along them, and a hexagonal sheet is every lattice cell whose
-// centre lies in the region (at θ = 0 too: build it with this function then).
+// centre lies in the region. Every sheet closed across a face is built with this function, at θ = 0
+// too (there a square sheet is generate_level_sheet's, cell for cell).
 TurnedSheet generate_turned_level_sheet(const Region2& region, double cell, const ColumnBlocked& blocked,
                                         double angle, bool hexagonal = false,
                                         std::array<bool, 2> closed = {false, false});
