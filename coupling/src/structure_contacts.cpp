@@ -67,11 +67,18 @@ double StructureContacts::omega2_bound(const dem::ParticleStore& P, const std::v
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (inv_mass[i] == 0.0) continue;
     const double r = P.radius[i];
-    const dem::NormalElastic el =
-        dem::spring_at_impact(law_, pairs_(P.material[i], material_), 1.0 / inv_mass[i], r, v);
+    // The stiffest springs (dem::spring_envelope: at impact or at the crushing cap over the cell's face)
+    // and a lattice cell's rolling spring (docs/physics-choices.md "Rolling resistance of lattice cells").
+    const dem::PairParams& pp = pairs_(P.material[i], material_);
+    const double face = pp.crushing() && pp.crush_face ? dem::cell_base_area(P.lattice[i], r) : 0.0;
+    const dem::NormalElastic el = dem::spring_envelope(law_, pp, 1.0 / inv_mass[i], r, v, face);
+    const double lever = dem::cell_rolling_lever(pp, P, i);
+    const double k_r =
+        dem::has_rolling(pp, lever) ? dem::rolling_lever(pp, r, lever).stiffness(el.normal_stiffness) : 0.0;
     // A rigid floe's sphere: inv_mass is its body's largest, rotation included; a free sphere turns too.
     const double tangential = P.rigid[i] ? inv_mass[i] : inv_mass[i] + r * r * P.inv_inertia[i];
-    best = std::max(best, std::max(el.normal_stiffness * inv_mass[i], el.tangential_stiffness * tangential));
+    best = std::max(best, std::max(el.normal_stiffness * inv_mass[i], el.tangential_stiffness * tangential) +
+                              (P.rigid[i] ? 0.0 : k_r * P.inv_inertia[i]));
   }
   return best;
 }

@@ -1,6 +1,9 @@
 // Time-step estimate of the spring network (docs/design/PHYSICS.md §1.4): ω_max² = λ_max(M⁻¹K) by matrix-free
 // power iteration on M^{-1/2} K M^{-1/2} over translational and rotational DOFs, with a 10 % margin,
-// never below the largest single-spring bound k·(1/m_i + 1/m_j + ℓ_i²/I_i + ℓ_j²/I_j). A contact
+// never below the largest single-spring bound k·(1/m_i + 1/m_j + ℓ_i²/I_i + ℓ_j²/I_j). A contact's
+// springs are its stiffest: at impact, or at its crushing cap where that is stiffer, with its rolling
+// spring; a bonded pair takes, mode by mode, the stiffer of its bond and the contact it becomes
+// when the bond breaks, so that the step holds once the sheet has failed. A contact
 // touching a rigid floe takes, on that side, the body's inverse mass at the contact point along the
 // contact normal, 1/m_eff = 1/M + (r×n)·I⁻¹·(r×n) (r from the body's centre), for its stiffness at
 // impact, its duration and its bound k_n·(w_i + w_j); its tangential bound and the walls, the
@@ -9,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "brash/dem/cell_shape.h"
 #include "brash/dem/dem_system.h"
 
 namespace brash::dem {
@@ -23,17 +27,22 @@ struct Spring {
 };
 
 struct SpringLaw {
-  double k_n = 0.0, k_t = 0.0, contact_time = 0.0, zeta = 0.0;
+  double k_n = 0.0, k_t = 0.0, k_r = 0.0, contact_time = 0.0, zeta = 0.0;
 };
 
+// The contact's stiffest springs (spring_envelope: at impact, or at its crushing cap over the crushing
+// face `face`), and the rolling spring at that normal stiffness with lever `cell_lever` (a lattice
+// cell's, or 0: the pair's μ_r·R*).
 template <class Law>
-SpringLaw spring_law_at_impact(const Law& law, const PairParams& pp, double m_star, double r_star, double v) {
+SpringLaw spring_law_at_impact(const Law& law, const PairParams& pp, double m_star, double r_star, double v,
+                               double face = 0.0, double cell_lever = 0.0) {
   SpringLaw s;
-  const NormalElastic el = spring_at_impact(law, pp, m_star, r_star, v);
+  const NormalElastic el = spring_envelope(law, pp, m_star, r_star, v, face);
   s.k_n = el.normal_stiffness;
   s.k_t = el.tangential_stiffness;
   s.contact_time = law.contact_time(pp.e_star, r_star, m_star, v, s.k_n);
   s.zeta = pp.gamma * Law::damping_factor;
+  if (has_rolling(pp, cell_lever)) s.k_r = rolling_lever(pp, r_star, cell_lever).stiffness(s.k_n);
   return s;
 }
 
@@ -69,6 +78,14 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
   double lambda_pair = 0.0;
   std::vector<Spring> springs;
   springs.reserve(list_.n_pairs() + n);
+  // A bonded pair's contact spring (its index in springs), which the bond's joins (below): the pair
+  // carries its bond, or once the bond breaks, a contact loaded up to its crushing cap.
+  std::vector<int> contact_of_pair(list_.n_pairs(), -1);
+  auto face_of = [&](const PairParams& pp, int i, int j) {  // the crushing face (force_passes.cpp)
+    if (!pp.crushing() || !pp.crush_face) return 0.0;
+    const double a = cell_base_area(P.lattice[i], P.radius[i]);
+    return j < 0 ? a : std::min(a, cell_base_area(P.lattice[j], P.radius[j]));
+  };
 
   auto bound = [&](const Spring& s) {
     const double ii = P.inv_mass[s.i], ti = P.inv_inertia[s.i];
@@ -86,9 +103,11 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           const Vec3 x_j = list_.shift.empty() ? P.x[j] : Vec3(P.x[j] + list_.shift[p]);  // periodic image
           const double inv_sum = P.inv_mass[i] + P.inv_mass[j];
           if (inv_sum == 0.0) continue;
-          if (!net_.pair_bonded.empty() && net_.pair_bonded[p]) continue;  // a bond carries the pair (below)
+          const bool bonded = !net_.pair_bonded.empty() && net_.pair_bonded[p];
           const double r_star = P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]);
-          if (member(i) || member(j)) {  // a contact between bodies: their effective masses
+          const PairParams& pp = pairs_(P.material[i], P.material[j]);
+          if (member(i) || member(j)) {
+            if (bonded) continue;  // a contact between bodies: their effective masses
             const Vec3 nij = (x_j - P.x[i]).normalized();
             const double wi = member(i)
                                   ? effective_inverse_mass(bodies_[std::size_t(body_of[std::size_t(i)])],
@@ -98,8 +117,8 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
                                   ? effective_inverse_mass(bodies_[std::size_t(body_of[std::size_t(j)])],
                                                            P.x[j] - P.radius[j] * nij, nij)
                                   : P.inv_mass[j];
-            const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[j]),
-                                                      1.0 / (wi + wj), r_star, impact_speed);
+            const SpringLaw sl =
+                spring_law_at_impact(law, pp, 1.0 / (wi + wj), r_star, impact_speed, face_of(pp, i, j));
             const double ti = member(i) ? w_max[std::size_t(i)]
                                         : P.inv_mass[i] + P.radius[i] * P.radius[i] * P.inv_inertia[i];
             const double tj = member(j) ? w_max[std::size_t(j)]
@@ -111,9 +130,10 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
             ++est.n_body_springs;
             continue;
           }
-          const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[j]), 1.0 / inv_sum,
-                                                    r_star, impact_speed);
-          Spring s{i, j, (x_j - P.x[i]).normalized(), P.radius[i], P.radius[j], sl.k_n, sl.k_t};
+          const SpringLaw sl = spring_law_at_impact(law, pp, 1.0 / inv_sum, r_star, impact_speed,
+                                                    face_of(pp, i, j), cell_rolling_lever(pp, P, i, j));
+          const Spring s{i, j, (x_j - P.x[i]).normalized(), P.radius[i], P.radius[j], sl.k_n, sl.k_t, sl.k_r};
+          if (bonded) contact_of_pair[p] = int(springs.size());
           springs.push_back(s);
           lambda_pair = std::max(lambda_pair, bound(s));
           est.contact_time = std::min(est.contact_time, sl.contact_time);
@@ -127,9 +147,19 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           if (P.inv_mass[i] + P.inv_mass[j] == 0.0) continue;
           const Vec3 d = bond_x_b(k) - P.x[i];
           const double half = 0.5 * d.norm();
-          Spring s{i, j, d.normalized(), half, half, b.k_n, b.k_s, std::max(b.k_b, b.k_t)};
-          springs.push_back(s);
-          lambda_pair = std::max(lambda_pair, bound(s));
+          const Spring s{i, j, d.normalized(), half, half, b.k_n, b.k_s, std::max(b.k_b, b.k_t)};
+          const int c =
+              net_.slot.empty() || net_.slot[k] < 0 ? -1 : contact_of_pair[std::size_t(net_.slot[k])];
+          if (c >= 0) {  // the envelope of the bond and its pair's contact: the stiffer in every mode
+            Spring& e = springs[std::size_t(c)];
+            e.k_n = std::max(e.k_n, s.k_n);
+            e.k_t = std::max(e.k_t, s.k_t);
+            e.k_r = std::max(e.k_r, s.k_r);
+            lambda_pair = std::max(lambda_pair, bound(e));
+          } else {
+            springs.push_back(s);
+            lambda_pair = std::max(lambda_pair, bound(s));
+          }
           est.zeta = std::max(est.zeta, net_.params[b.params].damping_ratio);
         }
         for (std::size_t i = 0; i < n; ++i) {
@@ -145,14 +175,16 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
             const double w = w_max[i];
             for (const Wall& wall : walls_) {
               if (wall.distance(P.x[i]) >= r + skin_) continue;
+              const PairParams& pw = pairs_(P.material[i], wall.material);
               const SpringLaw sl =
-                  spring_law_at_impact(law, pairs_(P.material[i], wall.material), 1.0 / w, r, impact_speed);
+                  spring_law_at_impact(law, pw, 1.0 / w, r, impact_speed, face_of(pw, int(i), -1));
               lambda_pair = std::max(lambda_pair, std::max(sl.k_n, sl.k_t) * w);
               est.contact_time = std::min(est.contact_time, sl.contact_time);
               est.zeta = std::max(est.zeta, sl.zeta);
             }
-            const SpringLaw sl = spring_law_at_impact(law, pairs_(P.material[i], P.material[i]), 0.5 / w,
-                                                      0.5 * r, impact_speed);
+            const PairParams& pl = pairs_(P.material[i], P.material[i]);
+            const SpringLaw sl =
+                spring_law_at_impact(law, pl, 0.5 / w, 0.5 * r, impact_speed, face_of(pl, int(i), int(i)));
             lambda_pair = std::max(lambda_pair, std::max(sl.k_n, sl.k_t) * 2.0 * w);
             est.contact_time = std::min(est.contact_time, sl.contact_time);
             est.zeta = std::max(est.zeta, sl.zeta);
@@ -162,20 +194,24 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
           // Walls within the skin.
           for (const Wall& w : walls_) {
             if (w.distance(P.x[i]) >= r + skin_) continue;
-            const SpringLaw sl =
-                spring_law_at_impact(law, pairs_(P.material[i], w.material), m, r, impact_speed);
-            Spring s{int(i), -1, -w.normal, r, 0.0, sl.k_n, sl.k_t};
+            const PairParams& pw = pairs_(P.material[i], w.material);
+            const SpringLaw sl = spring_law_at_impact(law, pw, m, r, impact_speed, face_of(pw, int(i), -1),
+                                                      cell_rolling_lever(pw, P, i));
+            const Spring s{int(i), -1, -w.normal, r, 0.0, sl.k_n, sl.k_t, sl.k_r};
             springs.push_back(s);
             lambda_pair = std::max(lambda_pair, bound(s));
             est.contact_time = std::min(est.contact_time, sl.contact_time);
             est.zeta = std::max(est.zeta, sl.zeta);
           }
           // A contact with its like (any particle may meet one), as a bound only.
+          const PairParams& pl = pairs_(P.material[i], P.material[i]);
           const SpringLaw sl =
-              spring_law_at_impact(law, pairs_(P.material[i], P.material[i]), 0.5 * m, 0.5 * r, impact_speed);
+              spring_law_at_impact(law, pl, 0.5 * m, 0.5 * r, impact_speed, face_of(pl, int(i), int(i)),
+                                   cell_rolling_lever(pl, P, i, i));
           const double ti = P.inv_inertia[i];
           lambda_pair = std::max(lambda_pair, std::max(sl.k_n * 2.0 * P.inv_mass[i],
-                                                       sl.k_t * (2.0 * P.inv_mass[i] + 2.0 * r * r * ti)));
+                                                       sl.k_t * (2.0 * P.inv_mass[i] + 2.0 * r * r * ti)) +
+                                                  sl.k_r * 2.0 * ti);
           est.contact_time = std::min(est.contact_time, sl.contact_time);
           est.zeta = std::max(est.zeta, sl.zeta);
         }

@@ -1,8 +1,12 @@
 // Rolling resistance of lattice cells (docs/physics-choices.md "Rolling resistance of lattice
 // cells"; contact_params.h cell_rolling_lever). A cell stands for a cube of ice of half-width R: it
-// resists rolling as model C of Ai et al. (2011) with the lever ℓ_r = R in place of μ_r·R*.
-// - The kernel: turned at a constant rate, the rolling spring grows as 2.25·k_n·ℓ²·ω·t (1e-12)
-//   and stops at the limit ℓ·F_n (1e-12).
+// resists rolling as model C of Ai et al. (2011) with the lever ℓ_r = R in place of μ_r·R* and the
+// spring of the cell's face (Jiang, Yu & Harris 2005): a face of width B = 2R carrying k_n uniformly.
+// - The kernel: turned at a constant rate, the rolling spring grows as k_r·ω·t with k_r the face's
+//   rotational stiffness, summed here over a 2,000 × 2,000 grid of springs k_n/N² at their offsets
+//   from the axis (the closed form k_n·B²/12, and the kernel's spring, within 1e-6; the wind-up
+//   follows the kernel's spring to 1e-12), and stops at
+//   the limit ℓ·F_n (1e-12), where the resultant reaches the face's edge.
 // - A spinning cube on a frictionless floor: the mobilised moment R·m·g stops it after
 //   t* = I·ω₀/(R·m·g), having turned θ* = I·ω₀²/(2R·m·g), each within 1 %; the energy balance
 //   closes (1e-3 of the spin energy). A free sphere, or a cell with cell_rolling off, keeps
@@ -21,7 +25,18 @@ namespace {
 
 constexpr double kRho = 910.0, kE = 1e8, kNu = 0.3, kR = 0.05, kG = 9.81;
 
-TEST(CellRolling, KernelSpringGrowsAtTwoPointTwoFiveKnLSquaredAndStopsAtLeverTimesFn) {
+// The rotational stiffness about the face's y axis of a square face of side B whose normal
+// stiffness k_n is spread over N × N equal springs at the cells' centres: Σ (k_n/N²)·x².
+double face_rotational_stiffness(double kn, double B, int N) {
+  double sum = 0.0;
+  for (int a = 0; a < N; ++a) {
+    const double x = -0.5 * B + (a + 0.5) * B / N;
+    sum += N * (kn / (double(N) * N)) * x * x;  // the N springs of column a, all at offset x
+  }
+  return sum;
+}
+
+TEST(CellRolling, KernelSpringIsTheFacesRotationalStiffnessAndStopsAtLeverTimesFn) {
   PairParams pp;
   pp.rolling_damping = 0.3;
   pp.cell_rolling = true;
@@ -32,7 +47,10 @@ TEST(CellRolling, KernelSpringGrowsAtTwoPointTwoFiveKnLSquaredAndStopsAtLeverTim
   ASSERT_EQ(b.rolling_lever, kR);
   EXPECT_EQ(cell_rolling_lever(pp, false, kR), 0.0);  // not a pair of cells: the pair's μ_r (0)
   const double kn = 2e6, fn = 50.0, dt = 1e-5, w = 2.0;
-  const double kr = 2.25 * kn * kR * kR;
+  const double kr_face = face_rotational_stiffness(kn, 2.0 * kR, 2000);
+  EXPECT_NEAR(kr_face, kn * 4.0 * kR * kR / 12.0, 1e-6 * kr_face);  // Jiang et al.'s k_n·B²/12
+  const double kr = kFaceRollingCoefficient * kn * kR * kR;
+  EXPECT_NEAR(kr, kr_face, 1e-6 * kr_face);
   Vec3 rolling = Vec3::Zero();
   const Vec3 n = Vec3::UnitZ(), wi(w, 0.0, 0.0);
   const int below = int(std::floor(kR * fn / (kr * w * dt))) - 1;
@@ -100,17 +118,17 @@ Spin spin_on_floor(bool lattice, bool cell_rolling, double w0, double duration) 
 }
 
 // Model C's damper acts, uncapped, while the spring winds up to the limit: at the settled contact it
-// takes c_r·M/(k_r·I) ≈ 0.26 rad/s off the spin whatever ω₀ (c_r = 2η_r·√(I_r·k_r)); at ω₀ = 50 rad/s
-// that is 0.5 %, inside the tolerance.
+// takes c_r·M/(k_r·I) ≈ 0.68 rad/s off the spin whatever ω₀ (c_r = 2η_r·√(I_r·k_r)); at ω₀ = 150 rad/s
+// that is 0.45 %, inside the tolerance.
 TEST(CellRolling, SpinningCubeOnAFloorStopsAtTheMobilisedMomentsClosedForm) {
-  const double w0 = 50.0;
+  const double w0 = 150.0;
   const double m = kRho * 8.0 * kR * kR * kR, inertia = 2.0 / 3.0 * m * kR * kR;
   const double moment = kR * m * kG;
   const double t_stop = inertia * w0 / moment;
   const Spin cube = spin_on_floor(true, true, w0, 1.5 * t_stop);
   ASSERT_GT(cube.stop_time, 0.0) << "the cube kept spinning";
   EXPECT_NEAR(cube.stop_time, t_stop, 0.01 * t_stop);
-  // The spring's wind-up adds M/(2k_r) ≈ 1e-4 rad, under 1e-4 of θ*.
+  // The spring's wind-up adds M/(2k_r) ≈ 7e-4 rad, under 1e-4 of θ*.
   const double theta = inertia * w0 * w0 / (2.0 * moment);
   EXPECT_NEAR(cube.angle, theta, 0.01 * theta);
   EXPECT_LT(std::abs(cube.residual), 1e-3 * cube.spin_energy);

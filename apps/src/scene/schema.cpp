@@ -204,7 +204,8 @@ void add_materials_contact(std::vector<Section>& s) {
            flag("cell_rolling", true,
                 "lattice cells (not of rigid floes) resist rolling against each other, walls and the "
                 "structure as the cubes or prisms they stand for: the moment is limited at F_n·R and "
-                "its spring is 2.25·k_n·R², model C with μ_r·R* = R (docs/physics-choices.md "
+                "its spring is the face's, k_n·R²/3 (model C with μ_r·R* = R and the spring of Jiang "
+                "et al. 2005; docs/physics-choices.md "
                 "\"Rolling resistance of lattice cells\"); false: rolling_friction for them too"),
            other("pair", "array of tables", Computed{"[]"}, "per-pair overrides, `[[contact.pair]]` below"),
        }});

@@ -10,7 +10,8 @@
 //             (on slip ξ is rescaled so |k_t ξ| = μF_n)
 // Rolling:    Ai, Chen, Rotter & Ooi (2011), Powder Technol. 206:269, model C (elastic–plastic
 //             spring–dashpot): k_r = 2.25 k_n μ_r² R*², |M_k| ≤ μ_r R* F_n, damping
-//             C_r = 2η_r√(I_r k_r), switched off while the spring torque is at its limit.
+//             C_r = 2η_r√(I_r k_r), switched off while the spring torque is at its limit; a
+//             lattice cell's face: |M_k| ≤ R F_n and k_r = k_n R²/3 (contact_params.h RollingLever).
 // Crushing:   where the pair has a crushing pressure p_c (docs/failure-laws.md "Local
 //             crushing"), the elastic force acts on the elastic overlap δ − δ_p and is capped at
 //             p_c·A: A = the face of the cell the spheres stand for, (2·min R)² ("face"), or the
@@ -70,7 +71,7 @@ struct ContactBody {
   // (a cell crushed to its centre against the structure; docs/failure-laws.md "Crushed-through
   // cells"); only read with crushing.
   double plastic_max = std::numeric_limits<double>::infinity();
-  // ℓ_r, m: the rolling moment's limit is ℓ_r·F_n and its spring 2.25·k_n·ℓ_r² (model C's μ_r·R*);
+  // ℓ_r, m: the rolling moment's limit is ℓ_r·F_n and its spring k_n·ℓ_r²/3 (the cell's face);
   // 0: μ_r·R* of the pair (cell_rolling_lever() in contact_params.h gives a lattice cell's).
   double rolling_lever = 0.0;
 };

@@ -62,17 +62,23 @@ inline double cell_rolling_lever(const PairParams& p, const ParticleStore& P, st
 inline bool has_rolling(const PairParams& p, double cell_lever) {
   return cell_lever > 0.0 || p.rolling_friction > 0.0;
 }
-// Model C's lever as the product μ·ρ: (μ_r, R*) of the pair, or (1, ℓ_r) with a cell's lever; the
-// spring is 2.25·k_n·μ²·ρ² and the limit μ·ρ·F_n (the factor 1 leaves the cell's products exact).
+// Model C's lever as the product μ·ρ: (μ_r, R*) of the pair, or (1, ℓ_r) with a cell's lever, and
+// the spring's coefficient c, k_r = c·k_n·μ²·ρ²: model C's 2.25 for spheres (Ai et al. 2011), and
+// 1/3 for a cell's face, the rotational stiffness of a face of width 2ℓ_r carrying the normal
+// stiffness uniformly, k_n·(2ℓ_r)²/12 (Jiang, Yu & Harris 2005, Comput. Geotech. 32:340–357;
+// docs/physics-choices.md "Rolling resistance of lattice cells"). The limit is μ·ρ·F_n.
 struct RollingLever {
   double mu = 0.0, radius = 0.0;
+  double coefficient = 2.25;
   double stiffness(double normal_stiffness) const {
-    return 2.25 * normal_stiffness * mu * mu * radius * radius;
+    return coefficient * normal_stiffness * mu * mu * radius * radius;
   }
   double limit(double normal_force) const { return mu * radius * normal_force; }
 };
+inline constexpr double kFaceRollingCoefficient = 1.0 / 3.0;
 inline RollingLever rolling_lever(const PairParams& p, double r_star, double cell_lever) {
-  return cell_lever > 0.0 ? RollingLever{1.0, cell_lever} : RollingLever{p.rolling_friction, r_star};
+  return cell_lever > 0.0 ? RollingLever{1.0, cell_lever, kFaceRollingCoefficient}
+                          : RollingLever{p.rolling_friction, r_star};
 }
 
 class PairTable {
