@@ -395,7 +395,9 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
           body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;
         const dem::PairParams& pp = pairs_(P.material[i], material_);
         body.rolling_lever = dem::cell_rolling_lever(pp, P, std::size_t(i));
-        const dem::ContactKinematics kin{v_pred[i], w_pred[i], vs, Vec3::Zero()};
+        // The structure's side moves as the structure integrates it: no kick on that side.
+        const dem::ContactKinematics kin{v_pred[i],    w_pred[i],          vs,
+                                         Vec3::Zero(), v_pred[i] - P.v[i], w_pred[i] - P.w[i]};
         dem::ContactResult res;
         contact_force(law, pp, g, kin, body, dt, ch, res);
         new_hist.push_back({p, ch});

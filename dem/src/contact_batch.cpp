@@ -18,24 +18,26 @@ template <class Law, bool kCrush>
   const int n = B.size;
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
-    const CoreContact in{V3{B.nx[c], B.ny[c], B.nz[c]},
-                         B.overlap[c],
-                         B.lever_i[c],
-                         B.lever_j[c],
-                         B.m_star[c],
-                         B.r_star[c],
-                         V3{B.vix[c], B.viy[c], B.viz[c]},
-                         V3{B.wix[c], B.wiy[c], B.wiz[c]},
-                         V3{B.vjx[c], B.vjy[c], B.vjz[c]},
-                         V3{B.wjx[c], B.wjy[c], B.wjz[c]},
-                         B.e_star[c],
-                         B.g_star[c],
-                         B.gamma[c],
-                         B.friction[c],
-                         B.tds[c],
-                         B.crush[c],
-                         B.crush_area[c],
-                         std::numeric_limits<double>::infinity()};
+    CoreContact in{V3{B.nx[c], B.ny[c], B.nz[c]},
+                   B.overlap[c],
+                   B.lever_i[c],
+                   B.lever_j[c],
+                   B.m_star[c],
+                   B.r_star[c],
+                   V3{B.vix[c], B.viy[c], B.viz[c]},
+                   V3{B.wix[c], B.wiy[c], B.wiz[c]},
+                   V3{B.vjx[c], B.vjy[c], B.vjz[c]},
+                   V3{B.wjx[c], B.wjy[c], B.wjz[c]},
+                   B.e_star[c],
+                   B.g_star[c],
+                   B.gamma[c],
+                   B.friction[c],
+                   B.tds[c],
+                   B.crush[c],
+                   B.crush_area[c],
+                   std::numeric_limits<double>::infinity()};
+    in.kick_v_i = V3{B.kvix[c], B.kviy[c], B.kviz[c]}, in.kick_w_i = V3{B.kwix[c], B.kwiy[c], B.kwiz[c]};
+    in.kick_v_j = V3{B.kvjx[c], B.kvjy[c], B.kvjz[c]}, in.kick_w_j = V3{B.kwjx[c], B.kwjy[c], B.kwjz[c]};
     V3 xi{B.xix[c], B.xiy[c], B.xiz[c]};
     double plastic = B.plastic[c];
     const CoreResult r = contact_core<Law, kCrush>(law, in, dt, xi, plastic);

@@ -190,6 +190,8 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
   const int* const material = P.material.data();
   const Vec3* const vp = v_pred_.data();
   const Vec3* const wp = w_pred_.data();
+  const Vec3* const vh = P.v.data();  // the half-step velocities: vp − vh is the half kick
+  const Vec3* const wh = P.w.data();
   const Vec3* const shift = list_.shift.empty() ? nullptr : list_.shift.data();  // periodic images
   std::uint8_t* const touch = pair_touch_.data();
   const std::uint8_t* const bonded = net_.pair_bonded.data();
@@ -234,7 +236,8 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
           const double rj =
               P.inv_inertia[j] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[j] + lj * lj / P.inv_mass[j]) : 0.0;
           body.rolling_inertia = (ri + rj) > 0.0 ? 1.0 / (ri + rj) : 0.0;
-          add_rolling_resistance(pp, B.normal(c), B.w_i(c), B.w_j(c), body, B.sn[c], dt, roll[p], res);
+          add_rolling_resistance(pp, B.normal(c), B.w_i(c), B.w_j(c), body, B.sn[c], dt, roll[p], res,
+                                 B.kick_w_i(c), B.kick_w_j(c));
         }
       }
       if (i != row) {
@@ -299,7 +302,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
           crushing ? std::min(cell_base_area(cell[i], r_i), cell_base_area(cell[j], radius[j])) : 0.0;
       B.push_pair(p, int(i), j, x_i, x_j, r_i, radius[j], inv_m_i, inv_mass[j], vp[i], wp[i], vp[j], wp[j],
                   xi[p], pair_table[material[i] * n_materials + material[j]], crushing ? plastic[p] : 0.0,
-                  face);
+                  face, Kicks{vp[i] - vh[i], wp[i] - wh[i], vp[j] - vh[j], wp[j] - wh[j]});
     }
   }
   flush();
@@ -430,7 +433,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
           if (P.inv_inertia[i] > 0.0)
             body.rolling_inertia = 1.0 / P.inv_inertia[i] + B.lever_i[c] * B.lever_i[c] * B.m_star[c];
           add_rolling_resistance(pp, B.normal(c), B.w_i(c), Vec3::Zero(), body, B.sn[c], dt, hist.rolling,
-                                 res);
+                                 res, B.kick_w_i(c));
         }
       }
       P.f[i] += res.force_i;
@@ -463,7 +466,8 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     wall_touch_[wi][i] = 1;
     if (B.full()) flush_walls();
     B.push_contact(wi, int(i), -1, g, body, v_pred_[i], w_pred_[i], wall.velocity, Vec3::Zero(),
-                   wall_hist_[wi][i].xi, pairs_(P.material[i], wall.material), wall_hist_[wi][i].plastic);
+                   wall_hist_[wi][i].xi, pairs_(P.material[i], wall.material), wall_hist_[wi][i].plastic,
+                   Kicks{v_pred_[i] - P.v[i], w_pred_[i] - P.w[i]});
   };
   // The arrays' addresses in locals (see pair_block).
   Vec3* const f = P.f.data();

@@ -125,3 +125,44 @@ TEST(TimeStep, CellRollingSpringInTheBound) {
     EXPECT_LE(e.omega_power, e.omega_pair * (1.0 + 1e-9)) << rolling;
   }
 }
+
+// A sphere resting on a floor with linear springs (k_t = k_n, no damping, no slip) and a tangential
+// velocity: its tangential spring with the sphere's rotation is one undamped mode,
+// ω_t² = k_t·(1/m + R²/I). The spring advances by the drift's displacement (ContactKinematics), so
+// velocity Verlet's limit holds: stable below ω_t·dt = 2 (at 1.9 the speed never exceeds its start
+// by 1 %), unstable above (at 2.1 it grows past 10×), and the oscillation keeps its amplitude (at
+// ω_t·dt = 0.5, within 1 % over its last 2,000 steps of 20,000). Advanced by the predicted velocity
+// instead, the same mode was stable only to √2 and lost e^(−π·ω_t·dt) of its energy per period.
+TEST(TimeStep, TangentialSpringKeepsTheCentralDifferenceLimitAndItsAmplitude) {
+  const double r = 0.01, m = 0.01, k = 1e5, v0 = 1e-3;
+  const double omega_t = std::sqrt(k * (1 / m + r * r / (0.4 * m * r * r)));
+  auto largest_speed = [&](double omega_dt, int from) {
+    DemSettings s = linear_settings();
+    s.contact.parameters["tangential_ratio"] = 1.0;
+    s.gravity = Vec3(0, 0, -9.81);
+    Material mat = linear_material();
+    mat.friction = 1e3;
+    Material floor = mat;
+    floor.name = "floor";
+    DemSystem sys({mat, floor}, s);
+    SphereInit p;
+    p.position = Vec3(0, 0, r - m * 9.81 / k);
+    p.radius = r;
+    p.mass = m;
+    p.inertia = 0.4 * m * r * r;
+    p.velocity = Vec3(v0, 0, 0);
+    sys.add_sphere(p);
+    sys.add_wall(Wall{Vec3::Zero(), Vec3::UnitZ(), 1});
+    sys.initialize();
+    sys.set_dt(omega_dt / omega_t);
+    double v_max = 0.0;
+    for (int step = 0; step < 20000; ++step) {
+      sys.step();
+      if (step >= from) v_max = std::max(v_max, sys.particles().v[0].norm());
+    }
+    return v_max;
+  };
+  EXPECT_LT(largest_speed(1.9, 0), 1.01 * v0);
+  EXPECT_GT(largest_speed(2.1, 0), 10.0 * v0);
+  EXPECT_NEAR(largest_speed(0.5, 18000), v0, 0.01 * v0);
+}

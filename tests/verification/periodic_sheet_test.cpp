@@ -99,23 +99,6 @@ TEST(PeriodicSheet, AHexagonalSheetClosesAcrossTheSeamAndDriftsIntact) {
   for (double e : t::read_dataset(h, "/energy/elastic").values) EXPECT_LT(e, 1e-3);
 }
 
-// A hexagonal sheet with crushing and cell rolling at dt_safety 0.5 (the level-ice scenes') is warned
-// about, naming the key; at 0.25 it is not (docs/physics-choices.md §33: such a sheet went unstable at 0.5).
-TEST(PeriodicSheet, AHexagonalCrushingSheetAboveAQuarterDtSafetyIsWarnedAbout) {
-  namespace t = brash::test;
-  const auto dir = t::fresh_dir("hex_crushing");
-  std::string text = replaced(hexagonal_sheet(), "friction = 0.3\n[[ice]]",
-                              "friction = 0.3\ncrushing_pressure = 1.5e6\n[[ice]]");
-  text = replaced(text, "duration = 0.3\n", "duration = 0.3\ndt_safety = 0.5\n");
-  const auto scene = t::write_file(dir / "s.toml", text);
-  t::CommandResult r = t::run_brash("check " + scene.string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("needs run.dt_safety <= 0.25"), std::string::npos) << r.output;
-  r = t::run_brash("check " + scene.string() + " --set run.dt_safety=0.25");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(r.output.find("needs run.dt_safety"), std::string::npos) << r.output;
-}
-
 // Drifting 0.15 m along y in 0.3 s, the rows nearest the faces pass through them: no bond breaks, the sheet
 // keeps the current's speed (the kinetic energy ½·M·v² to 1e-3, M = 800 cells of 910·(0.1 m)³)
 // and the bonds stay unstressed (elastic energy below 1e-3 J: a bond across the seam measured

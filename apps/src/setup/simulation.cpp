@@ -237,25 +237,6 @@ void initialize(const Scene& scene, Simulation& sim) {
   for (IceRecycler& r : sim.recyclers) r.apply(*sim.system, sim.ids, sim.floe_body);
 }
 
-namespace {
-// The time-step estimate does not take the cells' rolling springs (2.25·k_n·R²), and crushing
-// contacts reach stiffnesses beyond the impact's (at the cap about 3×, past δ_p,max more): a
-// hexagonal cell has six rolling contacts, and a hexagonal sheet crushing at dt_safety 0.5 went
-// unstable (docs/physics-choices.md §33). Said once, where the step is chosen.
-void warn_hexagonal_crushing(const Scene& scene) {
-  if (scene.run.dt || !(scene.run.dt_safety > 0.25) || !scene.contact.cell_rolling) return;
-  for (const IceSpec& b : scene.ice) {
-    if (!b.hexagonal || !std::isfinite(scene.materials[std::size_t(b.material)].crushing_pressure)) continue;
-    std::cerr
-        << "brash: warning: " << b.where
-        << ": a hexagonal sheet with crushing and cell_rolling needs run.dt_safety <= 0.25 (here "
-        << scene.run.dt_safety
-        << "): its cells' rolling springs are not in the time-step estimate (docs/physics-choices.md §33)\n";
-    return;
-  }
-}
-}  // namespace
-
 // 6. The time step (docs/design/PHYSICS.md §1.4) and the coupling limit (§3,
 //    docs/physics-choices.md §30). A flexible structure needs at least one DEM step per structure
 //    step: "auto" keeps dt within it; an explicit dt above it is refused in build_coupling. The
@@ -268,7 +249,6 @@ bool choose_time_step(const Scene& scene, bool force_dt_flag, std::optional<doub
   sim.impact_speed = scene.run.impact_speed.value_or(default_impact_speed(sim.system->max_speed()));
   sim.estimate = sim.system->estimate_time_step(sim.impact_speed, 50);
   sim.dt_auto = std::min(scene.run.dt_safety * sim.estimate.dt_crit, sim.estimate.contact_time / 20.0);
-  warn_hexagonal_crushing(scene);
   sim.force_dt = scene.run.force_dt || force_dt_flag;
   sim.dt = scene.run.dt.value_or(sim.dt_auto);
   if (scene.run.dt && *scene.run.dt > sim.estimate.dt_crit && !sim.force_dt) {

@@ -60,6 +60,10 @@ struct ContactGeometry {
 
 struct ContactKinematics {
   Vec3 v_i, w_i, v_j, w_j;  // velocities and angular velocities (zero for a wall)
+  // The half kick of the previous step's forces that v and ω include (the predicted velocities at
+  // the force time less the half-step ones, drift.h): the tangential and rolling springs advance by
+  // (v − kick)·dt, the displacement of the drift, as the bonds do; dampers take v. Zero: by v·dt.
+  Vec3 kick_v_i = Vec3::Zero(), kick_w_i = Vec3::Zero(), kick_v_j = Vec3::Zero(), kick_w_j = Vec3::Zero();
 };
 
 struct ContactBody {
@@ -120,6 +124,8 @@ struct CoreContact {
   double ductile_pressure = std::numeric_limits<double>::infinity();
   double creep_speed = 0.0;
   double creep_exponent = 3.0;
+  kernel::V3 kick_v_i{0.0, 0.0, 0.0}, kick_w_i{0.0, 0.0, 0.0}, kick_v_j{0.0, 0.0, 0.0},
+      kick_w_j{0.0, 0.0, 0.0};  // as ContactKinematics
 };
 struct CoreResult {
   kernel::V3 force_i, torque_i, torque_j;
@@ -218,6 +224,10 @@ template <class Law, bool kCrush = false, bool kLimit = false>
   const V3 vc = (c.v_i + cross(c.w_i, r_i)) - (c.v_j + cross(c.w_j, r_j));
   const double vn = dot(vc, n);  // overlap rate δ̇
   const V3 vt = vc - vn * n;
+  // The tangential displacement rate of the drift (ContactKinematics): the spring's increment.
+  const V3 kick = (c.kick_v_i + cross(c.kick_w_i, r_i)) - (c.kick_v_j + cross(c.kick_w_j, r_j));
+  const V3 vc_drift = vc - kick;
+  const V3 vt_drift = vc_drift - dot(vc_drift, n) * n;
 
   double crushed = 0.0;
   NormalElastic el;
@@ -251,7 +261,7 @@ template <class Law, bool kCrush = false, bool kLimit = false>
   const double keep_length = std::sqrt(xi2_0 / (rotate ? xi2_1 : 1.0));
   x = (rotate ? keep_length : 1.0) * x;
   const double e_t_before = 0.5 * kt * dot(x, x);
-  x = x + dt * vt;
+  x = x + dt * vt_drift;
   V3 ft = (-kt) * x - c_t * vt;
   const double ft_max = c.friction * fn;
   const double ft2 = dot(ft, ft);
@@ -285,20 +295,24 @@ template <class Law>
 }
 
 // Rolling resistance, added to `out` after contact_core (model C of Ai et al. 2011).
+// `kick_w_i`, `kick_w_j`: as ContactKinematics (the spring advances by the drift's rotation).
 inline void add_rolling_resistance(const PairParams& p, const Vec3& n, const Vec3& w_i, const Vec3& w_j,
                                    const ContactBody& b, double normal_stiffness, double dt, Vec3& rolling,
-                                   ContactResult& out) {
+                                   ContactResult& out, const Vec3& kick_w_i = Vec3::Zero(),
+                                   const Vec3& kick_w_j = Vec3::Zero()) {
   const double fn = out.normal_force;
   const RollingLever lever = rolling_lever(p, b.r_star, b.rolling_lever);
   const double kr = lever.stiffness(normal_stiffness);
   const Vec3 w_rel = w_i - w_j;
   const Vec3 w_r = w_rel - n * n.dot(w_rel);
+  const Vec3 w_drift = w_rel - (kick_w_i - kick_w_j);
+  const Vec3 w_r_drift = w_drift - n * n.dot(w_drift);
   const double m_len0 = rolling.norm();
   rolling -= n * n.dot(rolling);
   const double m_len1 = rolling.norm();
   if (m_len1 > 0.0) rolling *= m_len0 / m_len1;
   const double e_r_before = kr > 0.0 ? 0.5 * rolling.squaredNorm() / kr : 0.0;
-  rolling -= kr * dt * w_r;
+  rolling -= kr * dt * w_r_drift;
   const double m_max = lever.limit(fn);
   const double m_len = rolling.norm();
   Vec3 m_total;
@@ -323,27 +337,29 @@ template <class Law>
                                                  const ContactBody& b, double dt, ContactHistory& h,
                                                  ContactResult& out) {
   using kernel::v3;
-  const CoreContact c{v3(g.normal),
-                      g.overlap,
-                      g.lever_i,
-                      g.lever_j,
-                      b.m_star,
-                      b.r_star,
-                      v3(k.v_i),
-                      v3(k.w_i),
-                      v3(k.v_j),
-                      v3(k.w_j),
-                      p.e_star,
-                      p.g_star,
-                      p.gamma,
-                      p.friction,
-                      p.tangential_damping_scale,
-                      p.crush_pressure,
-                      p.crush_face ? b.face_area : 0.0,
-                      b.plastic_max,
-                      p.ductile_pressure,
-                      p.creep_speed,
-                      p.creep_exponent};
+  CoreContact c{v3(g.normal),
+                g.overlap,
+                g.lever_i,
+                g.lever_j,
+                b.m_star,
+                b.r_star,
+                v3(k.v_i),
+                v3(k.w_i),
+                v3(k.v_j),
+                v3(k.w_j),
+                p.e_star,
+                p.g_star,
+                p.gamma,
+                p.friction,
+                p.tangential_damping_scale,
+                p.crush_pressure,
+                p.crush_face ? b.face_area : 0.0,
+                b.plastic_max,
+                p.ductile_pressure,
+                p.creep_speed,
+                p.creep_exponent};
+  c.kick_v_i = v3(k.kick_v_i), c.kick_w_i = v3(k.kick_w_i);
+  c.kick_v_j = v3(k.kick_v_j), c.kick_w_j = v3(k.kick_w_j);
   kernel::V3 xi = v3(h.xi);
   const CoreResult r = !p.crushing() ? contact_core(law, c, dt, xi)
                        : std::isfinite(b.plastic_max)
@@ -358,7 +374,8 @@ template <class Law>
   out.dissipated = r.dissipated;
   out.crushed = r.crushed;
   if (has_rolling(p, b.rolling_lever))
-    add_rolling_resistance(p, g.normal, k.w_i, k.w_j, b, r.normal_stiffness, dt, h.rolling, out);
+    add_rolling_resistance(p, g.normal, k.w_i, k.w_j, b, r.normal_stiffness, dt, h.rolling, out, k.kick_w_i,
+                           k.kick_w_j);
 }
 
 }  // namespace brash::dem
