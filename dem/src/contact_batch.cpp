@@ -36,8 +36,7 @@ template <class Law, bool kCrush>
                    B.crush[c],
                    B.crush_area[c],
                    std::numeric_limits<double>::infinity()};
-    in.kick_v_i = V3{B.kvix[c], B.kviy[c], B.kviz[c]}, in.kick_w_i = V3{B.kwix[c], B.kwiy[c], B.kwiz[c]};
-    in.kick_v_j = V3{B.kvjx[c], B.kvjy[c], B.kvjz[c]}, in.kick_w_j = V3{B.kwjx[c], B.kwjy[c], B.kwjz[c]};
+    in.kick = V3{B.kx[c], B.ky[c], B.kz[c]};
     V3 xi{B.xix[c], B.xiy[c], B.xiz[c]};
     double plastic = B.plastic[c];
     const CoreResult r = contact_core<Law, kCrush>(law, in, dt, xi, plastic);

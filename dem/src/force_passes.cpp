@@ -237,7 +237,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
               P.inv_inertia[j] > 0.0 ? 1.0 / (1.0 / P.inv_inertia[j] + lj * lj / P.inv_mass[j]) : 0.0;
           body.rolling_inertia = (ri + rj) > 0.0 ? 1.0 / (ri + rj) : 0.0;
           add_rolling_resistance(pp, B.normal(c), B.w_i(c), B.w_j(c), body, B.sn[c], dt, roll[p], res,
-                                 B.kick_w_i(c), B.kick_w_j(c));
+                                 wp[i] - wh[i], wp[j] - wh[j]);
         }
       }
       if (i != row) {
@@ -276,6 +276,8 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
         __builtin_prefetch(&x[jf]);
         __builtin_prefetch(&vp[jf]);
         __builtin_prefetch(&wp[jf]);
+        __builtin_prefetch(&vh[jf]);
+        __builtin_prefetch(&wh[jf]);
         __builtin_prefetch(&radius[jf]);
       }
       const double r_sum = r_i + radius[j];
@@ -300,9 +302,13 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
       // The crushing cap's face: the smaller of the two cells' base areas (cell_shape.h).
       const double face =
           crushing ? std::min(cell_base_area(cell[i], r_i), cell_base_area(cell[j], radius[j])) : 0.0;
+      // The half kick at the contact point, on pair_geometry's normal and levers.
+      const double dist = std::sqrt(dist2), half_overlap = 0.5 * (r_sum - dist);
+      const Vec3 kick = contact_point_kick((x_j - x_i) / dist, r_i - half_overlap, radius[j] - half_overlap,
+                                           vp[i] - vh[i], wp[i] - wh[i], vp[j] - vh[j], wp[j] - wh[j]);
       B.push_pair(p, int(i), j, x_i, x_j, r_i, radius[j], inv_m_i, inv_mass[j], vp[i], wp[i], vp[j], wp[j],
                   xi[p], pair_table[material[i] * n_materials + material[j]], crushing ? plastic[p] : 0.0,
-                  face, Kicks{vp[i] - vh[i], wp[i] - wh[i], vp[j] - vh[j], wp[j] - wh[j]});
+                  face, kick);
     }
   }
   flush();
@@ -433,7 +439,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
           if (P.inv_inertia[i] > 0.0)
             body.rolling_inertia = 1.0 / P.inv_inertia[i] + B.lever_i[c] * B.lever_i[c] * B.m_star[c];
           add_rolling_resistance(pp, B.normal(c), B.w_i(c), Vec3::Zero(), body, B.sn[c], dt, hist.rolling,
-                                 res, B.kick_w_i(c));
+                                 res, w_pred_[i] - P.w[i]);
         }
       }
       P.f[i] += res.force_i;
@@ -467,7 +473,8 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     if (B.full()) flush_walls();
     B.push_contact(wi, int(i), -1, g, body, v_pred_[i], w_pred_[i], wall.velocity, Vec3::Zero(),
                    wall_hist_[wi][i].xi, pairs_(P.material[i], wall.material), wall_hist_[wi][i].plastic,
-                   Kicks{v_pred_[i] - P.v[i], w_pred_[i] - P.w[i]});
+                   contact_point_kick(g.normal, g.lever_i, 0.0, v_pred_[i] - P.v[i], w_pred_[i] - P.w[i],
+                                      Vec3::Zero(), Vec3::Zero()));
   };
   // The arrays' addresses in locals (see pair_block).
   Vec3* const f = P.f.data();

@@ -13,11 +13,6 @@
 
 namespace brash::dem {
 
-// The half kicks a contact's velocities include (ContactKinematics::kick_*), zero by default.
-struct Kicks {
-  Vec3 v_i = Vec3::Zero(), w_i = Vec3::Zero(), v_j = Vec3::Zero(), w_j = Vec3::Zero();
-};
-
 struct ContactBatch {
   static constexpr int kCapacity = 128;  // about 40 kB: stays in the first-level cache
   int size = 0;
@@ -37,11 +32,9 @@ struct ContactBatch {
       wiz[kCapacity];
   alignas(64) double vjx[kCapacity], vjy[kCapacity], vjz[kCapacity], wjx[kCapacity], wjy[kCapacity],
       wjz[kCapacity];
-  // The half kicks those include (ContactKinematics): the springs advance by the drift.
-  alignas(64) double kvix[kCapacity], kviy[kCapacity], kviz[kCapacity], kwix[kCapacity], kwiy[kCapacity],
-      kwiz[kCapacity];
-  alignas(64) double kvjx[kCapacity], kvjy[kCapacity], kvjz[kCapacity], kwjx[kCapacity], kwjy[kCapacity],
-      kwjz[kCapacity];
+  // The half kick those include, of i relative to j at the contact point (contact_point_kick): the
+  // springs advance by the drift.
+  alignas(64) double kx[kCapacity], ky[kCapacity], kz[kCapacity];
   // Tangential history ξ: read, and replaced by its update.
   alignas(64) double xix[kCapacity], xiy[kCapacity], xiz[kCapacity];
   // Pair parameters.
@@ -61,32 +54,30 @@ struct ContactBatch {
   void push_pair(int t, int i, int j, const Vec3& xi_pos, const Vec3& xj_pos, double r_i, double r_j,
                  double inv_m_i, double inv_m_j, const Vec3& v_i, const Vec3& w_i, const Vec3& v_j,
                  const Vec3& w_j, const Vec3& history, const PairParams& p, double plastic_overlap = 0.0,
-                 double face_area = 0.0, const Kicks& kicks = Kicks{}) {
+                 double face_area = 0.0, const Vec3& kick = Vec3::Zero()) {
     const int c = size++;
     tag[c] = t, tag_i[c] = i, tag_j[c] = j;
     const Vec3 d = xj_pos - xi_pos;
     nx[c] = d.x(), ny[c] = d.y(), nz[c] = d.z();
     lever_i[c] = r_i, lever_j[c] = r_j, m_star[c] = inv_m_i, r_star[c] = inv_m_j;
-    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap, face_area, kicks);
+    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap, face_area, kick);
   }
   // A contact whose geometry and effective body are known (a wall: lever_j = 0, j at rest).
   void push_contact(int t, int i, int j, const ContactGeometry& g, const ContactBody& b, const Vec3& v_i,
                     const Vec3& w_i, const Vec3& v_j, const Vec3& w_j, const Vec3& history,
-                    const PairParams& p, double plastic_overlap = 0.0, const Kicks& kicks = Kicks{}) {
+                    const PairParams& p, double plastic_overlap = 0.0, const Vec3& kick = Vec3::Zero()) {
     const int c = size++;
     tag[c] = t, tag_i[c] = i, tag_j[c] = j;
     nx[c] = g.normal.x(), ny[c] = g.normal.y(), nz[c] = g.normal.z();
     overlap[c] = g.overlap, lever_i[c] = g.lever_i, lever_j[c] = g.lever_j;
     m_star[c] = b.m_star, r_star[c] = b.r_star;
-    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap, b.face_area, kicks);
+    set_rest(c, v_i, w_i, v_j, w_j, history, p, plastic_overlap, b.face_area, kick);
   }
 
   Vec3 normal(int c) const { return Vec3(nx[c], ny[c], nz[c]); }
   Vec3 history(int c) const { return Vec3(xix[c], xiy[c], xiz[c]); }
   Vec3 w_i(int c) const { return Vec3(wix[c], wiy[c], wiz[c]); }
   Vec3 w_j(int c) const { return Vec3(wjx[c], wjy[c], wjz[c]); }
-  Vec3 kick_w_i(int c) const { return Vec3(kwix[c], kwiy[c], kwiz[c]); }
-  Vec3 kick_w_j(int c) const { return Vec3(kwjx[c], kwjy[c], kwjz[c]); }
   // Contact c's result as contact_core leaves it (elastic energy not formed).
   ContactResult result(int c) const {
     ContactResult r;
@@ -101,15 +92,12 @@ struct ContactBatch {
 
  private:
   void set_rest(int c, const Vec3& v_i, const Vec3& w_i, const Vec3& v_j, const Vec3& w_j, const Vec3& h,
-                const PairParams& p, double plastic_overlap, double face_area, const Kicks& k) {
+                const PairParams& p, double plastic_overlap, double face_area, const Vec3& k) {
     vix[c] = v_i.x(), viy[c] = v_i.y(), viz[c] = v_i.z();
     wix[c] = w_i.x(), wiy[c] = w_i.y(), wiz[c] = w_i.z();
     vjx[c] = v_j.x(), vjy[c] = v_j.y(), vjz[c] = v_j.z();
     wjx[c] = w_j.x(), wjy[c] = w_j.y(), wjz[c] = w_j.z();
-    kvix[c] = k.v_i.x(), kviy[c] = k.v_i.y(), kviz[c] = k.v_i.z();
-    kwix[c] = k.w_i.x(), kwiy[c] = k.w_i.y(), kwiz[c] = k.w_i.z();
-    kvjx[c] = k.v_j.x(), kvjy[c] = k.v_j.y(), kvjz[c] = k.v_j.z();
-    kwjx[c] = k.w_j.x(), kwjy[c] = k.w_j.y(), kwjz[c] = k.w_j.z();
+    kx[c] = k.x(), ky[c] = k.y(), kz[c] = k.z();
     xix[c] = h.x(), xiy[c] = h.y(), xiz[c] = h.z();
     e_star[c] = p.e_star, g_star[c] = p.g_star, gamma[c] = p.gamma, friction[c] = p.friction;
     tds[c] = p.tangential_damping_scale;

@@ -124,8 +124,8 @@ struct CoreContact {
   double ductile_pressure = std::numeric_limits<double>::infinity();
   double creep_speed = 0.0;
   double creep_exponent = 3.0;
-  kernel::V3 kick_v_i{0.0, 0.0, 0.0}, kick_w_i{0.0, 0.0, 0.0}, kick_v_j{0.0, 0.0, 0.0},
-      kick_w_j{0.0, 0.0, 0.0};  // as ContactKinematics
+  // The half kick of i relative to j at the contact point (contact_point_kick).
+  kernel::V3 kick{0.0, 0.0, 0.0};
 };
 struct CoreResult {
   kernel::V3 force_i, torque_i, torque_j;
@@ -225,8 +225,7 @@ template <class Law, bool kCrush = false, bool kLimit = false>
   const double vn = dot(vc, n);  // overlap rate δ̇
   const V3 vt = vc - vn * n;
   // The tangential displacement rate of the drift (ContactKinematics): the spring's increment.
-  const V3 kick = (c.kick_v_i + cross(c.kick_w_i, r_i)) - (c.kick_v_j + cross(c.kick_w_j, r_j));
-  const V3 vc_drift = vc - kick;
+  const V3 vc_drift = vc - c.kick;
   const V3 vt_drift = vc_drift - dot(vc_drift, n) * n;
 
   double crushed = 0.0;
@@ -330,6 +329,13 @@ inline void add_rolling_resistance(const PairParams& p, const Vec3& n, const Vec
   out.dissipated += -m_total.dot(w_r) * dt - (e_r_after - e_r_before);
 }
 
+// The half kick of i relative to j at the contact point (ContactKinematics), with the levers ℓ_i, ℓ_j
+// along the unit normal n from i to j.
+inline Vec3 contact_point_kick(const Vec3& n, double lever_i, double lever_j, const Vec3& kick_v_i,
+                               const Vec3& kick_w_i, const Vec3& kick_v_j, const Vec3& kick_w_j) {
+  return (kick_v_i + kick_w_i.cross(lever_i * n)) - (kick_v_j + kick_w_j.cross(-lever_j * n));
+}
+
 // One contact: contact_core, then rolling resistance where the pair has it.
 template <class Law>
 [[gnu::always_inline]] inline void contact_force(const Law& law, const PairParams& p,
@@ -358,8 +364,8 @@ template <class Law>
                 p.ductile_pressure,
                 p.creep_speed,
                 p.creep_exponent};
-  c.kick_v_i = v3(k.kick_v_i), c.kick_w_i = v3(k.kick_w_i);
-  c.kick_v_j = v3(k.kick_v_j), c.kick_w_j = v3(k.kick_w_j);
+  c.kick =
+      v3(contact_point_kick(g.normal, g.lever_i, g.lever_j, k.kick_v_i, k.kick_w_i, k.kick_v_j, k.kick_w_j));
   kernel::V3 xi = v3(h.xi);
   const CoreResult r = !p.crushing() ? contact_core(law, c, dt, xi)
                        : std::isfinite(b.plastic_max)
