@@ -6,7 +6,9 @@
 //        x_i ——ℓ_i——>|<——ℓ_j—— x_j       ℓ_j = R_j − δ/2 (0 for a wall, whose point is c)
 //
 // Normal:     F_n = max(0, f_el(δ) + c_n δ̇),  c_n = 2γ·φ·√(S_n m*)   (φ = √(5/6) for Hertz)
-// Tangential: ξ rotated into the tangent plane, ξ += v_t dt, F_t = −k_t ξ − c_t v_t, |F_t| ≤ μF_n
+// Tangential: ξ rotated into the tangent plane, ξ += u_t dt, F_t = −k_t ξ − c_t v_t, |F_t| ≤ μF_n
+//             (u_t: the drift's tangential displacement rate, v_t less the half kick;
+//             ContactKinematics)
 //             (on slip ξ is rescaled so |k_t ξ| = μF_n)
 // Rolling:    Ai, Chen, Rotter & Ooi (2011), Powder Technol. 206:269, model C (elastic–plastic
 //             spring–dashpot): k_r = 2.25 k_n μ_r² R*², |M_k| ≤ μ_r R* F_n, damping
