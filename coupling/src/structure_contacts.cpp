@@ -70,7 +70,7 @@ double StructureContacts::omega2_bound(const dem::ParticleStore& P, const std::v
     // The stiffest springs (dem::spring_envelope: at impact or at the crushing cap over the cell's face)
     // and a lattice cell's rolling spring (docs/physics-choices.md "Rolling resistance of lattice cells").
     const dem::PairParams& pp = pairs_(P.material[i], material_);
-    const double face = pp.crushing() && pp.crush_face ? dem::cell_base_area(P.lattice[i], r) : 0.0;
+    const double face = pp.crushing() && pp.crush_face ? dem::crushing_face(P, i) : 0.0;
     const dem::NormalElastic el = dem::spring_envelope(law_, pp, 1.0 / inv_mass[i], r, v, face);
     const double lever = dem::cell_rolling_lever(pp, P, i);
     const double k_r =
@@ -389,7 +389,7 @@ void StructureContacts::evaluate(const Law& law, const dem::ParticleStore& P, co
         dem::ContactBody body;
         body.m_star = 1.0 / P.inv_mass[i];
         body.r_star = R;
-        body.face_area = dem::cell_base_area(P.lattice[i], R);
+        body.face_area = dem::crushing_face(P, std::size_t(i));
         body.plastic_max = kCrushReach * R;
         if (P.inv_inertia[i] > 0.0)
           body.rolling_inertia = 1.0 / P.inv_inertia[i] + g.lever_i * g.lever_i * body.m_star;

@@ -185,7 +185,6 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
   const int* const second = list_.second.data();
   const Vec3* const x = P.x.data();
   const double* const radius = P.radius.data();
-  const std::uint8_t* const cell = P.lattice.data();
   const double* const inv_mass = P.inv_mass.data();
   const int* const material = P.material.data();
   const Vec3* const vp = v_pred_.data();
@@ -300,8 +299,7 @@ void DemSystem::pair_block(const Law& law, const ForceStep& s, std::int64_t b, C
       touch[p] = 1;
       if (B.full()) flush();
       // The crushing cap's face: the smaller of the two cells' base areas (cell_shape.h).
-      const double face =
-          crushing ? std::min(cell_base_area(cell[i], r_i), cell_base_area(cell[j], radius[j])) : 0.0;
+      const double face = crushing ? crushing_face(P, std::size_t(i), j) : 0.0;
       // The half kick at the contact point, on pair_geometry's normal and levers.
       const double dist = std::sqrt(dist2), half_overlap = 0.5 * (r_sum - dist);
       const Vec3 kick = contact_point_kick((x_j - x_i) / dist, r_i - half_overlap, radius[j] - half_overlap,
@@ -468,7 +466,7 @@ void DemSystem::gather_block(const Law& law, const ForceStep& s, std::int64_t b,
     ContactBody body;
     body.m_star = 1.0 / P.inv_mass[i];
     body.r_star = P.radius[i];
-    body.face_area = cell_base_area(P.lattice[i], P.radius[i]);
+    body.face_area = crushing_face(P, std::size_t(i));
     wall_touch_[wi][i] = 1;
     if (B.full()) flush_walls();
     B.push_contact(wi, int(i), -1, g, body, v_pred_[i], w_pred_[i], wall.velocity, Vec3::Zero(),

@@ -81,10 +81,8 @@ TimeStepEstimate DemSystem::estimate_time_step(double impact_speed, int iteratio
   // A bonded pair's contact spring (its index in springs), which the bond's joins (below): the pair
   // carries its bond, or once the bond breaks, a contact loaded up to its crushing cap.
   std::vector<int> contact_of_pair(list_.n_pairs(), -1);
-  auto face_of = [&](const PairParams& pp, int i, int j) {  // the crushing face (force_passes.cpp)
-    if (!pp.crushing() || !pp.crush_face) return 0.0;
-    const double a = cell_base_area(P.lattice[i], P.radius[i]);
-    return j < 0 ? a : std::min(a, cell_base_area(P.lattice[j], P.radius[j]));
+  auto face_of = [&](const PairParams& pp, int i, int j) {  // the crushing face, where the pair crushes on it
+    return pp.crushing() && pp.crush_face ? crushing_face(P, std::size_t(i), j) : 0.0;
   };
 
   auto bound = [&](const Spring& s) {

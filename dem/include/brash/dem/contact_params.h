@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "brash/dem/cell_shape.h"
 #include "brash/dem/contact_law.h"
 #include "brash/dem/material.h"
 #include "brash/dem/particles.h"
@@ -58,6 +59,12 @@ inline double cell_rolling_lever(const PairParams& p, const ParticleStore& P, st
 }
 inline double cell_rolling_lever(const PairParams& p, const ParticleStore& P, std::size_t i) {
   return cell_rolling_lever(p, free_cell(P, i), P.radius[i]);
+}
+// The crushing cap's face of particles i and j in contact, or of i against a wall or the structure
+// (j < 0): the smaller cell's base area (cell_shape.h).
+inline double crushing_face(const ParticleStore& P, std::size_t i, std::ptrdiff_t j = -1) {
+  const double a = cell_base_area(P.lattice[i], P.radius[i]);
+  return j < 0 ? a : std::min(a, cell_base_area(P.lattice[std::size_t(j)], P.radius[std::size_t(j)]));
 }
 inline bool has_rolling(const PairParams& p, double cell_lever) {
   return cell_lever > 0.0 || p.rolling_friction > 0.0;
